@@ -1,0 +1,85 @@
+cmake_minimum_required(VERSION 3.20)
+project(rogue VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Roadmaps with Gaps over Controllers: kinodynamic motion planning")
+
+# Tests, examples and benchmarks are ours to build only when rogue is the top-level project;
+# a parent project that pulls rogue in with add_subdirectory gets just the library target.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(ROGUE_IS_TOP_LEVEL ON)
+else()
+  set(ROGUE_IS_TOP_LEVEL OFF)
+endif()
+option(ROGUE_BUILD_TESTS "Build the rogue test suite" ${ROGUE_IS_TOP_LEVEL})
+option(ROGUE_BUILD_EXAMPLES "Build the example systems and the rogue program" ${ROGUE_IS_TOP_LEVEL})
+option(ROGUE_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ${ROGUE_IS_TOP_LEVEL})
+option(ROGUE_NATIVE "Compile our own programs with -march=native (never imposed on the library target)" OFF)
+option(ROGUE_SANITIZE "Build our own targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)  # Boost.Graph is header-only for what we use
+find_package(yaml-cpp REQUIRED)
+
+add_library(rogue INTERFACE)
+add_library(rogue::rogue ALIAS rogue)
+target_compile_features(rogue INTERFACE cxx_std_20)
+target_include_directories(rogue INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(rogue INTERFACE Eigen3::Eigen Boost::headers yaml-cpp)
+
+# ---- install + export -------------------------------------------------------------------------
+install(DIRECTORY include/rogue DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS rogue EXPORT rogueTargets)
+set(ROGUE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rogue)
+install(EXPORT rogueTargets NAMESPACE rogue:: DESTINATION ${ROGUE_CMAKE_DIR})
+configure_package_config_file(cmake/rogueConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/rogueConfig.cmake INSTALL_DESTINATION ${ROGUE_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/rogueConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/rogueConfig.cmake ${PROJECT_BINARY_DIR}/rogueConfigVersion.cmake
+  DESTINATION ${ROGUE_CMAKE_DIR})
+
+# ---- our own targets ---------------------------------------------------------------------------
+if(ROGUE_IS_TOP_LEVEL)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+endif()
+
+# Strict warnings, sanitizers and -march=native apply to our programs only, through this target.
+add_library(rogue_project_options INTERFACE)
+target_compile_options(rogue_project_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wconversion
+  -Wno-sign-conversion -Werror=return-type)
+if(ROGUE_NATIVE)
+  target_compile_options(rogue_project_options INTERFACE -march=native)
+endif()
+if(ROGUE_SANITIZE)
+  target_compile_options(rogue_project_options INTERFACE -fsanitize=address,undefined
+    -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(rogue_project_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(ROGUE_BUILD_TESTS OR ROGUE_BUILD_EXAMPLES OR ROGUE_BUILD_BENCHMARKS)
+  # Example systems and scenarios are headers and data used by tests, apps and benchmarks alike.
+  add_library(rogue_examples INTERFACE)
+  target_include_directories(rogue_examples INTERFACE ${PROJECT_SOURCE_DIR}/examples)
+  target_compile_definitions(rogue_examples INTERFACE
+    ROGUE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/examples/scenarios")
+  target_link_libraries(rogue_examples INTERFACE rogue::rogue rogue_project_options)
+endif()
+
+if(ROGUE_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(ROGUE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ROGUE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,82 @@
+#pragma once
+/// \file
+/// The System role: deterministic dynamics with a configuration map.
+///
+/// A System is built from small concepts so that a type which fails tells you which piece it
+/// misses. Notation: `s` a const System, `x` a State, `u` a Control, `q` a Config, `dt` a duration in
+/// seconds, `rng` a rogue::Rng.
+///
+/// Associated types: `State`, `Control`, `Config` (fixed-size Eigen vectors in our systems).
+///
+/// Valid expressions and semantics:
+/// - `s.step(x, u, dt)` -> State: integrate the dynamics for dt (one integration step; the
+///   propagator calls it with `s.time_step()`); deterministic, `step(x, u, 0) == x`.
+/// - `s.time_step()` -> double: the fixed integration step in seconds.
+/// - `s.to_config(x)` -> Config (M) and `s.from_config(q)` -> State (M^-1, at rest).
+/// - `s.sample_control(rng)` -> Control within bounds; `s.control_in_bounds(u)` -> bool.
+/// - `s.sample_state(q, rng)` -> State at configuration q with velocities drawn within bounds.
+/// - `s.state_metric()` -> an AxisDecomposableDistance over State (tree nearest neighbours).
+/// - `s.config_metric()` -> a Distance over Config (the default goal test).
+/// - `s.max_speed()` -> double > 0: an upper bound on the speed in the config metric's position
+///   units per second, used for admissible time heuristics.
+/// - `s.name()` -> something convertible to std::string_view, used in reports and fingerprints.
+
+#include <concepts>
+#include <string_view>
+
+#include "rogue/concepts/distance.hpp"
+#include "rogue/core/random.hpp"
+
+namespace rogue {
+
+template <class S>
+concept HasSystemTypes = requires {
+  typename S::State;
+  typename S::Control;
+  typename S::Config;
+};
+
+template <class S>
+concept SteppableSystem =
+    HasSystemTypes<S> && requires(const S& s, const typename S::State& x,
+                                  const typename S::Control& u, double dt) {
+      { s.step(x, u, dt) } -> std::same_as<typename S::State>;
+      { s.time_step() } -> std::convertible_to<double>;
+    };
+
+template <class S>
+concept ConfigMappedSystem =
+    HasSystemTypes<S> && requires(const S& s, const typename S::State& x,
+                                  const typename S::Config& q) {
+      { s.to_config(x) } -> std::same_as<typename S::Config>;
+      { s.from_config(q) } -> std::same_as<typename S::State>;
+    };
+
+template <class S>
+concept SamplingSystem = HasSystemTypes<S> && requires(const S& s, const typename S::Control& u,
+                                                       const typename S::Config& q, Rng& rng) {
+  { s.sample_control(rng) } -> std::same_as<typename S::Control>;
+  { s.control_in_bounds(u) } -> std::same_as<bool>;
+  { s.sample_state(q, rng) } -> std::same_as<typename S::State>;
+};
+
+template <class S>
+concept MeasuredSystem = HasSystemTypes<S> && requires(const S& s) {
+  { s.state_metric() } -> AxisDecomposableDistance<typename S::State>;
+  { s.config_metric() } -> Distance<typename S::Config>;
+  { s.max_speed() } -> std::convertible_to<double>;
+  { s.name() } -> std::convertible_to<std::string_view>;
+};
+
+template <class S>
+concept System = std::copy_constructible<S> && SteppableSystem<S> && ConfigMappedSystem<S> &&
+                 SamplingSystem<S> && MeasuredSystem<S>;
+
+template <System S>
+using StateOf = typename S::State;
+template <System S>
+using ControlOf = typename S::Control;
+template <System S>
+using ConfigOf = typename S::Config;
+
+}  // namespace rogue

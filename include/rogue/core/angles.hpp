@@ -1,0 +1,22 @@
+#pragma once
+/// \file
+/// Angle helpers shared by metrics, systems and controllers.
+
+#include <cmath>
+#include <numbers>
+
+namespace rogue {
+
+/// Wraps an angle to [-pi, pi).
+inline double wrap_angle(double a) {
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  if (a >= -std::numbers::pi && a < std::numbers::pi) return a;  // the common case, exact
+  a = std::fmod(a + std::numbers::pi, two_pi);
+  if (a < 0) a += two_pi;
+  return a - std::numbers::pi;
+}
+
+/// Signed shortest difference a - b on the circle, in [-pi, pi).
+inline double angle_difference(double a, double b) { return wrap_angle(a - b); }
+
+}  // namespace rogue

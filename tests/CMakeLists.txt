@@ -1,0 +1,30 @@
+find_package(doctest REQUIRED)
+
+# One test program from every tests/test_*.cpp: each file is one unit; CONFIGURE_DEPENDS picks up
+# new files without editing this list.
+file(GLOB ROGUE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(rogue_tests main.cpp ${ROGUE_TEST_SOURCES})
+target_link_libraries(rogue_tests PRIVATE rogue_examples doctest::doctest)
+target_compile_definitions(rogue_tests PRIVATE ROGUE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# One CTest entry per unit (file), so ctest -j runs units in parallel. (doctest_discover_tests
+# mangles test names that contain brackets or commas.)
+foreach(src IN LISTS ROGUE_TEST_SOURCES)
+  get_filename_component(unit ${src} NAME_WE)
+  add_test(NAME ${unit} COMMAND rogue_tests --source-file=*${unit}.cpp --no-version)
+endforeach()
+
+# Every public header compiles on its own: one generated translation unit per header.
+file(GLOB_RECURSE ROGUE_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+     ${PROJECT_SOURCE_DIR}/include/rogue/*.hpp)
+set(ROGUE_HEADER_TUS)
+foreach(header IN LISTS ROGUE_PUBLIC_HEADERS)
+  string(MAKE_C_IDENTIFIER ${header} id)
+  set(tu ${CMAKE_CURRENT_BINARY_DIR}/self_contained/${id}.cpp)
+  file(CONFIGURE OUTPUT ${tu} CONTENT "#include <${header}>\n#include <${header}>  // include guard works\n")
+  list(APPEND ROGUE_HEADER_TUS ${tu})
+endforeach()
+add_library(rogue_header_check OBJECT ${ROGUE_HEADER_TUS})
+target_link_libraries(rogue_header_check PRIVATE rogue::rogue rogue_project_options)
+add_dependencies(rogue_tests rogue_header_check)
+
+add_subdirectory(consumer)
