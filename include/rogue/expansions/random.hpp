@@ -1,0 +1,56 @@
+#pragma once
+/// \file
+/// Random expansion: a blossom of `count` random (control, duration) pairs.
+///
+/// Durations are drawn uniformly in whole integration steps between min_duration and
+/// max_duration seconds (one unit, seconds, for every expansion; the original driver mixed steps and
+/// seconds). A segment that enters the goal region stops there.
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "rogue/expansions/expansion.hpp"
+
+namespace rogue {
+
+struct RandomExpansionParams {
+  double min_duration = 0.1;  ///< s
+  double max_duration = 1.0;  ///< s
+};
+
+class RandomExpansion {
+ public:
+  explicit RandomExpansion(RandomExpansionParams p = {}) : p_(p) {
+    if (!(p_.min_duration > 0) || !(p_.max_duration >= p_.min_duration))
+      throw std::invalid_argument("RandomExpansion: need 0 < min_duration <= max_duration");
+  }
+  const RandomExpansionParams& params() const { return p_; }
+
+  template <class P, class Prop>
+  void expand(const P& problem, const ExpansionRequest<typename P::State>& req, Rng& rng,
+              Prop& propagator,
+              std::vector<Candidate<typename P::State, typename P::Control>>& out) const {
+    const double dt = problem.system.time_step();
+    const int lo = std::max(1, static_cast<int>(std::lround(p_.min_duration / dt)));
+    const int hi = std::max(lo, static_cast<int>(std::lround(p_.max_duration / dt)));
+    for (int i = 0; i < req.count; ++i) {
+      const auto u = problem.system.sample_control(rng);
+      const int steps = static_cast<int>(rng.uniform_int(lo, hi));
+      const auto r = propagator.apply_until(req.state, u, steps,
+                                            [&](const auto& x) { return problem.in_goal(x); });
+      auto& c = out.emplace_back();
+      c.end = r.end;
+      c.segments.push_back({u, r.steps});
+      c.steps = r.steps;
+      c.duration = r.duration;
+      c.valid = r.valid && r.steps > 0;
+    }
+  }
+
+ private:
+  RandomExpansionParams p_;
+};
+
+}  // namespace rogue

@@ -1,0 +1,57 @@
+#pragma once
+/// \file
+/// Budgets (when a planner stops) and the records a planner keeps while it runs.
+
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace rogue {
+
+/// A planner stops when any limit is reached. The default is unlimited: set at least one.
+/// Tests use iterations or dynamics steps, never seconds, so their results do not depend on the
+/// machine.
+struct Budget {
+  double seconds = std::numeric_limits<double>::infinity();
+  std::uint64_t iterations = std::numeric_limits<std::uint64_t>::max();
+  std::uint64_t dynamics_steps = std::numeric_limits<std::uint64_t>::max();
+  bool stop_at_first_solution = false;
+};
+
+/// Counters a planner keeps; all cumulative over the planner's lifetime.
+struct PlannerStats {
+  std::uint64_t iterations = 0;
+  std::uint64_t dynamics_steps = 0;  ///< calls to the dynamics by the planner (not by validation)
+  std::uint64_t controller_calls = 0;
+  std::uint64_t nodes_added = 0;
+  std::uint64_t nodes_alive = 0;       ///< in the nearest-neighbour structure (selectable)
+  std::uint64_t candidates_invalid = 0;  ///< expansions that collided
+  std::uint64_t candidates_bounded = 0;  ///< dropped by branch and bound
+  std::uint64_t candidates_pruned = 0;   ///< dropped as dominated (DIRT pruning)
+  double seconds = 0.0;
+};
+
+/// One entry of the anytime record: written each time the best solution improves.
+struct Improvement {
+  double seconds;
+  std::uint64_t iterations;
+  std::uint64_t dynamics_steps;
+  double cost;
+};
+
+namespace detail {
+/// Wall-clock stopwatch for budgets and the anytime record.
+class Stopwatch {
+ public:
+  Stopwatch() : start_(std::chrono::steady_clock::now()) {}
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+}  // namespace detail
+
+}  // namespace rogue

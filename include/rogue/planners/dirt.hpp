@@ -1,0 +1,184 @@
+#pragma once
+/// \file
+/// DIRT: Dominance-Informed Region Trees.
+/// Z. Littlefield and K. E. Bekris, "Efficient and Asymptotically Optimal Kinodynamic Motion
+/// Planning via Dominance-Informed Regions", IROS 2018.
+///
+/// Each node has a cost-to-come g, an admissible heuristic h and a dominance radius. Selection
+/// samples a state and picks uniformly among the nodes whose region contains the sample (the
+/// nearest node's region-holders when none does). A node's first expansion generates a blossom of
+/// `blossom` candidates, tried best heuristic first, one per selection; later expansions generate
+/// one. A new node's radius starts at its distance to the parent and shrinks to the distance of
+/// every neighbour with a better f = g + h; neighbours with a worse f shrink to their distance from
+/// it. Branch and bound drops candidates and leaves whose g + h exceeds the best solution. Optional
+/// pruning drops a candidate whose region lies inside a better node's region and removes nodes
+/// whose region lies inside the new node's (never the best solution's branch). A child whose h,
+/// or whose expansion guidance (RoGuE's roadmap cost-to-go), is better than its parent's is
+/// expanded next (greedy descent).
+///
+/// Usage:
+///   rogue::Dirt<MyProblem> planner(problem, {.blossom = 5}, rogue::RandomExpansion{}, seed);
+///   auto solution = planner.solve({.seconds = 10});  // call again to continue (anytime)
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <utility>
+
+#include "rogue/planners/tree.hpp"
+
+namespace rogue {
+
+struct DirtParams {
+  int blossom = 5;       ///< candidates generated at a node's first expansion
+  bool pruning = true;   ///< remove dominated nodes and candidates
+};
+
+template <class ProblemT, class... Options>
+class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
+  using Base = detail::TreePlannerBase<ProblemT, Options...>;
+
+ public:
+  using typename Base::CandidateType;
+  using typename Base::ExpansionType;
+  using typename Base::SolutionType;
+  using typename Base::State;
+
+  explicit Dirt(ProblemT problem, DirtParams params = {}, ExpansionType expansion = {},
+                std::uint64_t seed = 1)
+      : Base(std::move(problem), std::move(expansion), seed), params_(params) {
+    if (params_.blossom < 1) throw std::invalid_argument("DirtParams.blossom must be >= 1");
+  }
+
+  /// Grows the tree until the budget is spent; returns the best plan so far, re-propagated.
+  SolutionType solve(const Budget& budget) {
+    const detail::Stopwatch clock;
+    const auto it0 = this->stats_.iterations;
+    const auto steps0 = this->propagator_.dynamics_steps();
+    while (!this->budget_exhausted(budget, clock, it0, steps0)) iterate(clock);
+    this->sync_stats(clock.seconds());
+    this->elapsed_ = this->stats_.seconds;
+    return this->make_solution();
+  }
+
+ private:
+  double f(std::int32_t i) const { return this->nodes_[i].cost + this->nodes_[i].heuristic; }
+
+  /// Uniform choice among the selectable nodes whose region contains `x`; -1 when none does.
+  std::int32_t pick_dominating(const State& x) {
+    this->nn_.within(x, max_radius_, this->neighbors_);
+    region_holders_.clear();
+    for (const auto& nb : this->neighbors_)
+      if (nb.distance <= this->nodes_[nb.id].radius)
+        region_holders_.push_back(static_cast<std::int32_t>(nb.id));
+    if (region_holders_.empty()) return -1;
+    return region_holders_[static_cast<std::size_t>(
+        this->rng_.uniform_int(0, static_cast<std::int64_t>(region_holders_.size()) - 1))];
+  }
+
+  std::int32_t select() {
+    const State sample = this->problem_.sample_state(this->rng_);
+    if (const std::int32_t i = pick_dominating(sample); i >= 0) return i;
+    const auto nearest = this->nn_.nearest(sample);
+    const auto n = static_cast<std::int32_t>(nearest->id);
+    if (const std::int32_t i = pick_dominating(this->nodes_[n].state); i >= 0) return i;
+    return n;
+  }
+
+  void iterate(const detail::Stopwatch& clock) {
+    ++this->stats_.iterations;
+    if (this->nn_.size() == 0) return;  // everything was pruned away: nothing left to grow
+    const std::int32_t parent = greedy_next_ >= 0 ? greedy_next_ : select();
+    greedy_next_ = -1;
+    auto& node = this->nodes_[parent];
+    if (node.pending.empty()) {
+      const int count = node.expansions == 0 ? params_.blossom : 1;
+      this->expansion_.expand(this->problem_,
+                              ExpansionRequest<State>{node.state, node.expansions, count},
+                              this->rng_, this->propagator_, node.pending);
+      ++node.expansions;
+      for (auto& c : node.pending) c.sort_key = this->problem_.heuristic(c.end);
+      // Best (smallest heuristic) last, so candidates are popped best first.
+      std::stable_sort(node.pending.begin(), node.pending.end(),
+                       [](const CandidateType& a, const CandidateType& b) {
+                         return a.sort_key > b.sort_key;
+                       });
+    }
+    while (!this->nodes_[parent].pending.empty()) {
+      CandidateType c = std::move(this->nodes_[parent].pending.back());
+      this->nodes_[parent].pending.pop_back();
+      if (try_add(parent, c, clock)) break;
+    }
+  }
+
+  /// Adds candidate c below parent unless it collided, is bounded or dominated.
+  bool try_add(std::int32_t parent, const CandidateType& c, const detail::Stopwatch& clock) {
+    auto& st = this->stats_;
+    if (!c.valid) {
+      ++st.candidates_invalid;
+      return false;
+    }
+    const double cost = this->nodes_[parent].cost + c.duration;
+    const double f_new = cost + c.sort_key;
+    if (this->has_solution() && f_new > this->best_cost()) {
+      ++st.candidates_bounded;
+      return false;
+    }
+    double radius = this->metric_.distance(c.end, this->nodes_[parent].state);
+    this->nn_.within(c.end, std::max(radius, max_radius_), this->neighbors_);
+    for (const auto& nb : this->neighbors_)
+      if (f_new > f(static_cast<std::int32_t>(nb.id))) radius = std::min(radius, nb.distance);
+    if (params_.pruning) {
+      for (const auto& nb : this->neighbors_) {
+        const auto j = static_cast<std::int32_t>(nb.id);
+        if (f_new > f(j) && radius + nb.distance < this->nodes_[j].radius) {
+          ++st.candidates_pruned;
+          return false;  // the new region lies inside a better node's region
+        }
+      }
+    }
+    // Keep the neighbour list: add_node reuses the scratch buffer in a later query.
+    neighbor_copy_.assign(this->neighbors_.begin(), this->neighbors_.end());
+    const std::int32_t id = this->add_node(c.end, parent, c.segments, c.duration);
+    this->nodes_[id].radius = radius;
+    max_radius_ = std::max(max_radius_, radius);
+    const double f_id = f(id);
+    for (const auto& nb : neighbor_copy_) {
+      const auto j = static_cast<std::int32_t>(nb.id);
+      if (f_id < f(j)) {
+        auto& other = this->nodes_[j];
+        other.radius = std::min(other.radius, nb.distance);
+        if (params_.pruning && other.radius + nb.distance < radius && !this->on_best_branch(j)) {
+          this->deselect(j);
+          this->delete_dead_leaves(j);
+        }
+      }
+    }
+    const auto& p = this->nodes_[parent];
+    const auto& n = this->nodes_[id];
+    if (n.heuristic < p.heuristic || n.guidance < p.guidance) greedy_next_ = id;
+    if (this->consider_goal(id, clock)) branch_and_bound();
+    return true;
+  }
+
+  /// After a better solution: deselect every node with g + h above the best cost and delete the
+  /// leaves among them (bottom-up, so whole dead branches go).
+  void branch_and_bound() {
+    const double bound = this->best_cost();
+    auto& nodes = this->nodes_;
+    for (std::int32_t i = static_cast<std::int32_t>(nodes.size()) - 1; i > 0; --i) {
+      if (nodes[i].deleted || !(f(i) > bound) || i == this->best_goal_) continue;
+      this->deselect(i);
+      this->delete_dead_leaves(i);
+    }
+    if (greedy_next_ >= 0 && !nodes[greedy_next_].selectable) greedy_next_ = -1;
+  }
+
+  DirtParams params_;
+  double max_radius_ = 0.0;
+  std::int32_t greedy_next_ = -1;
+  std::vector<std::int32_t> region_holders_;
+  std::vector<Neighbor> neighbor_copy_;
+};
+
+}  // namespace rogue

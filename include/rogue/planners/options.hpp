@@ -1,0 +1,81 @@
+#pragma once
+/// \file
+/// Compile-time planner options, given as tags in any order:
+///
+///   rogue::Dirt<MyProblem, rogue::expansion<rogue::RandomExpansion>, rogue::nearest<rogue::linear_scan>>
+///
+/// - `expansion<E>`: how nodes grow (default RandomExpansion);
+/// - `nearest<Strategy>`: nearest-neighbour structure for the tree (default kd_tree).
+/// An unknown tag, or the same option twice, is rejected by a static_assert that says so.
+
+#include <type_traits>
+
+#include "rogue/expansions/random.hpp"
+#include "rogue/nn/kd_tree.hpp"
+#include "rogue/nn/linear_scan.hpp"
+
+namespace rogue {
+
+template <class E>
+struct expansion {
+  using type = E;
+};
+template <class Strategy>
+struct nearest {
+  using type = Strategy;
+};
+
+/// Nearest-neighbour strategies (nigh-style tags).
+struct kd_tree {
+  template <class Point, class Metric>
+  using type = KdTree<Point, Metric>;
+};
+struct linear_scan {
+  template <class Point, class Metric>
+  using type = LinearScan<Point, Metric>;
+};
+
+namespace detail {
+
+template <template <class> class Tag, class T>
+struct is_option : std::false_type {};
+template <template <class> class Tag, class X>
+struct is_option<Tag, Tag<X>> : std::true_type {};
+
+template <template <class> class Tag, class Default, class... Options>
+struct select_option {
+  static constexpr int count = (0 + ... + (is_option<Tag, Options>::value ? 1 : 0));
+  static_assert(count <= 1, "rogue: the same planner option is given more than once");
+  template <class O, class... Rest>
+  struct first {
+    using type = std::conditional_t<is_option<Tag, O>::value, typename O::type,
+                                    typename first<Rest...>::type>;
+  };
+  template <class O>
+  struct first<O> {
+    using type = std::conditional_t<is_option<Tag, O>::value, typename O::type, Default>;
+  };
+  using type = typename first<Options..., void>::type;
+};
+
+template <class O>
+inline constexpr bool is_known_option = is_option<expansion, O>::value || is_option<nearest, O>::value;
+
+template <class... Options>
+struct check_options {
+  static_assert((... && is_known_option<Options>),
+                "rogue: unknown planner option; expected rogue::expansion<E> or rogue::nearest<S>");
+  static constexpr bool value = true;
+};
+
+}  // namespace detail
+
+/// The resolved options of a planner.
+template <class... Options>
+struct PlannerOptions {
+  static_assert(detail::check_options<Options...>::value);
+  using Expansion = typename detail::select_option<expansion, RandomExpansion, Options...>::type;
+  using NearestStrategy = typename detail::select_option<nearest, kd_tree, Options...>::type;
+};
+
+}  // namespace rogue

@@ -1,0 +1,88 @@
+#pragma once
+/// \file
+/// RRT for kinodynamic systems.
+/// S. M. LaValle and J. J. Kuffner, "Randomized Kinodynamic Planning", IJRR 20(5), 2001.
+///
+/// Each iteration samples a state (the goal configuration, at rest, with probability goal_bias),
+/// takes the nearest tree node and expands it once: with `blossom` > 1 candidates, the valid one
+/// whose end is closest to the sample is kept. RRT keeps growing after its first solution and
+/// records every cheaper one it happens to find, but it is not asymptotically optimal.
+
+#include <cstdint>
+#include <limits>
+#include <utility>
+
+#include "rogue/planners/tree.hpp"
+
+namespace rogue {
+
+struct RrtParams {
+  int blossom = 1;         ///< candidates per expansion
+  double goal_bias = 0.05; ///< probability of sampling the goal
+};
+
+template <class ProblemT, class... Options>
+class Rrt : public detail::TreePlannerBase<ProblemT, Options...> {
+  using Base = detail::TreePlannerBase<ProblemT, Options...>;
+
+ public:
+  using typename Base::CandidateType;
+  using typename Base::ExpansionType;
+  using typename Base::SolutionType;
+  using typename Base::State;
+
+  explicit Rrt(ProblemT problem, RrtParams params = {}, ExpansionType expansion = {},
+               std::uint64_t seed = 1)
+      : Base(std::move(problem), std::move(expansion), seed), params_(params) {
+    if (params_.blossom < 1) throw std::invalid_argument("RrtParams.blossom must be >= 1");
+    if (!(params_.goal_bias >= 0 && params_.goal_bias <= 1))
+      throw std::invalid_argument("RrtParams.goal_bias must be in [0, 1]");
+  }
+
+  SolutionType solve(const Budget& budget) {
+    const detail::Stopwatch clock;
+    const auto it0 = this->stats_.iterations;
+    const auto steps0 = this->propagator_.dynamics_steps();
+    while (!this->budget_exhausted(budget, clock, it0, steps0)) iterate(clock);
+    this->sync_stats(clock.seconds());
+    this->elapsed_ = this->stats_.seconds;
+    return this->make_solution();
+  }
+
+ private:
+  void iterate(const detail::Stopwatch& clock) {
+    ++this->stats_.iterations;
+    auto& rng = this->rng_;
+    const auto& problem = this->problem_;
+    const State sample = rng.uniform01() < params_.goal_bias
+                             ? problem.system.from_config(problem.goal)
+                             : problem.sample_state(rng);
+    const auto parent = static_cast<std::int32_t>(this->nn_.nearest(sample)->id);
+    auto& node = this->nodes_[parent];
+    this->scratch_.clear();
+    this->expansion_.expand(problem, ExpansionRequest<State>{node.state, node.expansions,
+                                                             params_.blossom},
+                            rng, this->propagator_, this->scratch_);
+    ++node.expansions;
+    const CandidateType* best = nullptr;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (const auto& c : this->scratch_) {
+      if (!c.valid) {
+        ++this->stats_.candidates_invalid;
+        continue;
+      }
+      const double d = this->metric_.distance(c.end, sample);
+      if (d < best_distance) {
+        best_distance = d;
+        best = &c;
+      }
+    }
+    if (!best) return;
+    const std::int32_t id = this->add_node(best->end, parent, best->segments, best->duration);
+    this->consider_goal(id, clock);
+  }
+
+  RrtParams params_;
+};
+
+}  // namespace rogue

@@ -1,0 +1,90 @@
+#pragma once
+/// \file
+/// Plans (piecewise-constant controls), their re-propagation, and what a planner returns.
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rogue/core/propagator.hpp"
+#include "rogue/planners/budget.hpp"
+
+namespace rogue {
+
+/// Hold `control` for `steps` integration steps.
+template <class Control>
+struct Segment {
+  Control control;
+  int steps = 0;
+};
+
+template <class State, class Control>
+struct Solution {
+  /// The plan ends in the goal region. When false and `plan` is not empty, the plan is the best
+  /// approximate one: it ends at the tree node closest to the goal.
+  bool solved = false;
+  bool approximate = false;
+  /// Re-propagating `plan` from the start with the planner's propagator stayed valid, kept every
+  /// control within bounds, reproduced the tree's end state and, when solved, ended in the goal
+  /// region. A planner result with solved && !valid is a bug; `validation_message` says why.
+  bool valid = false;
+  std::string validation_message;
+  double cost = std::numeric_limits<double>::infinity();  ///< plan duration, s
+  double goal_distance = std::numeric_limits<double>::infinity();  ///< of the plan's end state
+  double time_step = 0.0;
+  std::vector<Segment<Control>> plan;
+  std::vector<State> trajectory;  ///< the start, then one state per integration step
+  std::vector<Improvement> improvements;  ///< anytime record: every time the best cost improved
+  PlannerStats stats;
+
+  double time_to_first_solution() const {
+    return improvements.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                : improvements.front().seconds;
+  }
+};
+
+/// Re-propagates `plan` from the problem's start with a fresh propagator (so the planner's step
+/// count is not disturbed) and fills solution.valid, .validation_message, .trajectory,
+/// .goal_distance. `expected_end` is the state the planner's tree holds for the plan's end.
+template <class ProblemT, class State, class Control>
+void validate_solution(const ProblemT& problem, const State& expected_end,
+                       Solution<State, Control>& solution) {
+  StepPropagator propagator(problem.system, problem.validity);
+  solution.trajectory.clear();
+  solution.trajectory.push_back(problem.start);
+  solution.time_step = problem.system.time_step();
+  State x = problem.start;
+  std::ostringstream why;
+  bool ok = problem.validity.is_valid(x);
+  if (!ok) why << "start state is invalid";
+  for (std::size_t i = 0; ok && i < solution.plan.size(); ++i) {
+    const auto& seg = solution.plan[i];
+    if (!problem.system.control_in_bounds(seg.control)) {
+      ok = false;
+      why << "segment " << i << ": control out of bounds";
+      break;
+    }
+    const auto r = propagator.apply(x, seg.control, seg.steps, &solution.trajectory);
+    x = r.end;
+    if (!r.valid) {
+      ok = false;
+      why << "segment " << i << ": invalid state after " << r.steps << " of " << seg.steps
+          << " steps";
+    }
+  }
+  solution.goal_distance = problem.goal_distance(x);
+  if (ok && !(x == expected_end)) {
+    ok = false;
+    why << "re-propagated end state differs from the tree's (non-deterministic dynamics?)";
+  }
+  if (ok && solution.solved && !problem.in_goal(x)) {
+    ok = false;
+    why << "plan does not end in the goal region (distance " << solution.goal_distance << ")";
+  }
+  solution.valid = ok;
+  solution.validation_message = ok ? "ok" : why.str();
+}
+
+}  // namespace rogue

@@ -1,0 +1,195 @@
+#pragma once
+/// \file
+/// The motion tree shared by RRT and DIRT: nodes with their incoming edge, cost-to-come and
+/// heuristic, a nearest-neighbour structure over the selectable nodes, the best solution, the
+/// anytime record, and the extraction and re-propagation of a plan.
+///
+/// Invariants: node i's id in the nearest-neighbour structure is i (nodes are inserted once, in
+/// order); a node's parent chain always reaches the root, even for nodes that were removed, so any
+/// node ever added has a valid plan.
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "rogue/core/propagator.hpp"
+#include "rogue/expansions/expansion.hpp"
+#include "rogue/planners/budget.hpp"
+#include "rogue/planners/options.hpp"
+#include "rogue/planners/problem.hpp"
+#include "rogue/planners/solution.hpp"
+
+namespace rogue {
+
+template <class State, class Control>
+struct TreeNode {
+  State state;
+  std::int32_t parent = -1;
+  std::int32_t children = 0;  ///< live (not deleted) children
+  double cost = 0.0;          ///< g: duration from the root, s
+  double heuristic = 0.0;     ///< h: admissible time-to-goal, s
+  double radius = 0.0;        ///< DIRT's dominance radius (state metric)
+  double guidance = std::numeric_limits<double>::infinity();  ///< expansion's cost-to-go
+  unsigned expansions = 0;    ///< how many times this node generated candidates
+  bool selectable = true;     ///< still in the nearest-neighbour structure
+  bool deleted = false;       ///< removed from the tree (a dead leaf)
+  boost::container::small_vector<Segment<Control>, 1> edge;  ///< from the parent
+  std::vector<Candidate<State, Control>> pending;  ///< DIRT: generated, not yet tried
+};
+
+namespace detail {
+
+/// State and bookkeeping common to the tree planners. Not a public API.
+template <class ProblemT, class... Options>
+class TreePlannerBase {
+ public:
+  using Opts = PlannerOptions<Options...>;
+  using S = typename ProblemT::SystemType;
+  using State = typename ProblemT::State;
+  using Control = typename ProblemT::Control;
+  using StateMetric = decltype(std::declval<const S&>().state_metric());
+  using Nn = typename Opts::NearestStrategy::template type<State, StateMetric>;
+  using ExpansionType = typename Opts::Expansion;
+  using PropagatorType = StepPropagator<S, typename ProblemT::ValidityType>;
+  using Node = TreeNode<State, Control>;
+  using CandidateType = Candidate<State, Control>;
+  using SolutionType = Solution<State, Control>;
+  static_assert(Expansion<ExpansionType, ProblemT, PropagatorType>,
+                "rogue: the expansion option does not model rogue::Expansion for this problem");
+  static_assert(NearestNeighbors<Nn, State>,
+                "rogue: the nearest strategy does not model rogue::NearestNeighbors");
+
+  TreePlannerBase(ProblemT problem, ExpansionType expansion, std::uint64_t seed)
+      : problem_((problem.check(), std::move(problem))),
+        expansion_(std::move(expansion)),
+        propagator_(problem_.system, problem_.validity),
+        metric_(problem_.system.state_metric()),
+        nn_(metric_),
+        rng_(seed) {
+    add_node(problem_.start, -1, {}, 0.0);
+  }
+
+  const ProblemT& problem() const { return problem_; }
+  const std::vector<Node>& nodes() const { return nodes_; }
+  const PlannerStats& stats() const { return stats_; }
+  const ExpansionType& expansion_strategy() const { return expansion_; }
+  bool has_solution() const { return best_goal_ >= 0; }
+  double best_cost() const {
+    return has_solution() ? nodes_[best_goal_].cost : std::numeric_limits<double>::infinity();
+  }
+
+ protected:
+  std::int32_t add_node(const State& x, std::int32_t parent,
+                        const boost::container::small_vector<Segment<Control>, 1>& edge,
+                        double edge_cost) {
+    Node& n = nodes_.emplace_back();
+    n.state = x;
+    n.parent = parent;
+    n.edge = edge;
+    n.cost = parent >= 0 ? nodes_[parent].cost + edge_cost : 0.0;
+    n.heuristic = problem_.heuristic(x);
+    if constexpr (GuidedExpansion<ExpansionType, State>) n.guidance = expansion_.guidance(x);
+    const auto id = static_cast<std::int32_t>(nodes_.size() - 1);
+    if (parent >= 0) ++nodes_[parent].children;
+    [[maybe_unused]] const std::size_t nn_id = nn_.insert(x);
+    ++stats_.nodes_added;
+    ++stats_.nodes_alive;
+    const double d = problem_.goal_distance(x);
+    if (d < closest_distance_) {
+      closest_distance_ = d;
+      closest_node_ = id;
+    }
+    return id;
+  }
+
+  /// Takes a node out of the nearest-neighbour structure; it stays in the tree.
+  void deselect(std::int32_t i) {
+    if (!nodes_[i].selectable) return;
+    nodes_[i].selectable = false;
+    nn_.remove(static_cast<std::size_t>(i));
+    --stats_.nodes_alive;
+  }
+
+  /// Deletes i if it is a childless, unselectable leaf off the best branch, then its ancestors
+  /// while they become such leaves.
+  void delete_dead_leaves(std::int32_t i) {
+    while (i > 0 && nodes_[i].children == 0 && !nodes_[i].selectable && !on_best_branch(i) &&
+           !nodes_[i].deleted) {
+      Node& n = nodes_[i];
+      n.deleted = true;
+      n.pending.clear();
+      n.pending.shrink_to_fit();
+      const std::int32_t p = n.parent;
+      --nodes_[p].children;
+      i = p;
+    }
+  }
+
+  bool on_best_branch(std::int32_t i) const {
+    for (std::int32_t j = best_goal_; j >= 0; j = nodes_[j].parent)
+      if (j == i) return true;
+    return false;
+  }
+
+  /// Records node i as the new best solution when it is in the goal region and cheaper.
+  bool consider_goal(std::int32_t i, const Stopwatch& clock) {
+    if (!problem_.in_goal(nodes_[i].state)) return false;
+    if (has_solution() && !(nodes_[i].cost < best_cost())) return false;
+    best_goal_ = i;
+    improvements_.push_back({elapsed_ + clock.seconds(), stats_.iterations,
+                             propagator_.dynamics_steps(), nodes_[i].cost});
+    return true;
+  }
+
+  bool budget_exhausted(const Budget& b, const Stopwatch& clock, std::uint64_t it0,
+                        std::uint64_t steps0) const {
+    if (b.stop_at_first_solution && has_solution()) return true;
+    if (stats_.iterations - it0 >= b.iterations) return true;
+    if (propagator_.dynamics_steps() - steps0 >= b.dynamics_steps) return true;
+    return clock.seconds() >= b.seconds;
+  }
+
+  void sync_stats(double seconds) {
+    stats_.dynamics_steps = propagator_.dynamics_steps();
+    stats_.seconds = elapsed_ + seconds;
+  }
+
+  /// The best plan (or the approximate one), re-propagated and checked.
+  SolutionType make_solution() const {
+    SolutionType s;
+    s.stats = stats_;
+    s.improvements = improvements_;
+    const std::int32_t end = has_solution() ? best_goal_ : closest_node_;
+    s.solved = has_solution();
+    s.approximate = !s.solved && end > 0;
+    std::vector<std::int32_t> chain;
+    for (std::int32_t j = end; j > 0; j = nodes_[j].parent) chain.push_back(j);
+    std::reverse(chain.begin(), chain.end());
+    for (const std::int32_t j : chain)
+      for (const auto& seg : nodes_[j].edge) s.plan.push_back(seg);
+    s.cost = nodes_[end].cost;
+    validate_solution(problem_, nodes_[end].state, s);
+    return s;
+  }
+
+  ProblemT problem_;
+  ExpansionType expansion_;
+  PropagatorType propagator_;
+  StateMetric metric_;
+  Nn nn_;
+  Rng rng_;
+  std::vector<Node> nodes_;
+  PlannerStats stats_;
+  std::vector<Improvement> improvements_;
+  std::int32_t best_goal_ = -1;
+  std::int32_t closest_node_ = 0;
+  double closest_distance_ = std::numeric_limits<double>::infinity();
+  double elapsed_ = 0.0;  ///< seconds spent in earlier solve() calls
+  std::vector<CandidateType> scratch_;
+  std::vector<Neighbor> neighbors_;
+};
+
+}  // namespace detail
+}  // namespace rogue
