@@ -22,7 +22,8 @@ struct RandomExpansionParams {
 
 class RandomExpansion {
  public:
-  explicit RandomExpansion(RandomExpansionParams p = {}) : p_(p) {
+  RandomExpansion() : RandomExpansion(RandomExpansionParams{}) {}
+  explicit RandomExpansion(RandomExpansionParams p) : p_(p) {
     if (!(p_.min_duration > 0) || !(p_.max_duration >= p_.min_duration))
       throw std::invalid_argument("RandomExpansion: need 0 < min_duration <= max_duration");
   }

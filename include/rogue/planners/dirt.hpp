@@ -72,6 +72,9 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
       if (nb.distance <= this->nodes_[nb.id].radius)
         region_holders_.push_back(static_cast<std::int32_t>(nb.id));
     if (region_holders_.empty()) return -1;
+    // The structure returns neighbours in its own order; sorting makes the choice depend on the
+    // seed only, not on the nearest-neighbour strategy.
+    std::sort(region_holders_.begin(), region_holders_.end());
     return region_holders_[static_cast<std::size_t>(
         this->rng_.uniform_int(0, static_cast<std::int64_t>(region_holders_.size()) - 1))];
   }

@@ -42,20 +42,23 @@ struct is_option : std::false_type {};
 template <template <class> class Tag, class X>
 struct is_option<Tag, Tag<X>> : std::true_type {};
 
+/// The argument X of the first Tag<X> among Options, or Default.
+template <template <class> class Tag, class Default, class... Options>
+struct find_option {
+  using type = Default;
+};
+template <template <class> class Tag, class Default, class O, class... Rest>
+struct find_option<Tag, Default, O, Rest...> : find_option<Tag, Default, Rest...> {};
+template <template <class> class Tag, class Default, class X, class... Rest>
+struct find_option<Tag, Default, Tag<X>, Rest...> {
+  using type = X;
+};
+
 template <template <class> class Tag, class Default, class... Options>
 struct select_option {
-  static constexpr int count = (0 + ... + (is_option<Tag, Options>::value ? 1 : 0));
-  static_assert(count <= 1, "rogue: the same planner option is given more than once");
-  template <class O, class... Rest>
-  struct first {
-    using type = std::conditional_t<is_option<Tag, O>::value, typename O::type,
-                                    typename first<Rest...>::type>;
-  };
-  template <class O>
-  struct first<O> {
-    using type = std::conditional_t<is_option<Tag, O>::value, typename O::type, Default>;
-  };
-  using type = typename first<Options..., void>::type;
+  static_assert((0 + ... + (is_option<Tag, Options>::value ? 1 : 0)) <= 1,
+                "rogue: the same planner option is given more than once");
+  using type = typename find_option<Tag, Default, Options...>::type;
 };
 
 template <class O>

@@ -1,0 +1,177 @@
+// The `rogue` command-line program: plan queries of a scenario, and the demo.
+//
+//   rogue plan --scenario narrow --system treaded --planner dirt --seed 1 --time 10 --svg out.svg
+//   rogue demo
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "planning/run.hpp"
+
+namespace ex = rogue::examples;
+
+namespace {
+
+std::string scenario_dir() {
+  if (const char* env = std::getenv("ROGUE_SCENARIO_DIR")) return env;
+  return ROGUE_SCENARIO_DIR;
+}
+
+rogue::Scenario load(const std::string& name_or_path) {
+  return rogue::load_scenario(rogue::resolve_scenario(name_or_path, scenario_dir()));
+}
+
+void add_budget_options(CLI::App& app, ex::RunConfig& cfg) {
+  app.add_option("--time", cfg.budget.seconds, "wall-clock budget per run, seconds")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--iterations", cfg.budget.iterations, "iteration budget per run");
+  app.add_option("--steps", cfg.budget.dynamics_steps, "dynamics-step budget per run");
+  app.add_flag("--first", cfg.budget.stop_at_first_solution, "stop at the first solution");
+}
+
+void add_common_options(CLI::App& app, ex::RunConfig& cfg) {
+  app.add_option("--system", cfg.system, std::string("vehicle: ") + ex::system_names());
+  app.add_option("--planner", cfg.planner, std::string("planner: ") + ex::planner_names());
+  app.add_option("--expansion", cfg.expansion, std::string("expansion: ") + ex::expansion_names());
+  app.add_option("--blossom", cfg.blossom, "candidates at a node's first expansion (0: default)");
+  app.add_option("--goal-radius", cfg.goal.radius, "goal radius (default: the scenario's eps)");
+  app.add_option("--goal-heading-weight", cfg.goal.heading_weight,
+                 "metres per radian of heading error in the goal test (0: position only)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+int plan_command(const std::string& scenario, ex::RunConfig cfg, bool json) {
+  const auto sc = load(scenario);
+  const auto out = ex::run_query(sc, cfg);
+  if (json) {
+    std::cout << out.dump() << '\n';
+  } else {
+    std::printf("%s query %zu, %s %s-%s seed %llu (goal test: %s)\n", sc.name.c_str(), cfg.query,
+                cfg.system.c_str(), cfg.planner.c_str(), cfg.expansion.c_str(),
+                static_cast<unsigned long long>(cfg.seed), out["goal_test"].get<std::string>().c_str());
+    if (out["solved"].get<bool>())
+      std::printf("solved: cost %.2f s, first solution after %.3f s\n", out["cost"].get<double>(),
+                  out["time_to_first"].get<double>());
+    else
+      std::printf("not solved: closest approach %.2f m from the goal\n",
+                  out["goal_distance"].get<double>());
+    std::printf("%llu iterations, %llu dynamics steps, %.2f s, plan re-propagation: %s\n",
+                static_cast<unsigned long long>(out["iterations"].get<std::uint64_t>()),
+                static_cast<unsigned long long>(out["dynamics_steps"].get<std::uint64_t>()),
+                out["seconds"].get<double>(), out["validation"].get<std::string>().c_str());
+    if (!cfg.svg.empty()) std::printf("wrote %s\n", cfg.svg.c_str());
+  }
+  if (out["solved"].get<bool>() && !out["valid"].get<bool>()) {
+    std::cerr << "BUG: the planner returned a plan that fails re-propagation: "
+              << out["validation"].get<std::string>() << '\n';
+    return 3;
+  }
+  return 0;
+}
+
+int demo_command(const std::string& scenario, ex::RunConfig base, int seeds,
+                 const std::string& out_dir) {
+  const auto sc = load(scenario);
+  std::filesystem::create_directories(out_dir);
+  std::vector<ex::RunConfig> runs;
+  for (const char* planner : {"dirt", "rrt"})
+    for (int s = 1; s <= seeds; ++s) {
+      ex::RunConfig c = base;
+      c.planner = planner;
+      c.seed = static_cast<std::uint64_t>(s);
+      if (s == 1) c.svg = out_dir + "/" + sc.name + "_" + planner + "_" + c.expansion + ".svg";
+      runs.push_back(c);
+    }
+  std::vector<nlohmann::json> results(runs.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex io;
+  std::fprintf(stderr, "demo: %zu runs of %.0f s on %s query %zu, %u threads\n", runs.size(),
+               base.budget.seconds, sc.name.c_str(), base.query,
+               std::max(1u, std::thread::hardware_concurrency()));
+  auto worker = [&] {
+    for (std::size_t i; (i = next++) < runs.size();) {
+      results[i] = ex::run_query(sc, runs[i]);
+      const std::lock_guard lock(io);
+      std::fprintf(stderr, "  done %s seed %llu\n", runs[i].planner.c_str(),
+                   static_cast<unsigned long long>(runs[i].seed));
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < std::max(1u, std::thread::hardware_concurrency()); ++t)
+    pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+
+  std::printf("\n%s, query %zu, %s, goal test: %s, budget %.1f s per run\n\n", sc.name.c_str(),
+              base.query, base.system.c_str(), results[0]["goal_test"].get<std::string>().c_str(),
+              base.budget.seconds);
+  std::printf("%-14s %4s %6s %6s %9s %8s %10s %12s\n", "planner", "seed", "solved", "valid",
+              "first [s]", "cost [s]", "iterations", "dyn. steps");
+  bool bug = false;
+  for (const auto& r : results) {
+    const bool solved = r["solved"].get<bool>();
+    bug |= solved && !r["valid"].get<bool>();
+    std::printf("%-14s %4llu %6s %6s %9s %8s %10llu %12llu\n",
+                (r["planner"].get<std::string>() + "-" + r["expansion"].get<std::string>()).c_str(),
+                static_cast<unsigned long long>(r["seed"].get<std::uint64_t>()),
+                solved ? "yes" : "no", r["valid"].get<bool>() ? "yes" : "NO",
+                solved ? std::to_string(r["time_to_first"].get<double>()).substr(0, 6).c_str() : "-",
+                solved ? std::to_string(r["cost"].get<double>()).substr(0, 6).c_str() : "-",
+                static_cast<unsigned long long>(r["iterations"].get<std::uint64_t>()),
+                static_cast<unsigned long long>(r["dynamics_steps"].get<std::uint64_t>()));
+  }
+  std::printf("\npictures:");
+  for (const auto& r : runs)
+    if (!r.svg.empty()) std::printf(" %s", r.svg.c_str());
+  std::printf("\n");
+  return bug ? 3 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"rogue: kinodynamic planning with Roadmaps with Gaps over Controllers"};
+  app.require_subcommand(1);
+
+  ex::RunConfig plan_cfg;
+  std::string plan_scenario = "narrow";
+  bool json = false;
+  auto* plan = app.add_subcommand("plan", "plan one query of a scenario");
+  plan->add_option("--scenario", plan_scenario, "scenario file or built-in name (narrow, ...)");
+  plan->add_option("--query", plan_cfg.query, "query index in the scenario");
+  plan->add_option("--seed", plan_cfg.seed, "random seed");
+  add_common_options(*plan, plan_cfg);
+  add_budget_options(*plan, plan_cfg);
+  plan->add_option("--svg", plan_cfg.svg, "write a picture of the tree and the plan");
+  plan->add_option("--plan-out", plan_cfg.plan_out, "write the plan (.json or .csv)");
+  plan->add_flag("--json", json, "print one JSON object instead of text");
+
+  ex::RunConfig demo_cfg;
+  demo_cfg.budget.seconds = 5.0;
+  std::string demo_scenario = "narrow", demo_out = "out";
+  int demo_seeds = 3;
+  auto* demo = app.add_subcommand("demo", "DIRT and RRT with random expansion on Narrow");
+  demo->add_option("--scenario", demo_scenario, "scenario file or built-in name");
+  demo->add_option("--query", demo_cfg.query, "query index");
+  demo->add_option("--seeds", demo_seeds, "seeds per planner")->check(CLI::PositiveNumber);
+  demo->add_option("--out", demo_out, "directory for the pictures");
+  add_common_options(*demo, demo_cfg);
+  add_budget_options(*demo, demo_cfg);
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*plan) return plan_command(plan_scenario, plan_cfg, json);
+    if (*demo) return demo_command(demo_scenario, demo_cfg, demo_seeds, demo_out);
+  } catch (const std::exception& e) {
+    std::cerr << "rogue: error: " << e.what() << '\n';
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.20)
+project(rogue_consumer_installed LANGUAGES CXX)
+find_package(rogue 0.1 REQUIRED)
+add_executable(consumer ../consumer.cpp)
+target_link_libraries(consumer PRIVATE rogue::rogue)

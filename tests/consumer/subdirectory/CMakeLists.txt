@@ -1,0 +1,8 @@
+cmake_minimum_required(VERSION 3.20)
+project(rogue_consumer_subdirectory LANGUAGES CXX)
+add_subdirectory(${ROGUE_SOURCE_DIR} rogue)
+if(TARGET rogue_tests OR TARGET rogue_cli)
+  message(FATAL_ERROR "rogue built its own tests or programs inside a parent project")
+endif()
+add_executable(consumer ../consumer.cpp)
+target_link_libraries(consumer PRIVATE rogue::rogue)

@@ -1,0 +1,187 @@
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "planning/setup.hpp"
+#include "rogue/planners/dirt.hpp"
+#include "rogue/planners/rrt.hpp"
+
+using namespace rogue;
+using namespace rogue::examples;
+
+namespace {
+
+const Scenario& narrow() {
+  static const Scenario sc = load_scenario(std::string(ROGUE_SCENARIO_DIR) + "/narrow.yaml");
+  return sc;
+}
+
+PlanarProblem<Unicycle> treaded_problem(std::size_t query) {
+  return make_problem(narrow(), query, Unicycle(UnicycleParams::treaded()), {.radius = 0.5});
+}
+
+/// Independent check of a returned plan: replay it step by step with the system and the validity
+/// checker directly (not through the planner's code) and require every state valid, every control
+/// in bounds and the end in the goal region.
+template <class P, class Sol>
+void check_plan_independently(const P& problem, const Sol& s) {
+  auto x = problem.start;
+  double t = 0;
+  for (const auto& seg : s.plan) {
+    REQUIRE(problem.system.control_in_bounds(seg.control));
+    REQUIRE(seg.steps > 0);
+    for (int k = 0; k < seg.steps; ++k) {
+      x = problem.system.step(x, seg.control, problem.system.time_step());
+      REQUIRE(problem.validity.is_valid(x));
+    }
+    t += seg.steps * problem.system.time_step();
+  }
+  CHECK(problem.in_goal(x));
+  CHECK(t == doctest::Approx(s.cost));
+  REQUIRE(!s.trajectory.empty());
+  CHECK(s.trajectory.back() == x);
+}
+
+}  // namespace
+
+TEST_CASE("DIRT-Random solves Narrow queries for several seeds within an iteration cap") {
+  for (std::size_t query : {0u, 2u, 5u}) {
+    const auto problem = treaded_problem(query);
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      CAPTURE(query);
+      CAPTURE(seed);
+      Dirt<PlanarProblem<Unicycle>> planner(problem, {.blossom = 5}, RandomExpansion{}, seed);
+      const auto s = planner.solve({.iterations = 60000, .stop_at_first_solution = true});
+      REQUIRE(s.solved);
+      CHECK(s.valid);
+      CHECK(s.validation_message == "ok");
+      check_plan_independently(problem, s);
+    }
+  }
+}
+
+TEST_CASE("RRT-Random solves Narrow queries for several seeds within an iteration cap") {
+  for (std::size_t query : {0u, 5u}) {
+    const auto problem = treaded_problem(query);
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      CAPTURE(query);
+      CAPTURE(seed);
+      Rrt<PlanarProblem<Unicycle>> planner(problem, {}, RandomExpansion{}, seed);
+      const auto s = planner.solve({.iterations = 150000, .stop_at_first_solution = true});
+      REQUIRE(s.solved);
+      CHECK(s.valid);
+      check_plan_independently(problem, s);
+    }
+  }
+}
+
+TEST_CASE("DIRT works for the car as well") {
+  const auto problem = make_problem(narrow(), 5, Car{}, {.radius = 0.5});
+  Dirt<PlanarProblem<Car>> planner(problem, {}, RandomExpansion{}, 4);
+  const auto s = planner.solve({.iterations = 60000, .stop_at_first_solution = true});
+  REQUIRE(s.solved);
+  check_plan_independently(problem, s);
+}
+
+TEST_CASE("same seed, same result; different seed, different tree") {
+  const auto problem = treaded_problem(0);
+  auto run = [&](std::uint64_t seed) {
+    Dirt<PlanarProblem<Unicycle>> planner(problem, {}, RandomExpansion{}, seed);
+    return planner.solve({.iterations = 20000});
+  };
+  const auto a = run(7), b = run(7), c = run(8);
+  CHECK(a.stats.dynamics_steps == b.stats.dynamics_steps);
+  CHECK(a.stats.nodes_added == b.stats.nodes_added);
+  CHECK(a.cost == b.cost);
+  REQUIRE(a.plan.size() == b.plan.size());
+  for (std::size_t i = 0; i < a.plan.size(); ++i) {
+    CHECK(a.plan[i].control == b.plan[i].control);
+    CHECK(a.plan[i].steps == b.plan[i].steps);
+  }
+  CHECK(a.stats.dynamics_steps != c.stats.dynamics_steps);
+}
+
+TEST_CASE("the KD-tree and the linear-scan oracle give DIRT and RRT the same trees") {
+  const auto problem = treaded_problem(2);
+  using P = PlanarProblem<Unicycle>;
+  {
+    Dirt<P, nearest<kd_tree>> fast(problem, {}, RandomExpansion{}, 3);
+    Dirt<P, nearest<linear_scan>> slow(problem, {}, RandomExpansion{}, 3);
+    const auto a = fast.solve({.iterations = 4000});
+    const auto b = slow.solve({.iterations = 4000});
+    CHECK(a.stats.nodes_added == b.stats.nodes_added);
+    CHECK(a.stats.nodes_alive == b.stats.nodes_alive);
+    CHECK(a.stats.dynamics_steps == b.stats.dynamics_steps);
+    CHECK(a.cost == b.cost);
+  }
+  {
+    Rrt<P, nearest<linear_scan>, expansion<RandomExpansion>> slow(problem, {}, {}, 3);
+    Rrt<P> fast(problem, {}, {}, 3);
+    const auto a = fast.solve({.iterations = 4000});
+    const auto b = slow.solve({.iterations = 4000});
+    CHECK(a.stats.nodes_added == b.stats.nodes_added);
+    CHECK(a.stats.dynamics_steps == b.stats.dynamics_steps);
+  }
+}
+
+TEST_CASE("DIRT's anytime record only improves and matches the returned cost") {
+  const auto problem = treaded_problem(2);
+  Dirt<PlanarProblem<Unicycle>> planner(problem, {}, RandomExpansion{}, 5);
+  auto s = planner.solve({.iterations = 30000});
+  REQUIRE(s.solved);
+  const double first_cost = s.cost;
+  s = planner.solve({.iterations = 30000});  // continue: anytime
+  REQUIRE(s.valid);
+  CHECK(s.cost <= first_cost);
+  REQUIRE(!s.improvements.empty());
+  for (std::size_t i = 1; i < s.improvements.size(); ++i) {
+    CHECK(s.improvements[i].cost < s.improvements[i - 1].cost);
+    CHECK(s.improvements[i].iterations >= s.improvements[i - 1].iterations);
+    CHECK(s.improvements[i].dynamics_steps >= s.improvements[i - 1].dynamics_steps);
+  }
+  CHECK(s.improvements.back().cost == s.cost);
+  CHECK(s.stats.iterations == 60000);
+  // Branch and bound keeps the tree smaller than everything ever added.
+  CHECK(s.stats.nodes_alive < s.stats.nodes_added);
+  check_plan_independently(problem, s);
+}
+
+TEST_CASE("DIRT's heuristic is admissible: no plan is cheaper than the start's heuristic") {
+  for (std::size_t q = 0; q < narrow().queries.size(); ++q) {
+    const auto problem = treaded_problem(q);
+    Dirt<PlanarProblem<Unicycle>> planner(problem, {}, RandomExpansion{}, 1);
+    const auto s = planner.solve({.iterations = 20000});
+    if (s.solved) CHECK(s.cost >= problem.heuristic(problem.start));
+  }
+}
+
+TEST_CASE("without a solution the planner returns the closest approximate plan, marked") {
+  const auto problem = treaded_problem(0);
+  Dirt<PlanarProblem<Unicycle>> planner(problem, {}, RandomExpansion{}, 1);
+  const auto s = planner.solve({.iterations = 50});
+  CHECK_FALSE(s.solved);
+  CHECK(s.approximate);
+  CHECK(s.valid);
+  CHECK(s.goal_distance < problem.goal_distance(problem.start));
+  CHECK(s.goal_distance == doctest::Approx(problem.goal_distance(s.trajectory.back())));
+}
+
+TEST_CASE("budgets by iterations and dynamics steps are honoured") {
+  const auto problem = treaded_problem(0);
+  Dirt<PlanarProblem<Unicycle>> a(problem, {}, RandomExpansion{}, 1);
+  CHECK(a.solve({.iterations = 123}).stats.iterations == 123);
+  Rrt<PlanarProblem<Unicycle>> b(problem, {}, RandomExpansion{}, 1);
+  const auto s = b.solve({.dynamics_steps = 5000});
+  CHECK(s.stats.dynamics_steps >= 5000);
+  CHECK(s.stats.dynamics_steps < 5000 + 10 * 5);  // at most one more expansion
+}
+
+TEST_CASE("a start in collision or a NaN start is refused with a clear message") {
+  auto problem = treaded_problem(0);
+  problem.start[0] = -6.0;  // inside the first wall
+  CHECK_THROWS_WITH_AS(Dirt<PlanarProblem<Unicycle>>{problem},
+                       doctest::Contains("problem.start is in collision"), std::invalid_argument);
+  problem.start[0] = std::nan("");
+  CHECK_THROWS_WITH_AS(Rrt<PlanarProblem<Unicycle>>{problem}, doctest::Contains("NaN"),
+                       std::invalid_argument);
+}

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Builds and runs the whole test suite twice: an optimised build (with examples, benchmarks and the
+# consumer tests) and a build with AddressSanitizer + UndefinedBehaviorSanitizer.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$jobs"
+ctest --test-dir build -j"$jobs" --output-on-failure
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DROGUE_SANITIZE=ON \
+  -DROGUE_BUILD_EXAMPLES=OFF -DROGUE_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS="-O1"
+cmake --build build-sanitize -j"$jobs"
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir build-sanitize -j"$jobs" --output-on-failure -E consumer
+echo "all tests passed (release and sanitizer builds)"
