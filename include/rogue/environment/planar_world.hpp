@@ -1,0 +1,235 @@
+#pragma once
+/// \file
+/// A planar world (a bounding rectangle plus axis-aligned obstacle boxes) and the validity checker
+/// that plugs it into the planners.
+///
+/// Why the care about speed: the propagator asks `is_free` at every integration step (0.1 s), so a
+/// roadmap build or a benchmark run asks it millions of times. Each query places the footprint once
+/// (one sin/cos), rejects by the world bounds, then tests only the boxes whose bounding box meets
+/// the footprint's tight bounding box, which rejects almost every box with four comparisons before
+/// the exact test. Worlds with many boxes add a uniform grid broad phase so that the cost of a
+/// query depends on the boxes near the pose, not on how many there are.
+///
+/// A PlanarWorld is immutable after construction (the broad phase is built once), so const access
+/// from many threads needs no locks. PlanarValidity shares one world between its copies.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rogue/environment/geometry.hpp"
+
+namespace rogue {
+
+/// The world rectangle [min, max] and the obstacle boxes inside it (boxes may also stick out).
+/// A pose is free when the whole footprint is inside the rectangle and overlaps no box; see
+/// geometry.hpp for the contact rule (touching a box is a collision, touching the border is not).
+class PlanarWorld {
+ public:
+  /// Worlds with at least this many boxes use the grid broad phase; fewer are scanned linearly,
+  /// which is faster for a handful of boxes.
+  static constexpr std::size_t grid_threshold = 24;
+
+  /// A world with no room: every pose is outside it. Exists so that aggregates can hold a world.
+  PlanarWorld() : PlanarWorld(Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), {}, false) {}
+
+  /// Throws std::invalid_argument unless min < max on both axes, all numbers are finite and every
+  /// box has a positive size.
+  PlanarWorld(const Eigen::Vector2d& min, const Eigen::Vector2d& max, std::vector<Box> boxes)
+      : PlanarWorld(min, max, std::move(boxes), true) {}
+
+  const Eigen::Vector2d& min() const { return min_; }
+  const Eigen::Vector2d& max() const { return max_; }
+  const std::vector<Box>& boxes() const { return boxes_; }
+  /// Whether queries go through the grid broad phase (boxes().size() >= grid_threshold).
+  bool uses_grid() const { return !cell_start_.empty(); }
+
+  /// The whole footprint at `pose` lies inside the world rectangle.
+  bool in_bounds(const Footprint& footprint, const Pose2& pose) const {
+    return detail::PlacedFootprint(footprint, pose).inside(min_.x(), min_.y(), max_.x(), max_.y());
+  }
+
+  /// Inside the bounds and overlapping no box. The hot path of every planner.
+  bool is_free(const Footprint& footprint, const Pose2& pose) const {
+    const detail::PlacedFootprint f(footprint, pose);
+    if (!f.inside(min_.x(), min_.y(), max_.x(), max_.y())) return false;
+    if (!uses_grid()) {
+      for (const Aabb& b : aabbs_)
+        if (f.overlaps(b.lx, b.ly, b.hx, b.hy)) return false;
+      return true;
+    }
+    const int i0 = cell_x(f.x - f.ex), i1 = cell_x(f.x + f.ex);
+    const int j0 = cell_y(f.y - f.ey), j1 = cell_y(f.y + f.ey);
+    for (int j = j0; j <= j1; ++j) {
+      for (int i = i0; i <= i1; ++i) {
+        const std::size_t cell = static_cast<std::size_t>(j) * nx_ + static_cast<std::size_t>(i);
+        for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+          const std::uint32_t id = cell_items_[k];
+          const Aabb& b = aabbs_[id];
+          // A box spanning several visited cells is tested once: in the first visited cell it
+          // covers (the lowest column and row of the overlap of the two cell ranges).
+          if (i != std::max(i0, b.i0) || j != std::max(j0, b.j0)) continue;
+          if (f.overlaps(b.lx, b.ly, b.hx, b.hy)) return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  /// The lowest index of a box the footprint overlaps, if any (bounds are not considered). For
+  /// diagnostics: a plain scan, not meant for the hot path.
+  std::optional<std::size_t> first_collision(const Footprint& footprint, const Pose2& pose) const {
+    const detail::PlacedFootprint f(footprint, pose);
+    for (std::size_t k = 0; k < aabbs_.size(); ++k)
+      if (f.overlaps(aabbs_[k].lx, aabbs_[k].ly, aabbs_[k].hx, aabbs_[k].hy)) return k;
+    return std::nullopt;
+  }
+
+ private:
+  struct Aabb {
+    double lx, ly, hx, hy;
+    int i0, j0;  // first grid column and row the box covers (grid worlds only)
+  };
+
+  PlanarWorld(const Eigen::Vector2d& min, const Eigen::Vector2d& max, std::vector<Box> boxes,
+              bool validate)
+      : min_(min), max_(max), boxes_(std::move(boxes)) {
+    if (validate) {
+      if (!min_.allFinite() || !max_.allFinite() || !(min_.x() < max_.x()) ||
+          !(min_.y() < max_.y()))
+        throw std::invalid_argument(
+            "PlanarWorld: bounds must be finite with min < max on both axes");
+      for (std::size_t k = 0; k < boxes_.size(); ++k) {
+        const Box& b = boxes_[k];
+        if (!b.center.allFinite() || !b.size.allFinite() || !(b.size.x() > 0.0) ||
+            !(b.size.y() > 0.0))
+          throw std::invalid_argument("PlanarWorld: box " + std::to_string(k) +
+                                      " must have a finite centre and a finite positive size");
+      }
+    }
+    aabbs_.reserve(boxes_.size());
+    for (const Box& b : boxes_) {
+      const Eigen::Vector2d lo = b.lo(), hi = b.hi();
+      aabbs_.push_back({lo.x(), lo.y(), hi.x(), hi.y(), 0, 0});
+    }
+    if (boxes_.size() >= grid_threshold) build_grid();
+  }
+
+  // Cells are roughly square, about one box per cell on average, at most 256 per axis.
+  void build_grid() {
+    const double w = max_.x() - min_.x(), h = max_.y() - min_.y();
+    const double side = std::sqrt(w * h / static_cast<double>(boxes_.size()));
+    nx_ = std::clamp(static_cast<int>(std::ceil(w / side)), 1, 256);
+    ny_ = std::clamp(static_cast<int>(std::ceil(h / side)), 1, 256);
+    inv_cell_w_ = nx_ / w;
+    inv_cell_h_ = ny_ / h;
+    const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+
+    // Counting sort into a compressed row layout: cell c holds items [start[c], start[c + 1]).
+    std::vector<std::uint32_t> count(cells + 1, 0);
+    auto for_each_cell = [&](Aabb& b, auto&& visit) {
+      b.i0 = cell_x(b.lx);
+      b.j0 = cell_y(b.ly);
+      const int i1 = cell_x(b.hx), j1 = cell_y(b.hy);
+      for (int j = b.j0; j <= j1; ++j)
+        for (int i = b.i0; i <= i1; ++i)
+          visit(static_cast<std::size_t>(j) * nx_ + static_cast<std::size_t>(i));
+    };
+    for (Aabb& b : aabbs_) for_each_cell(b, [&](std::size_t c) { ++count[c + 1]; });
+    for (std::size_t c = 0; c < cells; ++c) count[c + 1] += count[c];
+    cell_start_ = count;
+    cell_items_.resize(count[cells]);
+    for (std::size_t k = 0; k < aabbs_.size(); ++k)
+      for_each_cell(aabbs_[k], [&](std::size_t c) {
+        cell_items_[count[c]++] = static_cast<std::uint32_t>(k);
+      });
+  }
+
+  // Monotone in v and clamped to the grid: every box and query goes through the same map, which is
+  // what makes the "first visited cell" deduplication exact. Clamped before the cast, so a box far
+  // outside the world cannot overflow the int.
+  static int cell_index(double v, double origin, double inv_cell, int cells) {
+    const double t = std::floor((v - origin) * inv_cell);
+    if (!(t > 0.0)) return 0;
+    return t >= cells - 1 ? cells - 1 : static_cast<int>(t);
+  }
+  int cell_x(double v) const { return cell_index(v, min_.x(), inv_cell_w_, nx_); }
+  int cell_y(double v) const { return cell_index(v, min_.y(), inv_cell_h_, ny_); }
+
+  Eigen::Vector2d min_, max_;
+  std::vector<Box> boxes_;
+  std::vector<Aabb> aabbs_;  // boxes_ as corners, the form the tests read
+  int nx_ = 0, ny_ = 0;
+  double inv_cell_w_ = 0.0, inv_cell_h_ = 0.0;
+  std::vector<std::uint32_t> cell_start_;  // empty when the world does not use the grid
+  std::vector<std::uint32_t> cell_items_;
+};
+
+namespace detail {
+
+/// True when every coordinate is finite (no NaN, no infinity).
+template <class V>
+bool all_finite(const V& v) {
+  if constexpr (requires {
+                  { v.allFinite() } -> std::convertible_to<bool>;
+                }) {
+    return v.allFinite();
+  } else {
+    for (const auto& e : v)
+      if (!std::isfinite(static_cast<double>(e))) return false;
+    return true;
+  }
+}
+
+}  // namespace detail
+
+/// The ValidityChecker for a system moving in a PlanarWorld: a state is valid when all its
+/// coordinates are finite and its footprint, placed at `system.to_config(x)` = (x, y, heading), is
+/// free. Copies share the (immutable) world, so copying is cheap and each thread may use its own
+/// copy without locks.
+template <class S>
+requires requires(const S& s, const typename S::State& x) {
+  { s.to_config(x) } -> std::convertible_to<Eigen::Vector3d>;
+}
+class PlanarValidity {
+ public:
+  using System = S;
+  using State = typename S::State;
+
+  /// Throws std::invalid_argument when `world` is null.
+  PlanarValidity(std::shared_ptr<const PlanarWorld> world, Footprint footprint, S system)
+      : world_(std::move(world)), footprint_(footprint), system_(std::move(system)) {
+    if (!world_) throw std::invalid_argument("PlanarValidity: world must not be null");
+  }
+  /// Takes the world by value and shares it between copies from then on.
+  PlanarValidity(PlanarWorld world, Footprint footprint, S system)
+      : PlanarValidity(std::make_shared<const PlanarWorld>(std::move(world)), footprint,
+                       std::move(system)) {}
+
+  bool is_valid(const State& x) const {
+    if (!detail::all_finite(x)) return false;
+    const Eigen::Vector3d q = system_.to_config(x);
+    return world_->is_free(footprint_, Pose2{q[0], q[1], q[2]});
+  }
+
+  const PlanarWorld& world() const { return *world_; }
+  const std::shared_ptr<const PlanarWorld>& shared_world() const { return world_; }
+  const Footprint& footprint() const { return footprint_; }
+  const S& system() const { return system_; }
+
+ private:
+  std::shared_ptr<const PlanarWorld> world_;
+  Footprint footprint_;
+  S system_;
+};
+
+}  // namespace rogue

@@ -1,0 +1,7 @@
+# Bad input: a goal radius that is not positive.
+environment:
+  min: [-10, -10]
+  max: [10, 10]
+robots:
+  - {type: unicycle2_v0, start: [-8, 0, 0], goal: [8, 8, 0]}
+eps: 0

@@ -1,0 +1,9 @@
+# Bad input: an obstacle type other than box.
+environment:
+  min: [-10, -10]
+  max: [10, 10]
+  obstacles:
+    - {type: box, center: [0, 0], size: [1, 1]}
+    - {type: sphere, center: [2, 0], size: [1, 1]}
+robots:
+  - {type: unicycle2_v0, start: [-8, 0, 0], goal: [8, 8, 0]}

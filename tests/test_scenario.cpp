@@ -1,0 +1,349 @@
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "rogue/environment/planar_world.hpp"
+#include "rogue/io/scenario.hpp"
+
+using namespace rogue;
+
+namespace {
+
+const std::string scenario_dir = ROGUE_SCENARIO_DIR;
+const std::string data_dir = std::string(ROGUE_TEST_DATA_DIR) + "/scenarios";
+
+// A second-order unicycle's shape: state (x, y, heading, speed, turn rate), config (x, y, heading).
+struct ScenarioTestSystem {
+  using State = Eigen::Matrix<double, 5, 1>;
+  using Config = Eigen::Vector3d;
+  Config to_config(const State& x) const { return x.head<3>(); }
+  State from_config(const Config& q) const {
+    State x = State::Zero();
+    x.head<3>() = q;
+    return x;
+  }
+};
+
+std::string error_of(auto&& f) {
+  try {
+    f();
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "(no ScenarioError)";
+}
+
+void check_contains(const std::string& message, std::initializer_list<const char*> parts) {
+  for (const char* p : parts) {
+    INFO("message: " << message);
+    CHECK_MESSAGE(message.find(p) != std::string::npos, "missing '" << p << "'");
+  }
+}
+
+// A valid scenario text with one piece replaced, for the inline error cases.
+std::string with(const std::string& environment, const std::string& rest = "") {
+  return "environment:\n" + environment +
+         "robots:\n  - {type: unicycle2_v0, start: [-8, 0, 0], goal: [8, 8, 0]}\n" + rest;
+}
+const std::string plain_env = "  min: [-10, -10]\n  max: [10, 10]\n";
+
+}  // namespace
+
+TEST_CASE("narrow.yaml: four walls of two boxes, one gap each, eight queries") {
+  const Scenario sc = load_scenario(scenario_dir + "/narrow.yaml");
+  CHECK(sc.name == "narrow");
+  CHECK(sc.robot_type == "unicycle2_v0");
+  CHECK(sc.default_system == "unicycle");
+  CHECK(sc.eps == 0.5);
+  CHECK(sc.world.min() == Eigen::Vector2d(-10, -10));
+  CHECK(sc.world.max() == Eigen::Vector2d(10, 10));
+  CHECK(sc.world.boxes().size() == 8);
+  REQUIRE(sc.queries.size() == 8);
+  CHECK_FALSE(sc.queries_from_robot);
+
+  // Along each wall's centre line, a small probe is free on exactly one interval of y in [-8, 8],
+  // of length 2; the gaps are at different heights; above and below the walls it is free.
+  const auto probe = Footprint::disc(0.01);
+  std::vector<double> gap_centres;
+  for (const double wx : {-6.0, -2.0, 2.0, 6.0}) {
+    int runs = 0;
+    double run_lo = 0, run_hi = 0;
+    bool prev = false;
+    for (int k = 0; k <= 1600; ++k) {
+      const double y = -8.0 + 0.01 * k;
+      const bool free = sc.world.is_free(probe, {wx, y, 0.0});
+      if (free && !prev) {
+        ++runs;
+        run_lo = y;
+      }
+      if (free) run_hi = y;
+      prev = free;
+    }
+    CHECK(runs == 1);
+    CHECK(run_hi - run_lo == doctest::Approx(2.0 - 0.02).epsilon(0.01));
+    gap_centres.push_back(0.5 * (run_lo + run_hi));
+    CHECK(sc.world.is_free(probe, {wx, 9.0, 0.0}));
+    CHECK(sc.world.is_free(probe, {wx, -9.0, 0.0}));
+  }
+  CHECK(gap_centres[0] == doctest::Approx(5.0));
+  CHECK(gap_centres[1] == doctest::Approx(-4.0));
+  CHECK(gap_centres[2] == doctest::Approx(3.0));
+  CHECK(gap_centres[3] == doctest::Approx(-6.0));
+}
+
+TEST_CASE("narrow.yaml: every query is collision free for both rectangles, 1 m from the walls") {
+  const Scenario sc = load_scenario(scenario_dir + "/narrow.yaml");
+  const ScenarioTestSystem sys;
+  const auto world = std::make_shared<const PlanarWorld>(sc.world);
+  for (const Footprint f :
+       {Footprint::rectangle(0.9, 0.6), Footprint::rectangle(0.5, 0.25), Footprint::disc(0.99)}) {
+    const PlanarValidity<ScenarioTestSystem> validity(world, f, sys);
+    for (std::size_t i = 0; i < sc.queries.size(); ++i) {
+      INFO("query " << i << ", footprint length " << f.length());
+      CHECK_NOTHROW(check_query(sc, i, validity, sys));
+      CHECK(sc.queries[i].start.size() == 3);
+      CHECK(sc.queries[i].goal.size() == 3);
+    }
+  }
+  const auto x0 = start_state(sc, 0, sys);
+  CHECK(x0 == (ScenarioTestSystem::State() << -8.5, 0, 0, 0, 0).finished());
+  CHECK(goal_config(sc, 0, sys) == Eigen::Vector3d(8.5, 0, 0));
+}
+
+TEST_CASE("queries come from robots[0] when the file has no queries list") {
+  const Scenario sc = load_scenario(data_dir + "/dynobench_like.yaml");
+  CHECK(sc.name == "bugtrap_like");
+  CHECK(sc.eps == 0.5);  // the default
+  CHECK(sc.default_system.empty());
+  CHECK(sc.world.boxes().size() == 2);
+  CHECK(sc.world.boxes()[1].size == Eigen::Vector2d(0.5, 4));
+  REQUIRE(sc.queries.size() == 1);
+  CHECK(sc.queries_from_robot);
+  CHECK(query_key(sc, 0) == "robots[0]");
+  const ScenarioTestSystem sys;
+  // Full states: the start is copied, the goal is mapped to its configuration.
+  CHECK(start_state(sc, 0, sys) == (ScenarioTestSystem::State() << 1, 1, 0, 0, 0).finished());
+  CHECK(goal_config(sc, 0, sys) == Eigen::Vector3d(5, 5, 1.57));
+  const PlanarValidity<ScenarioTestSystem> validity(sc.world, Footprint::disc(0.3), sys);
+  CHECK_NOTHROW(check_queries(sc, validity, sys));
+}
+
+TEST_CASE("a queries list replaces the robot's query; the robot's start and goal become optional") {
+  const Scenario sc = parse_scenario(
+      "environment: {min: [0, 0], max: [5, 5]}\n"
+      "robots: [{type: car}]\n"
+      "queries: [{start: [1, 1, 0], goal: [4, 4, 0]}, {start: [1, 2, 0], goal: [4, 3, 1]}]\n"
+      "eps: 0.25\n",
+      "inline.yaml");
+  CHECK(sc.name == "inline");
+  CHECK(sc.file == "inline.yaml");
+  CHECK(sc.robot_type == "car");
+  CHECK(sc.eps == 0.25);
+  CHECK(sc.world.boxes().empty());
+  REQUIRE(sc.queries.size() == 2);
+  CHECK(query_key(sc, 1) == "queries[1]");
+  CHECK(sc.queries[1].goal == Eigen::Vector3d(4, 3, 1));
+}
+
+TEST_CASE("file-level errors name the file and say what is wrong") {
+  check_contains(error_of([] { load_scenario(data_dir + "/no_such_scenario.yaml"); }),
+                 {"no_such_scenario.yaml", "no such file"});
+  check_contains(error_of([] { load_scenario(data_dir); }), {"scenarios", "directory"});
+  check_contains(error_of([] { load_scenario(data_dir + "/malformed.yaml"); }),
+                 {"malformed.yaml", "malformed YAML", "line 4", "column"});
+  check_contains(error_of([] { parse_scenario("", "empty.yaml"); }),
+                 {"empty.yaml", "expected a YAML map", "empty document"});
+  check_contains(error_of([] { parse_scenario("- 1\n- 2\n", "list.yaml"); }),
+                 {"list.yaml", "expected a YAML map", "got a list of 2 items"});
+
+  // Unreadable file (skipped when running as root, who can read anything).
+  const auto path = std::filesystem::temp_directory_path() / "rogue_unreadable_scenario.yaml";
+  { std::ofstream(path) << "environment: {}\n"; }
+  std::filesystem::permissions(path, std::filesystem::perms::none);
+  if (!std::ifstream(path)) {
+    check_contains(error_of([&] { load_scenario(path.string()); }),
+                   {"rogue_unreadable_scenario.yaml", "cannot be opened"});
+  }
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("fixture files: each error names the file, the key path and what was expected") {
+  struct Case {
+    const char* file;
+    std::initializer_list<const char*> parts;
+  };
+  const Case cases[] = {
+      {"obstacle_size_3.yaml",
+       {"obstacle_size_3.yaml: environment.obstacles[3].size: expected a list of 2 numbers",
+        "got a list of 3 items", "line 9"}},
+      {"nan_center.yaml",
+       {"nan_center.yaml", "environment.obstacles[0].center[0]", "expected a finite number",
+        ".nan"}},
+      {"inf_bounds.yaml",
+       {"inf_bounds.yaml", "environment.min[1]", "expected a finite number", "-.inf"}},
+      {"min_not_below_max.yaml",
+       {"min_not_below_max.yaml", "environment.max", "greater than environment.min (-10, 10)",
+        "got (10, 10)"}},
+      {"missing_environment.yaml",
+       {"missing_environment.yaml", "environment:", "expected a map", "the key is missing"}},
+      {"unknown_obstacle.yaml",
+       {"unknown_obstacle.yaml", "environment.obstacles[1].type", "expected 'box'", "'sphere'"}},
+      {"empty_queries.yaml",
+       {"empty_queries.yaml", "queries:", "expected a non-empty list", "an empty list"}},
+      {"bad_eps.yaml", {"bad_eps.yaml", "eps:", "expected a goal radius > 0", "got 0"}},
+  };
+  for (const Case& c : cases) {
+    INFO("fixture " << c.file);
+    check_contains(error_of([&] { load_scenario(data_dir + "/" + c.file); }), c.parts);
+  }
+}
+
+TEST_CASE("inline errors: missing keys, wrong types, non-finite and out-of-range values") {
+  struct Case {
+    std::string text;
+    std::initializer_list<const char*> parts;
+  };
+  const Case cases[] = {
+      {"robots: []\nenvironment: 3\n", {"environment:", "expected a map", "got '3'"}},
+      {with("  max: [10, 10]\n"), {"environment.min:", "expected a list of 2 numbers", "missing"}},
+      {with("  min: [-10, -10]\n"), {"environment.max:", "expected a list of 2 numbers"}},
+      {with("  min: -10\n  max: [10, 10]\n"),
+       {"environment.min:", "expected a list of 2 numbers", "got '-10'"}},
+      {with("  min: [-10, abc]\n  max: [10, 10]\n"),
+       {"environment.min[1]:", "expected a finite number", "got 'abc'"}},
+      {with("  min: [-10, [1]]\n  max: [10, 10]\n"),
+       {"environment.min[1]:", "expected a finite number", "got a list of 1 item"}},
+      {with("  min: [-10, -10]\n  max: [10, .inf]\n"),
+       {"environment.max[1]:", "expected a finite number", ".inf"}},
+      {with("  min: [3, -10]\n  max: [-3, 10]\n"), {"environment.max:", "greater than"}},
+      {with(plain_env + "  obstacles: {type: box}\n"),
+       {"environment.obstacles:", "expected a list of obstacles", "got a map"}},
+      {with(plain_env + "  obstacles: [5]\n"),
+       {"environment.obstacles[0]:", "expected a map {type: box, center, size}", "got '5'"}},
+      {with(plain_env + "  obstacles: [{center: [0, 0], size: [1, 1]}]\n"),
+       {"environment.obstacles[0].type:", "expected a string", "missing"}},
+      {with(plain_env + "  obstacles: [{type: box, size: [1, 1]}]\n"),
+       {"environment.obstacles[0].center:", "expected a list of 2 numbers", "missing"}},
+      {with(plain_env + "  obstacles: [{type: box, center: [0, 0], size: [1, 0]}]\n"),
+       {"environment.obstacles[0].size:", "expected 2 positive numbers", "got (1, 0)"}},
+      {with(plain_env + "  obstacles: [{type: box, center: [0, 0], size: [-1, 2]}]\n"),
+       {"environment.obstacles[0].size:", "expected 2 positive numbers", "got (-1, 2)"}},
+      {with(plain_env + "  obstacles: [{type: box, center: [0, 0], size: [.NaN, 2]}]\n"),
+       {"environment.obstacles[0].size[0]:", "expected a finite number", ".NaN"}},
+      {"environment: {min: [0, 0], max: [1, 1]}\n",
+       {"robots:", "expected a list of exactly 1 robot", "missing"}},
+      {"environment: {min: [0, 0], max: [1, 1]}\nrobots: []\n",
+       {"robots:", "expected a list of exactly 1 robot", "an empty list"}},
+      {"environment: {min: [0, 0], max: [1, 1]}\n"
+       "robots: [{type: a, start: [0, 0, 0], goal: [1, 1, 0]}, {type: b}]\n",
+       {"robots:", "multi-robot", "got a list of 2 items"}},
+      {"environment: {min: [0, 0], max: [1, 1]}\nrobots: [{start: [0, 0, 0], goal: [1, 1, 0]}]\n",
+       {"robots[0].type:", "expected a string", "missing"}},
+      {"environment: {min: [0, 0], max: [1, 1]}\nrobots: [{type: [a], start: [0, 0, 0]}]\n",
+       {"robots[0].type:", "expected a string", "got a list of 1 item"}},
+      {"environment: {min: [0, 0], max: [1, 1]}\nrobots: [{type: a, goal: [1, 1, 0]}]\n",
+       {"robots[0].start:", "expected a list of at least 3 numbers", "missing"}},
+      {"environment: {min: [0, 0], max: [1, 1]}\nrobots: [{type: a, start: [0, 0], goal: [1, 1, "
+       "0]}]\n",
+       {"robots[0].start:", "expected a list of at least 3 numbers", "got a list of 2 items"}},
+      {"environment: {min: [0, 0], max: [1, 1]}\nrobots: [{type: a, start: [0, 0, 0], goal: [1, "
+       ".nan, 0]}]\n",
+       {"robots[0].goal[1]:", "expected a finite number", ".nan"}},
+      {with(plain_env, "eps: -1\n"), {"eps:", "expected a goal radius > 0", "got -1"}},
+      {with(plain_env, "eps: .nan\n"), {"eps:", "expected a finite number", ".nan"}},
+      {with(plain_env, "eps: [1]\n"), {"eps:", "expected a finite number", "a list"}},
+      {with(plain_env, "name: [x]\n"), {"name:", "expected a string"}},
+      {with(plain_env, "default_system: {a: 1}\n"), {"default_system:", "expected a string"}},
+      {with(plain_env, "queries: 3\n"), {"queries:", "expected a non-empty list", "got '3'"}},
+      {with(plain_env, "queries: [{start: [0, 0, 0]}]\n"),
+       {"queries[0].goal:", "expected a list of at least 3 numbers", "missing"}},
+      {with(plain_env, "queries: [{start: [0, 0, 0], goal: [1, 1, 0]}, [1, 2]]\n"),
+       {"queries[1]:", "expected a map {start, goal}", "got a list of 2 items"}},
+      {with(plain_env,
+            "queries: [{start: [0, 0, 0], goal: [1, 1, 0]}, {start: [0, .inf, 0], goal: [1, 1, "
+            "0]}]\n"),
+       {"queries[1].start[1]:", "expected a finite number", ".inf"}},
+  };
+  for (const Case& c : cases) {
+    INFO("scenario text:\n" << c.text);
+    const std::string message = error_of([&] { parse_scenario(c.text, "case.yaml"); });
+    CHECK(message.rfind("case.yaml: ", 0) == 0);
+    check_contains(message, c.parts);
+  }
+}
+
+TEST_CASE("check_query: dimensions, index, collisions and bounds are reported by key path") {
+  const ScenarioTestSystem sys;
+  Scenario sc = parse_scenario(
+      "environment:\n"
+      "  min: [-10, -10]\n  max: [10, 10]\n"
+      "  obstacles: [{type: box, center: [5, 5], size: [1, 1]}, {type: box, center: [-9, -5], "
+      "size: [2, 2]}]\n"
+      "robots: [{type: unicycle2_v0}]\n"
+      "queries:\n"
+      "  - {start: [0, 0, 0], goal: [1, 1, 0]}\n"
+      "  - {start: [0, 0, 0, 1, 0], goal: [1, 1, 0, 0, 0]}\n"
+      "  - {start: [-9, -5, 0], goal: [1, 1, 0]}\n"
+      "  - {start: [0, 0, 0], goal: [9.9, 0, 0]}\n"
+      "  - {start: [0, 0, 0, 1], goal: [1, 1, 0]}\n"
+      "  - {start: [0, 0, 0], goal: [1, 1, 0, 0]}\n",
+      "checks.yaml");
+  const PlanarValidity<ScenarioTestSystem> validity(sc.world, Footprint::rectangle(0.9, 0.6), sys);
+  CHECK_NOTHROW(check_query(sc, 0, validity, sys));
+  CHECK_NOTHROW(check_query(sc, 1, validity, sys));
+  CHECK(start_state(sc, 1, sys)[3] == 1.0);  // a full state is taken as it is
+  check_contains(error_of([&] { check_query(sc, 2, validity, sys); }),
+                 {"checks.yaml: queries[2].start: (-9, -5, 0) is in collision with obstacle 1"});
+  check_contains(error_of([&] { check_query(sc, 3, validity, sys); }),
+                 {"checks.yaml: queries[3].goal: (9.9, 0, 0) is outside the world bounds"});
+  check_contains(error_of([&] { check_query(sc, 4, validity, sys); }),
+                 {"queries[4].start:", "expected 3 numbers (a configuration) or 5", "got 4"});
+  check_contains(error_of([&] { goal_config(sc, 5, sys); }),
+                 {"queries[5].goal:", "expected 3 numbers", "got 4"});
+  check_contains(error_of([&] { start_state(sc, 6, sys); }),
+                 {"checks.yaml: queries:", "expected a query index below 6", "got 6"});
+  CHECK_THROWS_AS(check_queries(sc, validity, sys), ScenarioError);
+
+  // A hand-built scenario can hold a NaN; the typed accessors refuse it.
+  sc.queries[0].start[1] = std::numeric_limits<double>::quiet_NaN();
+  check_contains(error_of([&] { start_state(sc, 0, sys); }),
+                 {"queries[0].start:", "expected finite numbers"});
+
+  // The robot's own query is named by its key in the file.
+  const Scenario robot = parse_scenario(
+      with(plain_env + "  obstacles: [{type: box, center: [-8, 0], size: [1, 1]}]\n"), "r.yaml");
+  const PlanarValidity<ScenarioTestSystem> robot_validity(robot.world, Footprint::disc(0.2), sys);
+  check_contains(error_of([&] { check_query(robot, 0, robot_validity, sys); }),
+                 {"r.yaml: robots[0].start: (-8, 0, 0) is in collision with obstacle 0"});
+}
+
+TEST_CASE("ScenarioError carries the file and the key path") {
+  try {
+    load_scenario(data_dir + "/obstacle_size_3.yaml");
+    FAIL("no error");
+  } catch (const ScenarioError& e) {
+    CHECK(e.key() == "environment.obstacles[3].size");
+    CHECK(e.file() == data_dir + "/obstacle_size_3.yaml");
+    const std::runtime_error& base = e;  // catchable as a runtime_error
+    CHECK(std::string(base.what()).find("expected") != std::string::npos);
+  }
+}
+
+TEST_CASE("resolve_scenario: built-in names, existing paths, and a helpful error") {
+  CHECK(std::filesystem::equivalent(resolve_scenario("narrow", scenario_dir),
+                                    scenario_dir + "/narrow.yaml"));
+  CHECK(std::filesystem::equivalent(resolve_scenario("narrow.yaml", scenario_dir),
+                                    scenario_dir + "/narrow.yaml"));
+  const std::string fixture = data_dir + "/bad_eps.yaml";
+  CHECK(resolve_scenario(fixture, scenario_dir) == fixture);  // an existing file wins
+  check_contains(error_of([] { resolve_scenario("no_such_world", scenario_dir); }),
+                 {"no_such_world", "built-in scenario", "available:", "narrow"});
+  check_contains(error_of([] { resolve_scenario("x", data_dir + "/missing_dir"); }),
+                 {"available: none"});
+  CHECK(load_scenario(resolve_scenario("narrow", scenario_dir)).queries.size() == 8);
+}
