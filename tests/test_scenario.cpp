@@ -58,7 +58,7 @@ TEST_CASE("narrow.yaml: four walls of two boxes, one gap each, eight queries") {
   const Scenario sc = load_scenario(scenario_dir + "/narrow.yaml");
   CHECK(sc.name == "narrow");
   CHECK(sc.robot_type == "unicycle2_v0");
-  CHECK(sc.default_system == "unicycle");
+  CHECK(sc.default_system == "treaded");
   CHECK(sc.eps == 0.5);
   CHECK(sc.world.min() == Eigen::Vector2d(-10, -10));
   CHECK(sc.world.max() == Eigen::Vector2d(10, 10));
@@ -90,10 +90,24 @@ TEST_CASE("narrow.yaml: four walls of two boxes, one gap each, eight queries") {
     CHECK(sc.world.is_free(probe, {wx, 9.0, 0.0}));
     CHECK(sc.world.is_free(probe, {wx, -9.0, 0.0}));
   }
-  CHECK(gap_centres[0] == doctest::Approx(5.0));
-  CHECK(gap_centres[1] == doctest::Approx(-4.0));
-  CHECK(gap_centres[2] == doctest::Approx(3.0));
-  CHECK(gap_centres[3] == doctest::Approx(-6.0));
+  CHECK(gap_centres[0] == doctest::Approx(3.0));
+  CHECK(gap_centres[1] == doctest::Approx(-1.0));
+  CHECK(gap_centres[2] == doctest::Approx(1.0));
+  CHECK(gap_centres[3] == doctest::Approx(-3.0));
+  // The shortest route of query 0 threads the gaps: the polyline through the gap centres is
+  // shorter than the shortest way around the walls (through a strip |y| > 8).
+  const Eigen::Vector2d s0(-8.5, 0), g0(8.5, 0);
+  double through = 0;
+  Eigen::Vector2d at = s0;
+  for (std::size_t w = 0; w < 4; ++w) {
+    const Eigen::Vector2d gap(-6.0 + 4.0 * static_cast<double>(w), gap_centres[w]);
+    through += (gap - at).norm();
+    at = gap;
+  }
+  through += (g0 - at).norm();
+  const double around = (Eigen::Vector2d(-8.5, 8.5) - s0).norm() + 17.0 +
+                        (g0 - Eigen::Vector2d(8.5, 8.5)).norm();
+  CHECK(through < around - 5.0);
 }
 
 TEST_CASE("narrow.yaml: every query is collision free for both rectangles, 1 m from the walls") {

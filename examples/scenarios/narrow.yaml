@@ -1,12 +1,13 @@
 # Narrow: a 20 m x 20 m world crossed by four walls, 2 m thick, centred at x = -6, -2, 2, 6.
 # Each wall spans y in [-8, 8] and has exactly one 2 m gap, at a different height per wall:
-#   wall x = -6: gap y in [ 4,  6] (centre  5)
-#   wall x = -2: gap y in [-5, -3] (centre -4)
-#   wall x =  2: gap y in [ 2,  4] (centre  3)
-#   wall x =  6: gap y in [-7, -5] (centre -6)
+#   wall x = -6: gap y in [ 2,  4] (centre  3)
+#   wall x = -2: gap y in [-2,  0] (centre -1)
+#   wall x =  2: gap y in [ 0,  2] (centre  1)
+#   wall x =  6: gap y in [-4, -2] (centre -3)
 # so every wall is two boxes. The strips |y| > 8 stay open: there are routes around the walls, but
-# the shortest plans thread every gap. Free corridors between walls are 2 m wide (x in [-5, -3],
-# [-1, 1], [3, 5]); the outer regions are 3 m wide (x in [-10, -7] and [7, 10]).
+# the gaps are close enough to the middle that the shortest plans thread every gap (query 0: about
+# 24 m through the gaps against about 35 m around). Free corridors between walls are 2 m wide
+# (x in [-5, -3], [-1, 1], [3, 5]); the outer regions are 3 m wide (x in [-10, -7] and [7, 10]).
 #
 # Every query is a configuration [x, y, heading] at least 1 m from any wall and collision free for
 # the 0.9 x 0.6 m and 0.5 x 0.25 m rectangle footprints (tests/test_scenario.cpp checks this).
@@ -15,20 +16,20 @@ environment:
   min: [-10, -10]
   max: [10, 10]
   obstacles:
-    - {type: box, center: [-6, -2.0], size: [2, 12]}   # wall x = -6, below its gap: y in [-8, 4]
-    - {type: box, center: [-6, 7.0], size: [2, 2]}     # wall x = -6, above its gap: y in [6, 8]
-    - {type: box, center: [-2, -6.5], size: [2, 3]}    # wall x = -2, below its gap: y in [-8, -5]
-    - {type: box, center: [-2, 2.5], size: [2, 11]}    # wall x = -2, above its gap: y in [-3, 8]
-    - {type: box, center: [2, -3.0], size: [2, 10]}    # wall x = 2, below its gap: y in [-8, 2]
-    - {type: box, center: [2, 6.0], size: [2, 4]}      # wall x = 2, above its gap: y in [4, 8]
-    - {type: box, center: [6, -7.5], size: [2, 1]}     # wall x = 6, below its gap: y in [-8, -7]
-    - {type: box, center: [6, 1.5], size: [2, 13]}     # wall x = 6, above its gap: y in [-5, 8]
+    - {type: box, center: [-6, -3.0], size: [2, 10]}   # wall x = -6, below its gap: y in [-8, 2]
+    - {type: box, center: [-6, 6.0], size: [2, 4]}     # wall x = -6, above its gap: y in [4, 8]
+    - {type: box, center: [-2, -5.0], size: [2, 6]}    # wall x = -2, below its gap: y in [-8, -2]
+    - {type: box, center: [-2, 4.0], size: [2, 8]}     # wall x = -2, above its gap: y in [0, 8]
+    - {type: box, center: [2, -4.0], size: [2, 8]}     # wall x = 2, below its gap: y in [-8, 0]
+    - {type: box, center: [2, 5.0], size: [2, 6]}      # wall x = 2, above its gap: y in [2, 8]
+    - {type: box, center: [6, -6.0], size: [2, 4]}     # wall x = 6, below its gap: y in [-8, -4]
+    - {type: box, center: [6, 3.0], size: [2, 10]}     # wall x = 6, above its gap: y in [-2, 8]
 robots:
   - type: unicycle2_v0
     start: [-8.5, 0, 0]
     goal: [8.5, 0, 0]
 eps: 0.5
-default_system: unicycle
+default_system: treaded
 # Headings: 1.5707963267948966 = pi/2, 3.141592653589793 = pi.
 queries:
   - {start: [-8.5, 0, 0], goal: [8.5, 0, 0]}                                       # 4 walls
