@@ -11,6 +11,9 @@ namespace rogue {
 inline double wrap_angle(double a) {
   constexpr double two_pi = 2.0 * std::numbers::pi;
   if (a >= -std::numbers::pi && a < std::numbers::pi) return a;  // the common case, exact
+  // One turn off: the difference of two wrapped angles always is. Avoids fmod on the hot path.
+  if (a >= std::numbers::pi && a < 3 * std::numbers::pi) return a - two_pi;
+  if (a < -std::numbers::pi && a >= -3 * std::numbers::pi) return a + two_pi;
   a = std::fmod(a + std::numbers::pi, two_pi);
   if (a < 0) a += two_pi;
   return a - std::numbers::pi;

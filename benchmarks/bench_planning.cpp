@@ -1,0 +1,123 @@
+// Micro-benchmarks of the planning hot path on Narrow with the treaded vehicle:
+//   - raw dynamics steps/s, and steps/s with collision checking (the practical limit for any
+//     planner that checks every step);
+//   - planner iterations/s and the planner's own dynamics steps/s, with the ratio planner/limit,
+//     where the limit is measured in the same process just before.
+//
+//   build/bin/bench_planning --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <string>
+
+#include "planning/setup.hpp"
+#include "rogue/planners/dirt.hpp"
+#include "rogue/planners/rrt.hpp"
+
+namespace ex = rogue::examples;
+using P = ex::PlanarProblem<ex::Unicycle>;
+
+namespace {
+
+const P& narrow_problem() {
+  static const P p = [] {
+    const auto sc = rogue::load_scenario(std::string(ROGUE_SCENARIO_DIR) + "/narrow.yaml");
+    return ex::make_problem(sc, 0, ex::Unicycle(ex::UnicycleParams::treaded()), {.radius = 0.5});
+  }();
+  return p;
+}
+
+/// Random controls held for 0.1-1 s from random free states, the way the planners propagate;
+/// returns steps per second. With `check`, every state is collision-checked.
+double propagation_rate(bool check, int segments) {
+  const P& p = narrow_problem();
+  rogue::Rng rng(1);
+  std::uint64_t steps = 0;
+  double sink = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < segments; ++i) {
+    auto x = p.sample_state(rng);
+    const auto u = p.system.sample_control(rng);
+    const auto n = rng.uniform_int(1, 10);
+    for (std::int64_t k = 0; k < n; ++k) {
+      x = p.system.step(x, u, 0.1);
+      ++steps;
+      if (check && !p.validity.is_valid(x)) break;
+    }
+    sink += x[0];
+  }
+  benchmark::DoNotOptimize(sink);
+  return static_cast<double>(steps) /
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// The practical limit, measured once per process.
+double checked_limit() {
+  static const double limit = [] {
+    propagation_rate(true, 200000);  // warm up
+    return propagation_rate(true, 2000000);
+  }();
+  return limit;
+}
+
+void BM_DynamicsStep(benchmark::State& state) {
+  const auto& s = narrow_problem().system;
+  auto x = s.from_config({0, 0, 0});
+  const ex::Unicycle::Control u(0.1, 0.05);
+  for (auto _ : state) {
+    x = s.step(x, u, 0.1);
+    benchmark::DoNotOptimize(x);
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_DynamicsStep);
+
+void BM_StepWithCollisionCheck(benchmark::State& state) {
+  const P& p = narrow_problem();
+  rogue::Rng rng(2);
+  std::vector<ex::Unicycle::State> starts;
+  for (int i = 0; i < 4096; ++i) starts.push_back(p.sample_state(rng));
+  const ex::Unicycle::Control u(0.1, 0.05);
+  std::size_t i = 0;
+  bool valid = false;
+  for (auto _ : state) {
+    const auto x = p.system.step(starts[i++ & 4095], u, 0.1);
+    valid ^= p.validity.is_valid(x);
+  }
+  benchmark::DoNotOptimize(valid);
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_StepWithCollisionCheck);
+
+template <class Planner>
+void planner_benchmark(benchmark::State& state, int planner_iterations) {
+  const double limit = checked_limit();
+  std::uint64_t steps = 0, iterations = 0;
+  double seconds = 0;
+  for (auto _ : state) {
+    Planner planner(narrow_problem(), {}, rogue::RandomExpansion{}, 1);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto s = planner.solve({.iterations = static_cast<std::uint64_t>(planner_iterations)});
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    steps += s.stats.dynamics_steps;
+    iterations += s.stats.iterations;
+  }
+  state.counters["iterations_per_s"] = static_cast<double>(iterations) / seconds;
+  state.counters["steps_per_s"] = static_cast<double>(steps) / seconds;
+  state.counters["limit_steps_per_s"] = limit;
+  state.counters["ratio_to_limit"] = static_cast<double>(steps) / seconds / limit;
+}
+
+void BM_DirtRandom(benchmark::State& state) {
+  planner_benchmark<rogue::Dirt<P>>(state, static_cast<int>(state.range(0)));
+}
+BENCHMARK(BM_DirtRandom)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_RrtRandom(benchmark::State& state) {
+  planner_benchmark<rogue::Rrt<P>>(state, static_cast<int>(state.range(0)));
+}
+BENCHMARK(BM_RrtRandom)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
