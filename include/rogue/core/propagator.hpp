@@ -6,15 +6,40 @@
 /// the planner's cost in "dynamics steps" (the cost unit the paper reports for MuJoCo). One
 /// Propagator per thread: it is cheap to copy and holds no shared mutable state.
 
+#include <boost/container/small_vector.hpp>
+#include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/propagator.hpp"
 #include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
 
 namespace rogue {
+
+/// How a controller is run toward a local goal.
+struct RolloutParams {
+  double control_period = 1.0;  ///< the controller is queried every period; its control is held
+  double max_duration = 10.0;   ///< T_max, s
+  double goal_radius = 0.5;     ///< eps: the rollout stops on entering B(q, eps)
+};
+
+/// What a controller rollout produced: the held controls (one segment per controller query) and
+/// where they led.
+template <class State, class Control>
+struct RolloutResult {
+  State end;
+  boost::container::small_vector<std::pair<Control, int>, 12> segments;  ///< (control, steps)
+  int steps = 0;
+  double duration = 0.0;
+  bool valid = true;     ///< no invalid state was reached (the rollout stops at the first one)
+  bool reached = false;  ///< ended inside B(goal, goal_radius)
+  int controller_calls = 0;
+};
 
 template <System S, ValidityChecker<typename S::State> V>
 class StepPropagator {
@@ -54,6 +79,66 @@ class StepPropagator {
     }
     r.duration = r.steps * dt;
     return r;
+  }
+
+  /// Runs `controller` from x toward configuration q: queries it every control_period, holds the
+  /// control in between, checks validity at every step, and stops on entering
+  /// B(q, goal_radius) under `metric` (reached), at the first invalid state (not valid), when
+  /// `stop(state)` holds, or after max_duration. A controller that returns a control outside the
+  /// system's bounds is a programming error: std::logic_error, never a silent clamp.
+  template <class C, class Metric, class Stop>
+    requires Controller<C, S>
+  RolloutResult<State, Control> rollout(const State& x, C& controller,
+                                        const typename S::Config& q, const Metric& metric,
+                                        const RolloutParams& p, Stop&& stop,
+                                        std::vector<State>* trajectory = nullptr) {
+    RolloutResult<State, Control> r{x, {}, 0, 0.0, true, false, 0};
+    const double dt = system_.time_step();
+    const int period = std::max(1, static_cast<int>(std::lround(p.control_period / dt)));
+    const int max_steps = static_cast<int>(std::lround(p.max_duration / dt));
+    if (metric.distance(system_.to_config(x), q) < p.goal_radius) {
+      r.reached = true;
+      return r;
+    }
+    bool stopped = false;
+    while (r.steps < max_steps && r.valid && !r.reached && !stopped) {
+      const Control u = controller.control(r.end, q);
+      ++r.controller_calls;
+      if (!system_.control_in_bounds(u))
+        throw std::logic_error(std::string(system_.name()) +
+                               ": the controller returned a control outside the bounds");
+      const int hold = std::min(period, max_steps - r.steps);
+      int taken = 0;  // valid steps under u
+      while (taken < hold) {
+        State next = system_.step(r.end, u, dt);
+        ++dynamics_steps_;
+        if (!validity_.is_valid(next)) {
+          r.valid = false;
+          break;
+        }
+        r.end = next;
+        ++r.steps;
+        ++taken;
+        if (trajectory) trajectory->push_back(r.end);
+        r.reached = metric.distance(system_.to_config(r.end), q) < p.goal_radius;
+        stopped = stop(r.end);
+        if (r.reached || stopped) break;
+      }
+      // Segments always reproduce r.end, also for an invalid rollout's valid prefix.
+      if (taken > 0) r.segments.emplace_back(u, taken);
+    }
+    r.duration = r.steps * dt;
+    return r;
+  }
+
+  /// rollout without an extra stop condition.
+  template <class C, class Metric>
+    requires Controller<C, S>
+  RolloutResult<State, Control> rollout(const State& x, C& controller,
+                                        const typename S::Config& q, const Metric& metric,
+                                        const RolloutParams& p,
+                                        std::vector<State>* trajectory = nullptr) {
+    return rollout(x, controller, q, metric, p, [](const State&) { return false; }, trajectory);
   }
 
   bool is_valid(const State& x) const { return validity_.is_valid(x); }
