@@ -153,6 +153,8 @@ class TreePlannerBase {
 
   void sync_stats(double seconds) {
     stats_.dynamics_steps = propagator_.dynamics_steps();
+    if constexpr (requires { expansion_.controller_calls(); })
+      stats_.controller_calls = expansion_.controller_calls();
     stats_.seconds = elapsed_ + seconds;
   }
 

@@ -1,0 +1,143 @@
+#pragma once
+/// \file
+/// Expansions that hand a local goal to a goal-reaching controller.
+///
+/// - RlgExpansion ("random local goals"): a blossom of `count` candidates, each from a random
+///   configuration given to the controller as the local goal.
+/// - RogueExpansion (Roadmaps with Gaps over Controllers, IROS 2024): the FIRST expansion of a
+///   node asks the guide (a roadmap with its wavefront) for the local goal: the successor of the
+///   node's nearest milestone, or a random configuration where no successor exists; every LATER
+///   expansion of that node applies a random control, which keeps DIRT probabilistically complete
+///   and asymptotically optimal. Its guidance (the roadmap cost-to-go) drives DIRT's greedy descent.
+///
+/// In both, the controller is queried once per candidate and its control held for
+/// `control_period` (the duration the controller was trained with), so a tree edge is one
+/// controller decision; the descent from child to child strings decisions together. A candidate
+/// that enters the goal region stops there. A controller that returns a control outside the
+/// system's bounds is a programming error and raises std::logic_error.
+
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rogue/concepts/controller.hpp"
+#include "rogue/expansions/expansion.hpp"
+#include "rogue/expansions/random.hpp"
+
+namespace rogue {
+
+struct ControllerExpansionParams {
+  double control_period = 1.0;  ///< s, how long each controller decision is held
+};
+
+/// The guide RogueExpansion consults: `g.local_goal(x)` -> std::optional<Config> (the successor
+/// of x's nearest milestone; nullopt where the wavefront is infinite) and `g.cost_to_go(x)` ->
+/// double (the wavefront value there; infinity where undefined).
+template <class G, class State, class Config>
+concept RoadmapGuide = requires(const G& g, const State& x) {
+  { g.local_goal(x) } -> std::convertible_to<std::optional<Config>>;
+  { g.cost_to_go(x) } -> std::convertible_to<double>;
+};
+
+namespace detail {
+
+/// Queries the controller at x toward q and propagates its control for the control period.
+template <class P, class Prop, class C>
+void controller_candidate(const P& problem, const typename P::State& x,
+                          const typename P::Config& q, C& controller, int period_steps,
+                          Prop& propagator, std::uint64_t& calls,
+                          std::vector<Candidate<typename P::State, typename P::Control>>& out) {
+  const typename P::Control u = controller.control(x, q);
+  ++calls;
+  if (!problem.system.control_in_bounds(u))
+    throw std::logic_error(std::string(problem.system.name()) +
+                           ": the controller returned a control outside the bounds");
+  const auto r = propagator.apply_until(x, u, period_steps,
+                                        [&](const auto& y) { return problem.in_goal(y); });
+  auto& c = out.emplace_back();
+  c.end = r.end;
+  c.segments.push_back({u, r.steps});
+  c.steps = r.steps;
+  c.duration = r.duration;
+  c.valid = r.valid && r.steps > 0;
+}
+
+inline int period_steps(double control_period, double dt) {
+  if (!(control_period > 0)) throw std::invalid_argument("control_period must be > 0");
+  return std::max(1, static_cast<int>(std::lround(control_period / dt)));
+}
+
+}  // namespace detail
+
+template <class C>
+class RlgExpansion {
+ public:
+  explicit RlgExpansion(C controller, ControllerExpansionParams p = {})
+      : controller_(std::move(controller)), p_(p) {}
+
+  template <class P, class Prop>
+  void expand(const P& problem, const ExpansionRequest<typename P::State>& req, Rng& rng,
+              Prop& propagator,
+              std::vector<Candidate<typename P::State, typename P::Control>>& out) {
+    const int steps = detail::period_steps(p_.control_period, problem.system.time_step());
+    for (int i = 0; i < req.count; ++i)
+      detail::controller_candidate(problem, req.state, problem.sample_config(rng), controller_,
+                                   steps, propagator, calls_, out);
+  }
+  std::uint64_t controller_calls() const { return calls_; }
+  const ControllerExpansionParams& params() const { return p_; }
+
+ private:
+  C controller_;
+  ControllerExpansionParams p_;
+  std::uint64_t calls_ = 0;
+};
+
+template <class C, class G>
+class RogueExpansion {
+ public:
+  RogueExpansion(C controller, G guide, ControllerExpansionParams p = {},
+                 RandomExpansionParams random = {})
+      : controller_(std::move(controller)), guide_(std::move(guide)), p_(p), random_(random) {}
+
+  template <class P, class Prop>
+  void expand(const P& problem, const ExpansionRequest<typename P::State>& req, Rng& rng,
+              Prop& propagator,
+              std::vector<Candidate<typename P::State, typename P::Control>>& out) {
+    static_assert(RoadmapGuide<G, typename P::State, typename P::Config>,
+                  "rogue: RogueExpansion's guide must provide local_goal(x) and cost_to_go(x)");
+    if (req.expansions > 0) {  // later expansions: random controls
+      random_.expand(problem, req, rng, propagator, out);
+      return;
+    }
+    const int steps = detail::period_steps(p_.control_period, problem.system.time_step());
+    const std::optional<typename P::Config> successor = guide_.local_goal(req.state);
+    if (successor) ++guided_;
+    const typename P::Config q = successor ? *successor : problem.sample_config(rng);
+    detail::controller_candidate(problem, req.state, q, controller_, steps, propagator, calls_,
+                                 out);
+  }
+  /// The roadmap cost-to-go at x: DIRT's greedy descent follows children that lower it.
+  template <class State>
+  double guidance(const State& x) const {
+    return guide_.cost_to_go(x);
+  }
+  std::uint64_t controller_calls() const { return calls_; }
+  /// First expansions that had a roadmap successor (the rest used a random local goal).
+  std::uint64_t guided_expansions() const { return guided_; }
+  const G& guide() const { return guide_; }
+
+ private:
+  C controller_;
+  G guide_;
+  ControllerExpansionParams p_;
+  RandomExpansion random_;
+  std::uint64_t calls_ = 0;
+  std::uint64_t guided_ = 0;
+};
+
+}  // namespace rogue
