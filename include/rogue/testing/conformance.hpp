@@ -5,14 +5,18 @@
 ///
 ///   auto report = rogue::check_system(MySystem{}, {.trials = 200});
 ///   REQUIRE_MESSAGE(report.ok(), report.str());
+///   auto creport = rogue::check_controller(MySystem{}, MyController{}, {});
+///   REQUIRE_MESSAGE(creport.ok(), creport.str());
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/system.hpp"
+#include "rogue/core/propagator.hpp"
 #include "rogue/core/random.hpp"
 
 namespace rogue {
@@ -87,6 +91,88 @@ ConformanceReport check_system(const S& s, ConformanceParams p = {}) {
   }
   if (!(s.time_step() > 0)) r.failures.push_back("time_step() must be > 0");
   if (!(s.max_speed() > 0)) r.failures.push_back("max_speed() must be > 0");
+  return r;
+}
+
+/// What check_controller tries.
+struct ControllerConformanceParams {
+  int trials = 200;            ///< random (state, goal) pairs for the bounds and determinism checks
+  int rollouts = 100;          ///< rollouts from rest toward nearby goals
+  std::uint64_t seed = 1;
+  double config_extent = 5.0;  ///< start configurations in [-extent, extent] per axis
+  double goal_offset = 1.5;    ///< goals differ from the start by up to this much per axis
+  /// How the controller is run; T_max is generous because only progress is asked for.
+  RolloutParams rollout{.control_period = 1.0, .max_duration = 20.0, .goal_radius = 0.5};
+  /// Mean final distance (config metric) must be at most this fraction of the mean initial one.
+  double max_remaining_fraction = 0.5;
+};
+
+namespace detail {
+/// Validity for an empty world.
+struct AlwaysValid {
+  template <class State>
+  bool is_valid(const State&) const {
+    return true;
+  }
+};
+}  // namespace detail
+
+/// Checks a Controller on a System in an empty world: controls are finite and within bounds from
+/// random states (with random velocities) toward random goals; control(x, q) is deterministic and
+/// a copy answers as the original (copies are what threads use); rollouts from rest toward nearby
+/// goals (run through StepPropagator, which also refuses out-of-bounds controls) close the
+/// distance in the config metric on average.
+template <System S, class C>
+  requires Controller<C, S>
+ConformanceReport check_controller(const S& s, const C& controller,
+                                   ControllerConformanceParams p = {}) {
+  ConformanceReport r;
+  Rng rng(p.seed);
+  auto fail = [&](int trial, const std::string& what) {
+    if (r.failures.size() < 20)
+      r.failures.push_back(std::string(s.name()) + " controller trial " + std::to_string(trial) +
+                           ": " + what);
+  };
+  C c = controller;
+  C copy = controller;
+  typename S::Config like{};
+  for (int i = 0; i < like.size(); ++i) like[i] = 0.0;  // Eigen leaves `{}` uninitialised
+  for (int t = 0; t < p.trials; ++t) {
+    const auto q0 = detail::random_vector(like, rng, p.config_extent);
+    const auto x = s.sample_state(q0, rng);
+    const auto q = detail::random_vector(like, rng, p.config_extent);
+    const typename S::Control u = c.control(x, q);
+    if (!detail::all_finite(u)) fail(t, "control is not finite");
+    if (!s.control_in_bounds(u)) fail(t, "control out of bounds");
+    const typename S::Control again = c.control(x, q);
+    if (!(again == u)) fail(t, "control(x, q) is not deterministic");
+    const typename S::Control from_copy = copy.control(x, q);
+    if (!(from_copy == u)) fail(t, "a copy of the controller answers differently");
+  }
+  StepPropagator<S, detail::AlwaysValid> prop(s, detail::AlwaysValid{});
+  const auto metric = s.config_metric();
+  double before = 0.0, after = 0.0;
+  for (int t = 0; t < p.rollouts; ++t) {
+    const auto q0 = detail::random_vector(like, rng, p.config_extent);
+    auto q = q0;
+    for (int i = 0; i < q.size(); ++i) q[i] += rng.uniform(-p.goal_offset, p.goal_offset);
+    const auto x0 = s.from_config(q0);
+    try {
+      const auto res = prop.rollout(x0, c, q, metric, p.rollout);
+      if (!detail::all_finite(res.end)) fail(t, "rollout ended in a non-finite state");
+      before += metric.distance(s.to_config(x0), q);
+      after += metric.distance(s.to_config(res.end), q);
+    } catch (const std::logic_error& e) {
+      fail(t, std::string("rollout refused the controller: ") + e.what());
+    }
+  }
+  if (p.rollouts > 0 && !(after <= p.max_remaining_fraction * before)) {
+    std::ostringstream o;
+    o << s.name() << " controller: rollouts toward nearby goals end " << after / p.rollouts
+      << " away on average, from " << before / p.rollouts << " (more than "
+      << p.max_remaining_fraction << " of it remains)";
+    r.failures.push_back(o.str());
+  }
   return r;
 }
 
