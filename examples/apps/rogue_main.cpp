@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -37,7 +38,59 @@ void add_budget_options(CLI::App& app, ex::RunConfig& cfg) {
   app.add_flag("--first", cfg.budget.stop_at_first_solution, "stop at the first solution");
 }
 
+void add_roadmap_options(CLI::App& app, ex::RoadmapOptions& o) {
+  app.add_option("--spacing", o.spacing, "roadmap grid spacing in x and y, m")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--headings", o.headings, "roadmap headings per grid point")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--tmax", o.t_max, "T_max of a roadmap edge rollout, s")->check(CLI::PositiveNumber);
+  app.add_option("--eps", o.eps, "roadmap edge goal radius")->check(CLI::PositiveNumber);
+  app.add_option("--control-period", o.control_period, "seconds each controller decision is held")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--threads", o.threads, "roadmap build threads (0: all cores)");
+}
+
+/// The roadmap a run needs: loaded from `path` when it exists (and matches), else built (and
+/// saved to `path` when one is given).
+std::optional<ex::PlanarRoadmap> roadmap_for(const rogue::Scenario& sc, const ex::RunConfig& cfg,
+                                             const std::string& path) {
+  if (cfg.expansion != "rogue") return std::nullopt;
+  return ex::with_system(cfg.system, [&](const auto& s) {
+    return ex::with_controller(cfg.controller, s, [&](const auto& c) {
+      if (path.empty() || !std::filesystem::exists(path))
+        std::fprintf(stderr, "building the %s roadmap for %s (%s)%s\n", sc.name.c_str(),
+                     cfg.system.c_str(), cfg.controller.c_str(),
+                     path.empty() ? "" : (", saving to " + path).c_str());
+      return std::optional<ex::PlanarRoadmap>(
+          ex::load_or_build_roadmap(path, sc, s, c, cfg.roadmap));
+    });
+  });
+}
+
+int roadmap_build_command(const std::string& scenario, const ex::RunConfig& cfg,
+                          const std::string& out) {
+  const auto sc = load(scenario);
+  ex::with_system(cfg.system, [&](const auto& s) {
+    ex::with_controller(cfg.controller, s, [&](const auto& c) {
+      const auto roadmap = ex::build_planar_roadmap(sc, s, c, cfg.roadmap);
+      rogue::save_roadmap(out, roadmap);
+      const auto& st = roadmap.stats();
+      std::printf("%s: %llu milestones (%llu in collision), %llu edges, %llu rollouts, %llu "
+                  "dynamics steps, %.2f s (%.2f M steps/s)\nwrote %s\n",
+                  sc.name.c_str(), static_cast<unsigned long long>(st.milestones),
+                  static_cast<unsigned long long>(st.rejected_milestones),
+                  static_cast<unsigned long long>(st.edges),
+                  static_cast<unsigned long long>(st.rollouts),
+                  static_cast<unsigned long long>(st.dynamics_steps), st.seconds,
+                  static_cast<double>(st.dynamics_steps) / st.seconds / 1e6, out.c_str());
+    });
+  });
+  return 0;
+}
+
 void add_common_options(CLI::App& app, ex::RunConfig& cfg) {
+  app.add_option("--controller", cfg.controller,
+                 std::string("controller for rlg and rogue: ") + ex::controller_names());
   app.add_option("--system", cfg.system, std::string("vehicle: ") + ex::system_names());
   app.add_option("--planner", cfg.planner, std::string("planner: ") + ex::planner_names());
   app.add_option("--expansion", cfg.expansion, std::string("expansion: ") + ex::expansion_names());
@@ -48,9 +101,11 @@ void add_common_options(CLI::App& app, ex::RunConfig& cfg) {
       ->check(CLI::NonNegativeNumber);
 }
 
-int plan_command(const std::string& scenario, ex::RunConfig cfg, bool json) {
+int plan_command(const std::string& scenario, ex::RunConfig cfg, bool json,
+                 const std::string& roadmap_path) {
   const auto sc = load(scenario);
-  const auto out = ex::run_query(sc, cfg);
+  const auto roadmap = roadmap_for(sc, cfg, roadmap_path);
+  const auto out = ex::run_query(sc, cfg, roadmap ? &*roadmap : nullptr);
   if (json) {
     std::cout << out.dump() << '\n';
   } else {
@@ -81,15 +136,22 @@ int demo_command(const std::string& scenario, ex::RunConfig base, int seeds,
                  const std::string& out_dir) {
   const auto sc = load(scenario);
   std::filesystem::create_directories(out_dir);
+  ex::RunConfig guided = base;
+  guided.expansion = "rogue";
+  const auto roadmap =
+      roadmap_for(sc, guided, out_dir + "/" + sc.name + "_" + base.system + ".roadmap");
   std::vector<ex::RunConfig> runs;
   for (const char* planner : {"dirt", "rrt"})
-    for (int s = 1; s <= seeds; ++s) {
-      ex::RunConfig c = base;
-      c.planner = planner;
-      c.seed = static_cast<std::uint64_t>(s);
-      if (s == 1) c.svg = out_dir + "/" + sc.name + "_" + planner + "_" + c.expansion + ".svg";
-      runs.push_back(c);
-    }
+    for (const char* expansion : {"rogue", "rlg", "random"})
+      for (int s = 1; s <= seeds; ++s) {
+        ex::RunConfig c = base;
+        c.planner = planner;
+        c.expansion = expansion;
+        c.seed = static_cast<std::uint64_t>(s);
+        if (s == 1)
+          c.svg = out_dir + "/" + sc.name + "_" + planner + "_" + c.expansion + ".svg";
+        runs.push_back(c);
+      }
   std::vector<nlohmann::json> results(runs.size());
   std::atomic<std::size_t> next{0};
   std::mutex io;
@@ -98,10 +160,10 @@ int demo_command(const std::string& scenario, ex::RunConfig base, int seeds,
                std::max(1u, std::thread::hardware_concurrency()));
   auto worker = [&] {
     for (std::size_t i; (i = next++) < runs.size();) {
-      results[i] = ex::run_query(sc, runs[i]);
+      results[i] = ex::run_query(sc, runs[i], &*roadmap);
       const std::lock_guard lock(io);
-      std::fprintf(stderr, "  done %s seed %llu\n", runs[i].planner.c_str(),
-                   static_cast<unsigned long long>(runs[i].seed));
+      std::fprintf(stderr, "  done %s-%s seed %llu\n", runs[i].planner.c_str(),
+                   runs[i].expansion.c_str(), static_cast<unsigned long long>(runs[i].seed));
     }
   };
   std::vector<std::thread> pool;
@@ -152,22 +214,42 @@ int main(int argc, char** argv) {
   plan->add_option("--svg", plan_cfg.svg, "write a picture of the tree and the plan");
   plan->add_option("--plan-out", plan_cfg.plan_out, "write the plan (.json or .csv)");
   plan->add_flag("--json", json, "print one JSON object instead of text");
+  std::string plan_roadmap;
+  plan->add_option("--roadmap", plan_roadmap,
+                   "roadmap file for --expansion rogue (built and saved there if missing; "
+                   "without it, built in memory)");
+  add_roadmap_options(*plan, plan_cfg.roadmap);
 
   ex::RunConfig demo_cfg;
   demo_cfg.budget.seconds = 5.0;
   std::string demo_scenario = "narrow", demo_out = "out";
   int demo_seeds = 3;
-  auto* demo = app.add_subcommand("demo", "DIRT and RRT with random expansion on Narrow");
+  auto* demo = app.add_subcommand(
+      "demo", "DIRT and RRT with the RoGuE, RLG and Random expansions on Narrow");
   demo->add_option("--scenario", demo_scenario, "scenario file or built-in name");
   demo->add_option("--query", demo_cfg.query, "query index");
   demo->add_option("--seeds", demo_seeds, "seeds per planner")->check(CLI::PositiveNumber);
   demo->add_option("--out", demo_out, "directory for the pictures");
   add_common_options(*demo, demo_cfg);
   add_budget_options(*demo, demo_cfg);
+  add_roadmap_options(*demo, demo_cfg.roadmap);
+
+  ex::RunConfig build_cfg;
+  std::string build_scenario = "narrow", build_out;
+  auto* roadmap_cmd = app.add_subcommand("roadmap", "build roadmaps with gaps");
+  roadmap_cmd->require_subcommand(1);
+  auto* build = roadmap_cmd->add_subcommand("build", "build a roadmap and save it");
+  build->add_option("--scenario", build_scenario, "scenario file or built-in name");
+  build->add_option("--system", build_cfg.system, std::string("vehicle: ") + ex::system_names());
+  build->add_option("--controller", build_cfg.controller,
+                    std::string("controller: ") + ex::controller_names());
+  build->add_option("--out", build_out, "roadmap file to write")->required();
+  add_roadmap_options(*build, build_cfg.roadmap);
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*plan) return plan_command(plan_scenario, plan_cfg, json);
+    if (*plan) return plan_command(plan_scenario, plan_cfg, json, plan_roadmap);
+    if (*build) return roadmap_build_command(build_scenario, build_cfg, build_out);
     if (*demo) return demo_command(demo_scenario, demo_cfg, demo_seeds, demo_out);
   } catch (const std::exception& e) {
     std::cerr << "rogue: error: " << e.what() << '\n';

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -65,6 +66,15 @@ class Car {
 
   const CarParams& params() const { return p_; }
   std::string_view name() const { return p_.name; }
+  /// Every parameter, for roadmap fingerprints and reports.
+  std::string describe() const {
+    char b[320];
+    std::snprintf(b, sizeof b,
+                  "%s L=%g phi=%g v=[%g,%g] phi_rate=%g a=%g body=%gx%g dt=%g", p_.name.c_str(),
+                  p_.wheelbase, p_.max_steering, p_.min_speed, p_.max_speed, p_.max_steering_rate,
+                  p_.max_accel, p_.body_length, p_.body_width, p_.time_step);
+    return b;
+  }
   double time_step() const { return p_.time_step; }
 
   State step(const State& x, const Control& u, double dt) const {

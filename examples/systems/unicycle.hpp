@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -95,6 +96,18 @@ class Unicycle {
 
   const UnicycleParams& params() const { return p_; }
   std::string_view name() const { return p_.name; }
+  /// Every parameter, for roadmap fingerprints and reports.
+  std::string describe() const {
+    char b[320];
+    std::snprintf(b, sizeof b,
+                  "%s limits=%s v=%g w=%g a=%g alpha=%g track=%g wheel_v=%g wheel_a=%g body=%gx%g "
+                  "dt=%g",
+                  p_.name.c_str(), p_.limits == UnicycleParams::LimitModel::body ? "body" : "wheels",
+                  p_.max_speed, p_.max_turn_rate, p_.max_accel, p_.max_turn_accel, p_.track_width,
+                  p_.max_wheel_speed, p_.max_wheel_accel, p_.body_length, p_.body_width,
+                  p_.time_step);
+    return b;
+  }
   double time_step() const { return p_.time_step; }
 
   State step(const State& x, const Control& u, double dt) const {

@@ -1,0 +1,136 @@
+#pragma once
+/// \file
+/// Roadmaps for the example programs: build one for a scenario, system and controller, save it,
+/// load it back checked against what it is asked for, and prepare the per-query guide.
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "controllers/pose_reaching.hpp"
+#include "planning/setup.hpp"
+#include "rogue/roadmap/builder.hpp"
+#include "rogue/roadmap/roadmap.hpp"
+#include "rogue/roadmap/roadmap_io.hpp"
+#include "rogue/roadmap/wavefront.hpp"
+
+namespace rogue::examples {
+
+using PlanarRoadmap = Roadmap<Eigen::Vector3d, WeightedMetric<3>>;
+
+/// How a roadmap is built (the paper's defaults: 1 m grid, 4 headings, T_max 10 s, eps 0.5, each
+/// controller decision held 1 s).
+struct RoadmapOptions {
+  double spacing = 1.0;         ///< m, in x and y
+  int headings = 4;
+  double t_max = 10.0;          ///< s
+  double eps = 0.5;             ///< edge goal radius in the roadmap metric
+  double control_period = 1.0;  ///< s
+  double heading_weight = 0.5;  ///< roadmap metric: metres per radian
+  unsigned threads = 0;         ///< 0: all cores
+  bool progress = true;         ///< progress lines on stderr
+};
+
+inline const char* controller_names() { return "pose"; }
+
+/// Calls f with the controller called `name` for system s.
+template <class S, class F>
+decltype(auto) with_controller(const std::string& name, const S& s, F&& f) {
+  if (name == "pose" || name == "pose_reaching") return f(PoseReaching<S>(s));
+  throw std::invalid_argument("unknown controller '" + name + "' (expected one of: " +
+                              controller_names() + ")");
+}
+
+inline std::string world_hash(const PlanarWorld& w) {
+  Fnv1a h;
+  h.add_vector(w.min()).add_vector(w.max());
+  for (const auto& b : w.boxes()) h.add_vector(b.center).add_vector(b.size);
+  return detail::format_hex(h.value());
+}
+
+inline MilestoneGrid<Eigen::Vector3d> grid_for(const Scenario& sc, const RoadmapOptions& o) {
+  return {.lower = {sc.world.min().x(), sc.world.min().y(), -std::numbers::pi},
+          .upper = {sc.world.max().x(), sc.world.max().y(), std::numbers::pi},
+          .spacing_x = o.spacing,
+          .spacing_y = o.spacing,
+          .headings = o.headings};
+}
+
+inline RoadmapBuildParams build_params(const RoadmapOptions& o) {
+  RoadmapBuildParams p;
+  p.rollout = {.control_period = o.control_period, .max_duration = o.t_max, .goal_radius = o.eps};
+  p.threads = o.threads;
+  p.progress = o.progress ? &std::cerr : nullptr;
+  return p;
+}
+
+/// Everything a roadmap file must match to be reused: the builder's own keys plus the scenario,
+/// its world, the system's parameters and the controller's.
+template <class S, class C>
+Fingerprint expected_fingerprint(const Scenario& sc, const S& s, const C& controller,
+                                 const RoadmapOptions& o) {
+  Fingerprint fp = roadmap_fingerprint(s, se2_metric(1.0, o.heading_weight), grid_for(sc, o),
+                                       build_params(o));
+  fp.set("scenario", sc.name);
+  fp.set("world", world_hash(sc.world));
+  fp.set("system_params", s.describe());
+  fp.set("controller", controller.describe());
+  return fp;
+}
+
+template <class S, class C>
+PlanarRoadmap build_planar_roadmap(const Scenario& sc, const S& s, const C& controller,
+                                   const RoadmapOptions& o) {
+  PlanarValidity<S> validity(std::make_shared<const PlanarWorld>(sc.world), footprint_of(s), s);
+  auto roadmap = build_roadmap(s, validity, controller, se2_metric(1.0, o.heading_weight),
+                               grid_for(sc, o), build_params(o));
+  const Fingerprint expected = expected_fingerprint(sc, s, controller, o);
+  for (const auto& [k, v] : expected.entries()) roadmap.fingerprint().set(k, v);
+  return roadmap;
+}
+
+/// Loads `path` when it exists (refusing a file built for something else), otherwise builds the
+/// roadmap and saves it there (atomically). An empty path only builds.
+template <class S, class C>
+PlanarRoadmap load_or_build_roadmap(const std::string& path, const Scenario& sc, const S& s,
+                                    const C& controller, const RoadmapOptions& o) {
+  if (!path.empty() && std::filesystem::exists(path)) {
+    return load_roadmap<Eigen::Vector3d>(path, expected_fingerprint(sc, s, controller, o),
+                                         se2_metric(1.0, o.heading_weight));
+  }
+  auto roadmap = build_planar_roadmap(sc, s, controller, o);
+  if (!path.empty()) {
+    if (const auto dir = std::filesystem::path(path).parent_path(); !dir.empty())
+      std::filesystem::create_directories(dir);
+    save_roadmap(path, roadmap);
+  }
+  return roadmap;
+}
+
+/// One query's view of a shared roadmap: the overlay with start and goal connected, and the
+/// wavefront toward the goal.
+struct QueryGuideData {
+  QueryGraph<Eigen::Vector3d> overlay;
+  Wavefront wavefront;
+  QueryConnection start, goal;
+};
+
+template <class P, class C>
+std::unique_ptr<QueryGuideData> prepare_query(const PlanarRoadmap& roadmap, const P& problem,
+                                              C controller, const RoadmapOptions& o) {
+  if (roadmap.empty()) throw std::invalid_argument("the roadmap has no milestones");
+  auto d = std::make_unique<QueryGuideData>(QueryGuideData{QueryGraph<Eigen::Vector3d>(roadmap), {}, {}, {}});
+  auto params = build_params(o);
+  params.progress = nullptr;
+  d->goal = connect_goal(roadmap, d->overlay, problem.system, problem.validity, controller,
+                         problem.goal, params);
+  d->start = connect_start(roadmap, d->overlay, problem.system, problem.validity, controller,
+                           problem.start, params);
+  d->wavefront = compute_wavefront(roadmap, d->overlay, d->goal.vertex);
+  return d;
+}
+
+}  // namespace rogue::examples
