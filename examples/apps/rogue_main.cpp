@@ -73,6 +73,8 @@ int roadmap_build_command(const std::string& scenario, const ex::RunConfig& cfg,
   ex::with_system(cfg.system, [&](const auto& s) {
     ex::with_controller(cfg.controller, s, [&](const auto& c) {
       const auto roadmap = ex::build_planar_roadmap(sc, s, c, cfg.roadmap);
+      if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty())
+        std::filesystem::create_directories(dir);
       rogue::save_roadmap(out, roadmap);
       const auto& st = roadmap.stats();
       std::printf("%s: %llu milestones (%llu in collision), %llu edges, %llu rollouts, %llu "
