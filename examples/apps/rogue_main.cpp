@@ -223,7 +223,7 @@ int main(int argc, char** argv) {
   add_roadmap_options(*plan, plan_cfg.roadmap);
 
   ex::RunConfig demo_cfg;
-  demo_cfg.budget.seconds = 5.0;
+  demo_cfg.budget.seconds = 3.0;
   std::string demo_scenario = "narrow", demo_out = "out";
   int demo_seeds = 3;
   auto* demo = app.add_subcommand(
