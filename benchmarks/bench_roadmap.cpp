@@ -1,0 +1,212 @@
+// Roadmap micro-benchmarks:
+//   - the wavefront (backward Dijkstra) on synthetic grid roadmaps of 10^3 to 10^5 milestones with
+//     20 out-edges each, with its complexity fit, beside
+//     boost::dijkstra_shortest_paths_no_color_map on boost::make_reverse_graph for comparison;
+//   - the nearest-milestone lookup and the successor lookup (nearest milestone, then its
+//     successor's configuration: what RoGuE's first expansion of a node asks);
+//   - a roadmap build on Narrow (1 m grid x 4 headings, T_max 10 s, eps 0.5, treaded vehicle) with
+//     a simple test controller, for 1 and 2 threads: build seconds, rollouts, dynamics steps/s.
+//
+//   build/bin/bench_roadmap --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <boost/graph/dijkstra_shortest_paths_no_color_map.hpp>
+#include <boost/graph/reverse_graph.hpp>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planning/setup.hpp"
+#include "rogue/roadmap/builder.hpp"
+#include "rogue/roadmap/wavefront.hpp"
+
+namespace ex = rogue::examples;
+using Config = Eigen::Vector3d;
+using Roadmap = rogue::Roadmap<Config>;
+
+namespace {
+
+/// Test-only controller (as in tests/test_roadmap.cpp): turn toward the goal, drive when facing
+/// it, then turn to the goal heading; velocity targets reached in one period, clamped.
+struct TurnThenDrive {
+  ex::Unicycle system;
+  ex::Unicycle::Control control(const ex::Unicycle::State& x, const Config& q) const {
+    const double dx = q[0] - x[0], dy = q[1] - x[1];
+    const double rho = std::hypot(dx, dy);
+    double v_des = 0.0, w_des = 0.0;
+    if (rho > 0.25) {
+      const double bearing = rogue::angle_difference(std::atan2(dy, dx), x[2]);
+      w_des = 0.8 * bearing;
+      if (std::abs(bearing) < 0.5)
+        v_des = std::min(system.max_speed(), 0.5 * rho) * std::cos(bearing);
+    } else {
+      w_des = 0.8 * rogue::angle_difference(q[2], x[2]);
+    }
+    return system.clamp_control(ex::Unicycle::Control(v_des - x[3], w_des - x[4]));
+  }
+};
+
+/// A side x side grid of milestones 1 m apart (random headings), each with an edge to every
+/// grid neighbour (di, dj) with di^2 + dj^2 <= 5 (20 for an interior vertex), duration the
+/// distance times a random factor in [1, 1.5). Cached per size.
+const Roadmap& synthetic(std::size_t n) {
+  static std::map<std::size_t, std::unique_ptr<Roadmap>> cache;
+  auto& slot = cache[n];
+  if (slot) return *slot;
+  slot = std::make_unique<Roadmap>(rogue::se2_metric(1.0, 0.5));
+  Roadmap& r = *slot;
+  const auto side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  rogue::Rng rng(3);
+  for (std::size_t v = 0; v < n; ++v) {
+    const int i = static_cast<int>(v) % side, j = static_cast<int>(v) / side;
+    r.add_milestone(Config(i, j, rng.angle()));
+  }
+  for (std::size_t v = 0; v < n; ++v) {
+    const int i = static_cast<int>(v) % side, j = static_cast<int>(v) / side;
+    for (int dj = -2; dj <= 2; ++dj)
+      for (int di = -2; di <= 2; ++di) {
+        const int d2 = di * di + dj * dj;
+        const int ti = i + di, tj = j + dj;
+        if (d2 == 0 || d2 > 5 || ti < 0 || tj < 0 || ti >= side) continue;
+        const auto u = static_cast<std::size_t>(tj * side + ti);
+        if (u >= n) continue;
+        r.add_edge(v, u, std::sqrt(static_cast<double>(d2)) * rng.uniform(1.0, 1.5));
+      }
+  }
+  return r;
+}
+
+std::size_t centre(std::size_t n) {
+  return n / 2;
+}
+
+void BM_Wavefront(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Roadmap& r = synthetic(n);
+  for (auto _ : state) {
+    const rogue::Wavefront w = rogue::compute_wavefront(r, centre(n));
+    benchmark::DoNotOptimize(w.cost_to_go.data());
+  }
+  state.SetComplexityN(static_cast<benchmark::IterationCount>(n));
+  state.counters["edges"] = static_cast<double>(r.num_edges());
+  state.counters["milestones_per_s"] =
+      benchmark::Counter(static_cast<double>(n) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Wavefront)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oNLogN);
+
+/// The same search with Boost.Graph, for comparison (no overlay support).
+void BM_WavefrontBoost(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Roadmap& r = synthetic(n);
+  const auto reversed = boost::make_reverse_graph(r.graph());
+  std::vector<std::size_t> pred(n);
+  std::vector<double> dist(n);
+  for (auto _ : state) {
+    boost::dijkstra_shortest_paths_no_color_map(
+        reversed, centre(n),
+        boost::make_iterator_property_map(pred.begin(), boost::get(boost::vertex_index, reversed)),
+        boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, reversed)),
+        boost::get(&rogue::EdgeProperties::duration, reversed),
+        boost::get(boost::vertex_index, reversed), std::less<double>(), std::plus<double>(),
+        std::numeric_limits<double>::infinity(), 0.0, boost::default_dijkstra_visitor());
+    benchmark::DoNotOptimize(dist.data());
+  }
+  state.SetComplexityN(static_cast<benchmark::IterationCount>(n));
+}
+BENCHMARK(BM_WavefrontBoost)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oNLogN);
+
+std::vector<Config> random_queries(std::size_t n, std::size_t count) {
+  const double side = std::ceil(std::sqrt(static_cast<double>(n)));
+  rogue::Rng rng(11);
+  std::vector<Config> qs;
+  for (std::size_t k = 0; k < count; ++k)
+    qs.emplace_back(rng.uniform(0, side), rng.uniform(0, side), rng.angle());
+  return qs;
+}
+
+void BM_NearestMilestone(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Roadmap& r = synthetic(n);
+  const auto qs = random_queries(n, 4096);
+  std::size_t i = 0, sink = 0;
+  for (auto _ : state) sink += r.nearest_milestone(qs[i++ & 4095])->id;
+  benchmark::DoNotOptimize(sink);
+  state.SetComplexityN(static_cast<benchmark::IterationCount>(n));
+}
+BENCHMARK(BM_NearestMilestone)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Complexity(benchmark::oLogN);
+
+/// The guide's local goal for a tree state: nearest milestone (roadmap + an overlay holding the
+/// query goal), then its successor's configuration.
+void BM_SuccessorLookup(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Roadmap& r = synthetic(n);
+  rogue::QueryGraph<Config> overlay(r);
+  const std::size_t goal = overlay.add_milestone(r.milestone(centre(n)) + Config(0.3, 0.3, 0));
+  overlay.add_edge(centre(n), goal, 0.5);
+  const rogue::Wavefront w = rogue::compute_wavefront(r, overlay, goal);
+  const ex::Unicycle sys(ex::UnicycleParams::treaded());
+  const rogue::WavefrontGuide<ex::Unicycle, rogue::WeightedMetric<3>> guide(sys, r, overlay, w);
+  std::vector<ex::Unicycle::State> xs;
+  for (const Config& q : random_queries(n, 4096)) xs.push_back(sys.from_config(q));
+  std::size_t i = 0;
+  double sink = 0;
+  for (auto _ : state) {
+    const auto q = guide.local_goal(xs[i++ & 4095]);
+    sink += q ? (*q)[0] : 0.0;
+  }
+  benchmark::DoNotOptimize(sink);
+  state.SetComplexityN(static_cast<benchmark::IterationCount>(n));
+}
+BENCHMARK(BM_SuccessorLookup)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Complexity(benchmark::oLogN);
+
+void BM_BuildNarrow(benchmark::State& state) {
+  const auto sc = rogue::load_scenario(std::string(ROGUE_SCENARIO_DIR) + "/narrow.yaml");
+  const ex::Unicycle sys(ex::UnicycleParams::treaded());
+  const auto problem = ex::make_problem(sc, 0, sys, {.radius = 0.5});
+  const rogue::MilestoneGrid<Config> grid{.lower = {-10, -10, 0},
+                                          .upper = {10, 10, 0},
+                                          .spacing_x = 1.0,
+                                          .spacing_y = 1.0,
+                                          .headings = 4};
+  rogue::RoadmapBuildParams params;
+  params.threads = static_cast<unsigned>(state.range(0));
+  rogue::RoadmapStats stats;
+  std::size_t milestones = 0;
+  for (auto _ : state) {
+    const auto r = rogue::build_roadmap(sys, problem.validity, TurnThenDrive{sys},
+                                        sys.config_metric(), grid, params);
+    stats = r.stats();
+    milestones = r.num_milestones();
+  }
+  state.counters["threads"] = static_cast<double>(params.threads);
+  state.counters["milestones"] = static_cast<double>(milestones);
+  state.counters["edges"] = static_cast<double>(stats.edges);
+  state.counters["build_s"] = stats.seconds;
+  state.counters["rollouts"] = static_cast<double>(stats.rollouts);
+  state.counters["steps"] = static_cast<double>(stats.dynamics_steps);
+  state.counters["steps_per_s"] = static_cast<double>(stats.dynamics_steps) / stats.seconds;
+  state.counters["rollouts_per_s"] = static_cast<double>(stats.rollouts) / stats.seconds;
+}
+BENCHMARK(BM_BuildNarrow)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+}  // namespace

@@ -1,0 +1,565 @@
+#pragma once
+/// \file
+/// Building a Roadmap with Gaps from a controller, and connecting a query's start and goal to it.
+///
+/// build_roadmap (RoGuE, step 2 of DESIGN.md section 1):
+/// - Milestones: a grid over a configuration box (spacing in x and y, `headings` headings evenly
+///   spaced in [-pi, pi)), each kept only when `validity.is_valid(system.from_config(q))`, then the
+///   caller's extra milestones (query starts and goals, say) in the order given. The grid is for
+///   SE(2)-like configurations (x, y, heading, ...): axis 0 and 1 are positions, axis 2 a heading,
+///   further axes (if any) take their value from the box's lower corner.
+/// - Edges: q_i -> q_j exists when StepPropagator::rollout from `system.from_config(q_i)` toward
+///   q_j with the controller, RolloutParams{control_period, max_duration = T_max, goal_radius =
+///   eps} and the metric reaches B(q_j, eps) without collision; its duration is the rollout's.
+///   Only pairs whose positions are within the reach radius are tried (see reach_radius()).
+/// - Threads: sources are shared out dynamically between std::threads, each with its own
+///   StepPropagator and its own copy of the controller. Results are gathered per source and
+///   inserted source by source, targets ascending, so the roadmap is identical for any thread
+///   count, provided the controller's output depends only on (x, q) and its construction (true of
+///   every controller in rogue: gains and weights, no memory between calls).
+/// - Progress goes to an ostream and/or a callback at most every `progress_interval`; a set
+///   `*cancel` stops the build at the next rollout and build_roadmap throws BuildCancelled once
+///   every thread has joined. An exception in a worker (a controller returning a control outside
+///   the bounds, say) stops the others and is rethrown the same way.
+///
+/// Query connection (RoGuE-Tree, step 3): connect_goal adds qG to a QueryGraph overlay with edges
+/// from the roadmap milestones whose rollouts reach it; connect_start adds M(x0) with edges to the
+/// milestones (roadmap and overlay) that rollouts from the real start state x0 reach. The roadmap
+/// is never modified (see QueryGraph in roadmap.hpp); compute_wavefront(roadmap, overlay, goal)
+/// takes the overlay into account. Both run on the calling thread: a query tries only the few
+/// hundred milestones within the reach radius of one configuration. Connect the goal first:
+/// connect_start also tries the overlay's goal, giving a direct start -> goal edge when one rollout
+/// does it all. The cheaper alternative is stand_in_milestone: the nearest roadmap milestone stands
+/// in for the start or the goal.
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <numbers>
+#include <optional>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "rogue/concepts/controller.hpp"
+#include "rogue/concepts/distance.hpp"
+#include "rogue/concepts/system.hpp"
+#include "rogue/concepts/validity.hpp"
+#include "rogue/core/propagator.hpp"
+#include "rogue/nn/kd_tree.hpp"
+#include "rogue/roadmap/roadmap.hpp"
+#include "rogue/spaces/weighted_metric.hpp"
+
+namespace rogue {
+
+/// The milestone grid over the box [lower, upper] of an SE(2)-like configuration space. Along x
+/// (and likewise y) the grid has n = max(1, floor((upper - lower) / spacing)) points: the centres
+/// of n cells of width `spacing`, centred in the box (so a 20 m box at 1 m spacing gives
+/// -9.5, ..., 9.5, no point on the border). Headings are -pi + k 2pi / headings, k = 0..headings-1.
+template <class Config>
+struct MilestoneGrid {
+  Config lower;            ///< box corner; axis 2 is ignored (headings cover the circle)
+  Config upper;            ///< box corner
+  double spacing_x = 1.0;  ///< m
+  double spacing_y = 1.0;  ///< m
+  int headings = 4;
+};
+
+/// A snapshot of a running build, for progress reports.
+struct BuildProgress {
+  std::size_t done = 0;   ///< source milestones whose rollouts are all done
+  std::size_t total = 0;  ///< source milestones
+  std::uint64_t edges = 0;
+  std::uint64_t rollouts = 0;
+  double elapsed = 0.0;                                   ///< s
+  double eta = std::numeric_limits<double>::quiet_NaN();  ///< s; NaN until a milestone is done
+};
+
+/// Runtime knobs of build_roadmap and of the query connection functions.
+struct RoadmapBuildParams {
+  /// control_period (1 s), max_duration = T_max (10 s), goal_radius = eps (0.5).
+  RolloutParams rollout{};
+  /// Position distance beyond which no pair is tried; <= 0 (the default) computes the exact
+  /// bound of reach_radius(). A smaller value prunes edges that could exist (and is recorded in
+  /// the fingerprint); a larger one only costs time.
+  double reach_radius = 0.0;
+  /// Worker threads; 0: std::thread::hardware_concurrency(). Does not change the result.
+  unsigned threads = 0;
+  /// Where progress lines go (e.g. &std::cerr); nullptr: nowhere.
+  std::ostream* progress = nullptr;
+  /// Called with each progress snapshot, from the calling thread.
+  std::function<void(const BuildProgress&)> on_progress{};
+  /// Seconds between progress reports (at least 0.1).
+  double progress_interval = 0.5;
+  /// When set and it becomes true, the build stops and throws BuildCancelled.
+  std::atomic<bool>* cancel = nullptr;
+};
+
+/// Thrown by build_roadmap when `*params.cancel` became true; no roadmap is returned.
+class BuildCancelled : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// What a connect_start or connect_goal call added and what it cost.
+struct QueryConnection {
+  std::size_t vertex = 0;  ///< the new overlay milestone
+  std::size_t edges = 0;   ///< overlay edges added
+  std::uint64_t rollouts = 0;
+  std::uint64_t dynamics_steps = 0;
+  std::uint64_t controller_calls = 0;
+};
+
+namespace detail {
+
+template <class Config>
+constexpr void check_planar_config() {
+  static_assert(Config::RowsAtCompileTime >= 2,
+                "rogue: roadmap building needs configurations whose axes 0 and 1 are a position");
+}
+
+template <class Config>
+double squared_position_distance(const Config& a, const Config& b) {
+  const double dx = a[0] - b[0], dy = a[1] - b[1];
+  return dx * dx + dy * dy;
+}
+
+/// "3 0x..." : a count and a hash of the milestones, for the fingerprint.
+template <class Config>
+std::string describe_milestones(const std::vector<Config>& milestones) {
+  Fnv1a h;
+  for (const Config& q : milestones) h.add_vector(q);
+  return std::to_string(milestones.size()) + " " + h.hex();
+}
+
+inline std::string format_seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f s", s);
+  return buf;
+}
+
+inline std::string describe_progress(const BuildProgress& p) {
+  std::string s = "roadmap: " + std::to_string(p.done) + "/" + std::to_string(p.total) +
+                  " milestones, " + std::to_string(p.edges) + " edges, " +
+                  format_seconds(p.elapsed) + " elapsed";
+  if (p.done == p.total) return s + ", done";
+  return s + ", ETA " + (std::isnan(p.eta) ? std::string("?") : format_seconds(p.eta));
+}
+
+}  // namespace detail
+
+/// The position distance beyond which a rollout of at most T_max cannot reach B(q_j, eps), and
+/// hence no edge can exist, so the builder does not try the pair. Why: a rollout lasts at most
+/// round(T_max / dt) steps of dt; during it the position moves at most system.max_speed() per
+/// second (max_speed bounds the speed in position units); it ends with metric distance below eps to
+/// q_j, and the metric's position term alone is at least w |p - p_j| (w = the smaller position
+/// weight of a WeightedMetric, 1 for a metric without weights()), so |p_end - p_j| < eps / w. By
+/// the triangle inequality |p_i - p_j| < max_speed * T + eps / w. A zero position weight gives an
+/// infinite radius: every pair is tried. A positive `params.reach_radius` overrides the bound.
+template <System S, class Metric>
+double reach_radius(const S& system, const Metric& metric, const RoadmapBuildParams& params) {
+  if (params.reach_radius > 0) return params.reach_radius;
+  const double dt = system.time_step();
+  const double t_max = static_cast<double>(std::lround(params.rollout.max_duration / dt)) * dt;
+  double w = 1.0;
+  if constexpr (requires { metric.weights(); })
+    w = std::min(metric.weights()[0], metric.weights()[1]);
+  if (!(w > 0)) return std::numeric_limits<double>::infinity();
+  const double r = static_cast<double>(system.max_speed()) * t_max + params.rollout.goal_radius / w;
+  return r * (1.0 + 1e-9);  // rounding in the rollout's positions must not drop a boundary pair
+}
+
+namespace detail {
+
+template <class S, class Metric>
+Fingerprint base_fingerprint(const S& system, const Metric& metric,
+                             const RoadmapBuildParams& params) {
+  Fingerprint fp;
+  fp.set("system", std::string(std::string_view(system.name())));
+  fp.set("time_step", static_cast<double>(system.time_step()));
+  if (const auto m = describe_metric(metric)) fp.set("metric", *m);
+  fp.set("eps", params.rollout.goal_radius);
+  fp.set("T_max", params.rollout.max_duration);
+  fp.set("control_period", params.rollout.control_period);
+  if (params.reach_radius > 0) fp.set("reach_radius", params.reach_radius);
+  return fp;
+}
+
+}  // namespace detail
+
+/// The fingerprint build_roadmap records for a build from an explicit milestone list: system,
+/// time_step, metric (when describable), eps, T_max, control_period, reach_radius (only when set
+/// by hand) and milestones ("count hash"). Make load_roadmap's `expected` fingerprint with it,
+/// then add your own keys (scenario, world, controller, system parameters).
+template <System S, class Metric>
+Fingerprint roadmap_fingerprint(const S& system, const Metric& metric,
+                                const std::vector<ConfigOf<S>>& milestones,
+                                const RoadmapBuildParams& params) {
+  Fingerprint fp = detail::base_fingerprint(system, metric, params);
+  fp.set("milestones", detail::describe_milestones(milestones));
+  return fp;
+}
+
+/// The fingerprint build_roadmap records for a grid build: as above but, instead of
+/// `milestones`, grid_lower, grid_upper, grid_spacing, headings and extra_milestones ("count
+/// hash").
+template <System S, class Metric>
+Fingerprint roadmap_fingerprint(const S& system, const Metric& metric,
+                                const MilestoneGrid<ConfigOf<S>>& grid,
+                                const RoadmapBuildParams& params,
+                                const std::vector<ConfigOf<S>>& extra_milestones = {}) {
+  Fingerprint fp = detail::base_fingerprint(system, metric, params);
+  fp.set_values("grid_lower", grid.lower);
+  fp.set_values("grid_upper", grid.upper);
+  fp.set_values("grid_spacing", std::vector<double>{grid.spacing_x, grid.spacing_y});
+  fp.set("headings", grid.headings);
+  fp.set("extra_milestones", detail::describe_milestones(extra_milestones));
+  return fp;
+}
+
+/// Every configuration of the grid, valid or not, y slowest, then x, heading fastest. Throws
+/// std::invalid_argument for a non-positive or non-finite spacing, headings < 1 or an empty box.
+template <class Config>
+std::vector<Config> grid_configurations(const MilestoneGrid<Config>& grid) {
+  static_assert(Config::RowsAtCompileTime >= 3,
+                "rogue: the milestone grid is for SE(2)-like configurations (x, y, heading, ...)");
+  auto positive = [](double v, const char* what) {
+    if (!(v > 0) || !std::isfinite(v))
+      throw std::invalid_argument(std::string("MilestoneGrid: ") + what +
+                                  " must be finite and > 0, got " + detail::format_double(v));
+  };
+  positive(grid.spacing_x, "spacing_x");
+  positive(grid.spacing_y, "spacing_y");
+  if (grid.headings < 1) throw std::invalid_argument("MilestoneGrid: headings must be >= 1");
+  for (int a = 0; a < 2; ++a)
+    if (!(grid.lower[a] <= grid.upper[a]) || !std::isfinite(grid.lower[a]) ||
+        !std::isfinite(grid.upper[a]))
+      throw std::invalid_argument("MilestoneGrid: lower[" + std::to_string(a) +
+                                  "] must be finite and <= upper");
+  auto axis = [](double lo, double hi, double spacing) {
+    // The tolerance keeps an exact multiple (20 m at 1 m) from losing a point to rounding.
+    const auto n = std::max<long>(1, static_cast<long>(std::floor((hi - lo) / spacing + 1e-9)));
+    std::vector<double> v;
+    const double mid = 0.5 * (lo + hi);
+    for (long i = 0; i < n; ++i)
+      v.push_back(mid + (static_cast<double>(i) - 0.5 * static_cast<double>(n - 1)) * spacing);
+    return v;
+  };
+  const std::vector<double> xs = axis(grid.lower[0], grid.upper[0], grid.spacing_x);
+  const std::vector<double> ys = axis(grid.lower[1], grid.upper[1], grid.spacing_y);
+  std::vector<Config> out;
+  out.reserve(xs.size() * ys.size() * static_cast<std::size_t>(grid.headings));
+  for (const double y : ys)
+    for (const double x : xs)
+      for (int k = 0; k < grid.headings; ++k) {
+        Config q = grid.lower;
+        q[0] = x;
+        q[1] = y;
+        q[2] = -std::numbers::pi + 2.0 * std::numbers::pi * k / grid.headings;
+        out.push_back(q);
+      }
+  return out;
+}
+
+namespace detail {
+
+/// The rollout that decides one edge.
+template <class Prop, class C, class Metric, class State, class Config>
+std::optional<double> try_edge(Prop& propagator, C& controller, const State& x, const Config& q,
+                               const Metric& metric, const RolloutParams& p,
+                               QueryConnection& cost) {
+  const std::uint64_t steps_before = propagator.dynamics_steps();
+  const auto r = propagator.rollout(x, controller, q, metric, p);
+  ++cost.rollouts;
+  cost.controller_calls += static_cast<std::uint64_t>(r.controller_calls);
+  cost.dynamics_steps += propagator.dynamics_steps() - steps_before;
+  if (r.valid && r.reached) return r.duration;
+  return std::nullopt;
+}
+
+/// Edges of every source milestone to the targets within the reach radius, in parallel; the
+/// roadmap's milestones are already in place.
+template <class S, class V, class C, class Metric>
+void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, const V& validity,
+                        const C& controller, const RoadmapBuildParams& params) {
+  using Config = ConfigOf<S>;
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const std::size_t n = roadmap.num_milestones();
+  const double radius = reach_radius(system, roadmap.metric(), params);
+
+  // Candidate targets come from a position-only tree: the reach bound is in position.
+  KdTree<Eigen::Vector2d, EuclideanMetric<2>> positions;
+  positions.reserve(n);
+  for (std::size_t v = 0; v < n; ++v)
+    positions.insert(Eigen::Vector2d(roadmap.milestone(v)[0], roadmap.milestone(v)[1]));
+
+  struct Found {
+    std::size_t target;
+    double duration;
+  };
+  std::vector<std::vector<Found>> found(n);
+  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<std::uint64_t> edges{0}, rollouts{0};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;
+  std::condition_variable finished;
+  std::size_t workers_left = 0;
+  std::exception_ptr error;
+  QueryConnection total;  // summed under the mutex as workers finish
+
+  unsigned threads = params.threads ? params.threads : std::thread::hardware_concurrency();
+  threads = static_cast<unsigned>(std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(n, 1)));
+  auto cancelled = [&] { return stop.load() || (params.cancel && params.cancel->load()); };
+
+  auto work = [&] {
+    QueryConnection cost;
+    try {
+      StepPropagator<S, V> propagator(system, validity);
+      C local = controller;
+      std::vector<Neighbor> near;
+      for (std::size_t i = next++; i < n && !cancelled(); i = next++) {
+        const Config& qi = roadmap.milestone(i);
+        const auto x = system.from_config(qi);
+        positions.within(Eigen::Vector2d(qi[0], qi[1]), radius, near);
+        std::sort(near.begin(), near.end(),
+                  [](const Neighbor& a, const Neighbor& b) { return a.id < b.id; });
+        bool complete = true;
+        for (const Neighbor& nb : near) {
+          if (nb.id == i) continue;
+          if (cancelled()) {
+            complete = false;
+            break;
+          }
+          ++rollouts;
+          if (const auto d = try_edge(propagator, local, x, roadmap.milestone(nb.id),
+                                      roadmap.metric(), params.rollout, cost)) {
+            found[i].push_back(Found{nb.id, *d});
+            ++edges;
+          }
+        }
+        if (complete) ++done;
+      }
+    } catch (...) {
+      const std::lock_guard lock(mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
+    }
+    const std::lock_guard lock(mutex);
+    total.rollouts += cost.rollouts;
+    total.dynamics_steps += cost.dynamics_steps;
+    total.controller_calls += cost.controller_calls;
+    --workers_left;
+    finished.notify_all();
+  };
+
+  auto snapshot = [&] {
+    BuildProgress p;
+    p.done = done.load();
+    p.total = n;
+    p.edges = edges.load();
+    p.rollouts = rollouts.load();
+    p.elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (p.done > 0)
+      p.eta = p.elapsed * static_cast<double>(n - p.done) / static_cast<double>(p.done);
+    return p;
+  };
+  auto report = [&](const BuildProgress& p) {
+    if (params.progress) *params.progress << detail::describe_progress(p) << '\n' << std::flush;
+    if (params.on_progress) params.on_progress(p);
+  };
+
+  std::vector<std::thread> pool;
+  workers_left = threads;
+  try {
+    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+  } catch (...) {  // could not start a thread: stop the ones that run, then report
+    stop = true;
+    {
+      const std::lock_guard lock(mutex);
+      workers_left -= threads - pool.size();
+    }
+    for (std::thread& t : pool) t.join();
+    throw;
+  }
+  {
+    const bool reporting = params.progress || params.on_progress;
+    const auto interval = std::chrono::duration<double>(std::max(0.1, params.progress_interval));
+    std::unique_lock lock(mutex);
+    while (!finished.wait_for(lock, interval, [&] { return workers_left == 0; }))
+      if (reporting) {
+        lock.unlock();
+        try {
+          report(snapshot());
+        } catch (...) {  // a throwing progress callback stops the build like a worker's error
+          const std::lock_guard relock(mutex);
+          if (!error) error = std::current_exception();
+          stop = true;
+        }
+        lock.lock();
+      }
+  }
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  if (done.load() < n)  // workers stop early only when cancelled
+    throw BuildCancelled("build_roadmap: cancelled after " + std::to_string(done.load()) + " of " +
+                         std::to_string(n) + " milestones");
+
+  for (std::size_t i = 0; i < n; ++i)
+    for (const Found& f : found[i]) roadmap.add_edge(i, f.target, f.duration);
+
+  RoadmapStats& st = roadmap.stats();
+  st.milestones = n;
+  st.edges = roadmap.num_edges();
+  st.rollouts = total.rollouts;
+  st.dynamics_steps = total.dynamics_steps;
+  st.controller_calls = total.controller_calls;
+  st.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (params.progress || params.on_progress) {
+    BuildProgress p = snapshot();
+    p.elapsed = st.seconds;
+    report(p);
+  }
+}
+
+template <class S, class V, class Config>
+void require_valid_milestones(const S& system, const V& validity,
+                              const std::vector<Config>& milestones, const char* what) {
+  for (std::size_t i = 0; i < milestones.size(); ++i) {
+    if (!all_finite_values(milestones[i]))
+      throw std::invalid_argument(std::string("build_roadmap: ") + what + " " + std::to_string(i) +
+                                  " " + format_values(milestones[i]) + " is not finite");
+    if (!validity.is_valid(system.from_config(milestones[i])))
+      throw std::invalid_argument(std::string("build_roadmap: ") + what + " " + std::to_string(i) +
+                                  " " + format_values(milestones[i]) + " is in collision");
+  }
+}
+
+}  // namespace detail
+
+/// Builds the roadmap over the given milestones, in that order (milestone i is vertex i). Every
+/// milestone must be valid at rest; throws std::invalid_argument naming the first that is not.
+/// Throws BuildCancelled when cancelled. The fingerprint is roadmap_fingerprint(system, metric,
+/// milestones, params).
+template <System S, ValidityChecker<StateOf<S>> V, Controller<S> C, class Metric>
+requires AxisDecomposableDistance<Metric, ConfigOf<S>> Roadmap<ConfigOf<S>, Metric> build_roadmap(
+    const S& system, const V& validity, const C& controller, const Metric& metric,
+    const std::vector<ConfigOf<S>>& milestones, const RoadmapBuildParams& params = {}) {
+  detail::check_planar_config<ConfigOf<S>>();
+  detail::require_valid_milestones(system, validity, milestones, "milestone");
+  Roadmap<ConfigOf<S>, Metric> roadmap(metric);
+  for (const auto& q : milestones) roadmap.add_milestone(q);
+  detail::connect_milestones(roadmap, system, validity, controller, params);
+  roadmap.fingerprint() = roadmap_fingerprint(system, metric, milestones, params);
+  return roadmap;
+}
+
+/// Builds the roadmap over the valid configurations of `grid` (in grid_configurations order)
+/// followed by `extra_milestones` (which must be valid; throws std::invalid_argument otherwise),
+/// so extra milestone k is vertex num_milestones() - extra_milestones.size() + k. Throws
+/// BuildCancelled when cancelled. The fingerprint is roadmap_fingerprint(system, metric, grid,
+/// params, extra_milestones); stats().rejected_milestones counts the grid points in collision.
+template <System S, ValidityChecker<StateOf<S>> V, Controller<S> C, class Metric>
+requires AxisDecomposableDistance<Metric, ConfigOf<S>> Roadmap<ConfigOf<S>, Metric> build_roadmap(
+    const S& system, const V& validity, const C& controller, const Metric& metric,
+    const MilestoneGrid<ConfigOf<S>>& grid, const RoadmapBuildParams& params = {},
+    const std::vector<ConfigOf<S>>& extra_milestones = {}) {
+  detail::require_valid_milestones(system, validity, extra_milestones, "extra milestone");
+  Roadmap<ConfigOf<S>, Metric> roadmap(metric);
+  std::uint64_t rejected = 0;
+  for (const auto& q : grid_configurations(grid)) {
+    if (validity.is_valid(system.from_config(q)))
+      roadmap.add_milestone(q);
+    else
+      ++rejected;
+  }
+  for (const auto& q : extra_milestones) roadmap.add_milestone(q);
+  detail::connect_milestones(roadmap, system, validity, controller, params);
+  roadmap.stats().rejected_milestones = rejected;
+  roadmap.fingerprint() = roadmap_fingerprint(system, metric, grid, params, extra_milestones);
+  return roadmap;
+}
+
+/// Adds qG to `overlay` with an edge from every roadmap milestone whose rollout (from rest at the
+/// milestone, same controller, rollout parameters and metric as the build) reaches B(qG, eps)
+/// without collision; the roadmap is not modified. Only milestones within the reach radius of qG
+/// are tried. Returns the new vertex and the cost.
+template <System S, ValidityChecker<StateOf<S>> V, Controller<S> C, class Metric>
+QueryConnection connect_goal(const Roadmap<ConfigOf<S>, Metric>& roadmap,
+                             QueryGraph<ConfigOf<S>>& overlay, const S& system, const V& validity,
+                             C& controller, const ConfigOf<S>& goal,
+                             const RoadmapBuildParams& params = {}) {
+  if (overlay.base_milestones() != roadmap.num_milestones())
+    throw std::invalid_argument("connect_goal: the overlay was made for another roadmap");
+  QueryConnection c;
+  c.vertex = overlay.add_milestone(goal);
+  const double radius = reach_radius(system, roadmap.metric(), params);
+  const double radius2 = radius * radius;
+  StepPropagator<S, V> propagator(system, validity);
+  for (std::size_t i = 0; i < roadmap.num_milestones(); ++i) {
+    const auto& qi = roadmap.milestone(i);
+    if (!(detail::squared_position_distance(qi, goal) <= radius2)) continue;
+    if (const auto d = detail::try_edge(propagator, controller, system.from_config(qi), goal,
+                                        roadmap.metric(), params.rollout, c)) {
+      overlay.add_edge(i, c.vertex, *d);
+      ++c.edges;
+    }
+  }
+  return c;
+}
+
+/// Adds M(x0) to `overlay` with an edge to every milestone (roadmap milestones, then the overlay's
+/// own, e.g. a goal added before) whose ball B(q, eps) a rollout from the real start state x0
+/// reaches without collision; the roadmap is not modified. x0 need not be at rest: the reach
+/// radius bounds any motion. Returns the new vertex and the cost.
+template <System S, ValidityChecker<StateOf<S>> V, Controller<S> C, class Metric>
+QueryConnection connect_start(const Roadmap<ConfigOf<S>, Metric>& roadmap,
+                              QueryGraph<ConfigOf<S>>& overlay, const S& system, const V& validity,
+                              C& controller, const StateOf<S>& x0,
+                              const RoadmapBuildParams& params = {}) {
+  if (overlay.base_milestones() != roadmap.num_milestones())
+    throw std::invalid_argument("connect_start: the overlay was made for another roadmap");
+  QueryConnection c;
+  const ConfigOf<S> q0 = system.to_config(x0);
+  c.vertex = overlay.add_milestone(q0);
+  const double radius = reach_radius(system, roadmap.metric(), params);
+  const double radius2 = radius * radius;
+  StepPropagator<S, V> propagator(system, validity);
+  for (std::size_t j = 0; j < c.vertex; ++j) {
+    const auto& qj = milestone(roadmap, overlay, j);
+    if (!(detail::squared_position_distance(q0, qj) <= radius2)) continue;
+    if (const auto d =
+            detail::try_edge(propagator, controller, x0, qj, roadmap.metric(), params.rollout, c)) {
+      overlay.add_edge(c.vertex, j, *d);
+      ++c.edges;
+    }
+  }
+  return c;
+}
+
+/// The "nearest milestone as stand-in" alternative to connect_start and connect_goal: the
+/// roadmap milestone nearest to q under the roadmap's metric answers for q (no rollouts, no
+/// overlay; the wavefront is then computed from the goal's stand-in, so the roadmap leads to within
+/// the grid resolution of qG rather than into its eps-ball). Throws std::invalid_argument when the
+/// roadmap is empty.
+template <class Config, class Metric>
+std::size_t stand_in_milestone(const Roadmap<Config, Metric>& roadmap, const Config& q) {
+  const auto n = roadmap.nearest_milestone(q);
+  if (!n) throw std::invalid_argument("stand_in_milestone: the roadmap is empty");
+  return n->id;
+}
+
+}  // namespace rogue

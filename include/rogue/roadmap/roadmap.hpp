@@ -1,0 +1,482 @@
+#pragma once
+/// \file
+/// Roadmap: the Roadmap with Gaps of RoGuE (Roadmaps with Gaps over Controllers) on Boost.Graph.
+///
+/// Milestones are configurations; a directed edge q_i -> q_j says that the controller, started at
+/// rest at q_i, brought the robot into the ball B(q_j, eps) without collision, and its `duration`
+/// is that rollout's duration in seconds. Chained edges are not dynamically feasible (each ends
+/// near, not at, its target): these are the gaps. The graph is a boost::adjacency_list<vecS, vecS,
+/// bidirectionalS> with bundled properties, so every Boost.Graph algorithm runs on `graph()`; the
+/// backward wavefront needs the in-edges, hence bidirectional.
+///
+/// Besides the graph a Roadmap holds:
+/// - a KD-tree over the milestones under the roadmap's configuration metric, kept in step with the
+///   graph (milestone v is point v of the tree), for the nearest-milestone lookup of RoGuE-Tree;
+/// - the statistics of the build that produced it (RoadmapStats);
+/// - a Fingerprint: ordered key=value pairs saying what it was built for, so that a saved roadmap
+///   is never used for another world, system, controller or parameter set (see roadmap_io.hpp).
+///
+/// The graph is only reachable as const: milestones and edges are added through the Roadmap, so
+/// the tree cannot drift from the graph. A query adds its start and goal to a QueryGraph overlay
+/// (below), never to the roadmap, so one roadmap can serve concurrent queries.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <bit>
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/graph_traits.hpp>
+#include <cassert>
+#include <charconv>
+#include <cmath>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "rogue/concepts/distance.hpp"
+#include "rogue/concepts/nearest_neighbors.hpp"
+#include "rogue/nn/kd_tree.hpp"
+#include "rogue/spaces/weighted_metric.hpp"
+
+namespace rogue {
+namespace detail {
+
+/// "0x" and 16 lower-case hex digits.
+inline std::string format_hex(std::uint64_t v) {
+  static constexpr char digits[] = "0123456789abcdef";
+  std::string s = "0x";
+  for (int i = 15; i >= 0; --i) s += digits[(v >> (4 * i)) & 0xF];
+  return s;
+}
+
+}  // namespace detail
+
+/// 64-bit FNV-1a: the hash of roadmap files' checksums and of fingerprint entries (world hashes,
+/// milestone lists). Multi-byte values are hashed as their little-endian bytes, so a hash does not
+/// depend on the machine.
+class Fnv1a {
+ public:
+  static constexpr std::uint64_t offset_basis = 14695981039346656037ull;
+  static constexpr std::uint64_t prime = 1099511628211ull;
+
+  Fnv1a& add_bytes(const unsigned char* data, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      h_ ^= data[i];
+      h_ *= prime;
+    }
+    return *this;
+  }
+  Fnv1a& add_string(std::string_view s) {
+    for (const char c : s) add_byte(static_cast<unsigned char>(c));
+    return *this;
+  }
+  Fnv1a& add_u64(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) add_byte(static_cast<unsigned char>(v >> (8 * i)));
+    return *this;
+  }
+  /// Hashes the bit pattern (so -0.0 and 0.0 differ, and every NaN payload is distinct).
+  Fnv1a& add_double(double v) { return add_u64(std::bit_cast<std::uint64_t>(v)); }
+  template <class V>
+  requires requires(const V& v) {
+    v.size();
+    v[0];
+  }
+  Fnv1a& add_vector(const V& v) {
+    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(v.size()); ++i)
+      add_double(static_cast<double>(v[i]));
+    return *this;
+  }
+
+  std::uint64_t value() const { return h_; }
+  /// "0x" and 16 lower-case hex digits.
+  std::string hex() const { return detail::format_hex(h_); }
+
+ private:
+  void add_byte(unsigned char b) {
+    h_ ^= b;
+    h_ *= prime;
+  }
+  std::uint64_t h_ = offset_basis;
+};
+
+namespace detail {
+
+/// Shortest text that reads back as the same double ("0.5", "10", "1e-07").
+inline std::string format_double(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+/// "(a, b, c)" with format_double.
+template <class V>
+std::string format_values(const V& v) {
+  std::string s = "(";
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(v.size()); ++i)
+    s += (i ? ", " : "") + format_double(static_cast<double>(v[i]));
+  return s + ")";
+}
+
+}  // namespace detail
+
+/// What a roadmap was built for: an ordered list of key=value text pairs (scenario name, world
+/// hash, system and its parameters, controller and its parameters, eps, T_max, grid, ...). The
+/// builder fills in what it knows; the caller adds the rest, e.g. `fp.set("scenario", "narrow")`.
+/// Values are compared as text, so numbers are written in their shortest exact form.
+class Fingerprint {
+ public:
+  using Entry = std::pair<std::string, std::string>;
+
+  /// Sets key to value: replaces the value in place when the key exists, appends it otherwise.
+  void set(std::string key, std::string value) {
+    for (Entry& e : entries_)
+      if (e.first == key) {
+        e.second = std::move(value);
+        return;
+      }
+    entries_.emplace_back(std::move(key), std::move(value));
+  }
+  void set(std::string key, const char* value) { set(std::move(key), std::string(value)); }
+  void set(std::string key, std::string_view value) { set(std::move(key), std::string(value)); }
+  /// Numbers: integers in decimal, floating point in the shortest form that reads back exactly.
+  template <class T>
+  requires std::is_arithmetic_v<T>
+  void set(std::string key, T value) {
+    if constexpr (std::is_same_v<T, bool>)
+      set(std::move(key), std::string(value ? "true" : "false"));
+    else if constexpr (std::is_floating_point_v<T>)
+      set(std::move(key), detail::format_double(static_cast<double>(value)));
+    else
+      set(std::move(key), std::to_string(value));
+  }
+  /// A vector of numbers as "(a, b, c)".
+  template <class V>
+  requires requires(const V& v) {
+    v.size();
+    static_cast<double>(v[0]);
+  }
+  void set_values(std::string key, const V& values) {
+    set(std::move(key), detail::format_values(values));
+  }
+
+  /// The value of key, or nullptr.
+  const std::string* find(std::string_view key) const {
+    for (const Entry& e : entries_)
+      if (e.first == key) return &e.second;
+    return nullptr;
+  }
+  const std::vector<Entry>& entries() const { return entries_; }
+  std::size_t size() const { return entries_.size(); }
+  bool empty() const { return entries_.empty(); }
+  /// "key=value, key=value" in order.
+  std::string describe() const {
+    std::string s;
+    for (const Entry& e : entries_) s += (s.empty() ? "" : ", ") + e.first + "=" + e.second;
+    return s;
+  }
+  friend bool operator==(const Fingerprint&, const Fingerprint&) = default;
+
+ private:
+  std::vector<Entry> entries_;
+};
+
+/// How `built` fails to be what `expected` asks for, one phrase per key of `expected` that is
+/// missing from `built` or differs ("built for eps=0.5, asked for eps=0.3"); empty when it
+/// matches. Keys of `built` that `expected` does not name are not compared: a caller that does not
+/// know, say, the controller's parameters does not ask about them.
+inline std::vector<std::string> fingerprint_mismatches(const Fingerprint& built,
+                                                       const Fingerprint& expected) {
+  std::vector<std::string> out;
+  for (const auto& [key, value] : expected.entries()) {
+    const std::string* b = built.find(key);
+    if (!b)
+      out.push_back("built without " + key + ", asked for " + key + "=" + value);
+    else if (*b != value)
+      out.push_back("built for " + key + "=" + *b + ", asked for " + key + "=" + value);
+  }
+  return out;
+}
+
+/// What building a roadmap cost. Filled by build_roadmap, saved and loaded with the roadmap.
+struct RoadmapStats {
+  std::uint64_t milestones = 0;           ///< milestones kept
+  std::uint64_t rejected_milestones = 0;  ///< grid configurations in collision, not kept
+  std::uint64_t edges = 0;                ///< edges found
+  std::uint64_t rollouts = 0;             ///< controller rollouts tried
+  std::uint64_t dynamics_steps = 0;       ///< calls to the dynamics over all rollouts
+  std::uint64_t controller_calls = 0;     ///< controller queries over all rollouts
+  double seconds = 0.0;                   ///< wall-clock build time
+  friend bool operator==(const RoadmapStats&, const RoadmapStats&) = default;
+};
+
+/// Vertex bundle: the milestone's configuration.
+template <class Config>
+struct MilestoneProperties {
+  Config q;
+};
+
+/// Edge bundle: the duration of the rollout that made the edge, seconds (>= 0).
+struct EdgeProperties {
+  double duration = 0.0;
+};
+
+/// The Boost.Graph type of a roadmap over Config.
+template <class Config>
+using RoadmapGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS,
+                                           MilestoneProperties<Config>, EdgeProperties>;
+
+namespace detail {
+
+template <class Config>
+concept FixedSizeConfig = requires {
+  Config::RowsAtCompileTime;
+}
+&&(Config::RowsAtCompileTime > 0);
+
+template <class V>
+bool all_finite_values(const V& v) {
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(v.size()); ++i)
+    if (!std::isfinite(static_cast<double>(v[i]))) return false;
+  return true;
+}
+
+/// "(w0, w1, w2) wrapped (0, 0, 1)" for metrics that expose their weights and wrapped axes
+/// (WeightedMetric), nullopt for others. The builder records it in the fingerprint.
+template <class Metric>
+std::optional<std::string> describe_metric(const Metric& m) {
+  if constexpr (requires {
+                  m.weights();
+                  m.wrapped();
+                }) {
+    std::string s = "weights " + format_values(m.weights()) + " wrapped (";
+    bool first = true;
+    for (const bool w : m.wrapped()) {
+      s += (first ? "" : ", ") + std::string(w ? "1" : "0");
+      first = false;
+    }
+    return s + ")";
+  } else {
+    return std::nullopt;
+  }
+}
+
+}  // namespace detail
+
+/// A Roadmap with Gaps over fixed-size configurations (e.g. Eigen::Vector3d for x, y, heading).
+///
+/// `Metric` is the configuration metric of the nearest-milestone lookup; the builder uses the one
+/// its rollouts use for the eps-ball. The default, WeightedMetric<N>, is the library's metric with
+/// runtime weights; default-constructed it is plain Euclidean, so pass the metric you built with.
+template <class Config, class Metric = WeightedMetric<Config::RowsAtCompileTime>>
+requires detail::FixedSizeConfig<Config> && AxisDecomposableDistance<Metric, Config>
+class Roadmap {
+ public:
+  using ConfigType = Config;
+  using MetricType = Metric;
+  using Graph = RoadmapGraph<Config>;
+  using Vertex = typename boost::graph_traits<Graph>::vertex_descriptor;  // std::size_t, 0..n-1
+  using Edge = typename boost::graph_traits<Graph>::edge_descriptor;
+  /// Number of configuration axes.
+  static constexpr int dimension = Config::RowsAtCompileTime;
+
+  /// An empty roadmap whose nearest-milestone lookup uses `metric`.
+  explicit Roadmap(Metric metric = Metric()) : metric_(metric), index_(std::move(metric)) {}
+
+  /// The graph, read-only: add milestones and edges through the Roadmap.
+  const Graph& graph() const { return graph_; }
+
+  /// Adds a milestone; returns its vertex (0, 1, 2, ... in insertion order). Throws
+  /// std::invalid_argument when q has a NaN or infinite coordinate.
+  Vertex add_milestone(const Config& q) {
+    if (!detail::all_finite_values(q))
+      throw std::invalid_argument("Roadmap::add_milestone: milestone " +
+                                  std::to_string(num_milestones()) + " " +
+                                  detail::format_values(q) + " is not finite");
+    // add_vertex(property, g) would first look the property up for named graphs (a no-op here
+    // that trips GCC's -Wmaybe-uninitialized under sanitizers); set the bundle afterwards.
+    const Vertex v = boost::add_vertex(graph_);
+    graph_[v].q = q;
+    [[maybe_unused]] const std::size_t id = index_.insert(q);
+    // The lookup returns tree ids as vertices: both count from 0 in insertion order.
+    assert(id == v);
+    return v;
+  }
+
+  /// Adds the edge u -> v with a rollout duration in seconds. Throws std::out_of_range for a
+  /// vertex that is not a milestone and std::invalid_argument for a duration that is negative or
+  /// not finite (the wavefront's Dijkstra needs non-negative weights). Parallel edges are allowed.
+  Edge add_edge(Vertex u, Vertex v, double duration) {
+    const std::size_t n = num_milestones();
+    if (u >= n || v >= n)
+      throw std::out_of_range("Roadmap::add_edge: edge " + std::to_string(u) + " -> " +
+                              std::to_string(v) + " but the roadmap has " + std::to_string(n) +
+                              " milestones");
+    if (!(duration >= 0.0) || !std::isfinite(duration))
+      throw std::invalid_argument("Roadmap::add_edge: duration of " + std::to_string(u) + " -> " +
+                                  std::to_string(v) + " must be finite and >= 0, got " +
+                                  detail::format_double(duration));
+    return boost::add_edge(u, v, EdgeProperties{duration}, graph_).first;
+  }
+
+  std::size_t num_milestones() const { return boost::num_vertices(graph_); }
+  std::size_t num_edges() const { return boost::num_edges(graph_); }
+  bool empty() const { return num_milestones() == 0; }
+  /// The configuration of milestone v (v < num_milestones()).
+  const Config& milestone(Vertex v) const { return graph_[v].q; }
+  /// The duration of edge e, seconds.
+  double duration(const Edge& e) const { return graph_[e].duration; }
+
+  /// The milestone closest to q under the metric (ties: smallest vertex) with its distance;
+  /// nullopt when the roadmap is empty. O(log n) expected.
+  std::optional<Neighbor> nearest_milestone(const Config& q) const { return index_.nearest(q); }
+  /// Replaces out with the min(k, n) milestones closest to q, ascending by (distance, vertex).
+  void k_nearest_milestones(const Config& q, std::size_t k, std::vector<Neighbor>& out) const {
+    index_.k_nearest(q, k, out);
+  }
+  /// Replaces out with every milestone within distance r of q, in no particular order.
+  void milestones_within(const Config& q, double r, std::vector<Neighbor>& out) const {
+    index_.within(q, r, out);
+  }
+
+  const Metric& metric() const { return metric_; }
+  /// Statistics of the build (set by the builder and the loader; yours to update otherwise).
+  RoadmapStats& stats() { return stats_; }
+  const RoadmapStats& stats() const { return stats_; }
+  /// What the roadmap was built for; add your own keys with `fingerprint().set(key, value)`.
+  Fingerprint& fingerprint() { return fingerprint_; }
+  const Fingerprint& fingerprint() const { return fingerprint_; }
+
+ private:
+  Graph graph_;
+  Metric metric_;
+  KdTree<Config, Metric> index_;
+  RoadmapStats stats_;
+  Fingerprint fingerprint_;
+};
+
+/// The per-query part of a roadmap: extra milestones (the query's start M(x0) and goal qG) and
+/// extra edges, laid over a shared Roadmap that stays untouched.
+///
+/// Why an overlay rather than a copy: a planning run answers many queries against one roadmap,
+/// possibly from several threads. Adding the query's milestones to the roadmap itself would make
+/// queries interfere; copying the roadmap per query costs a copy of every adjacency list and of
+/// the KD-tree. The overlay holds only what the query adds (two vertices and the few hundred edges
+/// their rollouts found), and compute_wavefront and nearest_milestone take it into account.
+///
+/// Vertex ids continue the roadmap's: the overlay of a roadmap with n milestones numbers its own
+/// milestones n, n+1, ... in the order they are added, so a wavefront over roadmap + overlay is
+/// indexed by one id space. An overlay belongs to the roadmap it was made for (same n).
+template <class Config>
+class QueryGraph {
+ public:
+  /// An overlay edge; at least one endpoint is usually an overlay milestone.
+  struct Edge {
+    std::size_t source;
+    std::size_t target;
+    double duration;  ///< seconds, >= 0
+  };
+
+  /// An empty overlay over a roadmap of `base_milestones` milestones.
+  explicit QueryGraph(std::size_t base_milestones = 0) : base_(base_milestones) {}
+  /// An empty overlay over `roadmap`.
+  template <class Metric>
+  explicit QueryGraph(const Roadmap<Config, Metric>& roadmap)
+      : QueryGraph(roadmap.num_milestones()) {}
+
+  /// Adds a milestone; returns its id (base_milestones() + number added before it). Throws
+  /// std::invalid_argument when q is not finite.
+  std::size_t add_milestone(const Config& q) {
+    if (!detail::all_finite_values(q))
+      throw std::invalid_argument("QueryGraph::add_milestone: " + detail::format_values(q) +
+                                  " is not finite");
+    configs_.push_back(q);
+    return base_ + configs_.size() - 1;
+  }
+  /// Adds the edge u -> v. Throws std::out_of_range for an id beyond num_vertices() and
+  /// std::invalid_argument for a negative or non-finite duration.
+  void add_edge(std::size_t u, std::size_t v, double duration) {
+    if (u >= num_vertices() || v >= num_vertices())
+      throw std::out_of_range("QueryGraph::add_edge: edge " + std::to_string(u) + " -> " +
+                              std::to_string(v) + " but roadmap + overlay have " +
+                              std::to_string(num_vertices()) + " milestones");
+    if (!(duration >= 0.0) || !std::isfinite(duration))
+      throw std::invalid_argument("QueryGraph::add_edge: duration must be finite and >= 0, got " +
+                                  detail::format_double(duration));
+    edges_.push_back(Edge{u, v, duration});
+  }
+
+  /// Milestones of the roadmap underneath.
+  std::size_t base_milestones() const { return base_; }
+  /// Roadmap milestones plus overlay milestones: the size of a wavefront over both.
+  std::size_t num_vertices() const { return base_ + configs_.size(); }
+  /// Overlay milestones only.
+  std::size_t num_extra() const { return configs_.size(); }
+  bool is_extra(std::size_t v) const { return v >= base_ && v < num_vertices(); }
+  /// The configuration of overlay milestone v (is_extra(v)).
+  const Config& milestone(std::size_t v) const {
+    assert(is_extra(v));
+    return configs_[v - base_];
+  }
+  /// The overlay's edges in the order they were added.
+  const std::vector<Edge>& edges() const { return edges_; }
+  /// Forgets every overlay milestone and edge (for the next query over the same roadmap).
+  void clear() {
+    configs_.clear();
+    edges_.clear();
+  }
+
+ private:
+  std::size_t base_;
+  std::vector<Config> configs_;
+  std::vector<Edge> edges_;
+};
+
+/// The configuration of v in roadmap + overlay.
+template <class Config, class Metric>
+const Config& milestone(const Roadmap<Config, Metric>& roadmap, const QueryGraph<Config>& overlay,
+                        std::size_t v) {
+  return v < roadmap.num_milestones() ? roadmap.milestone(v) : overlay.milestone(v);
+}
+
+/// The milestone of roadmap + overlay closest to q under the roadmap's metric (ties: smallest
+/// id, so a roadmap milestone wins a tie); nullopt when both are empty. The overlay is scanned:
+/// it holds a query's few milestones.
+template <class Config, class Metric>
+std::optional<Neighbor> nearest_milestone(const Roadmap<Config, Metric>& roadmap,
+                                          const QueryGraph<Config>& overlay, const Config& q) {
+  std::optional<Neighbor> best = roadmap.nearest_milestone(q);
+  for (std::size_t v = overlay.base_milestones(); v < overlay.num_vertices(); ++v) {
+    const double d = roadmap.metric().distance(overlay.milestone(v), q);
+    if (!best || d < best->distance) best = Neighbor{v, d};
+  }
+  return best;
+}
+
+/// Whether two roadmaps have the same milestones (bit for bit, in the same order) and the same
+/// out-edges per milestone (targets and durations bit for bit, in the same order). Statistics and
+/// fingerprints are not compared.
+template <class Config, class Metric>
+bool same_graph(const Roadmap<Config, Metric>& a, const Roadmap<Config, Metric>& b) {
+  if (a.num_milestones() != b.num_milestones() || a.num_edges() != b.num_edges()) return false;
+  for (std::size_t v = 0; v < a.num_milestones(); ++v) {
+    if (a.milestone(v) != b.milestone(v)) return false;
+    auto [ai, ae] = boost::out_edges(v, a.graph());
+    auto [bi, be] = boost::out_edges(v, b.graph());
+    for (; ai != ae && bi != be; ++ai, ++bi)
+      if (boost::target(*ai, a.graph()) != boost::target(*bi, b.graph()) ||
+          std::bit_cast<std::uint64_t>(a.duration(*ai)) !=
+              std::bit_cast<std::uint64_t>(b.duration(*bi)))
+        return false;
+    if (ai != ae || bi != be) return false;
+  }
+  return true;
+}
+
+}  // namespace rogue

@@ -1,0 +1,375 @@
+#pragma once
+/// \file
+/// Saving a roadmap once and loading it in many planning runs, refusing any file that is not
+/// exactly what the run asks for.
+///
+/// File format, version 1. All integers are unsigned little-endian, all reals IEEE-754 binary64
+/// stored as the little-endian bytes of their bit pattern, so files are byte-identical across
+/// machines and values round-trip exactly.
+///
+///     offset  size  field
+///     0       8     magic "ROGUERMP"
+///     8       4     format version (1)
+///     12      4     configuration dimension D
+///     16      8     file size in bytes, checksum included
+///     24            fingerprint: u64 entry count, then per entry u64 key length, key bytes,
+///                   u64 value length, value bytes
+///                   statistics: u64 milestones, rejected_milestones, edges, rollouts,
+///                   dynamics_steps, controller_calls; f64 seconds
+///                   milestones: u64 count n, then n x D f64
+///                   edges: u64 count m, then m x (u64 source, u64 target, f64 duration), grouped
+///                   by source in increasing order, each source's out-edges in graph order
+///     size-8  8     checksum: 64-bit FNV-1a of every byte before it
+///
+/// save_roadmap writes to a temporary file beside the target and renames it over the target, so a
+/// reader sees the old file or the new one, never half of one (rename is atomic on POSIX within a
+/// file system; the data is not fsync'ed, so a power cut may still lose the new file).
+///
+/// load_roadmap checks, in this order, and throws RoadmapFileError naming the file and the first
+/// problem: the file can be read; the magic ("not a rogue roadmap file"); the version; the
+/// dimension; the size against the header ("truncated: file ends after N bytes, expected M"); the
+/// checksum ("corrupt: ..."); the structure; at least one milestone; finite milestones; edges that
+/// name existing milestones and have finite durations >= 0; and last the fingerprint (every key
+/// that differs: "built for eps=0.5, asked for eps=0.3").
+
+#include <Eigen/Core>
+#include <atomic>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include <boost/graph/adjacency_list.hpp>
+
+#include "rogue/roadmap/roadmap.hpp"
+
+namespace rogue {
+
+/// A roadmap file that cannot be written, or that is refused on loading. what() reads
+/// "<path>: <problem>".
+class RoadmapFileError : public std::runtime_error {
+ public:
+  RoadmapFileError(const std::filesystem::path& path, const std::string& problem)
+      : std::runtime_error(path.string() + ": " + problem), path_(path), problem_(problem) {}
+  const std::filesystem::path& path() const { return path_; }
+  /// The message without the path.
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::filesystem::path path_;
+  std::string problem_;
+};
+
+/// The roadmap file format's identification and layout constants.
+struct RoadmapFormat {
+  static constexpr std::string_view magic{"ROGUERMP", 8};
+  static constexpr std::uint32_t version = 1;
+  static constexpr std::size_t header_size = 24;  ///< magic, version, dimension, file size
+  static constexpr std::size_t size_offset = 16;  ///< where the file size is stored
+  static constexpr std::size_t checksum_size = 8;
+};
+
+namespace detail {
+
+class ByteWriter {
+ public:
+  void bytes(std::string_view s) { out_.append(s); }
+  void u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) out_.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+  }
+  void u64(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) out_.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+  }
+  void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
+  void text(std::string_view s) {
+    u64(s.size());
+    bytes(s);
+  }
+  std::string& buffer() { return out_; }
+
+ private:
+  std::string out_;
+};
+
+/// Reads little-endian values; a read past the end throws a "corrupt" message (the size and
+/// checksum were right, so the content contradicts itself).
+class ByteReader {
+ public:
+  ByteReader(std::string_view data, std::size_t pos) : data_(data), pos_(pos) {}
+  std::uint32_t u32() { return static_cast<std::uint32_t>(le(4)); }
+  std::uint64_t u64() { return le(8); }
+  double f64() { return std::bit_cast<double>(le(8)); }
+  std::string text(const char* what) {
+    const std::uint64_t n = u64();
+    need(n, what);
+    std::string s(data_.substr(pos_, static_cast<std::size_t>(n)));
+    pos_ += static_cast<std::size_t>(n);
+    return s;
+  }
+  /// Throws unless `count` items of `item_size` bytes fit before the end.
+  void need_items(std::uint64_t count, std::size_t item_size, const char* what) const {
+    if (count > (data_.size() - pos_) / item_size)
+      throw std::runtime_error(std::string("corrupt: ") + what + " count " + std::to_string(count) +
+                               " does not fit in the file");
+  }
+  std::size_t position() const { return pos_; }
+
+ private:
+  void need(std::uint64_t n, const char* what) const {
+    if (n > data_.size() - pos_)
+      throw std::runtime_error(std::string("corrupt: ") + what + " runs past the end of the data");
+  }
+  std::uint64_t le(int n) {
+    need(static_cast<std::uint64_t>(n), "a field");
+    std::uint64_t v = 0;
+    for (int i = 0; i < n; ++i)
+      v |= std::uint64_t{static_cast<unsigned char>(data_[pos_ + static_cast<std::size_t>(i)])}
+           << (8 * i);
+    pos_ += static_cast<std::size_t>(n);
+    return v;
+  }
+  std::string_view data_;
+  std::size_t pos_;
+};
+
+inline std::uint64_t read_le64(std::string_view data, std::size_t pos) {
+  std::uint64_t v = 0;
+  for (std::size_t i = 0; i < 8; ++i)
+    v |= std::uint64_t{static_cast<unsigned char>(data[pos + i])} << (8 * i);
+  return v;
+}
+
+inline std::uint64_t checksum_of(std::string_view data) {
+  Fnv1a h;
+  h.add_bytes(reinterpret_cast<const unsigned char*>(data.data()), data.size());
+  return h.value();
+}
+
+/// The file image of a roadmap, checksum included (no validation: save_roadmap validates).
+template <class Config, class Metric>
+std::string encode_roadmap(const Roadmap<Config, Metric>& roadmap) {
+  constexpr int dim = Roadmap<Config, Metric>::dimension;
+  ByteWriter w;
+  w.bytes(RoadmapFormat::magic);
+  w.u32(RoadmapFormat::version);
+  w.u32(static_cast<std::uint32_t>(dim));
+  w.u64(0);  // file size, patched below
+  const Fingerprint& fp = roadmap.fingerprint();
+  w.u64(fp.size());
+  for (const auto& [k, v] : fp.entries()) {
+    w.text(k);
+    w.text(v);
+  }
+  const RoadmapStats& s = roadmap.stats();
+  for (const std::uint64_t v : {s.milestones, s.rejected_milestones, s.edges, s.rollouts,
+                                s.dynamics_steps, s.controller_calls})
+    w.u64(v);
+  w.f64(s.seconds);
+  w.u64(roadmap.num_milestones());
+  for (std::size_t v = 0; v < roadmap.num_milestones(); ++v)
+    for (int a = 0; a < dim; ++a) w.f64(roadmap.milestone(v)[a]);
+  w.u64(roadmap.num_edges());
+  const auto& g = roadmap.graph();
+  for (std::size_t v = 0; v < roadmap.num_milestones(); ++v)
+    for (auto [e, end] = boost::out_edges(v, g); e != end; ++e) {
+      w.u64(v);
+      w.u64(boost::target(*e, g));
+      w.f64(g[*e].duration);
+    }
+  std::string& out = w.buffer();
+  const std::uint64_t size = out.size() + RoadmapFormat::checksum_size;
+  for (std::size_t i = 0; i < 8; ++i)
+    out[RoadmapFormat::size_offset + i] = static_cast<char>((size >> (8 * i)) & 0xFF);
+  w.u64(checksum_of(out));
+  return std::move(out);
+}
+
+/// A name beside `path` that no other writer (thread or process) picks at the same time.
+inline std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
+  static std::atomic<std::uint64_t> counter{0};
+  Fnv1a h;
+  h.add_u64(std::hash<std::thread::id>{}(std::this_thread::get_id()));
+  h.add_u64(
+      static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()));
+  h.add_u64(counter++);
+  std::filesystem::path tmp = path;
+  tmp += ".tmp-" + h.hex().substr(2);
+  return tmp;
+}
+
+}  // namespace detail
+
+/// Writes `roadmap` to `path` atomically (a temporary file beside it, then a rename over it).
+/// Throws std::invalid_argument for an empty roadmap (load_roadmap would refuse it) and
+/// RoadmapFileError when the file cannot be written; the target is then left as it was.
+template <class Config, class Metric>
+void save_roadmap(const std::filesystem::path& path, const Roadmap<Config, Metric>& roadmap) {
+  if (roadmap.empty())
+    throw std::invalid_argument("save_roadmap: refusing to save an empty roadmap to " +
+                                path.string());
+  const std::string image = detail::encode_roadmap(roadmap);
+  const std::filesystem::path tmp = detail::temporary_path_for(path);
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw RoadmapFileError(path, "cannot create the temporary file " + tmp.string());
+    out.write(image.data(), static_cast<std::streamsize>(image.size()));
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw RoadmapFileError(path, "writing the temporary file " + tmp.string() + " failed");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw RoadmapFileError(path, "cannot rename " + tmp.string() + " over it: " + ec.message());
+  }
+}
+
+/// Decodes a file image (what save_roadmap writes) into a roadmap, with every check of
+/// load_roadmap; `path` only names the file in messages. For tests and for images kept in memory.
+template <class Config, class Metric = WeightedMetric<Config::RowsAtCompileTime>>
+Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesystem::path& path,
+                                       const Fingerprint& expected, Metric metric = Metric()) {
+  constexpr int dim = Config::RowsAtCompileTime;
+  auto fail = [&](const std::string& problem) -> RoadmapFileError {
+    return RoadmapFileError(path, problem);
+  };
+  const std::size_t size = data.size();
+  if (size == 0) throw fail("empty file (0 bytes): not a rogue roadmap file");
+  if (size < RoadmapFormat::magic.size() ||
+      data.substr(0, RoadmapFormat::magic.size()) != RoadmapFormat::magic)
+    throw fail("not a rogue roadmap file (no \"ROGUERMP\" magic at the start)");
+  if (size < RoadmapFormat::header_size)
+    throw fail("truncated: file ends after " + std::to_string(size) + " bytes, expected at least " +
+               std::to_string(RoadmapFormat::header_size) + " (the header)");
+  detail::ByteReader header(data, RoadmapFormat::magic.size());
+  const std::uint32_t version = header.u32();
+  if (version != RoadmapFormat::version)
+    throw fail("unsupported format version " + std::to_string(version) +
+               " (this build reads version " + std::to_string(RoadmapFormat::version) + ")");
+  const std::uint32_t file_dim = header.u32();
+  if (file_dim != static_cast<std::uint32_t>(dim))
+    throw fail("configuration dimension mismatch: the file has " + std::to_string(file_dim) +
+               "-D milestones, asked for " + std::to_string(dim) + "-D");
+  const std::uint64_t declared = header.u64();
+  if (size < declared)
+    throw fail("truncated: file ends after " + std::to_string(size) + " bytes, expected " +
+               std::to_string(declared));
+  if (size > declared)
+    throw fail("corrupt: file has " + std::to_string(size) + " bytes, expected " +
+               std::to_string(declared) + " (trailing data, or a damaged header)");
+  if (declared < RoadmapFormat::header_size + RoadmapFormat::checksum_size)
+    throw fail("corrupt: the header declares an impossible size of " + std::to_string(declared) +
+               " bytes");
+  const std::string_view body = data.substr(0, size - RoadmapFormat::checksum_size);
+  const std::uint64_t stored = detail::read_le64(data, size - RoadmapFormat::checksum_size);
+  const std::uint64_t computed = detail::checksum_of(body);
+  if (stored != computed)
+    throw fail("corrupt: checksum mismatch (stored " + detail::format_hex(stored) + ", computed " +
+               detail::format_hex(computed) + ")");
+
+  Roadmap<Config, Metric> roadmap(metric);
+  Fingerprint fp;
+  try {
+    detail::ByteReader r(body, RoadmapFormat::header_size);
+    const std::uint64_t entries = r.u64();
+    r.need_items(entries, 16, "fingerprint entry");
+    for (std::uint64_t i = 0; i < entries; ++i) {
+      std::string key = r.text("a fingerprint key");
+      std::string value = r.text("a fingerprint value");
+      if (fp.find(key)) throw std::runtime_error("corrupt: fingerprint key " + key + " twice");
+      fp.set(std::move(key), std::move(value));
+    }
+    RoadmapStats& st = roadmap.stats();
+    st.milestones = r.u64();
+    st.rejected_milestones = r.u64();
+    st.edges = r.u64();
+    st.rollouts = r.u64();
+    st.dynamics_steps = r.u64();
+    st.controller_calls = r.u64();
+    st.seconds = r.f64();
+    const std::uint64_t n = r.u64();
+    r.need_items(n, 8 * static_cast<std::size_t>(dim), "milestone");
+    if (n == 0) throw std::runtime_error("empty roadmap (0 milestones)");
+    for (std::uint64_t v = 0; v < n; ++v) {
+      Config q;
+      for (int a = 0; a < dim; ++a) q[a] = r.f64();
+      if (!detail::all_finite_values(q))
+        throw std::runtime_error("milestone " + std::to_string(v) +
+                                 " is not finite: " + detail::format_values(q));
+      roadmap.add_milestone(q);
+    }
+    const std::uint64_t m = r.u64();
+    r.need_items(m, 24, "edge");
+    for (std::uint64_t k = 0; k < m; ++k) {
+      const std::uint64_t s = r.u64(), t = r.u64();
+      const double d = r.f64();
+      if (s >= n || t >= n)
+        throw std::runtime_error("edge " + std::to_string(k) + " (" + std::to_string(s) + " -> " +
+                                 std::to_string(t) + ") refers to a missing milestone: " +
+                                 "the file has " + std::to_string(n) + " milestones");
+      if (!(d >= 0.0) || !std::isfinite(d))
+        throw std::runtime_error("edge " + std::to_string(k) + " (" + std::to_string(s) + " -> " +
+                                 std::to_string(t) + ") has duration " + detail::format_double(d) +
+                                 ", expected finite and >= 0");
+      roadmap.add_edge(static_cast<std::size_t>(s), static_cast<std::size_t>(t), d);
+    }
+    if (r.position() != body.size())
+      throw std::runtime_error("corrupt: " + std::to_string(body.size() - r.position()) +
+                               " unread bytes before the checksum");
+  } catch (const std::runtime_error& e) {
+    throw fail(e.what());
+  }
+
+  // The caller's metric must be the one the roadmap was built with, or nearest-milestone lookups
+  // would quietly differ: check it even when `expected` does not name it.
+  Fingerprint asked = expected;
+  if (!expected.find("metric") && fp.find("metric"))
+    if (const auto m = detail::describe_metric(metric)) asked.set("metric", *m);
+  const std::vector<std::string> diff = fingerprint_mismatches(fp, asked);
+  if (!diff.empty()) {
+    std::string s = "fingerprint mismatch: ";
+    for (std::size_t i = 0; i < diff.size(); ++i) s += (i ? "; " : "") + diff[i];
+    throw fail(s);
+  }
+  roadmap.fingerprint() = std::move(fp);
+  return roadmap;
+}
+
+/// Loads the roadmap at `path`, built for `expected` (every key of expected must be in the file
+/// with the same value; see fingerprint_mismatches) and looked up with `metric`, which must be the
+/// metric the roadmap was built with when the file records one (the check is automatic). Throws
+/// RoadmapFileError naming the file and what is wrong; see the file comment for the checks.
+template <class Config, class Metric = WeightedMetric<Config::RowsAtCompileTime>>
+Roadmap<Config, Metric> load_roadmap(const std::filesystem::path& path, const Fingerprint& expected,
+                                     Metric metric = Metric()) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw RoadmapFileError(path, "no such file");
+  if (std::filesystem::is_directory(path, ec))
+    throw RoadmapFileError(path, "is a directory, not a roadmap file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RoadmapFileError(path, "cannot be opened for reading");
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw RoadmapFileError(path, "read error");
+  return decode_roadmap<Config, Metric>(data, path, expected, std::move(metric));
+}
+
+}  // namespace rogue
