@@ -5,7 +5,8 @@
 //   - the nearest-milestone lookup and the successor lookup (nearest milestone, then its
 //     successor's configuration: what RoGuE's first expansion of a node asks);
 //   - a roadmap build on Narrow (1 m grid x 4 headings, T_max 10 s, eps 0.5, treaded vehicle) with
-//     a simple test controller, for 1 and 2 threads: build seconds, rollouts, dynamics steps/s.
+//     a simple test controller and with the pose-reaching controller, for 1 and 2 threads: build
+//     seconds, rollouts, dynamics steps/s.
 //
 //   build/bin/bench_roadmap --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -19,8 +20,10 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "controllers/pose_reaching.hpp"
 #include "planning/setup.hpp"
 #include "rogue/roadmap/builder.hpp"
 #include "rogue/roadmap/wavefront.hpp"
@@ -34,6 +37,7 @@ namespace {
 /// Test-only controller (as in tests/test_roadmap.cpp): turn toward the goal, drive when facing
 /// it, then turn to the goal heading; velocity targets reached in one period, clamped.
 struct TurnThenDrive {
+  explicit TurnThenDrive(ex::Unicycle s) : system(std::move(s)) {}
   ex::Unicycle system;
   ex::Unicycle::Control control(const ex::Unicycle::State& x, const Config& q) const {
     const double dx = q[0] - x[0], dy = q[1] - x[1];
@@ -179,7 +183,9 @@ BENCHMARK(BM_SuccessorLookup)
     ->Range(1000, 100000)
     ->Complexity(benchmark::oLogN);
 
-void BM_BuildNarrow(benchmark::State& state) {
+/// Builds the Narrow roadmap with controller C; Arg = threads.
+template <class C>
+void build_narrow(benchmark::State& state) {
   const auto sc = rogue::load_scenario(std::string(ROGUE_SCENARIO_DIR) + "/narrow.yaml");
   const ex::Unicycle sys(ex::UnicycleParams::treaded());
   const auto problem = ex::make_problem(sc, 0, sys, {.radius = 0.5});
@@ -193,8 +199,8 @@ void BM_BuildNarrow(benchmark::State& state) {
   rogue::RoadmapStats stats;
   std::size_t milestones = 0;
   for (auto _ : state) {
-    const auto r = rogue::build_roadmap(sys, problem.validity, TurnThenDrive{sys},
-                                        sys.config_metric(), grid, params);
+    const auto r =
+        rogue::build_roadmap(sys, problem.validity, C(sys), sys.config_metric(), grid, params);
     stats = r.stats();
     milestones = r.num_milestones();
   }
@@ -207,6 +213,27 @@ void BM_BuildNarrow(benchmark::State& state) {
   state.counters["steps_per_s"] = static_cast<double>(stats.dynamics_steps) / stats.seconds;
   state.counters["rollouts_per_s"] = static_cast<double>(stats.rollouts) / stats.seconds;
 }
-BENCHMARK(BM_BuildNarrow)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+/// The test controller above.
+void BM_BuildNarrowTurnThenDrive(benchmark::State& state) {
+  build_narrow<TurnThenDrive>(state);
+}
+BENCHMARK(BM_BuildNarrowTurnThenDrive)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+
+/// The analytic pose-reaching controller (examples/controllers/pose_reaching.hpp).
+void BM_BuildNarrowPoseReaching(benchmark::State& state) {
+  build_narrow<ex::PoseReaching<ex::Unicycle>>(state);
+}
+BENCHMARK(BM_BuildNarrowPoseReaching)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 }  // namespace

@@ -338,19 +338,21 @@ void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, 
         std::sort(near.begin(), near.end(),
                   [](const Neighbor& a, const Neighbor& b) { return a.id < b.id; });
         bool complete = true;
+        const std::uint64_t rollouts_before = cost.rollouts;
         for (const Neighbor& nb : near) {
           if (nb.id == i) continue;
           if (cancelled()) {
             complete = false;
             break;
           }
-          ++rollouts;
           if (const auto d = try_edge(propagator, local, x, roadmap.milestone(nb.id),
-                                      roadmap.metric(), params.rollout, cost)) {
+                                      roadmap.metric(), params.rollout, cost))
             found[i].push_back(Found{nb.id, *d});
-            ++edges;
-          }
         }
+        // The shared progress counters move once per source, not per rollout, so that the
+        // workers do not fight over their cache line.
+        rollouts += cost.rollouts - rollouts_before;
+        edges += found[i].size();
         if (complete) ++done;
       }
     } catch (...) {
