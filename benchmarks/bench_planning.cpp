@@ -120,4 +120,22 @@ void BM_RrtRandom(benchmark::State& state) {
 }
 BENCHMARK(BM_RrtRandom)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+/// Tree insertion: n random states into the KD-tree, one at a time, as the planners insert.
+void BM_TreeInsert(benchmark::State& state) {
+  rogue::Rng rng(5);
+  std::vector<ex::Unicycle::State> states;
+  for (std::int64_t i = 0; i < state.range(0); ++i) states.push_back(narrow_problem().sample_state(rng));
+  for (auto _ : state) {
+    rogue::KdTree<ex::Unicycle::State, rogue::WeightedMetric<5>> nn(
+        narrow_problem().system.state_metric());
+    for (const auto& x : states) nn.insert(x);
+    benchmark::DoNotOptimize(nn.size());
+  }
+  state.SetComplexityN(state.range(0));
+  state.counters["inserts_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * state.range(0)), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_TreeInsert)->RangeMultiplier(10)->Range(1000, 100000)->Complexity(benchmark::oNLogN)
+    ->Unit(benchmark::kMillisecond);
+
 }  // namespace

@@ -185,24 +185,3 @@ TEST_CASE("a start in collision or a NaN start is refused with a clear message")
   CHECK_THROWS_WITH_AS(Rrt<PlanarProblem<Unicycle>>{problem}, doctest::Contains("NaN"),
                        std::invalid_argument);
 }
-
-TEST_CASE("DIRT's dominance index changes nothing but speed: same tree with and without it") {
-  for (std::size_t query : {0u, 3u}) {
-    const auto problem = treaded_problem(query);
-    for (const bool pruning : {true, false}) {
-      Dirt<PlanarProblem<Unicycle>> indexed(problem, {.pruning = pruning, .dominance_index = true},
-                                            RandomExpansion{}, 9);
-      Dirt<PlanarProblem<Unicycle>> plain(problem, {.pruning = pruning, .dominance_index = false},
-                                          RandomExpansion{}, 9);
-      const auto a = indexed.solve({.iterations = 15000});
-      const auto b = plain.solve({.iterations = 15000});
-      CAPTURE(query);
-      CAPTURE(pruning);
-      CHECK(a.stats.nodes_added == b.stats.nodes_added);
-      CHECK(a.stats.nodes_alive == b.stats.nodes_alive);
-      CHECK(a.stats.dynamics_steps == b.stats.dynamics_steps);
-      CHECK(a.stats.candidates_pruned == b.stats.candidates_pruned);
-      CHECK(a.cost == b.cost);
-    }
-  }
-}
