@@ -18,7 +18,7 @@ def main(src, dst):
         data = json.load(f)
     names, rates, limit = [], [], None
     for b in data["benchmarks"]:
-        if b.get("run_type") == "aggregate":
+        if b.get("run_type") == "aggregate" or "steps_per_s" not in b:
             continue
         name = b["name"].split("/iterations")[0]
         names.append(name.replace("BM_", ""))
