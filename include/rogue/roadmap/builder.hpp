@@ -456,10 +456,12 @@ void require_valid_milestones(const S& system, const V& validity,
 /// milestone must be valid at rest; throws std::invalid_argument naming the first that is not.
 /// Throws BuildCancelled when cancelled. The fingerprint is roadmap_fingerprint(system, metric,
 /// milestones, params).
-template <System S, ValidityChecker<StateOf<S>> V, Controller<S> C, class Metric>
-requires AxisDecomposableDistance<Metric, ConfigOf<S>> Roadmap<ConfigOf<S>, Metric> build_roadmap(
-    const S& system, const V& validity, const C& controller, const Metric& metric,
-    const std::vector<ConfigOf<S>>& milestones, const RoadmapBuildParams& params = {}) {
+template <System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
+          AxisDecomposableDistance<ConfigOf<S>> Metric>
+Roadmap<ConfigOf<S>, Metric> build_roadmap(const S& system, const V& validity, const C& controller,
+                                           const Metric& metric,
+                                           const std::vector<ConfigOf<S>>& milestones,
+                                           const RoadmapBuildParams& params = {}) {
   detail::check_planar_config<ConfigOf<S>>();
   detail::require_valid_milestones(system, validity, milestones, "milestone");
   Roadmap<ConfigOf<S>, Metric> roadmap(metric);
@@ -474,11 +476,13 @@ requires AxisDecomposableDistance<Metric, ConfigOf<S>> Roadmap<ConfigOf<S>, Metr
 /// so extra milestone k is vertex num_milestones() - extra_milestones.size() + k. Throws
 /// BuildCancelled when cancelled. The fingerprint is roadmap_fingerprint(system, metric, grid,
 /// params, extra_milestones); stats().rejected_milestones counts the grid points in collision.
-template <System S, ValidityChecker<StateOf<S>> V, Controller<S> C, class Metric>
-requires AxisDecomposableDistance<Metric, ConfigOf<S>> Roadmap<ConfigOf<S>, Metric> build_roadmap(
-    const S& system, const V& validity, const C& controller, const Metric& metric,
-    const MilestoneGrid<ConfigOf<S>>& grid, const RoadmapBuildParams& params = {},
-    const std::vector<ConfigOf<S>>& extra_milestones = {}) {
+template <System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
+          AxisDecomposableDistance<ConfigOf<S>> Metric>
+Roadmap<ConfigOf<S>, Metric> build_roadmap(const S& system, const V& validity, const C& controller,
+                                           const Metric& metric,
+                                           const MilestoneGrid<ConfigOf<S>>& grid,
+                                           const RoadmapBuildParams& params = {},
+                                           const std::vector<ConfigOf<S>>& extra_milestones = {}) {
   detail::require_valid_milestones(system, validity, extra_milestones, "extra milestone");
   Roadmap<ConfigOf<S>, Metric> roadmap(metric);
   std::uint64_t rejected = 0;

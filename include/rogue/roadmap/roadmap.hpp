@@ -274,8 +274,8 @@ std::optional<std::string> describe_metric(const Metric& m) {
 /// `Metric` is the configuration metric of the nearest-milestone lookup; the builder uses the one
 /// its rollouts use for the eps-ball. The default, WeightedMetric<N>, is the library's metric with
 /// runtime weights; default-constructed it is plain Euclidean, so pass the metric you built with.
-template <class Config, class Metric = WeightedMetric<Config::RowsAtCompileTime>>
-requires detail::FixedSizeConfig<Config> && AxisDecomposableDistance<Metric, Config>
+template <detail::FixedSizeConfig Config,
+          AxisDecomposableDistance<Config> Metric = WeightedMetric<Config::RowsAtCompileTime>>
 class Roadmap {
  public:
   using ConfigType = Config;
