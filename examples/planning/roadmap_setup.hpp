@@ -48,7 +48,7 @@ inline std::string world_hash(const PlanarWorld& w) {
   Fnv1a h;
   h.add_vector(w.min()).add_vector(w.max());
   for (const auto& b : w.boxes()) h.add_vector(b.center).add_vector(b.size);
-  return detail::format_hex(h.value());
+  return h.hex();
 }
 
 inline MilestoneGrid<Eigen::Vector3d> grid_for(const Scenario& sc, const RoadmapOptions& o) {
