@@ -354,16 +354,26 @@ TEST_CASE("duplicates of one point: ties go to the smallest live id") {
   CHECK(out.size() == 50);
 }
 
-TEST_CASE("squared_limit is the exact square threshold of a rounded distance") {
+TEST_CASE("squared_bound admits every square whose root rounds to at most d, and little more") {
   Rng rng(91);
-  for (int i = 0; i < 10000; ++i) {
-    const double d = rng.uniform(0.0, 10.0);
-    const double s = detail::squared_limit(d);
-    CHECK(std::sqrt(s) <= d);
-    CHECK(std::sqrt(std::nextafter(s, 1e300)) > d);
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  auto largest_square = [](double d) {  // the largest s with sqrt(s) <= d, by search
+    double s = d * d;
+    while (s > 0.0 && std::sqrt(s) > d) s = std::nextafter(s, 0.0);
+    while (std::sqrt(std::nextafter(s, inf)) <= d) s = std::nextafter(s, inf);
+    return s;
+  };
+  for (int i = 0; i < 20000; ++i) {
+    const double d = i % 2 == 0 ? rng.uniform(0.0, 10.0)
+                                : std::ldexp(rng.uniform(1.0, 2.0),
+                                             static_cast<int>(rng.uniform_int(-500, 500)));
+    const double s = detail::squared_bound(d);
+    CHECK(largest_square(d) <= s);
+    CHECK(s <= d * d * (1 + 1e-14) + 1e-320);
   }
-  CHECK(detail::squared_limit(0.0) == 0.0);
-  CHECK(detail::squared_limit(-1.0) < 0.0);
-  CHECK(detail::squared_limit(std::numeric_limits<double>::infinity()) ==
+  CHECK(detail::squared_bound(0.0) < std::numeric_limits<double>::min());
+  CHECK(detail::squared_bound(-1.0) < 0.0);
+  CHECK(detail::squared_bound(std::numeric_limits<double>::quiet_NaN()) < 0.0);
+  CHECK(detail::squared_bound(std::numeric_limits<double>::infinity()) ==
         std::numeric_limits<double>::infinity());
 }

@@ -20,16 +20,16 @@
 /// - Pruning is exact. A node records, on its split axis, the largest coordinate of its low child
 ///   and the smallest of its high child; a query tracks the interval of every axis down the tree
 ///   and bounds a subtree by the sum of metric.squared_axis_gap over the axes. The root cell is
-///   the bounding box of the points, so queries far outside the data prune well. On a wrapped axis
-///   that gap goes the short way round the circle, so a query at theta = -pi + e still reaches
+///   the bounding box of the points, so queries far outside the data prune well. On a wrapped axis,
+///   squared_axis_gap goes the short way round the circle, so a query at theta = -pi + e reaches
 ///   points at theta = pi - e (nanoflann 1.4.3's SO2 adaptor measures to the split value instead,
 ///   which is not a lower bound; see docs/nearest_neighbors.md). Coordinates on a wrapped axis are
 ///   mapped into [axis_lower, axis_upper] for the tree; `point(id)` returns them as inserted.
 /// - Results are ordered by (distance, id), distance = sqrt(squared_distance), exactly as the
-///   NearestNeighbors concept asks: a candidate is compared through the largest square whose root
-///   does not exceed the current k-th distance, so two points with different squares but one
-///   rounded distance are still ordered by id, and `within` keeps exactly the points whose true
-///   distance is <= r.
+///   NearestNeighbors concept asks. Squared distances only filter, against a bound a few ulps
+///   above the square of the current k-th distance; the survivors are compared by distance and
+///   id. So two points with different squares but one rounded distance are still ordered by id,
+///   and `within` keeps exactly the points whose distance is <= r.
 /// - Removal is lazy: a flag checked only for points that would enter a result. Removed points
 ///   leave the tree when their subtree is rebuilt, and the whole tree is rebuilt once removed
 ///   points outnumber live ones.
@@ -42,7 +42,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstddef>
@@ -60,26 +59,16 @@
 namespace rogue {
 namespace detail {
 
-/// The next double above x, for finite x >= 0 (std::nextafter is an out-of-line libm call, and
-/// this sits on the query path).
-inline double next_up(double x) {
-  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) + 1);
-}
-
-/// The largest s with sqrt(s) <= d, or -1 when d is negative or NaN. `sq <= squared_limit(d)` is
-/// exactly `sqrt(sq) <= d`; `sq <= d * d` is not, because sqrt rounds neighbouring squares to one
-/// double.
-inline double squared_limit(double d) {
-  constexpr double inf = std::numeric_limits<double>::infinity();
+/// A bound a few ulps above d * d on every s with sqrt(s) <= d (sqrt correctly rounded), or -1
+/// when d is negative or NaN. Filtering squared distances with it never loses a point whose
+/// rounded distance is <= d; the few extra that pass are settled by comparing the distance
+/// itself. (d * d alone is not such a bound: sqrt rounds several neighbouring squares to d.)
+inline double squared_bound(double d) {
   if (!(d >= 0.0)) return -1.0;
-  if (d == inf) return inf;
-  double s = d * d;  // within an ulp or two of the answer
-  while (s > 0.0 && std::sqrt(s) > d) s = std::nextafter(s, 0.0);
-  for (;;) {
-    const double next = next_up(s);  // after DBL_MAX comes inf, whose root exceeds any finite d
-    if (!(std::sqrt(next) <= d)) return s;
-    s = next;
-  }
+  // sqrt(s) <= d implies s <= (d + ulp(d) / 2)^2 <= d^2 (1 + 2^-51) for normal d; the relative
+  // term covers that and the rounding of d * d, the absolute one the subnormal range.
+  const double s = d * d;
+  return s + s * 0x1p-50 + 2 * std::numeric_limits<double>::denorm_min();
 }
 
 }  // namespace detail
@@ -231,7 +220,7 @@ class KdTree {
   void within(const Point& q, double radius, std::vector<Neighbor>& out) const {
     out.clear();
     if (live_ == 0) return;
-    RadiusCollector c{removed_.data(), &out, detail::squared_limit(radius)};
+    RadiusCollector c{removed_.data(), &out, radius, detail::squared_bound(radius)};
     run(q, c);
   }
 
@@ -273,7 +262,8 @@ class KdTree {
   };
   static constexpr Before before{};
 
-  // Collectors own `limit`, the squared distance a candidate or a subtree bound must not exceed.
+  // Collectors own `limit`, the squared distance a candidate or a subtree bound must not exceed:
+  // squared_bound of the distance a result must not exceed, so it never excludes a tie.
   struct NearestCollector {
     const std::uint8_t* removed;
     double limit = std::numeric_limits<double>::infinity();
@@ -285,7 +275,7 @@ class KdTree {
       if (d < best_distance || (d == best_distance && id < best_id)) {
         best_distance = d;
         best_id = id;
-        limit = detail::squared_limit(d);
+        limit = detail::squared_bound(d);
       }
     }
   };
@@ -301,7 +291,7 @@ class KdTree {
       if (heap.size() < k) {
         heap.push_back(n);
         std::push_heap(heap.begin(), heap.end(), before);
-        if (heap.size() == k) limit = detail::squared_limit(heap.front().distance);
+        if (heap.size() == k) limit = detail::squared_bound(heap.front().distance);
         return;
       }
       if (!before(n, heap.front())) return;
@@ -317,15 +307,17 @@ class KdTree {
         i = child;
       }
       heap[i] = n;
-      limit = detail::squared_limit(heap.front().distance);
+      limit = detail::squared_bound(heap.front().distance);
     }
   };
   struct RadiusCollector {
     const std::uint8_t* removed;
     std::vector<Neighbor>* out;
+    double radius;
     double limit;
     void offer(double sq, std::uint32_t id) {
-      if (removed[id] == 0) out->push_back(Neighbor{id, std::sqrt(sq)});
+      const double d = std::sqrt(sq);
+      if (d <= radius && removed[id] == 0) out->push_back(Neighbor{id, d});
     }
   };
 
