@@ -58,12 +58,7 @@ void controller_candidate(const P& problem, const typename P::State& x,
                            ": the controller returned a control outside the bounds");
   const auto r = propagator.apply_until(x, u, period_steps,
                                         [&](const auto& y) { return problem.in_goal(y); });
-  auto& c = out.emplace_back();
-  c.end = r.end;
-  c.segments.push_back({u, r.steps});
-  c.steps = r.steps;
-  c.duration = r.duration;
-  c.valid = r.valid && r.steps > 0;
+  append_candidate(out, u, r);
 }
 
 inline int period_steps(double control_period, double dt) {

@@ -32,6 +32,18 @@ struct Candidate {
   double sort_key = 0.0;  ///< filled in by the planner
 };
 
+/// Appends the candidate "hold u from the request's state" that propagation `r` produced.
+template <class State, class Control>
+void append_candidate(std::vector<Candidate<State, Control>>& out, const Control& u,
+                      const PropagationResult<State>& r) {
+  auto& c = out.emplace_back();
+  c.end = r.end;
+  c.segments.push_back({u, r.steps});
+  c.steps = r.steps;
+  c.duration = r.duration;
+  c.valid = r.valid && r.steps > 0;
+}
+
 template <class State>
 struct ExpansionRequest {
   const State& state;

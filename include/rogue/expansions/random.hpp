@@ -41,12 +41,7 @@ class RandomExpansion {
       const int steps = static_cast<int>(rng.uniform_int(lo, hi));
       const auto r = propagator.apply_until(req.state, u, steps,
                                             [&](const auto& x) { return problem.in_goal(x); });
-      auto& c = out.emplace_back();
-      c.end = r.end;
-      c.segments.push_back({u, r.steps});
-      c.steps = r.steps;
-      c.duration = r.duration;
-      c.valid = r.valid && r.steps > 0;
+      append_candidate(out, u, r);
     }
   }
 

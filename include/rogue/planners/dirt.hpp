@@ -52,13 +52,7 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
 
   /// Grows the tree until the budget is spent; returns the best plan so far, re-propagated.
   SolutionType solve(const Budget& budget) {
-    const detail::Stopwatch clock;
-    const auto it0 = this->stats_.iterations;
-    const auto steps0 = this->propagator_.dynamics_steps();
-    while (!this->budget_exhausted(budget, clock, it0, steps0)) iterate(clock);
-    this->sync_stats(clock.seconds());
-    this->elapsed_ = this->stats_.seconds;
-    return this->make_solution();
+    return this->run(budget, [this](const detail::Stopwatch& clock) { iterate(clock); });
   }
 
  private:

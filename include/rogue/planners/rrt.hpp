@@ -40,13 +40,7 @@ class Rrt : public detail::TreePlannerBase<ProblemT, Options...> {
   }
 
   SolutionType solve(const Budget& budget) {
-    const detail::Stopwatch clock;
-    const auto it0 = this->stats_.iterations;
-    const auto steps0 = this->propagator_.dynamics_steps();
-    while (!this->budget_exhausted(budget, clock, it0, steps0)) iterate(clock);
-    this->sync_stats(clock.seconds());
-    this->elapsed_ = this->stats_.seconds;
-    return this->make_solution();
+    return this->run(budget, [this](const detail::Stopwatch& clock) { iterate(clock); });
   }
 
  private:

@@ -158,6 +158,19 @@ class TreePlannerBase {
     stats_.seconds = elapsed_ + seconds;
   }
 
+  /// Runs `iterate(clock)` until the budget is spent; returns the best plan so far,
+  /// re-propagated. Shared by every tree planner's solve().
+  template <class Iterate>
+  SolutionType run(const Budget& budget, Iterate&& iterate) {
+    const Stopwatch clock;
+    const auto it0 = stats_.iterations;
+    const auto steps0 = propagator_.dynamics_steps();
+    while (!budget_exhausted(budget, clock, it0, steps0)) iterate(clock);
+    sync_stats(clock.seconds());
+    elapsed_ = stats_.seconds;
+    return make_solution();
+  }
+
   /// The best plan (or the approximate one), re-propagated and checked.
   SolutionType make_solution() const {
     SolutionType s;
