@@ -96,11 +96,15 @@ class StepPropagator {
     const double dt = system_.time_step();
     const int period = std::max(1, static_cast<int>(std::lround(p.control_period / dt)));
     const int max_steps = static_cast<int>(std::lround(p.max_duration / dt));
-    if (metric.distance(system_.to_config(x), q) < p.goal_radius) {
+    auto in_ball = [&](const State& y) {
+      return metric.distance(system_.to_config(y), q) < p.goal_radius;
+    };
+    if (in_ball(x)) {
       r.reached = true;
       return r;
     }
     bool stopped = false;
+    auto stop_here = [&](const State& y) { return in_ball(y) || (stopped = stop(y)); };
     while (r.steps < max_steps && r.valid && !r.reached && !stopped) {
       const Control u = controller.control(r.end, q);
       ++r.controller_calls;
@@ -108,24 +112,13 @@ class StepPropagator {
         throw std::logic_error(std::string(system_.name()) +
                                ": the controller returned a control outside the bounds");
       const int hold = std::min(period, max_steps - r.steps);
-      int taken = 0;  // valid steps under u
-      while (taken < hold) {
-        State next = system_.step(r.end, u, dt);
-        ++dynamics_steps_;
-        if (!validity_.is_valid(next)) {
-          r.valid = false;
-          break;
-        }
-        r.end = next;
-        ++r.steps;
-        ++taken;
-        if (trajectory) trajectory->push_back(r.end);
-        r.reached = metric.distance(system_.to_config(r.end), q) < p.goal_radius;
-        stopped = stop(r.end);
-        if (r.reached || stopped) break;
-      }
+      const auto seg = apply_until(r.end, u, hold, stop_here, trajectory);
       // Segments always reproduce r.end, also for an invalid rollout's valid prefix.
-      if (taken > 0) r.segments.emplace_back(u, taken);
+      if (seg.steps > 0) r.segments.emplace_back(u, seg.steps);
+      r.end = seg.end;
+      r.steps += seg.steps;
+      r.valid = seg.valid;
+      r.reached = seg.steps > 0 && in_ball(r.end);
     }
     r.duration = r.steps * dt;
     return r;
