@@ -20,6 +20,9 @@ roadmap=out/${scenario}_${system}.roadmap; mkdir -p out
 nq=0
 while $bin plan --scenario "$scenario" --system "$system" --query $nq --iterations 1 --json \
       >/dev/null 2>&1; do nq=$((nq + 1)); done
+# One short run through the same command line, so a broken binary stops here, not 480 times.
+$bin plan --scenario "$scenario" --system "$system" --roadmap "$roadmap" --iterations 1 --json \
+  >/dev/null || { echo "compare: '$bin plan ... --roadmap $roadmap' fails; nothing run" >&2; exit 1; }
 jobs=()
 for pair in "${pairs[@]}"; do
   for ((q = 0; q < nq; q++)); do

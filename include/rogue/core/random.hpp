@@ -10,6 +10,9 @@
 #include <cstdint>
 #include <numbers>
 #include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace rogue {
 
@@ -41,6 +44,21 @@ class Rng {
   double angle() { return uniform(-std::numbers::pi, std::numbers::pi); }
   /// A new generator whose stream is independent of this one (for a worker or a sub-task).
   Rng split() { return Rng(engine_() ^ 0x9E3779B97F4A7C15ull); }
+
+  /// The generator's full state as text (the standard's textual form), for checkpoints.
+  std::string save_state() const {
+    std::ostringstream out;
+    out << engine_;
+    return out.str();
+  }
+  /// Restores a state from save_state(); throws std::invalid_argument when it does not parse.
+  void restore_state(const std::string& state) {
+    std::istringstream in(state);
+    std::mt19937_64 e;
+    in >> e;
+    if (!in) throw std::invalid_argument("Rng: not a saved generator state");
+    engine_ = e;
+  }
 
  private:
   std::mt19937_64 engine_;

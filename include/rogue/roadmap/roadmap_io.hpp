@@ -55,6 +55,7 @@
 
 #include <boost/graph/adjacency_list.hpp>
 
+#include "rogue/io/binary_file.hpp"
 #include "rogue/roadmap/roadmap.hpp"
 
 namespace rogue {
@@ -84,80 +85,6 @@ struct RoadmapFormat {
 };
 
 namespace detail {
-
-class ByteWriter {
- public:
-  void bytes(std::string_view s) { out_.append(s); }
-  void u32(std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) out_.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
-  }
-  void u64(std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) out_.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
-  }
-  void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
-  void text(std::string_view s) {
-    u64(s.size());
-    bytes(s);
-  }
-  std::string& buffer() { return out_; }
-
- private:
-  std::string out_;
-};
-
-/// Reads little-endian values; a read past the end throws a "corrupt" message (the size and
-/// checksum were right, so the content contradicts itself).
-class ByteReader {
- public:
-  ByteReader(std::string_view data, std::size_t pos) : data_(data), pos_(pos) {}
-  std::uint32_t u32() { return static_cast<std::uint32_t>(le(4)); }
-  std::uint64_t u64() { return le(8); }
-  double f64() { return std::bit_cast<double>(le(8)); }
-  std::string text(const char* what) {
-    const std::uint64_t n = u64();
-    need(n, what);
-    std::string s(data_.substr(pos_, static_cast<std::size_t>(n)));
-    pos_ += static_cast<std::size_t>(n);
-    return s;
-  }
-  /// Throws unless `count` items of `item_size` bytes fit before the end.
-  void need_items(std::uint64_t count, std::size_t item_size, const char* what) const {
-    if (count > (data_.size() - pos_) / item_size)
-      throw std::runtime_error(std::string("corrupt: ") + what + " count " + std::to_string(count) +
-                               " does not fit in the file");
-  }
-  std::size_t position() const { return pos_; }
-
- private:
-  void need(std::uint64_t n, const char* what) const {
-    if (n > data_.size() - pos_)
-      throw std::runtime_error(std::string("corrupt: ") + what + " runs past the end of the data");
-  }
-  std::uint64_t le(int n) {
-    need(static_cast<std::uint64_t>(n), "a field");
-    std::uint64_t v = 0;
-    for (int i = 0; i < n; ++i)
-      v |= std::uint64_t{static_cast<unsigned char>(data_[pos_ + static_cast<std::size_t>(i)])}
-           << (8 * i);
-    pos_ += static_cast<std::size_t>(n);
-    return v;
-  }
-  std::string_view data_;
-  std::size_t pos_;
-};
-
-inline std::uint64_t read_le64(std::string_view data, std::size_t pos) {
-  std::uint64_t v = 0;
-  for (std::size_t i = 0; i < 8; ++i)
-    v |= std::uint64_t{static_cast<unsigned char>(data[pos + i])} << (8 * i);
-  return v;
-}
-
-inline std::uint64_t checksum_of(std::string_view data) {
-  Fnv1a h;
-  h.add_bytes(reinterpret_cast<const unsigned char*>(data.data()), data.size());
-  return h.value();
-}
 
 /// The file image of a roadmap, checksum included (no validation: save_roadmap validates).
 template <class Config, class Metric>
@@ -198,19 +125,6 @@ std::string encode_roadmap(const Roadmap<Config, Metric>& roadmap) {
   return std::move(out);
 }
 
-/// A name beside `path` that no other writer (thread or process) picks at the same time.
-inline std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
-  static std::atomic<std::uint64_t> counter{0};
-  Fnv1a h;
-  h.add_u64(std::hash<std::thread::id>{}(std::this_thread::get_id()));
-  h.add_u64(
-      static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()));
-  h.add_u64(counter++);
-  std::filesystem::path tmp = path;
-  tmp += ".tmp-" + h.hex().substr(2);
-  return tmp;
-}
-
 }  // namespace detail
 
 /// Writes `roadmap` to `path` atomically (a temporary file beside it, then a rename over it).
@@ -222,24 +136,10 @@ void save_roadmap(const std::filesystem::path& path, const Roadmap<Config, Metri
     throw std::invalid_argument("save_roadmap: refusing to save an empty roadmap to " +
                                 path.string());
   const std::string image = detail::encode_roadmap(roadmap);
-  const std::filesystem::path tmp = detail::temporary_path_for(path);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw RoadmapFileError(path, "cannot create the temporary file " + tmp.string());
-    out.write(image.data(), static_cast<std::streamsize>(image.size()));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw RoadmapFileError(path, "writing the temporary file " + tmp.string() + " failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw RoadmapFileError(path, "cannot rename " + tmp.string() + " over it: " + ec.message());
+  try {
+    detail::write_file_atomically(path, image);
+  } catch (const std::runtime_error& e) {
+    throw RoadmapFileError(path, e.what());
   }
 }
 
@@ -361,14 +261,12 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
 template <class Config, class Metric = WeightedMetric<Config::RowsAtCompileTime>>
 Roadmap<Config, Metric> load_roadmap(const std::filesystem::path& path, const Fingerprint& expected,
                                      Metric metric = Metric()) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw RoadmapFileError(path, "no such file");
-  if (std::filesystem::is_directory(path, ec))
-    throw RoadmapFileError(path, "is a directory, not a roadmap file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RoadmapFileError(path, "cannot be opened for reading");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw RoadmapFileError(path, "read error");
+  std::string data;
+  try {
+    data = detail::read_whole_file(path, "roadmap");
+  } catch (const std::runtime_error& e) {
+    throw RoadmapFileError(path, e.what());
+  }
   return decode_roadmap<Config, Metric>(data, path, expected, std::move(metric));
 }
 

@@ -18,6 +18,7 @@
 #include "rogue/concepts/system.hpp"
 #include "rogue/core/propagator.hpp"
 #include "rogue/core/random.hpp"
+#include "rogue/environment/empty_world.hpp"
 
 namespace rogue {
 
@@ -107,16 +108,6 @@ struct ControllerConformanceParams {
   double max_remaining_fraction = 0.5;
 };
 
-namespace detail {
-/// Validity for an empty world.
-struct AlwaysValid {
-  template <class State>
-  bool is_valid(const State&) const {
-    return true;
-  }
-};
-}  // namespace detail
-
 /// Checks a Controller on a System in an empty world: controls are finite and within bounds from
 /// random states (with random velocities) toward random goals; control(x, q) is deterministic and
 /// a copy answers as the original (copies are what threads use); rollouts from rest toward nearby
@@ -149,7 +140,7 @@ ConformanceReport check_controller(const S& s, const C& controller,
     const typename S::Control from_copy = copy.control(x, q);
     if (!(from_copy == u)) fail(t, "a copy of the controller answers differently");
   }
-  StepPropagator<S, detail::AlwaysValid> prop(s, detail::AlwaysValid{});
+  StepPropagator<S, EmptyWorld> prop(s, EmptyWorld{});
   const auto metric = s.config_metric();
   double before = 0.0, after = 0.0;
   for (int t = 0; t < p.rollouts; ++t) {

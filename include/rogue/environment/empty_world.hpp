@@ -1,0 +1,15 @@
+#pragma once
+/// \file
+/// The validity check of an empty, unbounded world: every state is valid. Where controllers are
+/// trained and evaluated.
+
+namespace rogue {
+
+struct EmptyWorld {
+  template <class State>
+  bool is_valid(const State&) const {
+    return true;
+  }
+};
+
+}  // namespace rogue

@@ -1,0 +1,153 @@
+#pragma once
+/// \file
+/// The pieces every rogue binary file format shares (roadmaps, policy weights): little-endian
+/// byte writing and bounds-checked reading, the FNV-1a checksum, and the atomic write (a temporary
+/// file beside the target, then a rename over it, so a reader never sees half a file).
+
+#include <atomic>
+#include <bit>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <thread>
+
+#include "rogue/core/fingerprint.hpp"
+
+namespace rogue::detail {
+
+class ByteWriter {
+ public:
+  void bytes(std::string_view s) { out_.append(s); }
+  void u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) out_.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+  }
+  void u64(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) out_.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+  }
+  void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
+  void text(std::string_view s) {
+    u64(s.size());
+    bytes(s);
+  }
+  std::string& buffer() { return out_; }
+
+ private:
+  std::string out_;
+};
+
+/// Reads little-endian values; a read past the end throws a "corrupt" message (the size and
+/// checksum were right, so the content contradicts itself).
+class ByteReader {
+ public:
+  ByteReader(std::string_view data, std::size_t pos) : data_(data), pos_(pos) {}
+  std::uint32_t u32() { return static_cast<std::uint32_t>(le(4)); }
+  std::uint64_t u64() { return le(8); }
+  double f64() { return std::bit_cast<double>(le(8)); }
+  std::string text(const char* what) {
+    const std::uint64_t n = u64();
+    need(n, what);
+    std::string s(data_.substr(pos_, static_cast<std::size_t>(n)));
+    pos_ += static_cast<std::size_t>(n);
+    return s;
+  }
+  /// Throws unless `count` items of `item_size` bytes fit before the end.
+  void need_items(std::uint64_t count, std::size_t item_size, const char* what) const {
+    if (count > (data_.size() - pos_) / item_size)
+      throw std::runtime_error(std::string("corrupt: ") + what + " count " + std::to_string(count) +
+                               " does not fit in the file");
+  }
+  std::size_t position() const { return pos_; }
+
+ private:
+  void need(std::uint64_t n, const char* what) const {
+    if (n > data_.size() - pos_)
+      throw std::runtime_error(std::string("corrupt: ") + what + " runs past the end of the data");
+  }
+  std::uint64_t le(int n) {
+    need(static_cast<std::uint64_t>(n), "a field");
+    std::uint64_t v = 0;
+    for (int i = 0; i < n; ++i)
+      v |= std::uint64_t{static_cast<unsigned char>(data_[pos_ + static_cast<std::size_t>(i)])}
+           << (8 * i);
+    pos_ += static_cast<std::size_t>(n);
+    return v;
+  }
+  std::string_view data_;
+  std::size_t pos_;
+};
+
+inline std::uint64_t read_le64(std::string_view data, std::size_t pos) {
+  std::uint64_t v = 0;
+  for (std::size_t i = 0; i < 8; ++i)
+    v |= std::uint64_t{static_cast<unsigned char>(data[pos + i])} << (8 * i);
+  return v;
+}
+
+inline std::uint64_t checksum_of(std::string_view data) {
+  Fnv1a h;
+  h.add_bytes(reinterpret_cast<const unsigned char*>(data.data()), data.size());
+  return h.value();
+}
+
+/// A name beside `path` that no other writer (thread or process) picks at the same time.
+inline std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
+  static std::atomic<std::uint64_t> counter{0};
+  Fnv1a h;
+  h.add_u64(std::hash<std::thread::id>{}(std::this_thread::get_id()));
+  h.add_u64(
+      static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()));
+  h.add_u64(counter++);
+  std::filesystem::path tmp = path;
+  tmp += ".tmp-" + h.hex().substr(2);
+  return tmp;
+}
+
+
+/// Writes `image` to `path` through a temporary file beside it and a rename over it. Throws
+/// std::runtime_error saying what failed; the target is then left as it was. (rename is atomic on
+/// POSIX within a file system; the data is not fsync'ed, so a power cut may still lose it.)
+inline void write_file_atomically(const std::filesystem::path& path, std::string_view image) {
+  const std::filesystem::path tmp = temporary_path_for(path);
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot create the temporary file " + tmp.string());
+    out.write(image.data(), static_cast<std::streamsize>(image.size()));
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw std::runtime_error("writing the temporary file " + tmp.string() + " failed");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw std::runtime_error("cannot rename " + tmp.string() + " over it: " + ec.message());
+  }
+}
+
+/// The bytes of the file at `path`; throws std::runtime_error ("no such file", "is a directory,
+/// not a <kind> file", ...) when it cannot be read.
+inline std::string read_whole_file(const std::filesystem::path& path, std::string_view kind) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw std::runtime_error("no such file");
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error("is a directory, not a " + std::string(kind) + " file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot be opened for reading");
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw std::runtime_error("read error");
+  return data;
+}
+
+}  // namespace rogue::detail

@@ -1,0 +1,534 @@
+#pragma once
+/// \file
+/// Training a goal-reaching policy with SAC and Hindsight Experience Replay, for any System.
+///
+/// The task (learning/goal_task.hpp): start at rest, a sampled goal, an empty world. Each
+/// decision holds one control for `control_period`; the transition ends early when the robot
+/// enters B(goal, eps), which ends the episode (a true terminal: the reward is 0 there and -1 for
+/// every other decision); otherwise the episode is cut after T_max (not terminal). This is
+/// exactly how StepPropagator's rollout runs a controller, so what is trained is what the roadmap
+/// builder and the RoGuE expansion use.
+///
+/// HER, "future" strategy (Andrychowicz et al. 2017): a sampled transition keeps its goal with
+/// probability 1 / (k + 1); otherwise its goal becomes the configuration reached at the end of a
+/// uniformly chosen transition at or after it in the same episode, and reward and terminal flag
+/// are recomputed for that goal from the transition's end state. The replay buffer keeps every
+/// transition of the run (runs are at most a few hundred thousand decisions).
+///
+/// Reproducible: one seed drives the goals, the exploration and the batches, evaluation draws
+/// its goals from a separate fixed stream, and a run resumed from a checkpoint continues exactly
+/// as the uninterrupted run would (checkpoints are taken between episodes and hold every network,
+/// optimiser, the replay buffer and the generator state). Checkpoints are written atomically.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rogue/concepts/distance.hpp"
+#include "rogue/concepts/system.hpp"
+#include "rogue/controllers/policy.hpp"
+#include "rogue/core/fingerprint.hpp"
+#include "rogue/core/random.hpp"
+#include "rogue/io/binary_file.hpp"
+#include "rogue/learning/goal_task.hpp"
+#include "rogue/learning/sac.hpp"
+
+namespace rogue {
+
+struct HerTrainParams {
+  std::uint64_t decisions = 200'000;       ///< environment decisions (transitions) in all
+  std::uint64_t random_decisions = 2'000;  ///< uniform random actions before the policy acts
+  int updates_per_decision = 1;            ///< gradient updates per decision after warm-up
+  int batch_size = 256;
+  int relabel_k = 4;                       ///< HER future: relabelled with probability k/(k+1)
+  std::uint64_t seed = 1;
+  std::uint64_t eval_every = 10'000;       ///< decisions between evaluations (0: never)
+  int eval_episodes = 200;
+  std::uint64_t eval_seed = 0x5EED;        ///< goals of every evaluation (the same each time)
+  std::filesystem::path checkpoint{};      ///< resume from / save to here; empty: none
+  std::uint64_t checkpoint_every = 25'000; ///< decisions between checkpoints
+  bool progress = false;                   ///< a line on stderr every few seconds
+  const std::atomic<bool>* cancel = nullptr;  ///< stops between episodes, after a checkpoint
+};
+
+/// One row of the learning curve: figures since the previous row.
+struct LearningCurvePoint {
+  std::uint64_t decisions = 0, episodes = 0, updates = 0;
+  double train_success = 0.0;  ///< of the last 100 training episodes
+  double eval_success = std::numeric_limits<double>::quiet_NaN();  ///< deterministic policy
+  double eval_median_time = std::numeric_limits<double>::quiet_NaN();
+  double critic_loss = 0.0, actor_loss = 0.0, alpha = 0.0, entropy = 0.0;
+  double seconds = 0.0;  ///< wall-clock since the start of training (this process and before)
+  double decisions_per_second = 0.0;
+};
+
+/// Writes the curve as CSV (atomic).
+inline void write_learning_curve_csv(const std::filesystem::path& path,
+                                     const std::vector<LearningCurvePoint>& curve) {
+  std::string s =
+      "decisions,episodes,updates,train_success,eval_success,eval_median_time,critic_loss,"
+      "actor_loss,alpha,entropy,seconds,decisions_per_second\n";
+  char buf[512];
+  for (const auto& c : curve) {
+    std::snprintf(buf, sizeof buf, "%llu,%llu,%llu,%.4f,%.4f,%.3f,%.6g,%.6g,%.6g,%.6g,%.2f,%.1f\n",
+                  static_cast<unsigned long long>(c.decisions),
+                  static_cast<unsigned long long>(c.episodes),
+                  static_cast<unsigned long long>(c.updates), c.train_success, c.eval_success,
+                  c.eval_median_time, c.critic_loss, c.actor_loss, c.alpha, c.entropy, c.seconds,
+                  c.decisions_per_second);
+    s += buf;
+  }
+  detail::write_file_atomically(path, s);
+}
+
+/// A checkpoint that cannot be used. what() reads "<path>: <problem>".
+class CheckpointError : public std::runtime_error {
+ public:
+  CheckpointError(const std::filesystem::path& path, const std::string& problem)
+      : std::runtime_error(path.string() + ": " + problem) {}
+};
+
+template <System S, GoalObservation<S> O, class Metric, class Sampler = PlanarGoalSampler>
+requires Distance<Metric, typename S::Config>
+class HerTrainer {
+ public:
+  using State = typename S::State;
+  using Config = typename S::Config;
+
+  /// `policy` supplies the observation normalisation, the action box and the fingerprint; its
+  /// network is replaced by the trained actor.
+  HerTrainer(S system, O observation, Metric metric, Policy policy, SacParams sac, GoalTaskParams task,
+             HerTrainParams train, Sampler sampler = {})
+      : system_(std::move(system)), observation_(std::move(observation)), metric_(std::move(metric)),
+        template_(std::move(policy)), task_(task), p_(std::move(train)), sampler_(sampler),
+        rng_(p_.seed) {
+    task_.validate();
+    if (p_.batch_size < 1 || p_.relabel_k < 0 || p_.updates_per_decision < 0)
+      throw std::invalid_argument("HerTrainer: batch_size >= 1, relabel_k >= 0, updates >= 0");
+    const int m = static_cast<int>(template_.action_low.size());
+    if (template_.obs_offset.size() != O::size || template_.obs_scale.size() != O::size ||
+        template_.action_high.size() != m || m < 1)
+      throw std::invalid_argument("HerTrainer: the policy's scaling does not match " +
+                                  std::to_string(O::size) + " observations and its action box");
+    template_.fingerprint.set("observation", std::string(observation_.name()));
+    task_.describe(template_.fingerprint);
+    if (std::isinf(sac.target_min) && std::isinf(sac.target_max)) {
+      // Returns of -1 per step until a terminal 0 lie in [-1 / (1 - gamma), 0].
+      sac.target_min = -1.0 / (1.0 - sac.gamma);
+      sac.target_max = 0.0;
+    }
+    agent_ = SacAgent(O::size, m, std::move(sac), rng_);
+    if (!p_.checkpoint.empty() && std::filesystem::exists(p_.checkpoint)) load_checkpoint();
+  }
+
+  /// Trains until `decisions` in all (counting any resumed run) or until cancelled; returns true
+  /// when the budget was reached.
+  bool train() {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double seconds_before = curve_.empty() ? 0.0 : curve_.back().seconds;
+    auto elapsed = [&] {
+      return seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    double last_print = -1e9;
+    std::uint64_t next_eval = next_multiple(decisions_, p_.eval_every);
+    std::uint64_t next_ckpt = next_multiple(decisions_, p_.checkpoint_every);
+    std::uint64_t window_decisions = decisions_;
+    double window_start = elapsed();
+    while (decisions_ < p_.decisions) {
+      if (p_.cancel && p_.cancel->load()) {
+        save_checkpoint_if_asked();
+        return false;
+      }
+      run_episode();
+      if (p_.eval_every && decisions_ >= next_eval) {
+        LearningCurvePoint c = point(elapsed(), window_decisions, window_start);
+        const ControllerEvaluation e = evaluate(p_.eval_episodes, p_.eval_seed);
+        c.eval_success = e.success_rate();
+        c.eval_median_time = e.median_time_to_reach;
+        curve_.push_back(c);
+        window_decisions = decisions_;
+        window_start = c.seconds;
+        next_eval = next_multiple(decisions_, p_.eval_every);
+        if (p_.progress) print(c, true);
+      }
+      if (p_.checkpoint_every && decisions_ >= next_ckpt) {
+        save_checkpoint_if_asked();
+        next_ckpt = next_multiple(decisions_, p_.checkpoint_every);
+      }
+      if (p_.progress && elapsed() - last_print > 5.0) {
+        last_print = elapsed();
+        print(point(elapsed(), window_decisions, window_start), false);
+      }
+    }
+    save_checkpoint_if_asked();
+    return true;
+  }
+
+  /// The trained policy: the actor with the template's scaling and fingerprint.
+  Policy policy() const {
+    Policy p = template_;
+    p.net = agent_.actor();
+    p.fingerprint.set("trained_decisions", decisions_);
+    return p;
+  }
+  PolicyController<S, O> controller() const { return PolicyController<S, O>(system_, observation_, policy()); }
+
+  /// The deterministic policy on `episodes` goals drawn from `seed`.
+  ControllerEvaluation evaluate(int episodes, std::uint64_t seed) const {
+    return evaluate_controller(system_, controller(), metric_, task_, episodes, seed, sampler_);
+  }
+
+  const std::vector<LearningCurvePoint>& curve() const { return curve_; }
+  std::uint64_t decisions() const { return decisions_; }
+  std::uint64_t episodes() const { return episodes_; }
+  const SacAgent& agent() const { return agent_; }
+
+ private:
+  struct Transition {
+    State from, to;
+    Config goal;
+    Eigen::VectorXf action;  ///< in [-1, 1]
+    std::uint64_t episode_end = 0;  ///< one past the episode's last transition
+  };
+
+  static std::uint64_t next_multiple(std::uint64_t v, std::uint64_t every) {
+    return every ? (v / every + 1) * every : std::numeric_limits<std::uint64_t>::max();
+  }
+
+  bool in_goal(const State& x, const Config& g) const {
+    return metric_.distance(system_.to_config(x), g) < task_.goal_radius;
+  }
+  Eigen::VectorXf normalised_observation(const State& x, const Config& g) const {
+    return Eigen::VectorXf(template_.normalise(observation_.observe(x, g)));
+  }
+
+  void run_episode() {
+    auto [x, goal] = sampler_.sample(system_, task_, rng_);
+    const double dt = system_.time_step();
+    const int period = std::max(1, static_cast<int>(std::lround(task_.control_period / dt)));
+    const int m = agent_.action_size();
+    std::vector<Transition> episode;
+    bool reached = in_goal(x, goal);
+    for (int t = 0; t < task_.horizon() && !reached; ++t) {
+      Eigen::VectorXf a(m);
+      if (decisions_ < p_.random_decisions) {
+        for (int i = 0; i < m; ++i) a[i] = static_cast<float>(rng_.uniform(-1.0, 1.0));
+      } else {
+        a = agent_.sample_action(normalised_observation(x, goal), rng_);
+      }
+      const auto u = policy_control(system_, template_.scale_action(a));
+      State y = x;
+      for (int k = 0; k < period && !reached; ++k) {
+        y = system_.step(y, u, dt);
+        reached = in_goal(y, goal);
+      }
+      episode.push_back({x, y, goal, a, 0});
+      x = y;
+      ++decisions_;
+      if (decisions_ > p_.random_decisions && buffer_.size() + episode.size() >= static_cast<std::size_t>(p_.batch_size))
+        for (int k = 0; k < p_.updates_per_decision; ++k) update();
+    }
+    const std::uint64_t end = buffer_.size() + episode.size();
+    for (Transition& tr : episode) {
+      tr.episode_end = end;
+      buffer_.push_back(std::move(tr));
+    }
+    ++episodes_;
+    recent_.push_back(reached ? 1 : 0);
+    if (recent_.size() > 100) recent_.pop_front();
+  }
+
+  /// One SAC update on a batch from the buffer (transitions enter it when their episode ends:
+  /// HER needs the episode's end).
+  void update() {
+    if (buffer_.empty()) return;
+    const int n = p_.batch_size, m = agent_.action_size();
+    SacBatch b;
+    b.obs.resize(O::size, n);
+    b.next_obs.resize(O::size, n);
+    b.action.resize(m, n);
+    b.reward.resize(n);
+    b.done.resize(n);
+    const double keep = 1.0 / (p_.relabel_k + 1.0);
+    for (int j = 0; j < n; ++j) {
+      const auto i = static_cast<std::size_t>(rng_.uniform_int(0, static_cast<std::int64_t>(buffer_.size()) - 1));
+      const Transition& tr = buffer_[i];
+      Config g = tr.goal;
+      if (rng_.uniform01() >= keep) {
+        const auto f = static_cast<std::size_t>(
+            rng_.uniform_int(static_cast<std::int64_t>(i), static_cast<std::int64_t>(tr.episode_end) - 1));
+        g = system_.to_config(buffer_[f].to);
+      }
+      const bool done = in_goal(tr.to, g);
+      b.obs.col(j) = normalised_observation(tr.from, g);
+      b.next_obs.col(j) = normalised_observation(tr.to, g);
+      b.action.col(j) = tr.action;
+      b.reward[j] = done ? 0.0f : -1.0f;
+      b.done[j] = done ? 1.0f : 0.0f;
+    }
+    const SacLosses l = agent_.update(b, rng_);
+    loss_sum_.critic += l.critic;
+    loss_sum_.actor += l.actor;
+    loss_sum_.alpha += l.alpha;
+    loss_sum_.entropy += l.entropy;
+    ++loss_count_;
+  }
+
+  LearningCurvePoint point(double seconds, std::uint64_t window_decisions, double window_start) {
+    LearningCurvePoint c;
+    c.decisions = decisions_;
+    c.episodes = episodes_;
+    c.updates = agent_.updates();
+    double s = 0;
+    for (int r : recent_) s += r;
+    c.train_success = recent_.empty() ? 0.0 : s / static_cast<double>(recent_.size());
+    if (loss_count_) {
+      c.critic_loss = loss_sum_.critic / loss_count_;
+      c.actor_loss = loss_sum_.actor / loss_count_;
+      c.alpha = loss_sum_.alpha / loss_count_;
+      c.entropy = loss_sum_.entropy / loss_count_;
+    } else {
+      c.alpha = agent_.alpha();
+    }
+    loss_sum_ = {};
+    loss_count_ = 0;
+    c.seconds = seconds;
+    const double dt = seconds - window_start;
+    c.decisions_per_second = dt > 0 ? static_cast<double>(decisions_ - window_decisions) / dt : 0.0;
+    return c;
+  }
+
+  void print(const LearningCurvePoint& c, bool eval) const {
+    if (eval)
+      std::fprintf(stderr,
+                   "train: %llu/%llu decisions, %llu episodes, eval success %.1f%% (median %.1f s), "
+                   "train success %.1f%%, Q loss %.4f, alpha %.4f, %.0f decisions/s\n",
+                   static_cast<unsigned long long>(c.decisions),
+                   static_cast<unsigned long long>(p_.decisions),
+                   static_cast<unsigned long long>(c.episodes), 100 * c.eval_success,
+                   c.eval_median_time, 100 * c.train_success, c.critic_loss, c.alpha,
+                   c.decisions_per_second);
+    else
+      std::fprintf(stderr, "train: %llu/%llu decisions, train success %.1f%%, %.0f s\n",
+                   static_cast<unsigned long long>(c.decisions),
+                   static_cast<unsigned long long>(p_.decisions), 100 * c.train_success, c.seconds);
+  }
+
+  // ---- checkpoints ------------------------------------------------------------------------
+  static constexpr std::string_view kMagic{"ROGUESAC", 8};
+  static constexpr std::uint32_t kVersion = 1;
+
+  /// What a checkpoint must match to be resumed: the policy fingerprint plus the training setup.
+  Fingerprint checkpoint_fingerprint() const {
+    Fingerprint fp = template_.fingerprint;
+    const SacParams& s = agent_.params();
+    fp.set("sac.hidden", detail::format_values(Eigen::Map<const Eigen::VectorXi>(s.hidden.data(),
+                                                  static_cast<Eigen::Index>(s.hidden.size()))
+                                                  .cast<double>()));
+    fp.set("sac.activation", std::string(to_string(s.activation)));
+    fp.set("sac.gamma", s.gamma);
+    fp.set("sac.tau", s.tau);
+    fp.set("sac.learning_rates", detail::format_values(Eigen::Vector3d(
+                                     s.actor_learning_rate, s.critic_learning_rate, s.alpha_learning_rate)));
+    fp.set("train.seed", p_.seed);
+    fp.set("train.batch_size", p_.batch_size);
+    fp.set("train.relabel_k", p_.relabel_k);
+    fp.set("train.random_decisions", p_.random_decisions);
+    fp.set("train.updates_per_decision", p_.updates_per_decision);
+    return fp;
+  }
+
+  void save_checkpoint_if_asked() {
+    if (p_.checkpoint.empty()) return;
+    detail::ByteWriter w;
+    w.bytes(kMagic);
+    w.u32(kVersion);
+    w.u32(0);
+    w.u64(0);
+    const Fingerprint fp = checkpoint_fingerprint();
+    w.u64(fp.size());
+    for (const auto& [k, v] : fp.entries()) {
+      w.text(k);
+      w.text(v);
+    }
+    w.u64(decisions_);
+    w.u64(episodes_);
+    w.u64(agent_.updates());
+    w.text(rng_.save_state());
+    SacAgent& a = agent_;
+    auto put_vec = [&](const Eigen::VectorXf& v) {
+      w.u64(static_cast<std::uint64_t>(v.size()));
+      for (Eigen::Index i = 0; i < v.size(); ++i) w.u32(std::bit_cast<std::uint32_t>(v[i]));
+    };
+    for (Mlp<float>* net : {&a.actor_net(), &a.critic(0), &a.critic(1), &a.target_critic(0), &a.target_critic(1)})
+      put_vec(net->parameters());
+    for (int i = 0; i < 4; ++i) {
+      Adam<float>& o = a.optimiser(i);
+      w.u64(o.steps());
+      put_vec(o.first_moment());
+      put_vec(o.second_moment());
+    }
+    w.f64(a.log_alpha());
+    w.u64(recent_.size());
+    for (int r : recent_) w.u32(static_cast<std::uint32_t>(r));
+    w.u64(curve_.size());
+    for (const auto& c : curve_) {
+      w.u64(c.decisions);
+      w.u64(c.episodes);
+      w.u64(c.updates);
+      for (double v : {c.train_success, c.eval_success, c.eval_median_time, c.critic_loss, c.actor_loss,
+                       c.alpha, c.entropy, c.seconds, c.decisions_per_second})
+        w.f64(v);
+    }
+    w.u64(buffer_.size());
+    for (const Transition& t : buffer_) {
+      for (Eigen::Index i = 0; i < t.from.size(); ++i) w.f64(t.from[i]);
+      for (Eigen::Index i = 0; i < t.to.size(); ++i) w.f64(t.to[i]);
+      for (Eigen::Index i = 0; i < t.goal.size(); ++i) w.f64(t.goal[i]);
+      for (Eigen::Index i = 0; i < t.action.size(); ++i) w.u32(std::bit_cast<std::uint32_t>(t.action[i]));
+      w.u64(t.episode_end);
+    }
+    std::string& out = w.buffer();
+    const std::uint64_t size = out.size() + 8;
+    for (std::size_t i = 0; i < 8; ++i) out[16 + i] = static_cast<char>((size >> (8 * i)) & 0xFF);
+    w.u64(detail::checksum_of(out));
+    try {
+      detail::write_file_atomically(p_.checkpoint, out);
+    } catch (const std::runtime_error& e) {
+      throw CheckpointError(p_.checkpoint, e.what());
+    }
+  }
+
+  void load_checkpoint() {
+    const std::filesystem::path& path = p_.checkpoint;
+    std::string data;
+    try {
+      data = detail::read_whole_file(path, "checkpoint");
+    } catch (const std::runtime_error& e) {
+      throw CheckpointError(path, e.what());
+    }
+    auto fail = [&](const std::string& what) { return CheckpointError(path, what); };
+    if (data.size() < 32 || std::string_view(data).substr(0, 8) != kMagic)
+      throw fail("not a rogue training checkpoint (no \"ROGUESAC\" magic)");
+    const std::string_view all(data);
+    detail::ByteReader h(all, 8);
+    if (h.u32() != kVersion) throw fail("unsupported checkpoint version");
+    h.u32();
+    const std::uint64_t declared = h.u64();
+    if (declared != data.size())
+      throw fail("truncated or corrupt: " + std::to_string(data.size()) + " bytes, the header declares " +
+                 std::to_string(declared));
+    const std::string_view body = all.substr(0, data.size() - 8);
+    if (detail::read_le64(all, data.size() - 8) != detail::checksum_of(body))
+      throw fail("corrupt: checksum mismatch");
+    try {
+      detail::ByteReader r(body, 24);
+      Fingerprint fp;
+      const std::uint64_t entries = r.u64();
+      r.need_items(entries, 16, "fingerprint entry");
+      for (std::uint64_t i = 0; i < entries; ++i) {
+        std::string k = r.text("a key");
+        std::string v = r.text("a value");
+        fp.set(std::move(k), std::move(v));
+      }
+      const auto diff = fingerprint_mismatches(fp, checkpoint_fingerprint());
+      if (!diff.empty()) {
+        std::string s = "made for another training run: ";
+        for (std::size_t i = 0; i < diff.size(); ++i) s += (i ? "; " : "") + diff[i];
+        throw std::runtime_error(s);
+      }
+      decisions_ = r.u64();
+      episodes_ = r.u64();
+      const std::uint64_t updates = r.u64();
+      rng_.restore_state(r.text("the generator state"));
+      SacAgent& a = agent_;
+      auto get_vec = [&](Eigen::VectorXf& v) {
+        const std::uint64_t n = r.u64();
+        if (n != static_cast<std::uint64_t>(v.size()))
+          throw std::runtime_error("a parameter vector has " + std::to_string(n) + " entries, expected " +
+                                   std::to_string(v.size()));
+        for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = std::bit_cast<float>(r.u32());
+      };
+      for (Mlp<float>* net : {&a.actor_net(), &a.critic(0), &a.critic(1), &a.target_critic(0), &a.target_critic(1)})
+        get_vec(net->parameters());
+      for (int i = 0; i < 4; ++i) {
+        Adam<float>& o = a.optimiser(i);
+        const std::uint64_t t = r.u64();
+        Eigen::VectorXf m1 = o.first_moment(), m2 = o.second_moment();
+        get_vec(m1);
+        get_vec(m2);
+        o.restore(t, std::move(m1), std::move(m2));
+      }
+      a.log_alpha() = r.f64();
+      a.update_count() = updates;
+      recent_.clear();
+      const std::uint64_t nr = r.u64();
+      r.need_items(nr, 4, "recent episode");
+      for (std::uint64_t i = 0; i < nr; ++i) recent_.push_back(static_cast<int>(r.u32()));
+      curve_.clear();
+      const std::uint64_t nc = r.u64();
+      r.need_items(nc, 96, "curve point");
+      for (std::uint64_t i = 0; i < nc; ++i) {
+        LearningCurvePoint c;
+        c.decisions = r.u64();
+        c.episodes = r.u64();
+        c.updates = r.u64();
+        for (double* v : {&c.train_success, &c.eval_success, &c.eval_median_time, &c.critic_loss,
+                          &c.actor_loss, &c.alpha, &c.entropy, &c.seconds, &c.decisions_per_second})
+          *v = r.f64();
+        curve_.push_back(c);
+      }
+      buffer_.clear();
+      const std::uint64_t nb = r.u64();
+      const int m = a.action_size();
+      const std::size_t item = 8 * static_cast<std::size_t>(2 * State().size() + Config().size()) +
+                               4 * static_cast<std::size_t>(m) + 8;
+      r.need_items(nb, item, "transition");
+      buffer_.reserve(static_cast<std::size_t>(nb));
+      for (std::uint64_t k = 0; k < nb; ++k) {
+        Transition t;
+        for (Eigen::Index i = 0; i < t.from.size(); ++i) t.from[i] = r.f64();
+        for (Eigen::Index i = 0; i < t.to.size(); ++i) t.to[i] = r.f64();
+        for (Eigen::Index i = 0; i < t.goal.size(); ++i) t.goal[i] = r.f64();
+        t.action.resize(m);
+        for (int i = 0; i < m; ++i) t.action[i] = std::bit_cast<float>(r.u32());
+        t.episode_end = r.u64();
+        if (t.episode_end <= k || t.episode_end > nb)
+          throw std::runtime_error("corrupt: transition " + std::to_string(k) + " has a bad episode end");
+        buffer_.push_back(std::move(t));
+      }
+      if (r.position() != body.size()) throw std::runtime_error("corrupt: unread bytes");
+    } catch (const std::exception& e) {
+      throw fail(e.what());
+    }
+  }
+
+  S system_;
+  O observation_;
+  Metric metric_;
+  Policy template_;
+  GoalTaskParams task_;
+  HerTrainParams p_;
+  Sampler sampler_;
+  Rng rng_;
+  SacAgent agent_;
+  std::vector<Transition> buffer_;
+  std::deque<int> recent_;
+  std::vector<LearningCurvePoint> curve_;
+  std::uint64_t decisions_ = 0, episodes_ = 0;
+  SacLosses loss_sum_;
+  std::uint64_t loss_count_ = 0;
+};
+
+}  // namespace rogue

@@ -1,0 +1,297 @@
+// The learned controller: MLP gradients, Adam, the weights file, the SAC + HER trainer.
+//
+// Oracles: central finite differences for every gradient; a quadratic with a known minimum for
+// Adam; bit-for-bit equality for save/load and for resume-from-checkpoint against an
+// uninterrupted run; a seeded training run on a 2-D point mass that must reach 90% of random goals.
+#include <doctest/doctest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "rogue/concepts/system.hpp"
+#include "rogue/controllers/mlp.hpp"
+#include "rogue/controllers/policy.hpp"
+#include "rogue/learning/goal_task.hpp"
+#include "rogue/learning/sac.hpp"
+#include "rogue/learning/sac_her.hpp"
+#include "rogue/spaces/weighted_metric.hpp"
+
+using namespace rogue;
+
+namespace {
+
+/// Test-only 2-D point mass: state (x, y, vx, vy), control the acceleration with |a_i| <= 1,
+/// speed per axis within +-1, step 0.1 s.
+struct PointMass {
+  using State = Eigen::Vector4d;
+  using Control = Eigen::Vector2d;
+  using Config = Eigen::Vector2d;
+  State step(const State& x, const Control& u, double dt) const {
+    State n = x;
+    n[2] = std::clamp(x[2] + dt * u[0], -1.0, 1.0);
+    n[3] = std::clamp(x[3] + dt * u[1], -1.0, 1.0);
+    n[0] += dt * n[2];
+    n[1] += dt * n[3];
+    return n;
+  }
+  double time_step() const { return 0.1; }
+  Config to_config(const State& x) const { return x.head<2>(); }
+  State from_config(const Config& q) const { return State(q[0], q[1], 0, 0); }
+  Control sample_control(Rng& rng) const { return Control(rng.uniform(-1, 1), rng.uniform(-1, 1)); }
+  bool control_in_bounds(const Control& u) const { return u.cwiseAbs().maxCoeff() <= 1 + 1e-9; }
+  Control clamp_control(const Control& u) const { return u.cwiseMax(-1.0).cwiseMin(1.0); }
+  State sample_state(const Config& q, Rng& rng) const {
+    return State(q[0], q[1], rng.uniform(-1, 1), rng.uniform(-1, 1));
+  }
+  WeightedMetric<4> state_metric() const { return WeightedMetric<4>(); }
+  WeightedMetric<2> config_metric() const { return WeightedMetric<2>(); }
+  double max_speed() const { return std::sqrt(2.0); }
+  std::string_view name() const { return "point_mass"; }
+};
+static_assert(System<PointMass>);
+
+/// The goal relative to the robot and its velocity.
+struct PointObservation {
+  static constexpr int size = 4;
+  Eigen::Matrix<float, 4, 1> observe(const PointMass::State& x, const PointMass::Config& q) const {
+    return Eigen::Vector4f(static_cast<float>(q[0] - x[0]), static_cast<float>(q[1] - x[1]),
+                           static_cast<float>(x[2]), static_cast<float>(x[3]));
+  }
+  std::string_view name() const { return "point_v1"; }
+};
+static_assert(GoalObservation<PointObservation, PointMass>);
+
+/// Start at rest at the origin, goal at U(min, max) in a uniform direction.
+struct PointGoals {
+  std::pair<PointMass::State, PointMass::Config> sample(const PointMass& s, const GoalTaskParams& p,
+                                                        Rng& rng) const {
+    const double r = rng.uniform(p.min_distance, p.max_distance), b = rng.angle();
+    return {s.from_config(PointMass::Config::Zero()), PointMass::Config(r * std::cos(b), r * std::sin(b))};
+  }
+};
+
+GoalTaskParams point_task() {
+  return {.control_period = 0.5, .max_duration = 5.0, .goal_radius = 0.3, .min_distance = 0.5,
+          .max_distance = 2.0};
+}
+
+Policy point_policy_template() {
+  Policy p;
+  p.obs_offset = Eigen::VectorXd::Zero(4);
+  p.obs_scale = Eigen::Vector4d(0.5, 0.5, 1.0, 1.0);
+  p.action_low = Eigen::Vector2d(-1, -1);
+  p.action_high = Eigen::Vector2d(1, 1);
+  p.fingerprint.set("system", "point_mass");
+  return p;
+}
+
+std::filesystem::path temp_file(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("rogue_test_learning_" + name);
+}
+
+}  // namespace
+
+TEST_CASE("mlp: backward agrees with central finite differences (parameters and inputs)") {
+  for (const Activation act : {Activation::tanh, Activation::relu}) {
+    Mlp<double> net({3, 7, 5, 2}, act);
+    Rng rng(3);
+    net.initialise(rng);
+    Eigen::MatrixXd x = Eigen::MatrixXd::Random(3, 4), w = Eigen::MatrixXd::Random(2, 4);
+    // L = sum(w .* f(X)): dL/dY = w.
+    auto loss = [&](const Mlp<double>& n, const Eigen::MatrixXd& in) {
+      Mlp<double>::Cache c;
+      return (n.forward(in, c).array() * w.array()).sum();
+    };
+    Mlp<double>::Cache c;
+    net.forward(x, c);
+    Eigen::VectorXd grad = Eigen::VectorXd::Zero(net.num_parameters());
+    Eigen::MatrixXd dx;
+    net.backward(c, w, &grad, &dx);
+    const double h = 1e-6;
+    double worst = 0;
+    for (Eigen::Index i = 0; i < net.num_parameters(); ++i) {
+      Mlp<double> plus = net, minus = net;
+      plus.parameters()[i] += h;
+      minus.parameters()[i] -= h;
+      const double fd = (loss(plus, x) - loss(minus, x)) / (2 * h);
+      worst = std::max(worst, std::abs(fd - grad[i]));
+    }
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+      Eigen::MatrixXd xp = x, xm = x;
+      xp.data()[i] += h;
+      xm.data()[i] -= h;
+      const double fd = (loss(net, xp) - loss(net, xm)) / (2 * h);
+      worst = std::max(worst, std::abs(fd - dx.data()[i]));
+    }
+    CHECK(worst < 1e-6);
+  }
+}
+
+TEST_CASE("mlp: evaluate equals the batch forward, column by column") {
+  Mlp<float> net({6, 64, 64, 4}, Activation::relu);
+  Rng rng(5);
+  net.initialise(rng);
+  Eigen::MatrixXf x = Eigen::MatrixXf::Random(6, 8);
+  Mlp<float>::Cache c;
+  const Eigen::MatrixXf y = net.forward(x, c);
+  for (int j = 0; j < 8; ++j) {
+    Eigen::Vector4f out;
+    net.evaluate(x.col(j), out);
+    CHECK((out - y.col(j)).cwiseAbs().maxCoeff() < 1e-5f);
+  }
+}
+
+TEST_CASE("adam: minimises a quadratic") {
+  Eigen::VectorXf x = Eigen::VectorXf::Constant(3, 5.0f);
+  const Eigen::Vector3f target(1.0f, -2.0f, 0.5f);
+  Adam<float> opt(3, {.learning_rate = 0.05});
+  for (int i = 0; i < 2000; ++i) opt.step(x, 2.0f * (x - Eigen::VectorXf(target)));
+  CHECK((x - Eigen::VectorXf(target)).cwiseAbs().maxCoeff() < 1e-3f);
+}
+
+TEST_CASE("sac: one update lowers the critics' loss on a fixed batch") {
+  Rng rng(11);
+  SacAgent agent(4, 2, SacParams{.hidden = {32, 32}, .critic_learning_rate = 1e-3}, rng);
+  SacBatch b;
+  b.obs = Eigen::MatrixXf::Random(4, 64);
+  b.next_obs = Eigen::MatrixXf::Random(4, 64);
+  b.action = Eigen::MatrixXf::Random(2, 64);
+  b.reward = Eigen::RowVectorXf::Constant(64, -1.0f);
+  b.done = Eigen::RowVectorXf::Zero(64);
+  const double first = agent.update(b, rng).critic;
+  double last = first;
+  for (int i = 0; i < 200; ++i) last = agent.update(b, rng).critic;
+  CHECK(last < 0.5 * first);
+  CHECK(std::isfinite(agent.alpha()));
+}
+
+TEST_CASE("policy file: save then load gives the same actions bit for bit") {
+  Policy p = point_policy_template();
+  p.net = Mlp<float>({4, 16, 16, 4}, Activation::relu);
+  Rng rng(2);
+  p.net.initialise(rng);
+  const auto path = temp_file("roundtrip.weights");
+  save_policy(path, p);
+  const Policy q = load_policy(path, {.fingerprint = p.fingerprint, .observation_size = 4, .action_size = 2});
+  CHECK(q.net.sizes() == p.net.sizes());
+  CHECK(q.fingerprint == p.fingerprint);
+  for (int i = 0; i < 50; ++i) {
+    const Eigen::Vector4d obs = Eigen::Vector4d::Random() * 3;
+    const Eigen::VectorXd a = p.act(obs), b = q.act(obs);
+    for (int k = 0; k < 2; ++k) CHECK(std::bit_cast<std::uint64_t>(a[k]) == std::bit_cast<std::uint64_t>(b[k]));
+  }
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("policy file: corrupt, truncated, mismatched and missing files are refused with a reason") {
+  Policy p = point_policy_template();
+  p.net = Mlp<float>({4, 8, 4}, Activation::tanh);
+  Rng rng(2);
+  p.net.initialise(rng);
+  const auto path = temp_file("refuse.weights");
+  save_policy(path, p);
+  std::string image;
+  {
+    std::ifstream in(path, std::ios::binary);
+    image.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  auto message = [&](const std::string& data, const PolicyExpectation& e) -> std::string {
+    try {
+      decode_policy(data, path, e);
+    } catch (const PolicyFileError& err) {
+      return err.what();
+    }
+    return "";
+  };
+  std::string flipped = image;
+  flipped[image.size() / 2] ^= 0x10;
+  CHECK(message(flipped, {}).find("checksum") != std::string::npos);
+  CHECK(message(image.substr(0, image.size() - 5), {}).find("truncated") != std::string::npos);
+  CHECK(message("ROGUERMP" + image.substr(8), {}).find("not a rogue weights file") != std::string::npos);
+  Fingerprint other;
+  other.set("system", "treaded");
+  const std::string m = message(image, {.fingerprint = other});
+  CHECK(m.find("trained for system=point_mass, asked for system=treaded") != std::string::npos);
+  CHECK(message(image, {.observation_size = 6}).find("network takes 4 observations") != std::string::npos);
+  CHECK(message(image, {.action_size = 3}).find("gives 2 controls") != std::string::npos);
+  CHECK(message(image, {}).empty());
+  CHECK_THROWS_AS(load_policy(temp_file("does_not_exist.weights")), PolicyFileError);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("policy controller: controls within bounds, and a size mismatch is refused") {
+  Policy p = point_policy_template();
+  p.net = Mlp<float>({4, 8, 4}, Activation::relu);
+  Rng rng(4);
+  p.net.initialise(rng);
+  PolicyController<PointMass, PointObservation> c(PointMass{}, PointObservation{}, p);
+  for (int i = 0; i < 100; ++i) {
+    const PointMass::State x = PointMass::State::Random() * 3;
+    CHECK(PointMass{}.control_in_bounds(c.control(x, PointMass::Config::Random())));
+  }
+  Policy wrong = p;
+  wrong.net = Mlp<float>({5, 8, 4}, Activation::relu);
+  wrong.obs_offset = Eigen::VectorXd::Zero(5);
+  wrong.obs_scale = Eigen::VectorXd::Ones(5);
+  CHECK_THROWS_AS((PolicyController<PointMass, PointObservation>(PointMass{}, PointObservation{}, wrong)),
+                  std::invalid_argument);
+}
+
+namespace {
+HerTrainParams point_training(std::uint64_t decisions) {
+  return {.decisions = decisions, .random_decisions = 500, .batch_size = 128, .seed = 7,
+          .eval_every = 0};
+}
+using PointTrainer = HerTrainer<PointMass, PointObservation, WeightedMetric<2>, PointGoals>;
+SacParams point_sac() { return {.hidden = {32, 32}, .gamma = 0.9, .actor_learning_rate = 1e-3,
+                                 .critic_learning_rate = 1e-3, .alpha_learning_rate = 1e-3}; }
+}  // namespace
+
+TEST_CASE("sac+her: learns to reach 90% of random point-mass goals within 6000 decisions (seeded)") {
+  PointTrainer trainer(PointMass{}, PointObservation{}, WeightedMetric<2>(), point_policy_template(),
+                       point_sac(), point_task(), point_training(6000), PointGoals{});
+  const ControllerEvaluation before = trainer.evaluate(200, 99);
+  CHECK(trainer.train());
+  const ControllerEvaluation after = trainer.evaluate(200, 99);
+  MESSAGE("point mass: success " << before.success_rate() << " before, " << after.success_rate()
+                                 << " after training; median time " << after.median_time_to_reach << " s");
+  CHECK(after.success_rate() >= 0.9);
+  CHECK(trainer.policy().fingerprint.find("trained_decisions") != nullptr);
+}
+
+TEST_CASE("sac+her: a run resumed from its checkpoint ends exactly as the uninterrupted run") {
+  const auto ckpt = temp_file("resume.ckpt");
+  std::filesystem::remove(ckpt);
+  PointTrainer straight(PointMass{}, PointObservation{}, WeightedMetric<2>(), point_policy_template(),
+                        point_sac(), point_task(), point_training(1500), PointGoals{});
+  straight.train();
+  HerTrainParams first = point_training(800);
+  first.checkpoint = ckpt;
+  {
+    PointTrainer t(PointMass{}, PointObservation{}, WeightedMetric<2>(), point_policy_template(),
+                   point_sac(), point_task(), first, PointGoals{});
+    t.train();
+  }
+  HerTrainParams second = point_training(1500);
+  second.checkpoint = ckpt;
+  PointTrainer resumed(PointMass{}, PointObservation{}, WeightedMetric<2>(), point_policy_template(),
+                       point_sac(), point_task(), second, PointGoals{});
+  CHECK(resumed.decisions() >= 800);
+  resumed.train();
+  CHECK(resumed.decisions() == straight.decisions());
+  CHECK(resumed.episodes() == straight.episodes());
+  CHECK(resumed.agent().actor().parameters() == straight.agent().actor().parameters());
+
+  // A checkpoint of another run is refused, naming what differs.
+  HerTrainParams other = point_training(1500);
+  other.checkpoint = ckpt;
+  other.seed = 8;
+  CHECK_THROWS_WITH_AS((PointTrainer(PointMass{}, PointObservation{}, WeightedMetric<2>(),
+                                     point_policy_template(), point_sac(), point_task(), other,
+                                     PointGoals{})),
+                       doctest::Contains("train.seed=7, asked for train.seed=8"), CheckpointError);
+  std::filesystem::remove(ckpt);
+}
