@@ -1,10 +1,16 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <memory>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rogue/environment/planar_world.hpp"
@@ -51,6 +57,144 @@ std::string with(const std::string& environment, const std::string& rest = "") {
          "robots:\n  - {type: unicycle2_v0, start: [-8, 0, 0], goal: [8, 8, 0]}\n" + rest;
 }
 const std::string plain_env = "  min: [-10, -10]\n  max: [10, 10]\n";
+
+// Distance between two boxes (0 when they touch or overlap).
+double box_distance(const Box& a, const Box& b) {
+  const Eigen::Vector2d gap =
+      (a.lo() - b.hi()).cwiseMax(b.lo() - a.hi()).cwiseMax(Eigen::Vector2d::Zero());
+  return gap.norm();
+}
+
+// The gaps between a box and the world's four outer walls (west, south, east, north; 0 where it
+// touches one).
+std::array<double, 4> wall_gaps(const PlanarWorld& world, const Box& b) {
+  const Eigen::Vector2d lo = b.lo() - world.min(), hi = world.max() - b.hi();
+  return {lo.x(), lo.y(), hi.x(), hi.y()};
+}
+
+// Whether a distance between obstacles is "touching" (0) or at least `width`, so that no gap
+// narrower than `width` exists.
+bool touching_or_at_least(double distance, double width) {
+  return distance < 1e-9 || distance >= width - 1e-9;
+}
+bool touching_or_at_least(const std::array<double, 4>& gaps, double width) {
+  return std::all_of(gaps.begin(), gaps.end(),
+                     [&](double g) { return touching_or_at_least(g, width); });
+}
+
+// The four footprints the built-in scenarios promise to be free at every query: the treaded body,
+// the car body, the unicycle2 body, and a disc that keeps the reference point 1 m from everything.
+std::vector<Footprint> query_footprints() {
+  return {Footprint::rectangle(0.9, 0.6), Footprint::rectangle(0.9, 0.5),
+          Footprint::rectangle(0.5, 0.25), Footprint::disc(0.99)};
+}
+
+// Whether the straight segment from a query's start to its goal position hits an obstacle (so the
+// query needs more than driving straight).
+bool straight_line_blocked(const PlanarWorld& world, const Query& q) {
+  const auto probe = Footprint::disc(0.01);
+  const Eigen::Vector2d a = q.start.head<2>(), b = q.goal.head<2>();
+  const int n = static_cast<int>(std::ceil((b - a).norm() / 0.01));
+  for (int k = 0; k <= n; ++k) {
+    const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / n);
+    if (!world.is_free(probe, {p.x(), p.y(), 0.0})) return true;
+  }
+  return false;
+}
+
+// A cheap connectivity oracle: the cells of a grid of pitch h (cell centres at min + h/2 + h i)
+// where a disc of the given radius is free, labelled by 4-connected component (breadth first);
+// -1 for occupied cells.
+class DiscGrid {
+ public:
+  DiscGrid(const PlanarWorld& world, double radius, double h = 0.1)
+      : origin_(world.min() + Eigen::Vector2d::Constant(0.5 * h)),
+        h_(h),
+        nx_(static_cast<int>(std::floor((world.max().x() - world.min().x()) / h))),
+        ny_(static_cast<int>(std::floor((world.max().y() - world.min().y()) / h))),
+        label_(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), -1) {
+    const auto disc = Footprint::disc(radius);
+    std::vector<bool> free(label_.size());
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i) {
+        const Eigen::Vector2d c = centre(i, j);
+        free[index(i, j)] = world.is_free(disc, {c.x(), c.y(), 0.0});
+      }
+    std::deque<std::pair<int, int>> open;
+    for (int j0 = 0; j0 < ny_; ++j0)
+      for (int i0 = 0; i0 < nx_; ++i0) {
+        if (!free[index(i0, j0)] || label_[index(i0, j0)] >= 0) continue;
+        label_[index(i0, j0)] = components_;
+        open.emplace_back(i0, j0);
+        while (!open.empty()) {
+          const auto [i, j] = open.front();
+          open.pop_front();
+          const std::pair<int, int> next[] = {{i + 1, j}, {i - 1, j}, {i, j + 1}, {i, j - 1}};
+          for (const auto& [u, v] : next) {
+            if (u < 0 || v < 0 || u >= nx_ || v >= ny_) continue;
+            if (!free[index(u, v)] || label_[index(u, v)] >= 0) continue;
+            label_[index(u, v)] = components_;
+            open.emplace_back(u, v);
+          }
+        }
+        ++components_;
+      }
+  }
+
+  int components() const { return components_; }
+  // The component of the cell nearest to p; -1 when that cell is occupied.
+  int label(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2d f = (p - origin_) / h_;
+    const int i = std::clamp(static_cast<int>(std::lround(f.x())), 0, nx_ - 1);
+    const int j = std::clamp(static_cast<int>(std::lround(f.y())), 0, ny_ - 1);
+    return label_[index(i, j)];
+  }
+  bool connects(const Query& q) const {
+    const int a = label(q.start.head<2>());
+    return a >= 0 && a == label(q.goal.head<2>());
+  }
+
+ private:
+  Eigen::Vector2d centre(int i, int j) const {
+    return origin_ + h_ * Eigen::Vector2d(static_cast<double>(i), static_cast<double>(j));
+  }
+  std::size_t index(int i, int j) const {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) +
+           static_cast<std::size_t>(i);
+  }
+
+  Eigen::Vector2d origin_;
+  double h_;
+  int nx_, ny_;
+  std::vector<int> label_;
+  int components_ = 0;
+};
+
+// What the built-in scenarios promise about every query: start and goal free for every footprint
+// of query_footprints(), 3 numbers each, the straight line blocked, and the goal reachable from
+// the start for a disc of radius 0.35 and of 0.6: the treaded body's bounding radius
+// hypot(0.45, 0.3) = 0.54 plus a margin for the grid's 0.1 m steps, so a path for that disc is one
+// the treaded vehicle, which turns in place, can follow.
+void check_built_in_queries(const Scenario& sc) {
+  const ScenarioTestSystem sys;
+  const auto world = std::make_shared<const PlanarWorld>(sc.world);
+  for (const Footprint& f : query_footprints()) {
+    const PlanarValidity<ScenarioTestSystem> validity(world, f, sys);
+    for (std::size_t i = 0; i < sc.queries.size(); ++i) {
+      INFO(sc.name << " query " << i << ", footprint " << f.length() << " x " << f.width());
+      CHECK_NOTHROW(check_query(sc, i, validity, sys));
+    }
+  }
+  const DiscGrid small(sc.world, 0.35), treaded(sc.world, 0.6);
+  for (std::size_t i = 0; i < sc.queries.size(); ++i) {
+    INFO(sc.name << " query " << i);
+    CHECK(sc.queries[i].start.size() == 3);
+    CHECK(sc.queries[i].goal.size() == 3);
+    CHECK(straight_line_blocked(sc.world, sc.queries[i]));
+    CHECK(small.connects(sc.queries[i]));
+    CHECK(treaded.connects(sc.queries[i]));
+  }
+}
 
 }  // namespace
 
@@ -127,6 +271,99 @@ TEST_CASE("narrow.yaml: every query is collision free for both rectangles, 1 m f
   const auto x0 = start_state(sc, 0, sys);
   CHECK(x0 == (ScenarioTestSystem::State() << -8.5, 0, 0, 0, 0).finished());
   CHECK(goal_config(sc, 0, sys) == Eigen::Vector3d(8.5, 0, 0));
+}
+
+TEST_CASE("indoor.yaml: an office floor of 14 thin walls, doors of 1.5 m, six queries") {
+  const Scenario sc = load_scenario(scenario_dir + "/indoor.yaml");
+  CHECK(sc.name == "indoor");
+  CHECK(sc.robot_type == "unicycle2_v0");
+  CHECK(sc.default_system == "treaded");
+  CHECK(sc.eps == 0.5);
+  CHECK(sc.world.min() == Eigen::Vector2d(-10, -6.75));
+  CHECK(sc.world.max() == Eigen::Vector2d(10, 6.75));
+  const auto& boxes = sc.world.boxes();
+  CHECK(boxes.size() == 14);
+  const auto walls = std::count_if(boxes.begin(), boxes.end(),
+                                   [](const Box& b) { return b.size.minCoeff() == 0.15; });
+  CHECK(walls == 14);
+  // Every opening, between two walls or between a wall and the outer wall, is a door at least
+  // 1.5 m wide (1.2 m would do for both vehicles); walls that meet touch.
+  for (std::size_t a = 0; a < boxes.size(); ++a) {
+    INFO("wall " << a);
+    CHECK(touching_or_at_least(wall_gaps(sc.world, boxes[a]), 1.5));
+    for (std::size_t b = a + 1; b < boxes.size(); ++b) {
+      INFO("and wall " << b);
+      CHECK(touching_or_at_least(box_distance(boxes[a], boxes[b]), 1.5));
+    }
+  }
+  REQUIRE(sc.queries.size() == 6);
+  CHECK_FALSE(sc.queries_from_robot);
+  const auto corner = std::count_if(sc.queries.begin(), sc.queries.end(), [](const Query& q) {
+    return q.start.head<2>() == Eigen::Vector2d(-9, -5) &&
+           q.goal.head<2>() == Eigen::Vector2d(9, 5);
+  });
+  CHECK(corner == 1);
+  // Rooms and doors: a disc of radius 0.35 reaches the whole floor (no room without a door); a
+  // disc of radius 0.8, wider than every door, is shut in one of 7 spaces, the corridor and the 6
+  // rooms, and every query's start and goal are in different ones: each crosses a door.
+  CHECK(DiscGrid(sc.world, 0.35).components() == 1);
+  const DiscGrid wide(sc.world, 0.8);
+  CHECK(wide.components() == 7);
+  for (std::size_t i = 0; i < sc.queries.size(); ++i) {
+    INFO("query " << i);
+    CHECK(wide.label(sc.queries[i].start.head<2>()) >= 0);
+    CHECK(wide.label(sc.queries[i].goal.head<2>()) >= 0);
+    CHECK_FALSE(wide.connects(sc.queries[i]));
+  }
+  check_built_in_queries(sc);
+}
+
+TEST_CASE("warehouse.yaml: shelves with 2 m aisles, crates that leave 1.4 m, eight queries") {
+  const Scenario sc = load_scenario(scenario_dir + "/warehouse.yaml");
+  CHECK(sc.name == "warehouse");
+  CHECK(sc.robot_type == "unicycle2_v0");
+  CHECK(sc.default_system == "treaded");
+  CHECK(sc.eps == 0.5);
+  CHECK(sc.world.min() == Eigen::Vector2d(-12, -8));
+  CHECK(sc.world.max() == Eigen::Vector2d(12, 8));
+  auto is_shelf = [](const Box& b) {
+    const Eigen::Vector2d s(b.size.minCoeff(), b.size.maxCoeff());
+    return std::abs(s.x() - 1.4) < 0.05 && std::abs(s.y() - 5.2) < 0.2;
+  };
+  auto is_crate = [](const Box& b) { return (b.size.array() - 0.5).abs().maxCoeff() < 0.05; };
+  std::vector<Box> shelves, crates;
+  for (const Box& b : sc.world.boxes()) {
+    CHECK((is_shelf(b) || is_crate(b)));
+    (is_shelf(b) ? shelves : crates).push_back(b);
+  }
+  CHECK(shelves.size() >= 8);
+  CHECK(crates.size() >= 8);
+  CHECK(crates.size() <= 12);
+  // Aisles: shelves are at least 2 m apart, and at least 2 m from a wall unless backed against it.
+  for (std::size_t a = 0; a < shelves.size(); ++a) {
+    INFO("shelf " << a);
+    CHECK(touching_or_at_least(wall_gaps(sc.world, shelves[a]), 2.0));
+    for (std::size_t b = a + 1; b < shelves.size(); ++b) {
+      INFO("and shelf " << b);
+      CHECK(touching_or_at_least(box_distance(shelves[a], shelves[b]), 2.0));
+    }
+  }
+  // Crates never narrow a passage below 1.4 m: each stands against an obstacle or a wall, or at
+  // least 1.4 m from it.
+  for (std::size_t a = 0; a < crates.size(); ++a) {
+    INFO("crate " << a << " at " << crates[a].center.transpose());
+    CHECK(touching_or_at_least(wall_gaps(sc.world, crates[a]), 1.4));
+    for (const Box& other : sc.world.boxes()) {
+      if (other.center == crates[a].center) continue;  // itself
+      INFO("and the box at " << other.center.transpose());
+      CHECK(touching_or_at_least(box_distance(crates[a], other), 1.4));
+    }
+  }
+  REQUIRE(sc.queries.size() == 8);
+  CHECK_FALSE(sc.queries_from_robot);
+  // So a disc 1.4 m across still gets everywhere: no crate closes a passage.
+  CHECK(DiscGrid(sc.world, 0.7).components() == 1);
+  check_built_in_queries(sc);
 }
 
 TEST_CASE("queries come from robots[0] when the file has no queries list") {
