@@ -69,7 +69,8 @@ if(ROGUE_BUILD_TESTS OR ROGUE_BUILD_EXAMPLES OR ROGUE_BUILD_BENCHMARKS)
   add_library(rogue_examples INTERFACE)
   target_include_directories(rogue_examples INTERFACE ${PROJECT_SOURCE_DIR}/examples)
   target_compile_definitions(rogue_examples INTERFACE
-    ROGUE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/examples/scenarios")
+    ROGUE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/examples/scenarios"
+    ROGUE_CONTROLLER_DIR="${PROJECT_SOURCE_DIR}/examples/controllers")
   target_link_libraries(rogue_examples INTERFACE rogue::rogue rogue_project_options)
 endif()
 

@@ -8,6 +8,8 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
+#include <vector>
 #include <string>
 
 #include "planning/setup.hpp"
@@ -137,5 +139,46 @@ void BM_TreeInsert(benchmark::State& state) {
 }
 BENCHMARK(BM_TreeInsert)->RangeMultiplier(10)->Range(1000, 100000)->Complexity(benchmark::oNLogN)
     ->Unit(benchmark::kMillisecond);
+
+
+/// DIRT's selection on a tree of n nodes: sample a state, find the nodes whose dominance region
+/// holds it (a radius query at the largest region radius, then each node's own radius), pick one,
+/// or fall back to the nearest node. Region radii shrink with density as DIRT's do: each is
+/// U(0.5, 1.5) times the mean spacing of n points in the 5-D sampling box.
+void BM_DirtSelection(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const P& problem = narrow_problem();
+  rogue::Rng rng(9);
+  rogue::KdTree<ex::Unicycle::State, rogue::WeightedMetric<5>> nn(problem.system.state_metric());
+  std::vector<double> radius;
+  const double spacing = 24.0 * std::pow(static_cast<double>(n), -1.0 / 5.0);
+  double max_radius = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    nn.insert(problem.sample_state(rng));
+    radius.push_back(spacing * rng.uniform(0.5, 1.5));
+    max_radius = std::max(max_radius, radius.back());
+  }
+  std::vector<rogue::Neighbor> found;
+  std::vector<std::size_t> holders;
+  std::size_t fallbacks = 0;
+  for (auto _ : state) {
+    const auto x = problem.sample_state(rng);
+    nn.within(x, max_radius, found);
+    holders.clear();
+    for (const auto& nb : found)
+      if (nb.distance <= radius[nb.id]) holders.push_back(nb.id);
+    if (holders.empty()) {
+      ++fallbacks;
+      benchmark::DoNotOptimize(nn.nearest(x));
+    } else {
+      benchmark::DoNotOptimize(holders[static_cast<std::size_t>(
+          rng.uniform_int(0, static_cast<std::int64_t>(holders.size()) - 1))]);
+    }
+  }
+  state.SetComplexityN(state.range(0));
+  state.counters["fallback_fraction"] =
+      static_cast<double>(fallbacks) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_DirtSelection)->RangeMultiplier(10)->Range(1000, 100000)->Complexity();
 
 }  // namespace

@@ -1,11 +1,17 @@
-// The `rogue` command-line program: plan queries of a scenario, and the demo.
+// The `rogue` command-line program: plan queries of a scenario, build roadmaps, train and
+// evaluate learned controllers, and the demo.
 //
 //   rogue plan --scenario narrow --system treaded --planner dirt --seed 1 --time 10 --svg out.svg
+//   rogue roadmap build --scenario narrow --system treaded --controller learned --out FILE
+//   rogue train --system treaded --out examples/controllers/treaded.weights
+//   rogue controller eval --system treaded --controller learned
 //   rogue demo
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +22,7 @@
 #include <vector>
 
 #include "planning/run.hpp"
+#include "rogue/learning/sac_her.hpp"
 
 namespace ex = rogue::examples;
 
@@ -198,6 +205,119 @@ int demo_command(const std::string& scenario, ex::RunConfig base, int seeds,
   return bug ? 3 : 0;
 }
 
+
+/// Set by SIGINT/SIGTERM: long commands stop cleanly (training saves its checkpoint first).
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) { g_interrupted = true; }
+
+struct TrainOptions {
+  std::string system = "treaded";
+  std::string out;
+  std::string checkpoint;  ///< default: <out>.ckpt, removed when training completes
+  std::string curve;       ///< default: <out>.curve.csv
+  std::vector<int> hidden{64, 64};
+  std::uint64_t decisions = 200'000;
+  std::uint64_t seed = 1;
+  std::uint64_t eval_every = 10'000;
+  int eval_episodes = 200;
+  rogue::GoalTaskParams task = ex::default_goal_task();
+  double gamma = 0.95;
+  double learning_rate = 3e-4;
+  int batch = 256;
+};
+
+int train_command(const TrainOptions& o) {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  const std::string ckpt = o.checkpoint.empty() ? o.out + ".ckpt" : o.checkpoint;
+  const std::string curve = o.curve.empty() ? o.out + ".curve.csv" : o.curve;
+  if (const auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty())
+    std::filesystem::create_directories(dir);
+  return ex::with_system(o.system, [&](const auto& s) {
+    using S = std::decay_t<decltype(s)>;
+    rogue::SacParams sac{.hidden = o.hidden, .gamma = o.gamma, .actor_learning_rate = o.learning_rate,
+                         .critic_learning_rate = o.learning_rate, .alpha_learning_rate = o.learning_rate};
+    rogue::HerTrainParams hp{.decisions = o.decisions, .batch_size = o.batch, .seed = o.seed,
+                             .eval_every = o.eval_every, .eval_episodes = o.eval_episodes,
+                             .checkpoint = ckpt, .progress = true, .cancel = &g_interrupted};
+    if (std::filesystem::exists(ckpt))
+      std::fprintf(stderr, "train: resuming from %s\n", ckpt.c_str());
+    rogue::HerTrainer<S, rogue::PlanarObservation<S>, rogue::WeightedMetric<3>> trainer(
+        s, rogue::PlanarObservation<S>{}, ex::learned_goal_metric(), ex::policy_template(s, o.task), sac,
+        o.task, hp);
+    const bool done = trainer.train();
+    rogue::write_learning_curve_csv(curve, trainer.curve());
+    if (!done) {
+      std::fprintf(stderr, "train: interrupted after %llu decisions; checkpoint %s (run the same "
+                   "command to resume); curve %s\n",
+                   static_cast<unsigned long long>(trainer.decisions()), ckpt.c_str(), curve.c_str());
+      return 130;
+    }
+    rogue::Policy policy = trainer.policy();
+    std::string hidden;
+    for (int h : o.hidden) hidden += (hidden.empty() ? "" : ",") + std::to_string(h);
+    policy.fingerprint.set("trained_with",
+                           "rogue train --system " + o.system + " --decisions " +
+                               std::to_string(o.decisions) + " --hidden " + hidden + " --seed " +
+                               std::to_string(o.seed));
+    rogue::save_policy(o.out, policy);
+    const auto e = trainer.evaluate(1000, 1);
+    std::printf("trained %s for %llu decisions (%llu episodes) in %.0f s; deterministic policy "
+                "reaches %.1f%% of 1000 random goals (median %.2f s)\nwrote %s and %s\n",
+                o.system.c_str(), static_cast<unsigned long long>(trainer.decisions()),
+                static_cast<unsigned long long>(trainer.episodes()),
+                trainer.curve().empty() ? 0.0 : trainer.curve().back().seconds, 100 * e.success_rate(),
+                e.median_time_to_reach, o.out.c_str(), curve.c_str());
+    std::filesystem::remove(ckpt);
+    return 0;
+  });
+}
+
+struct EvalOptions {
+  std::string system = "treaded";
+  std::string controller = "learned";
+  int episodes = 1000;
+  std::uint64_t seed = 1;
+  rogue::GoalTaskParams task = ex::default_goal_task();
+  bool json = false;
+};
+
+int controller_eval_command(const EvalOptions& o) {
+  return ex::with_system(o.system, [&](const auto& s) {
+    nlohmann::json rows = nlohmann::json::array();
+    std::vector<std::string> names{o.controller};
+    if (o.controller != "pose") names.push_back("pose");
+    for (const std::string& name : names)
+      ex::with_controller(name, s, [&](const auto& c) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto e =
+            rogue::evaluate_controller(s, c, ex::learned_goal_metric(), o.task, o.episodes, o.seed);
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        rows.push_back({{"controller", name}, {"episodes", e.episodes}, {"reached", e.reached},
+                        {"success_rate", e.success_rate()},
+                        {"median_time_to_reach", e.median_time_to_reach}, {"seconds", secs}});
+      });
+    if (o.json) {
+      std::cout << nlohmann::json{{"system", o.system}, {"max_duration", o.task.max_duration},
+                                  {"control_period", o.task.control_period},
+                                  {"eps", o.task.goal_radius}, {"seed", o.seed}, {"results", rows}}
+                       .dump()
+                << '\n';
+      return 0;
+    }
+    std::printf("%s: %d random goals %.0f to %.0f m away, random headings, empty world, T_max %.0f s, "
+                "eps %.2f in se2_metric(1, 0.5), decisions held %.1f s, seed %llu\n\n",
+                o.system.c_str(), o.episodes, o.task.min_distance, o.task.max_distance,
+                o.task.max_duration, o.task.goal_radius, o.task.control_period,
+                static_cast<unsigned long long>(o.seed));
+    std::printf("%-40s %8s %14s\n", "controller", "reached", "median time");
+    for (const auto& r : rows)
+      std::printf("%-40s %7.1f%% %12.2f s\n", r["controller"].get<std::string>().c_str(),
+                  100 * r["success_rate"].get<double>(), r["median_time_to_reach"].get<double>());
+    return 0;
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -248,11 +368,45 @@ int main(int argc, char** argv) {
   build->add_option("--out", build_out, "roadmap file to write")->required();
   add_roadmap_options(*build, build_cfg.roadmap);
 
+  TrainOptions train_opt;
+  auto* train = app.add_subcommand("train", "train a goal-reaching policy with SAC + HER");
+  train->add_option("--system", train_opt.system, std::string("vehicle: ") + ex::system_names());
+  train->add_option("--out", train_opt.out, "weights file to write")->required();
+  train->add_option("--decisions", train_opt.decisions, "environment decisions in all");
+  train->add_option("--hidden", train_opt.hidden, "hidden layer widths, e.g. 64,64")->delimiter(',');
+  train->add_option("--seed", train_opt.seed, "random seed");
+  train->add_option("--batch", train_opt.batch, "batch size")->check(CLI::PositiveNumber);
+  train->add_option("--gamma", train_opt.gamma, "discount")->check(CLI::Range(0.0, 0.9999));
+  train->add_option("--lr", train_opt.learning_rate, "learning rate (actor, critics, temperature)");
+  train->add_option("--eval-every", train_opt.eval_every, "decisions between evaluations");
+  train->add_option("--eval-episodes", train_opt.eval_episodes, "goals per evaluation");
+  train->add_option("--checkpoint", train_opt.checkpoint, "checkpoint file (default <out>.ckpt)");
+  train->add_option("--curve", train_opt.curve, "learning curve CSV (default <out>.curve.csv)");
+  train->add_option("--tmax", train_opt.task.max_duration, "T_max of an episode, s");
+  train->add_option("--control-period", train_opt.task.control_period, "seconds per decision");
+  train->add_option("--eps", train_opt.task.goal_radius, "goal radius");
+
+  EvalOptions eval_opt;
+  auto* controller_cmd = app.add_subcommand("controller", "evaluate goal-reaching controllers");
+  controller_cmd->require_subcommand(1);
+  auto* eval = controller_cmd->add_subcommand(
+      "eval", "success rate and median time to random goals, beside the pose-reaching law");
+  eval->add_option("--system", eval_opt.system, std::string("vehicle: ") + ex::system_names());
+  eval->add_option("--controller", eval_opt.controller, std::string("controller: ") + ex::controller_names());
+  eval->add_option("--episodes", eval_opt.episodes, "random goals")->check(CLI::PositiveNumber);
+  eval->add_option("--seed", eval_opt.seed, "seed of the goals");
+  eval->add_option("--tmax", eval_opt.task.max_duration, "T_max, s")->check(CLI::PositiveNumber);
+  eval->add_option("--control-period", eval_opt.task.control_period, "seconds per decision");
+  eval->add_option("--eps", eval_opt.task.goal_radius, "goal radius");
+  eval->add_flag("--json", eval_opt.json, "print one JSON object");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*plan) return plan_command(plan_scenario, plan_cfg, json, plan_roadmap);
     if (*build) return roadmap_build_command(build_scenario, build_cfg, build_out);
     if (*demo) return demo_command(demo_scenario, demo_cfg, demo_seeds, demo_out);
+    if (*train) return train_command(train_opt);
+    if (*eval) return controller_eval_command(eval_opt);
   } catch (const std::exception& e) {
     std::cerr << "rogue: error: " << e.what() << '\n';
     return 2;

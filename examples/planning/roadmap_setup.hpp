@@ -4,12 +4,14 @@
 /// load it back checked against what it is asked for, and prepare the per-query guide.
 
 #include <Eigen/Core>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <numbers>
 #include <string>
 
+#include "controllers/learned.hpp"
 #include "controllers/pose_reaching.hpp"
 #include "planning/setup.hpp"
 #include "rogue/roadmap/builder.hpp"
@@ -34,12 +36,24 @@ struct RoadmapOptions {
   bool progress = true;         ///< progress lines on stderr
 };
 
-inline const char* controller_names() { return "pose"; }
+inline const char* controller_names() {
+  return "pose, learned (the shipped policy for the system), learned:FILE";
+}
 
-/// Calls f with the controller called `name` for system s.
+/// The directory of the shipped policies (ROGUE_CONTROLLER_DIR in the environment overrides it).
+inline std::string controller_dir() {
+  if (const char* env = std::getenv("ROGUE_CONTROLLER_DIR")) return env;
+  return ROGUE_CONTROLLER_DIR;
+}
+
+/// Calls f with the controller called `name` for system s: "pose" (the analytic law), "learned"
+/// (examples/controllers/<system>.weights) or "learned:FILE" (a weights file of `rogue train`).
 template <class S, class F>
 decltype(auto) with_controller(const std::string& name, const S& s, F&& f) {
   if (name == "pose" || name == "pose_reaching") return f(PoseReaching<S>(s));
+  if (name == "learned")
+    return f(load_learned_controller(shipped_policy_path(controller_dir(), std::string(s.name())), s));
+  if (name.rfind("learned:", 0) == 0) return f(load_learned_controller(name.substr(8), s));
   throw std::invalid_argument("unknown controller '" + name + "' (expected one of: " +
                               controller_names() + ")");
 }

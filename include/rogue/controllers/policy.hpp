@@ -146,6 +146,18 @@ typename S::Control project_control(const S& s, const typename S::Control& u) {
 }
 }  // namespace detail
 
+/// The FNV-1a hash ("0x...") of everything that determines a policy's actions and what it is for.
+inline std::string policy_hash(const Policy& p) {
+  Fnv1a h;
+  h.add_string(p.fingerprint.describe());
+  h.add_u64(p.net.hidden_activation() == Activation::relu ? 0 : 1);
+  for (int s : p.net.sizes()) h.add_u64(static_cast<std::uint64_t>(s));
+  h.add_vector(p.obs_offset).add_vector(p.obs_scale).add_vector(p.action_low).add_vector(p.action_high);
+  for (Eigen::Index i = 0; i < p.net.parameters().size(); ++i)
+    h.add_u64(std::bit_cast<std::uint32_t>(p.net.parameters()[i]));
+  return h.hex();
+}
+
 /// A policy's scaled action as the system's control, projected into the system's bounds.
 template <System S>
 typename S::Control policy_control(const S& system, const Eigen::VectorXd& scaled_action) {
@@ -182,6 +194,9 @@ class PolicyController {
 
   const Policy& policy() const { return policy_; }
   const O& observation() const { return observation_; }
+  /// "policy(<hash>)": the FNV-1a hash of the fingerprint, the scaling and every weight, so a
+  /// roadmap built with one policy is never reused with another.
+  std::string describe() const { return "policy(" + policy_hash(policy_) + ")"; }
 
  private:
   S system_;

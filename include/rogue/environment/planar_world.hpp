@@ -26,6 +26,7 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/core/finite.hpp"
 #include "rogue/environment/geometry.hpp"
 
 namespace rogue {
@@ -174,24 +175,6 @@ class PlanarWorld {
   std::vector<std::uint32_t> cell_items_;
 };
 
-namespace detail {
-
-/// True when every coordinate is finite (no NaN, no infinity).
-template <class V>
-bool all_finite(const V& v) {
-  if constexpr (requires {
-                  { v.allFinite() } -> std::convertible_to<bool>;
-                }) {
-    return v.allFinite();
-  } else {
-    for (const auto& e : v)
-      if (!std::isfinite(static_cast<double>(e))) return false;
-    return true;
-  }
-}
-
-}  // namespace detail
-
 /// The ValidityChecker for a system moving in a PlanarWorld: a state is valid when all its
 /// coordinates are finite and its footprint, placed at `system.to_config(x)` = (x, y, heading), is
 /// free. Copies share the (immutable) world, so copying is cheap and each thread may use its own
@@ -216,7 +199,7 @@ class PlanarValidity {
                        std::move(system)) {}
 
   bool is_valid(const State& x) const {
-    if (!detail::all_finite(x)) return false;
+    if (!all_finite(x)) return false;
     const Eigen::Vector3d q = system_.to_config(x);
     return world_->is_free(footprint_, Pose2{q[0], q[1], q[2]});
   }

@@ -294,10 +294,10 @@ class HerTrainer {
     for (int r : recent_) s += r;
     c.train_success = recent_.empty() ? 0.0 : s / static_cast<double>(recent_.size());
     if (loss_count_) {
-      c.critic_loss = loss_sum_.critic / loss_count_;
-      c.actor_loss = loss_sum_.actor / loss_count_;
-      c.alpha = loss_sum_.alpha / loss_count_;
-      c.entropy = loss_sum_.entropy / loss_count_;
+      c.critic_loss = loss_sum_.critic / static_cast<double>(loss_count_);
+      c.actor_loss = loss_sum_.actor / static_cast<double>(loss_count_);
+      c.alpha = loss_sum_.alpha / static_cast<double>(loss_count_);
+      c.entropy = loss_sum_.entropy / static_cast<double>(loss_count_);
     } else {
       c.alpha = agent_.alpha();
     }

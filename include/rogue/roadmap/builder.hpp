@@ -441,7 +441,7 @@ template <class S, class V, class Config>
 void require_valid_milestones(const S& system, const V& validity,
                               const std::vector<Config>& milestones, const char* what) {
   for (std::size_t i = 0; i < milestones.size(); ++i) {
-    if (!all_finite_values(milestones[i]))
+    if (!all_finite(milestones[i]))
       throw std::invalid_argument(std::string("build_roadmap: ") + what + " " + std::to_string(i) +
                                   " " + format_values(milestones[i]) + " is not finite");
     if (!validity.is_valid(system.from_config(milestones[i])))

@@ -42,6 +42,7 @@
 
 #include "rogue/concepts/distance.hpp"
 #include "rogue/core/fingerprint.hpp"
+#include "rogue/core/finite.hpp"
 #include "rogue/concepts/nearest_neighbors.hpp"
 #include "rogue/nn/kd_tree.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
@@ -83,13 +84,6 @@ concept FixedSizeConfig = requires {
   Config::RowsAtCompileTime;
 }
 &&(Config::RowsAtCompileTime > 0);
-
-template <class V>
-bool all_finite_values(const V& v) {
-  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(v.size()); ++i)
-    if (!std::isfinite(static_cast<double>(v[i]))) return false;
-  return true;
-}
 
 /// "(w0, w1, w2) wrapped (0, 0, 1)" for metrics that expose their weights and wrapped axes
 /// (WeightedMetric), nullopt for others. The builder records it in the fingerprint.
@@ -139,7 +133,7 @@ class Roadmap {
   /// Adds a milestone; returns its vertex (0, 1, 2, ... in insertion order). Throws
   /// std::invalid_argument when q has a NaN or infinite coordinate.
   Vertex add_milestone(const Config& q) {
-    if (!detail::all_finite_values(q))
+    if (!all_finite(q))
       throw std::invalid_argument("Roadmap::add_milestone: milestone " +
                                   std::to_string(num_milestones()) + " " +
                                   detail::format_values(q) + " is not finite");
@@ -237,7 +231,7 @@ class QueryGraph {
   /// Adds a milestone; returns its id (base_milestones() + number added before it). Throws
   /// std::invalid_argument when q is not finite.
   std::size_t add_milestone(const Config& q) {
-    if (!detail::all_finite_values(q))
+    if (!all_finite(q))
       throw std::invalid_argument("QueryGraph::add_milestone: " + detail::format_values(q) +
                                   " is not finite");
     configs_.push_back(q);

@@ -212,7 +212,7 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
     for (std::uint64_t v = 0; v < n; ++v) {
       Config q;
       for (int a = 0; a < dim; ++a) q[a] = r.f64();
-      if (!detail::all_finite_values(q))
+      if (!all_finite(q))
         throw std::runtime_error("milestone " + std::to_string(v) +
                                  " is not finite: " + detail::format_values(q));
       roadmap.add_milestone(q);

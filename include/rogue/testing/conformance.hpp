@@ -16,6 +16,7 @@
 
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/system.hpp"
+#include "rogue/core/finite.hpp"
 #include "rogue/core/propagator.hpp"
 #include "rogue/core/random.hpp"
 #include "rogue/environment/empty_world.hpp"
@@ -39,12 +40,6 @@ struct ConformanceParams {
 };
 
 namespace detail {
-template <class V>
-bool all_finite(const V& v) {
-  for (int i = 0; i < v.size(); ++i)
-    if (!std::isfinite(v[i])) return false;
-  return true;
-}
 template <class V>
 V random_vector(const V& like, Rng& rng, double extent) {
   V v = like;
@@ -79,7 +74,7 @@ ConformanceReport check_system(const S& s, ConformanceParams p = {}) {
     const auto a = s.step(x, u, s.time_step());
     const auto b = s.step(x, u, s.time_step());
     if (!(a == b)) fail(t, "step is not deterministic");
-    if (!detail::all_finite(a)) fail(t, "step produced a non-finite state");
+    if (!all_finite(a)) fail(t, "step produced a non-finite state");
     const auto q2 = detail::random_vector(like, rng, p.config_extent);
     const double d12 = cm.distance(q, q2), d21 = cm.distance(q2, q);
     if (!(d12 >= 0) || std::abs(d12 - d21) > 1e-9 * (1 + d12)) fail(t, "config metric not symmetric");
@@ -88,7 +83,7 @@ ConformanceReport check_system(const S& s, ConformanceParams p = {}) {
     if (!(s12 >= 0) || std::abs(s12 - s21) > 1e-9 * (1 + s12)) fail(t, "state metric not symmetric");
     auto y = x;
     for (int k = 0; k < 50; ++k) y = s.step(y, s.sample_control(rng), s.time_step());
-    if (!detail::all_finite(y)) fail(t, "state became non-finite after 50 random steps");
+    if (!all_finite(y)) fail(t, "state became non-finite after 50 random steps");
   }
   if (!(s.time_step() > 0)) r.failures.push_back("time_step() must be > 0");
   if (!(s.max_speed() > 0)) r.failures.push_back("max_speed() must be > 0");
@@ -133,7 +128,7 @@ ConformanceReport check_controller(const S& s, const C& controller,
     const auto x = s.sample_state(q0, rng);
     const auto q = detail::random_vector(like, rng, p.config_extent);
     const typename S::Control u = c.control(x, q);
-    if (!detail::all_finite(u)) fail(t, "control is not finite");
+    if (!all_finite(u)) fail(t, "control is not finite");
     if (!s.control_in_bounds(u)) fail(t, "control out of bounds");
     const typename S::Control again = c.control(x, q);
     if (!(again == u)) fail(t, "control(x, q) is not deterministic");
@@ -150,7 +145,7 @@ ConformanceReport check_controller(const S& s, const C& controller,
     const auto x0 = s.from_config(q0);
     try {
       const auto res = prop.rollout(x0, c, q, metric, p.rollout);
-      if (!detail::all_finite(res.end)) fail(t, "rollout ended in a non-finite state");
+      if (!all_finite(res.end)) fail(t, "rollout ended in a non-finite state");
       before += metric.distance(s.to_config(x0), q);
       after += metric.distance(s.to_config(res.end), q);
     } catch (const std::logic_error& e) {

@@ -1,0 +1,96 @@
+#pragma once
+/// \file
+/// Learned goal-reaching controllers for the example vehicles: what a policy for each system
+/// observes and how its actions map to controls (the "policy template" the trainer starts from),
+/// the training setup, and loading a shipped or user-trained weights file as a Controller.
+///
+/// Observation: PlanarObservation (goal in the robot frame, sin/cos of the heading error, the
+/// velocities; the car also its steering angle), scaled so each entry is about unit size
+/// (positions by the largest goal distance, velocities by their bounds). Action: a box in the
+/// system's own control units, then the system's clamp_control (for the treaded vehicle the box
+/// holds the wheel-acceleration diamond, which clamp_control projects onto).
+///
+/// Shipped policies are in this directory, each with the command that trained it in
+/// examples/controllers/README.md.
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+
+#include "rogue/controllers/planar_observation.hpp"
+#include "rogue/controllers/policy.hpp"
+#include "rogue/learning/goal_task.hpp"
+#include "rogue/learning/sac.hpp"
+#include "rogue/spaces/weighted_metric.hpp"
+#include "systems/car.hpp"
+#include "systems/unicycle.hpp"
+
+namespace rogue::examples {
+
+template <class S>
+using LearnedController = PolicyController<S, PlanarObservation<S>>;
+
+/// The goal task the shipped policies were trained and are evaluated on: the paper's setting
+/// (each decision held 1 s, T_max 10 s, eps 0.5), goals 1 to 5 m away.
+inline GoalTaskParams default_goal_task() { return {}; }
+
+/// The goal metric: the roadmap's (1 m per m, 0.5 m per rad of heading).
+inline WeightedMetric<3> learned_goal_metric() { return se2_metric(1.0, 0.5); }
+
+/// What a policy for `s` must have been trained for: the system and its parameters, and the
+/// observation. Compared on loading.
+template <class S>
+Fingerprint policy_fingerprint(const S& s) {
+  Fingerprint fp;
+  fp.set("system", std::string(s.name()));
+  fp.set("system_params", s.describe());
+  fp.set("observation", std::string(PlanarObservation<S>{}.name()));
+  return fp;
+}
+
+inline Policy policy_template(const Unicycle& s, const GoalTaskParams& task = default_goal_task()) {
+  const auto& p = s.params();
+  Policy pol;
+  pol.obs_offset = Eigen::VectorXd::Zero(6);
+  pol.obs_scale.resize(6);
+  pol.obs_scale << 1.0 / task.max_distance, 1.0 / task.max_distance, 1.0, 1.0, 1.0 / s.max_speed(),
+      1.0 / s.max_turn_rate();
+  const bool wheels = p.limits == UnicycleParams::LimitModel::wheels;
+  const double a = wheels ? p.max_wheel_accel : p.max_accel;
+  const double alpha = wheels ? 2.0 * p.max_wheel_accel / p.track_width : p.max_turn_accel;
+  pol.action_low = Eigen::Vector2d(-a, -alpha);
+  pol.action_high = Eigen::Vector2d(a, alpha);
+  pol.fingerprint = policy_fingerprint(s);
+  return pol;
+}
+
+inline Policy policy_template(const Car& s, const GoalTaskParams& task = default_goal_task()) {
+  const auto& p = s.params();
+  Policy pol;
+  pol.obs_offset = Eigen::VectorXd::Zero(6);
+  pol.obs_scale.resize(6);
+  pol.obs_scale << 1.0 / task.max_distance, 1.0 / task.max_distance, 1.0, 1.0, 1.0 / p.max_steering,
+      1.0 / p.max_speed;
+  pol.action_low = Eigen::Vector2d(-p.max_steering_rate, -p.max_accel);
+  pol.action_high = Eigen::Vector2d(p.max_steering_rate, p.max_accel);
+  pol.fingerprint = policy_fingerprint(s);
+  return pol;
+}
+
+/// Loads a weights file for system `s`, refusing one trained for another system, other
+/// parameters or another observation (PolicyFileError names what differs).
+template <class S>
+LearnedController<S> load_learned_controller(const std::filesystem::path& path, const S& s) {
+  Policy p = load_policy(path, {.fingerprint = policy_fingerprint(s),
+                                .observation_size = PlanarObservation<S>::size,
+                                .action_size = static_cast<int>(S::Control::SizeAtCompileTime)});
+  return LearnedController<S>(s, PlanarObservation<S>{}, std::move(p));
+}
+
+/// Where the shipped policy for a system is, when it exists: examples/controllers/<name>.weights.
+inline std::filesystem::path shipped_policy_path(const std::string& controllers_dir,
+                                                 const std::string& system_name) {
+  return std::filesystem::path(controllers_dir) / (system_name + ".weights");
+}
+
+}  // namespace rogue::examples
