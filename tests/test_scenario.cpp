@@ -218,8 +218,10 @@ TEST_CASE("narrow.yaml: four walls of two boxes, one gap each, eight queries") {
     int runs = 0;
     double run_lo = 0, run_hi = 0;
     bool prev = false;
-    for (int k = 0; k <= 1600; ++k) {
-      const double y = -8.0 + 0.01 * k;
+    for (int k = 0; k < 1600; ++k) {
+      // Samples at cell centres, never on a wall face, so rounding (e.g. FMA under -march=native)
+      // cannot decide whether a sample touches the wall.
+      const double y = -8.0 + 0.01 * k + 0.005;
       const bool free = sc.world.is_free(probe, {wx, y, 0.0});
       if (free && !prev) {
         ++runs;
@@ -229,7 +231,7 @@ TEST_CASE("narrow.yaml: four walls of two boxes, one gap each, eight queries") {
       prev = free;
     }
     CHECK(runs == 1);
-    CHECK(run_hi - run_lo == doctest::Approx(2.0 - 0.02).epsilon(0.01));
+    CHECK(run_hi - run_lo == doctest::Approx(2.0 - 0.03).epsilon(0.01));
     gap_centres.push_back(0.5 * (run_lo + run_hi));
     CHECK(sc.world.is_free(probe, {wx, 9.0, 0.0}));
     CHECK(sc.world.is_free(probe, {wx, -9.0, 0.0}));
