@@ -142,31 +142,40 @@ BENCHMARK(BM_TreeInsert)->RangeMultiplier(10)->Range(1000, 100000)->Complexity(b
 
 
 /// DIRT's selection on a tree of n nodes: sample a state, find the nodes whose dominance region
-/// holds it (a radius query at the largest region radius, then each node's own radius), pick one,
-/// or fall back to the nearest node. Region radii shrink with density as DIRT's do: each is
-/// U(0.5, 1.5) times the mean spacing of n points in the 5-D sampling box.
-void BM_DirtSelection(benchmark::State& state) {
+/// holds it, pick one, or fall back to the nearest node. Region radii shrink with density as
+/// DIRT's do: each is U(0.5, 1.5) times the mean spacing of n points in the 5-D sampling box,
+/// except one node in a thousand that keeps a large radius (as the root and frontier nodes do).
+/// Two ways to find the regions, in the same process: the KD-tree's region query (containing,
+/// each subtree bounded by its largest radius: what Dirt does) and a radius query at the largest
+/// radius of all followed by a filter (what Dirt did before).
+void dirt_selection(benchmark::State& state, bool region_query) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const P& problem = narrow_problem();
   rogue::Rng rng(9);
   rogue::KdTree<ex::Unicycle::State, rogue::WeightedMetric<5>> nn(problem.system.state_metric());
-  std::vector<double> radius;
-  const double spacing = 24.0 * std::pow(static_cast<double>(n), -1.0 / 5.0);
+  const double spacing = 6.0 * std::pow(static_cast<double>(n), -1.0 / 5.0);
   double max_radius = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    nn.insert(problem.sample_state(rng));
-    radius.push_back(spacing * rng.uniform(0.5, 1.5));
-    max_radius = std::max(max_radius, radius.back());
+    const std::size_t id = nn.insert(problem.sample_state(rng));
+    const double r = (i % 1000 == 0 ? 10.0 : 1.0) * spacing * rng.uniform(0.5, 1.5);
+    nn.set_reach(id, r);
+    max_radius = std::max(max_radius, r);
   }
   std::vector<rogue::Neighbor> found;
   std::vector<std::size_t> holders;
-  std::size_t fallbacks = 0;
+  std::size_t fallbacks = 0, held = 0;
   for (auto _ : state) {
     const auto x = problem.sample_state(rng);
-    nn.within(x, max_radius, found);
     holders.clear();
-    for (const auto& nb : found)
-      if (nb.distance <= radius[nb.id]) holders.push_back(nb.id);
+    if (region_query) {
+      nn.containing(x, found);
+      for (const auto& nb : found) holders.push_back(nb.id);
+    } else {
+      nn.within(x, max_radius, found);
+      for (const auto& nb : found)
+        if (nb.distance <= nn.reach(nb.id)) holders.push_back(nb.id);
+    }
+    held += holders.size();
     if (holders.empty()) {
       ++fallbacks;
       benchmark::DoNotOptimize(nn.nearest(x));
@@ -176,9 +185,13 @@ void BM_DirtSelection(benchmark::State& state) {
     }
   }
   state.SetComplexityN(state.range(0));
-  state.counters["fallback_fraction"] =
-      static_cast<double>(fallbacks) / static_cast<double>(state.iterations());
+  const auto iters = static_cast<double>(state.iterations());
+  state.counters["fallback_fraction"] = static_cast<double>(fallbacks) / iters;
+  state.counters["regions_holding"] = static_cast<double>(held) / iters;
 }
+void BM_DirtSelection(benchmark::State& state) { dirt_selection(state, true); }
+void BM_DirtSelectionByMaxRadius(benchmark::State& state) { dirt_selection(state, false); }
 BENCHMARK(BM_DirtSelection)->RangeMultiplier(10)->Range(1000, 100000)->Complexity();
+BENCHMARK(BM_DirtSelectionByMaxRadius)->RangeMultiplier(10)->Range(1000, 100000)->Complexity();
 
 }  // namespace

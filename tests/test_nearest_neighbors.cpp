@@ -108,10 +108,27 @@ struct Pair {
     }
     CHECK(std::all_of(a.begin(), a.end(), [r](const Neighbor& n) { return n.distance <= r; }));
   }
+  void set_reach(std::size_t id, double r) {
+    tree.set_reach(id, r);
+    oracle.set_reach(id, r);
+  }
+  void containing(const Point& q) {
+    tree.containing(q, a);
+    oracle.containing(q, b);
+    auto by_id = [](const Neighbor& u, const Neighbor& v) { return u.id < v.id; };
+    std::sort(a.begin(), a.end(), by_id);
+    std::sort(b.begin(), b.end(), by_id);
+    REQUIRE(a.size() == b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      CHECK(a[i].id == b[i].id);
+      close(a[i].distance, b[i].distance);
+    }
+  }
   void all_queries(const Point& q, Rng& rng, double typical_radius) {
     nearest(q);
     k_nearest(q, static_cast<std::size_t>(rng.uniform_int(1, 12)));
     within(q, typical_radius * rng.uniform(0.2, 2.0));
+    containing(q);
   }
 };
 
@@ -123,8 +140,16 @@ void interleaved(const Metric& m, Rng& rng, int steps, int remove_every, double 
   Pair<Point, Metric> pair(m);
   std::size_t inserted = 0;
   for (int step = 0; step < steps; ++step) {
-    pair.insert(sample());
+    const std::size_t id = pair.insert(sample());
     ++inserted;
+    // Region radii as DIRT sets them: a new point's starts at up to 1.5 typical radii, and
+    // existing ones mostly shrink (and sometimes grow, which the structure must also follow).
+    pair.set_reach(id, radius * rng.uniform(0.0, 1.5));
+    for (int k = 0; k < 2; ++k) {
+      const auto j = static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(inserted) - 1));
+      pair.set_reach(j, rng.uniform01() < 0.8 ? pair.oracle.reach(j) * rng.uniform01()
+                                              : radius * rng.uniform(0.0, 2.0));
+    }
     if (remove_every > 0 && rng.uniform_int(0, remove_every - 1) == 0)
       pair.remove(
           static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(inserted) - 1)));
@@ -228,6 +253,22 @@ TEST_CASE("sorted insertion keeps the depth logarithmic") {
   const auto n = tree.nearest(P2(54321.2, 1.0));
   REQUIRE(n);
   CHECK(n->id == 54321);
+}
+
+TEST_CASE("region queries stay exact through splits and rebuilds of sorted input") {
+  // Grid-ordered inserts trigger partial rebuilds; reaches set before and after them must still
+  // bound every subtree (the oracle is the linear scan's containing()).
+  Pair<P2, WeightedMetric<2>> pair(WeightedMetric<2>{});
+  Rng rng(21);
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 60; ++j) {
+      const std::size_t id = pair.insert(P2(i * 0.5, j * 0.5));
+      pair.set_reach(id, rng.uniform(0.0, 2.0));
+      if (id % 7 == 0) pair.set_reach(id / 2, rng.uniform(0.0, 0.3));
+      if (id % 97 == 0) pair.remove(id / 3);
+      if (id % 13 == 0) pair.containing(P2(rng.uniform(-2, 32), rng.uniform(-2, 32)));
+    }
+  for (int k = 0; k < 300; ++k) pair.containing(P2(rng.uniform(-2, 32), rng.uniform(-2, 32)));
 }
 
 TEST_CASE("headings near the wrap: neighbours across theta = +-pi are found") {

@@ -18,7 +18,8 @@ def main(path, budget):
             line = line.strip()
             if line:
                 r = json.loads(line)
-                runs[(r["planner"], r["expansion"])].append(r)
+                runs[(r["planner"], r["expansion"] + (
+                    f" ({r['controller']})" if r.get("controller", "none") not in ("none", "pose") else ""))].append(r)
     print(f"| planner | runs | solved | valid | median first [s] | median cost [s] | "
           f"median steps to first |")
     print("|---|---|---|---|---|---|---|")

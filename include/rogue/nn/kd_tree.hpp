@@ -33,6 +33,12 @@
 /// - Removal is lazy: a flag checked only for points that would enter a result. Removed points
 ///   leave the tree when their subtree is rebuilt, and the whole tree is rebuilt once removed
 ///   points outnumber live ones.
+/// - Region queries (DIRT's selection): every point may carry a reach r_id (set_reach, 0 by
+///   default), and `containing(q)` returns the points whose ball of radius r_id holds q. Each node
+///   keeps the largest reach below it, updated on every set_reach (up the parent links), so a
+///   subtree is pruned when q is farther from its cell than that: the cost follows the number of
+///   regions near q, not a global largest radius. (Querying within the largest radius of all and
+///   filtering grows linearly with the tree once any region was large.)
 /// - Queries are const and allocate nothing: their state lives on the stack (recursion depth is
 ///   the tree depth) and results go to a caller-provided vector, so concurrent queries are safe.
 ///
@@ -107,6 +113,8 @@ class KdTree {
     const auto id = static_cast<std::uint32_t>(points_.size());
     points_.push_back(p);
     removed_.push_back(0);
+    reach_.push_back(0.0);
+    leaf_of_.push_back(none);
     ++live_;
     const Point c = normalized(p);
     for (std::size_t j = 0; j < D; ++j) {
@@ -115,6 +123,7 @@ class KdTree {
     }
     if (root_ == none) {
       root_ = new_node();
+      nodes_[root_].parent = none;
       make_leaf(root_, 0, 0);
     }
     path_.clear();
@@ -139,6 +148,7 @@ class KdTree {
       leaf.points[leaf.count] = c;
       leaf.ids[leaf.count] = id;
       ++leaf.count;
+      leaf_of_[id] = u;
     } else {
       scratch_.clear();
       for (std::uint32_t i = 0; i < leaf.count; ++i)
@@ -154,6 +164,7 @@ class KdTree {
   /// Hides id from queries; removing twice, or an id never issued, is a no-op.
   void remove(std::size_t id) {
     if (id >= removed_.size() || removed_[id] != 0) return;
+    set_reach(id, 0.0);  // a removed point holds no region: its subtree can prune again
     removed_[id] = 1;
     --live_;
     ++removed_in_tree_;
@@ -167,6 +178,8 @@ class KdTree {
   void clear() {
     points_.clear();
     removed_.clear();
+    reach_.clear();
+    leaf_of_.clear();
     nodes_.clear();
     leaves_.clear();
     free_nodes_.clear();
@@ -182,6 +195,8 @@ class KdTree {
   void reserve(std::size_t n) {
     points_.reserve(n);
     removed_.reserve(n);
+    reach_.reserve(n);
+    leaf_of_.reserve(n);
     nodes_.reserve(4 * n / bucket_size + 1);
   }
 
@@ -215,6 +230,39 @@ class KdTree {
     std::sort_heap(out.begin(), out.end(), before);
   }
 
+  /// Sets the reach (region radius, >= 0) of point id; see containing(). O(depth).
+  void set_reach(std::size_t id, double r) {
+    assert(id < reach_.size() && r >= 0.0);
+    const double old = reach_[id];
+    reach_[id] = r;
+    std::uint32_t u = leaf_of_[id];
+    if (r >= old) {
+      for (; u != none && nodes_[u].max_reach < r; u = nodes_[u].parent) nodes_[u].max_reach = r;
+      return;
+    }
+    if (old < nodes_[u].max_reach) return;  // not the largest in its leaf: nothing changes
+    const Leaf& leaf = leaves_[nodes_[u].child[0]];
+    double m = 0.0;
+    for (std::uint32_t i = 0; i < leaf.count; ++i) m = std::max(m, reach_[leaf.ids[i]]);
+    nodes_[u].max_reach = m;
+    for (u = nodes_[u].parent; u != none; u = nodes_[u].parent) {
+      const double mu =
+          std::max(nodes_[nodes_[u].child[0]].max_reach, nodes_[nodes_[u].child[1]].max_reach);
+      if (mu == nodes_[u].max_reach) break;
+      nodes_[u].max_reach = mu;
+    }
+  }
+  double reach(std::size_t id) const { return reach_[id]; }
+
+  /// Replaces out with every live point p_id with distance(q, p_id) <= reach(id): the regions
+  /// that hold q. In no particular order.
+  void containing(const Point& q, std::vector<Neighbor>& out) const {
+    out.clear();
+    if (live_ == 0) return;
+    ReachCollector c{removed_.data(), reach_.data(), &out};
+    run(q, c);
+  }
+
   /// Replaces out with every live point at distance <= radius (a true distance, not squared), in
   /// no particular order.
   void within(const Point& q, double radius, std::vector<Neighbor>& out) const {
@@ -237,6 +285,8 @@ class KdTree {
     std::array<std::uint32_t, 2> child{none, none};  // internal: nodes; leaf: child[0] is a Leaf
     std::uint32_t count = 0;  // points stored below, removed ones included until a rebuild
     int axis = -1;            // split axis; -1 for a leaf
+    std::uint32_t parent = none;
+    double max_reach = 0.0;   // largest reach of a point below (exact after every set_reach)
   };
   struct Leaf {
     std::array<Point, bucket_size> points;  // mapped into the axis ranges
@@ -264,8 +314,10 @@ class KdTree {
 
   // Collectors own `limit`, the squared distance a candidate or a subtree bound must not exceed:
   // squared_bound of the distance a result must not exceed, so it never excludes a tie.
+  // Every collector bounds subtrees by subtree_limit(node); all but ReachCollector use `limit`.
   struct NearestCollector {
     const std::uint8_t* removed;
+    double subtree_limit(const Node&) const { return limit; }
     double limit = std::numeric_limits<double>::infinity();
     double best_distance = std::numeric_limits<double>::infinity();
     std::size_t best_id = std::numeric_limits<std::size_t>::max();
@@ -281,6 +333,7 @@ class KdTree {
   };
   struct KNearestCollector {
     const std::uint8_t* removed;
+    double subtree_limit(const Node&) const { return limit; }
     std::vector<Neighbor>* out;  // a max-heap in (distance, id) order while collecting
     std::size_t k;
     double limit = std::numeric_limits<double>::infinity();
@@ -312,12 +365,26 @@ class KdTree {
   };
   struct RadiusCollector {
     const std::uint8_t* removed;
+    double subtree_limit(const Node&) const { return limit; }
     std::vector<Neighbor>* out;
     double radius;
     double limit;
     void offer(double sq, std::uint32_t id) {
       const double d = std::sqrt(sq);
       if (d <= radius && removed[id] == 0) out->push_back(Neighbor{id, d});
+    }
+  };
+  // The points whose reach holds the query: a subtree can hold one only when the query is within
+  // the subtree's largest reach of its cell.
+  struct ReachCollector {
+    const std::uint8_t* removed;
+    const double* reach;
+    std::vector<Neighbor>* out;
+    double limit = std::numeric_limits<double>::infinity();  // leaves: every point is tested
+    double subtree_limit(const Node& n) const { return detail::squared_bound(n.max_reach); }
+    void offer(double sq, std::uint32_t id) {
+      const double d = std::sqrt(sq);
+      if (d <= reach[id] && removed[id] == 0) out->push_back(Neighbor{id, d});
     }
   };
 
@@ -360,7 +427,7 @@ class KdTree {
           metric_.squared_axis_gap(a, q.point[a], box_lo_[j] - pad_[j], box_hi_[j] + pad_[j]);
       bound += q.gap[j];
     }
-    if (bound <= c.limit) search(root_, q, c, bound);
+    if (bound <= c.subtree_limit(nodes_[root_])) search(root_, q, c, bound);
   }
 
   // Visits the subtree at u, whose cell is q.lo/q.hi with squared bound `bound` = sum of q.gap.
@@ -404,9 +471,9 @@ class KdTree {
       };
       const std::uint32_t near = n.child[high_first ? 1 : 0], far = n.child[high_first ? 0 : 1];
       const double near_bound = enter(high_first);
-      if (near_bound <= c.limit) search(near, q, c, near_bound);
+      if (near_bound <= c.subtree_limit(nodes_[near])) search(near, q, c, near_bound);
       const double far_bound = enter(!high_first);  // the recursion restored q
-      if (far_bound > c.limit) break;
+      if (far_bound > c.subtree_limit(nodes_[far])) break;
       u = far;
       bound = far_bound;
     }
@@ -452,9 +519,15 @@ class KdTree {
       leaf.ids[i - first] = scratch_[i].id;
     }
     Node& n = nodes_[u];
+    const std::uint32_t parent = n.parent;
     n = Node{};
+    n.parent = parent;
     n.child[0] = l;
     n.count = leaf.count;
+    for (std::uint32_t i = 0; i < leaf.count; ++i) {
+      leaf_of_[leaf.ids[i]] = u;
+      n.max_reach = std::max(n.max_reach, reach_[leaf.ids[i]]);
+    }
   }
 
   // Makes node u a balanced subtree over scratch_[first, last): median splits by rank on the axis
@@ -499,8 +572,11 @@ class KdTree {
     n.child = {low, high};
     n.count = static_cast<std::uint32_t>(count);
     n.axis = axis;
+    nodes_[low].parent = u;
+    nodes_[high].parent = u;
     build(low, first, mid);
     build(high, mid, last);
+    nodes_[u].max_reach = std::max(nodes_[low].max_reach, nodes_[high].max_reach);
   }
 
   // Rebuilds the highest node on path_ (the last insertion path) whose larger child holds more
@@ -559,6 +635,8 @@ class KdTree {
 
   std::vector<Point> points_;          // as inserted, by id
   std::vector<std::uint8_t> removed_;  // by id
+  std::vector<double> reach_;          // by id: region radius for containing()
+  std::vector<std::uint32_t> leaf_of_; // by id: the leaf node holding it
   std::vector<Node> nodes_;
   // A deque, not a vector: growing it never copies the (large) leaves, and each page is touched
   // once; with a doubling vector, first-touch page faults were most of the insertion time.

@@ -32,6 +32,7 @@ class LinearScan {
   std::size_t insert(const Point& p) {
     points_.push_back(p);
     removed_.push_back(0);
+    reach_.push_back(0.0);
     ++live_;
     return points_.size() - 1;
   }
@@ -45,12 +46,14 @@ class LinearScan {
   void clear() {
     points_.clear();
     removed_.clear();
+    reach_.clear();
     live_ = 0;
   }
   /// Reserves storage for n points.
   void reserve(std::size_t n) {
     points_.reserve(n);
     removed_.reserve(n);
+    reach_.reserve(n);
   }
 
   /// Number of points not removed.
@@ -93,6 +96,22 @@ class LinearScan {
     }
   }
 
+  /// Sets the reach (region radius) of point id; see containing().
+  void set_reach(std::size_t id, double r) {
+    assert(id < reach_.size() && r >= 0.0);
+    reach_[id] = r;
+  }
+  double reach(std::size_t id) const { return reach_[id]; }
+  /// Replaces out with every live point whose reach holds q (distance <= reach), in no order.
+  void containing(const Point& q, std::vector<Neighbor>& out) const {
+    out.clear();
+    for (std::size_t id = 0; id < points_.size(); ++id) {
+      if (removed_[id] != 0) continue;
+      const double d = metric_.distance(q, points_[id]);
+      if (d <= reach_[id]) out.push_back(Neighbor{id, d});
+    }
+  }
+
  private:
   struct Before {
     bool operator()(const Neighbor& a, const Neighbor& b) const {
@@ -109,6 +128,7 @@ class LinearScan {
   Metric metric_;
   std::vector<Point> points_;
   std::vector<std::uint8_t> removed_;  // bytes, not vector<bool>: no bit twiddling in the scan
+  std::vector<double> reach_;
   std::size_t live_ = 0;
 };
 

@@ -43,6 +43,9 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
   using typename Base::ExpansionType;
   using typename Base::SolutionType;
   using typename Base::State;
+  static_assert(RegionNearestNeighbors<typename Base::Nn, State>,
+                "rogue: DIRT needs a nearest strategy with region radii (set_reach, containing), "
+                "as rogue::kd_tree and rogue::linear_scan have");
 
   explicit Dirt(ProblemT problem, DirtParams params = {}, ExpansionType expansion = {},
                 std::uint64_t seed = 1)
@@ -60,11 +63,11 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
 
   /// Uniform choice among the selectable nodes whose region contains `x`; -1 when none does.
   std::int32_t pick_dominating(const State& x) {
-    this->nn_.within(x, max_radius_, this->neighbors_);
+    // Each node's radius is its reach in the nearest-neighbour structure, so this is one region
+    // query whose cost follows the regions near x, not the largest radius in the tree.
+    this->nn_.containing(x, this->neighbors_);
     region_holders_.clear();
-    for (const auto& nb : this->neighbors_)
-      if (nb.distance <= this->nodes_[nb.id].radius)
-        region_holders_.push_back(static_cast<std::int32_t>(nb.id));
+    for (const auto& nb : this->neighbors_) region_holders_.push_back(static_cast<std::int32_t>(nb.id));
     if (region_holders_.empty()) return -1;
     // The structure returns neighbours in its own order; sorting makes the choice depend on the
     // seed only, not on the nearest-neighbour strategy.
@@ -122,11 +125,22 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
       return false;
     }
     double radius = this->metric_.distance(c.end, this->nodes_[parent].state);
-    this->nn_.within(c.end, std::max(radius, max_radius_), this->neighbors_);
-    for (const auto& nb : this->neighbors_)
+    // Every node the rules below can touch is within the initial radius of c.end (it shrinks the
+    // new radius, or the new region may prune it) or holds c.end in its own region (the new node
+    // shrinks it, or it prunes the new one): the union of one radius and one region query, in id
+    // order so the tree does not depend on the nearest-neighbour structure.
+    this->nn_.within(c.end, radius, neighbor_copy_);
+    this->nn_.containing(c.end, this->neighbors_);
+    neighbor_copy_.insert(neighbor_copy_.end(), this->neighbors_.begin(), this->neighbors_.end());
+    std::sort(neighbor_copy_.begin(), neighbor_copy_.end(),
+              [](const Neighbor& a, const Neighbor& b) { return a.id < b.id; });
+    neighbor_copy_.erase(std::unique(neighbor_copy_.begin(), neighbor_copy_.end(),
+                                     [](const Neighbor& a, const Neighbor& b) { return a.id == b.id; }),
+                         neighbor_copy_.end());
+    for (const auto& nb : neighbor_copy_)
       if (f_new > f(static_cast<std::int32_t>(nb.id))) radius = std::min(radius, nb.distance);
     if (params_.pruning) {
-      for (const auto& nb : this->neighbors_) {
+      for (const auto& nb : neighbor_copy_) {
         const auto j = static_cast<std::int32_t>(nb.id);
         if (f_new > f(j) && radius + nb.distance < this->nodes_[j].radius) {
           ++st.candidates_pruned;
@@ -134,17 +148,18 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
         }
       }
     }
-    // Keep the neighbour list: add_node reuses the scratch buffer in a later query.
-    neighbor_copy_.assign(this->neighbors_.begin(), this->neighbors_.end());
     const std::int32_t id = this->add_node(c.end, parent, c.segments, c.duration);
     this->nodes_[id].radius = radius;
-    max_radius_ = std::max(max_radius_, radius);
+    this->nn_.set_reach(static_cast<std::size_t>(id), radius);
     const double f_id = f(id);
     for (const auto& nb : neighbor_copy_) {
       const auto j = static_cast<std::int32_t>(nb.id);
       if (f_id < f(j)) {
         auto& other = this->nodes_[j];
-        other.radius = std::min(other.radius, nb.distance);
+        if (nb.distance < other.radius) {
+          other.radius = nb.distance;
+          this->nn_.set_reach(static_cast<std::size_t>(j), other.radius);
+        }
         if (params_.pruning && other.radius + nb.distance < radius && !this->on_best_branch(j)) {
           this->deselect(j);
           this->delete_dead_leaves(j);
@@ -172,7 +187,6 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
   }
 
   DirtParams params_;
-  double max_radius_ = 0.0;
   std::int32_t greedy_next_ = -1;
   std::vector<std::int32_t> region_holders_;
   std::vector<Neighbor> neighbor_copy_;
