@@ -38,7 +38,7 @@ Outputs in DIR (default out/suite), each written to a temporary name and renamed
     median dynamics steps to the first solution (solved runs). "At end" is the sample at t =
     budget, the last point of the curves.
 
-Exit codes: 0 ok, 2 bad usage, missing file, malformed line (file and line number named) no runs
+Exit codes: 0 ok, 2 bad usage, missing file, malformed line (file and line number named), no runs
 or an output that cannot be written, 3 a plan failed re-propagation (outputs still written).
 """
 import argparse
