@@ -12,6 +12,7 @@ import subprocess
 import sys
 import tempfile
 
+sys.dont_write_bytecode = True  # no tools/__pycache__ from importing plot_suite
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPT = os.path.join(HERE, "plot_suite.py")
 spec = importlib.util.spec_from_file_location("plot_suite", SCRIPT)
