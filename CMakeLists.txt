@@ -70,7 +70,8 @@ if(ROGUE_BUILD_TESTS OR ROGUE_BUILD_EXAMPLES OR ROGUE_BUILD_BENCHMARKS)
   target_include_directories(rogue_examples INTERFACE ${PROJECT_SOURCE_DIR}/examples)
   target_compile_definitions(rogue_examples INTERFACE
     ROGUE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/examples/scenarios"
-    ROGUE_CONTROLLER_DIR="${PROJECT_SOURCE_DIR}/examples/controllers")
+    ROGUE_CONTROLLER_DIR="${PROJECT_SOURCE_DIR}/examples/controllers"
+    ROGUE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
   target_link_libraries(rogue_examples INTERFACE rogue::rogue rogue_project_options)
 endif()
 

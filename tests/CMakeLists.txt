@@ -28,3 +28,10 @@ target_link_libraries(rogue_header_check PRIVATE rogue::rogue rogue_project_opti
 add_dependencies(rogue_tests rogue_header_check)
 
 add_subdirectory(consumer)
+
+# The benchmark-suite pipeline: `rogue bench --quick`, resume, figures (checks form, not speed).
+if(TARGET rogue_cli)
+  add_test(NAME suite_quick
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_suite_quick.sh $<TARGET_FILE:rogue_cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/suite_quick)
+endif()

@@ -185,3 +185,22 @@ TEST_CASE("a start in collision or a NaN start is refused with a clear message")
   CHECK_THROWS_WITH_AS(Rrt<PlanarProblem<Unicycle>>{problem}, doctest::Contains("NaN"),
                        std::invalid_argument);
 }
+
+TEST_CASE("re-propagation tolerates rounding drift of the tree's end state, not real drift") {
+  // Regression: built with -march=native, GCC fuses a * b + c differently in different inlined
+  // copies of Car::step, so the tree's end state and the re-propagated one differed by ~1e-15 and
+  // every car plan was reported invalid.
+  const auto problem = make_problem(narrow(), 5, Car{}, {.radius = 0.5});
+  Dirt<PlanarProblem<Car>> planner(problem, {}, RandomExpansion{}, 4);
+  auto s = planner.solve({.iterations = 60000, .stop_at_first_solution = true});
+  REQUIRE(s.solved);
+  REQUIRE(s.valid);
+  Car::State end = s.trajectory.back();
+  end[0] += 1e-12;
+  validate_solution(problem, end, s);
+  CHECK(s.valid);
+  end[0] += 1e-3;
+  validate_solution(problem, end, s);
+  CHECK_FALSE(s.valid);
+  CHECK(s.validation_message.find("non-deterministic dynamics") != std::string::npos);
+}

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "planning/run.hpp"
+#include "planning/suite.hpp"
 #include "rogue/learning/sac_her.hpp"
 
 namespace ex = rogue::examples;
@@ -226,6 +227,23 @@ struct TrainOptions {
   int batch = 256;
 };
 
+/// Draws <curve>.png from the CSV with tools/plot_learning_curve.py (matplotlib) when Python is
+/// there; the CSV is the record, the picture a convenience.
+void draw_learning_curve(const std::string& csv) {
+  const std::string script = std::string(ROGUE_TOOLS_DIR) + "/plot_learning_curve.py";
+  if (!std::filesystem::exists("/usr/bin/python3") || !std::filesystem::exists(script)) {
+    std::fprintf(stderr, "train: no /usr/bin/python3 or %s: learning curve left as CSV\n",
+                 script.c_str());
+    return;
+  }
+  const std::string png = std::filesystem::path(csv).replace_extension(".png").string();
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + png + "' '" + csv + "' >/dev/null";
+  if (std::system(cmd.c_str()) != 0)
+    std::fprintf(stderr, "train: drawing %s failed (the CSV is complete)\n", png.c_str());
+  else
+    std::fprintf(stderr, "train: learning curve %s\n", png.c_str());
+}
+
 int train_command(const TrainOptions& o) {
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
@@ -247,6 +265,7 @@ int train_command(const TrainOptions& o) {
         o.task, hp);
     const bool done = trainer.train();
     rogue::write_learning_curve_csv(curve, trainer.curve());
+    draw_learning_curve(curve);
     if (!done) {
       std::fprintf(stderr, "train: interrupted after %llu decisions; checkpoint %s (run the same "
                    "command to resume); curve %s\n",
@@ -318,6 +337,35 @@ int controller_eval_command(const EvalOptions& o) {
   });
 }
 
+int bench_command(ex::SuiteOptions o, bool quick) {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  if (quick) {
+    // A handful of short runs: checks the pipeline (roadmaps, every planner-expansion pair, the
+    // results file, resume), not the planners' quality.
+    o.scenarios = {"narrow", "indoor"};
+    o.queries = {0};
+    o.seeds = 1;
+    o.budget = 0.5;
+  }
+  std::map<std::string, rogue::Scenario> scenarios;
+  for (const auto& name : o.scenarios) {
+    auto sc = load(name);
+    scenarios.emplace(name, std::move(sc));
+  }
+  const auto rep = ex::run_suite(o, scenarios, &g_interrupted);
+  std::fprintf(stderr,
+               "bench: %zu runs in the matrix: %zu already done, %zu run now (%zu solved, %zu invalid, "
+               "%zu errors)%s; results in %s\n",
+               rep.total, rep.skipped, rep.ran, rep.solved, rep.invalid, rep.failed,
+               rep.interrupted ? ", INTERRUPTED: run the same command to resume" : "", o.out.c_str());
+  std::fprintf(stderr, "bench: figures: /usr/bin/python3 tools/plot_suite.py --out %s %s\n",
+               (std::filesystem::path(o.out).parent_path() / "suite").string().c_str(), o.out.c_str());
+  if (rep.invalid) return 3;
+  if (rep.failed) return 2;
+  return rep.interrupted ? 130 : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -371,7 +419,7 @@ int main(int argc, char** argv) {
   TrainOptions train_opt;
   auto* train = app.add_subcommand("train", "train a goal-reaching policy with SAC + HER");
   train->add_option("--system", train_opt.system, std::string("vehicle: ") + ex::system_names());
-  train->add_option("--out", train_opt.out, "weights file to write")->required();
+  train->add_option("--out", train_opt.out, "weights file to write (also <out>.curve.csv and .png)")->required();
   train->add_option("--decisions", train_opt.decisions, "environment decisions in all");
   train->add_option("--hidden", train_opt.hidden, "hidden layer widths, e.g. 64,64")->delimiter(',');
   train->add_option("--seed", train_opt.seed, "random seed");
@@ -400,12 +448,32 @@ int main(int argc, char** argv) {
   eval->add_option("--eps", eval_opt.task.goal_radius, "goal radius");
   eval->add_flag("--json", eval_opt.json, "print one JSON object");
 
+  ex::SuiteOptions bench_opt;
+  bool bench_quick = false;
+  auto* bench = app.add_subcommand(
+      "bench", "the planning suite: planners x expansions x systems x scenarios x queries x seeds");
+  bench->add_option("--scenarios", bench_opt.scenarios, "scenarios (names or files)")->delimiter(',');
+  bench->add_option("--systems", bench_opt.systems, "vehicles")->delimiter(',');
+  bench->add_option("--planners", bench_opt.planners, "planners")->delimiter(',');
+  bench->add_option("--expansions", bench_opt.expansions, "expansions")->delimiter(',');
+  bench->add_option("--queries", bench_opt.queries, "query indices (default: all)")->delimiter(',');
+  bench->add_option("--controller", bench_opt.controller, std::string("controller of rlg and rogue: ") +
+                                                               ex::controller_names());
+  bench->add_option("--seeds", bench_opt.seeds, "seeds 1..N per run")->check(CLI::PositiveNumber);
+  bench->add_option("--time", bench_opt.budget, "budget per run, s")->check(CLI::PositiveNumber);
+  bench->add_option("--jobs", bench_opt.jobs, "parallel runs (0: one per core)");
+  bench->add_option("--out", bench_opt.out, "results file (JSONL, appended; resumed)");
+  bench->add_option("--roadmap-dir", bench_opt.roadmap_dir, "where roadmaps are cached");
+  bench->add_flag("--quick", bench_quick, "a handful of 0.5 s runs that check the pipeline");
+  add_roadmap_options(*bench, bench_opt.roadmap);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*plan) return plan_command(plan_scenario, plan_cfg, json, plan_roadmap);
     if (*build) return roadmap_build_command(build_scenario, build_cfg, build_out);
     if (*demo) return demo_command(demo_scenario, demo_cfg, demo_seeds, demo_out);
     if (*train) return train_command(train_opt);
+    if (*bench) return bench_command(bench_opt, bench_quick);
     if (*eval) return controller_eval_command(eval_opt);
   } catch (const std::exception& e) {
     std::cerr << "rogue: error: " << e.what() << '\n';

@@ -45,6 +45,9 @@ struct Solution {
   }
 };
 
+/// How far (state metric) a re-propagated plan may end from the tree's end state: rounding only.
+inline constexpr double kReplayTolerance = 1e-6;
+
 /// Re-propagates `plan` from the problem's start with a fresh propagator (so the planner's step
 /// count is not disturbed) and fills solution.valid, .validation_message, .trajectory,
 /// .goal_distance. `expected_end` is the state the planner's tree holds for the plan's end.
@@ -75,9 +78,15 @@ void validate_solution(const ProblemT& problem, const State& expected_end,
     }
   }
   solution.goal_distance = problem.goal_distance(x);
-  if (ok && !(x == expected_end)) {
+  // The same controls give the same states up to rounding: a compiler may contract a * b + c
+  // into one fused multiply-add in one inlined copy of step() and not in another (GCC does with
+  // -march=native), which moves the end state by ~1e-15. What is executed is the re-propagated
+  // trajectory (checked above and below); a larger gap means the dynamics are not deterministic.
+  const double drift = problem.system.state_metric().distance(x, expected_end);
+  if (ok && !(drift <= kReplayTolerance)) {
     ok = false;
-    why << "re-propagated end state differs from the tree's (non-deterministic dynamics?)";
+    why << "re-propagated end state is " << drift
+        << " from the tree's (state metric): non-deterministic dynamics?";
   }
   if (ok && solution.solved && !problem.in_goal(x)) {
     ok = false;

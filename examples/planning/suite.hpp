@@ -1,0 +1,221 @@
+#pragma once
+/// \file
+/// The planning benchmark suite behind `rogue bench`: the matrix of runs
+/// {planners} x {expansions} x {systems} x {scenarios} x every query x seeds, run in parallel
+/// with one roadmap per (scenario, system, controller), each result appended to a JSONL file as
+/// the run ends, and a stopped suite resumed where it stopped (runs already in the file are
+/// skipped). tools/plot_suite.py turns the file into figures and tables.
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "planning/run.hpp"
+
+namespace rogue::examples {
+
+struct SuiteOptions {
+  std::vector<std::string> scenarios{"narrow", "indoor", "warehouse"};
+  std::vector<std::string> systems{"treaded", "car"};
+  std::vector<std::string> planners{"dirt", "rrt"};
+  std::vector<std::string> expansions{"rogue", "rlg", "random"};
+  std::string controller = "pose";   ///< of RLG and RoGuE
+  int seeds = 10;
+  double budget = 10.0;              ///< seconds per run
+  std::vector<std::size_t> queries;  ///< empty: every query of each scenario
+  unsigned jobs = 0;                 ///< parallel runs; 0: one per core
+  std::string out = "out/suite.jsonl";
+  std::string roadmap_dir = "out/roadmaps";
+  RoadmapOptions roadmap;
+};
+
+/// One run of the suite.
+struct SuiteRun {
+  std::string scenario;
+  RunConfig cfg;
+  /// What identifies a run in the results file (resume skips a run whose key is there).
+  std::string key() const { return run_key(scenario, cfg.system, cfg.planner, cfg.expansion,
+                                           cfg.expansion == "random" ? "none" : cfg.controller,
+                                           cfg.query, cfg.seed, cfg.budget.seconds); }
+  static std::string run_key(const std::string& scenario, const std::string& system,
+                             const std::string& planner, const std::string& expansion,
+                             const std::string& controller, std::size_t query, std::uint64_t seed,
+                             double budget) {
+    return scenario + "/" + system + "/" + planner + "-" + expansion + "/" + controller + "/q" +
+           std::to_string(query) + "/s" + std::to_string(seed) + "/" + detail::format_double(budget) + "s";
+  }
+};
+
+/// The keys of the runs already in a results file (missing file: none). A last line cut short
+/// by an interruption is ignored with a warning; any other unreadable line is an error.
+inline std::set<std::string> finished_runs(const std::string& path) {
+  std::set<std::string> done;
+  std::ifstream in(path);
+  if (!in) return done;
+  std::string line;
+  std::size_t number = 0;
+  std::optional<std::size_t> bad;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    if (bad) throw std::runtime_error(path + ":" + std::to_string(*bad) + ": not a JSON result line");
+    try {
+      const auto j = nlohmann::json::parse(line);
+      done.insert(SuiteRun::run_key(j.at("scenario"), j.at("system"), j.at("planner"), j.at("expansion"),
+                                    j.value("controller", std::string("pose")), j.at("query"),
+                                    j.at("seed"), j.at("budget")));
+    } catch (const nlohmann::json::exception&) {
+      bad = number;
+    }
+  }
+  if (bad)
+    std::fprintf(stderr, "bench: %s:%zu: ignoring a cut-off last line (an interrupted run is redone)\n",
+                 path.c_str(), *bad);
+  return done;
+}
+
+/// Every run of the matrix, scenario-major (so the roadmaps of one scenario are used together).
+inline std::vector<SuiteRun> suite_runs(const SuiteOptions& o,
+                                        const std::map<std::string, Scenario>& scenarios) {
+  std::vector<SuiteRun> runs;
+  for (const auto& name : o.scenarios) {
+    const Scenario& sc = scenarios.at(name);
+    std::vector<std::size_t> qs = o.queries;
+    if (qs.empty())
+      for (std::size_t q = 0; q < sc.queries.size(); ++q) qs.push_back(q);
+    for (const auto& system : o.systems)
+      for (const std::size_t q : qs) {
+        if (q >= sc.queries.size())
+          throw std::invalid_argument("bench: scenario " + name + " has " +
+                                      std::to_string(sc.queries.size()) + " queries, asked for query " +
+                                      std::to_string(q));
+        for (const auto& planner : o.planners)
+          for (const auto& expansion : o.expansions)
+            for (int s = 1; s <= o.seeds; ++s) {
+              SuiteRun r{name, {}};
+              r.cfg.system = system;
+              r.cfg.planner = planner;
+              r.cfg.expansion = expansion;
+              r.cfg.controller = o.controller;
+              r.cfg.roadmap = o.roadmap;
+              r.cfg.roadmap.progress = false;
+              r.cfg.query = q;
+              r.cfg.seed = static_cast<std::uint64_t>(s);
+              r.cfg.budget = Budget{.seconds = o.budget};
+              runs.push_back(std::move(r));
+            }
+      }
+  }
+  return runs;
+}
+
+/// Where the roadmap of (scenario, system, controller) is cached.
+inline std::string suite_roadmap_path(const SuiteOptions& o, const std::string& scenario,
+                                      const std::string& system) {
+  std::string c = o.controller;
+  for (char& ch : c)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return (std::filesystem::path(o.roadmap_dir) / (scenario + "_" + system + "_" + c + ".roadmap")).string();
+}
+
+/// What a suite did.
+struct SuiteReport {
+  std::size_t total = 0, skipped = 0, ran = 0, solved = 0, invalid = 0, failed = 0;
+  bool interrupted = false;
+};
+
+/// Runs the suite; `stop` (may be null) is checked between runs. Progress on stderr.
+inline SuiteReport run_suite(const SuiteOptions& o, const std::map<std::string, Scenario>& scenarios,
+                             const std::atomic<bool>* stop) {
+  const auto all = suite_runs(o, scenarios);
+  const auto done = finished_runs(o.out);
+  SuiteReport rep;
+  rep.total = all.size();
+  std::vector<const SuiteRun*> todo;
+  for (const auto& r : all)
+    if (done.count(r.key())) ++rep.skipped; else todo.push_back(&r);
+  // Roadmaps first, one per (scenario, system) that a pending RoGuE run needs; each build uses
+  // every core.
+  std::map<std::string, PlanarRoadmap> roadmaps;
+  for (const SuiteRun* r : todo) {
+    if (r->cfg.expansion != "rogue") continue;
+    const std::string path = suite_roadmap_path(o, r->scenario, r->cfg.system);
+    if (roadmaps.count(path)) continue;
+    const Scenario& sc = scenarios.at(r->scenario);
+    RoadmapOptions ro = o.roadmap;
+    ro.progress = true;
+    std::fprintf(stderr, "bench: roadmap %s\n", path.c_str());
+    with_system(r->cfg.system, [&](const auto& s) {
+      with_controller(o.controller, s, [&](const auto& c) {
+        roadmaps.emplace(path, load_or_build_roadmap(path, sc, s, c, ro));
+      });
+    });
+  }
+  std::fprintf(stderr, "bench: %zu runs of %.1f s, %zu already in %s, %zu to go\n", rep.total, o.budget,
+               rep.skipped, o.out.c_str(), todo.size());
+  if (const auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty())
+    std::filesystem::create_directories(dir);
+  std::ofstream out(o.out, std::ios::app);
+  if (!out) throw std::runtime_error("bench: cannot append to " + o.out);
+  std::mutex io;
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (;;) {
+      if (stop && stop->load()) return;
+      const std::size_t i = next++;
+      if (i >= todo.size()) return;
+      const SuiteRun& r = *todo[i];
+      const Scenario& sc = scenarios.at(r.scenario);
+      nlohmann::json j;
+      std::string error;
+      try {
+        const PlanarRoadmap* rm = nullptr;
+        if (r.cfg.expansion == "rogue") rm = &roadmaps.at(suite_roadmap_path(o, r.scenario, r.cfg.system));
+        j = run_query(sc, r.cfg, rm);
+        j["budget"] = r.cfg.budget.seconds;
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+      const std::lock_guard lock(io);
+      if (!error.empty()) {
+        ++rep.failed;
+        std::fprintf(stderr, "bench: %s: error: %s\n", r.key().c_str(), error.c_str());
+        continue;
+      }
+      ++rep.ran;
+      out << j.dump() << '\n';
+      out.flush();  // each finished run is on disk before the next starts: resume loses nothing
+      const bool solved = j["solved"].get<bool>(), valid = j["valid"].get<bool>();
+      if (solved) ++rep.solved;
+      if (solved && !valid) {
+        ++rep.invalid;
+        std::fprintf(stderr, "BUG: %s returned a plan that fails re-propagation: %s\n", r.key().c_str(),
+                     j["validation"].get<std::string>().c_str());
+      }
+      std::fprintf(stderr, "bench: [%zu/%zu] %s %s\n", rep.skipped + rep.ran, rep.total, r.key().c_str(),
+                   solved ? ("solved, cost " + detail::format_double(j["cost"].get<double>()) + " s, first after " +
+                             detail::format_double(j["time_to_first"].get<double>()) + " s")
+                                .c_str()
+                          : "not solved");
+    }
+  };
+  const unsigned n = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < n; ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  rep.interrupted = stop && stop->load() && rep.skipped + rep.ran + rep.failed < rep.total;
+  return rep;
+}
+
+}  // namespace rogue::examples

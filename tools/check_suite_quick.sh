@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# CI check of the benchmark-suite pipeline (not of planner quality or speed): `rogue bench --quick`
+# runs a handful of 0.5 s runs, a second call resumes with nothing left to do, and
+# tools/plot_suite.py draws the figures and the summary from the results.
+#
+#   tools/check_suite_quick.sh build/bin/rogue OUT_DIR
+set -euo pipefail
+bin=$1; out=$2
+here=$(cd "$(dirname "$0")" && pwd)
+rm -rf "$out"; mkdir -p "$out"
+"$bin" bench --quick --jobs 2 --out "$out/suite.jsonl" --roadmap-dir "$out/roadmaps" 2> "$out/bench.log" \
+  || { tail -20 "$out/bench.log"; echo "check_suite_quick: rogue bench --quick failed" >&2; exit 1; }
+runs=$(wc -l < "$out/suite.jsonl")
+[ "$runs" -eq 24 ] || { echo "check_suite_quick: expected 24 result lines, got $runs" >&2; exit 1; }
+"$bin" bench --quick --jobs 2 --out "$out/suite.jsonl" --roadmap-dir "$out/roadmaps" 2> "$out/resume.log"
+grep -q "24 already in" "$out/resume.log" || { cat "$out/resume.log"; echo "check_suite_quick: resume did not skip the finished runs" >&2; exit 1; }
+[ "$(wc -l < "$out/suite.jsonl")" -eq 24 ] || { echo "check_suite_quick: resume ran finished runs again" >&2; exit 1; }
+/usr/bin/python3 "$here/plot_suite.py" --out "$out/figures" "$out/suite.jsonl"
+for f in narrow_treaded_success.png narrow_treaded_cost.png indoor_car_success.png summary.md; do
+  [ -s "$out/figures/$f" ] || { echo "check_suite_quick: $out/figures/$f missing" >&2; exit 1; }
+done
+/usr/bin/python3 "$here/test_plot_suite.py"
+echo "check_suite_quick: ok ($runs runs, resume, figures)"
