@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "planning/run.hpp"
+#include "planning/naive.hpp"
 #include "planning/suite.hpp"
 #include "rogue/learning/sac_her.hpp"
 
@@ -366,6 +367,35 @@ int bench_command(ex::SuiteOptions o, bool quick) {
   return rep.interrupted ? 130 : 0;
 }
 
+/// The naive alternative: execute the roadmap's shortest path with the controller, every query.
+int naive_command(const ex::SuiteOptions& o) {
+  std::size_t total = 0, reached = 0, collided = 0;
+  std::printf("| scenario | system | query | path milestones | legs done | result |\n|---|---|---|---|---|---|\n");
+  for (const auto& name : o.scenarios) {
+    const auto sc = load(name);
+    for (const auto& system : o.systems)
+      ex::with_system(system, [&](const auto& s) {
+        ex::with_controller(o.controller, s, [&](const auto& c) {
+          ex::RoadmapOptions ro = o.roadmap;
+          const auto roadmap = ex::load_or_build_roadmap(ex::suite_roadmap_path(o, sc.name, system), sc, s, c, ro);
+          ro.progress = false;
+          for (std::size_t q = 0; q < sc.queries.size(); ++q) {
+            const auto problem = ex::make_problem(sc, q, s, {.radius = sc.eps});
+            const auto r = ex::execute_roadmap_path(roadmap, problem, c, ro);
+            ++total;
+            reached += r.reached;
+            collided += r.collided;
+            std::printf("| %s | %s | %zu | %zu | %zu | %s |\n", sc.name.c_str(), system.c_str(), q,
+                        r.milestones, r.legs_done, r.reached ? "reached the goal" : r.failure.c_str());
+          }
+        });
+      });
+  }
+  std::printf("\n%zu of %zu executions reached the goal, %zu collided (controller %s)\n", reached, total,
+              collided, o.controller.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -467,6 +497,15 @@ int main(int argc, char** argv) {
   bench->add_flag("--quick", bench_quick, "a handful of 0.5 s runs that check the pipeline");
   add_roadmap_options(*bench, bench_opt.roadmap);
 
+  ex::SuiteOptions naive_opt;
+  auto* naive = app.add_subcommand(
+      "naive", "execute the roadmap's shortest path with the controller, milestone by milestone");
+  naive->add_option("--scenarios", naive_opt.scenarios, "scenarios")->delimiter(',');
+  naive->add_option("--systems", naive_opt.systems, "vehicles")->delimiter(',');
+  naive->add_option("--controller", naive_opt.controller, std::string("controller: ") + ex::controller_names());
+  naive->add_option("--roadmap-dir", naive_opt.roadmap_dir, "where roadmaps are cached");
+  add_roadmap_options(*naive, naive_opt.roadmap);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*plan) return plan_command(plan_scenario, plan_cfg, json, plan_roadmap);
@@ -474,6 +513,7 @@ int main(int argc, char** argv) {
     if (*demo) return demo_command(demo_scenario, demo_cfg, demo_seeds, demo_out);
     if (*train) return train_command(train_opt);
     if (*bench) return bench_command(bench_opt, bench_quick);
+    if (*naive) return naive_command(naive_opt);
     if (*eval) return controller_eval_command(eval_opt);
   } catch (const std::exception& e) {
     std::cerr << "rogue: error: " << e.what() << '\n';
