@@ -1,0 +1,124 @@
+#!/usr/bin/python3
+"""Figure and table of a roadmap ablation (tools/run_ablations.sh): one configuration per results
+file, DIRT-RoGuE runs only.
+
+    /usr/bin/python3 tools/plot_ablation.py --out PREFIX [--roadmaps DIR] NAME=RUNS.jsonl ...
+
+Writes PREFIX.png (success rate and mean normalised cost over time, sampled every 0.5 s; a cost is
+normalised by the best cost any configuration found for the query) and PREFIX.md (per
+configuration: success, time to first solution, costs, and the roadmap's build statistics read
+from DIR/roadmaps_NAME/*.roadmap, the ROGUERMP v1 header of include/rogue/roadmap/roadmap_io.hpp).
+"""
+import argparse
+import collections
+import glob
+import json
+import os
+import statistics
+import struct
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def roadmap_stats(path):
+    """(milestones, rejected, edges, rollouts, dynamics_steps, controller_calls, seconds)."""
+    with open(path, "rb") as f:
+        data = f.read()
+    if data[:8] != b"ROGUERMP":
+        sys.exit(f"{path}: not a rogue roadmap file")
+    pos = 24
+    (entries,) = struct.unpack_from("<Q", data, pos)
+    pos += 8
+    for _ in range(2 * entries):
+        (n,) = struct.unpack_from("<Q", data, pos)
+        pos += 8 + n
+    return struct.unpack_from("<6Qd", data, pos)
+
+
+def best_by(run, t):
+    best = None
+    for imp in run.get("anytime", []):
+        if imp["seconds"] <= t:
+            best = imp["cost"]
+    return best
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--roadmaps", default=None)
+    ap.add_argument("specs", nargs="+")
+    a = ap.parse_args()
+    configs = []
+    for spec in a.specs:
+        name, _, path = spec.partition("=")
+        runs = []
+        with open(path) as f:
+            for i, line in enumerate(f, 1):
+                if line.strip():
+                    try:
+                        runs.append(json.loads(line))
+                    except json.JSONDecodeError as e:
+                        sys.exit(f"{path}:{i}: {e}")
+        configs.append((name, runs))
+    best = {}
+    for _, runs in configs:
+        for r in runs:
+            if r["solved"] and r["valid"]:
+                k = (r["scenario"], r["system"], r["query"])
+                best[k] = min(best.get(k, float("inf")), r["cost"])
+    budget = max(r.get("budget", 0) for _, runs in configs for r in runs)
+    times = [0.5 * i for i in range(1, int(round(budget / 0.5)) + 1)]
+    fig, (top, bottom) = plt.subplots(1, 2, figsize=(11, 4.2))
+    rows = []
+    for name, runs in configs:
+        ok = [r for r in runs if r["solved"] and r["valid"]]
+        succ, cost = [], []
+        for t in times:
+            solved = [(r, best_by(r, t)) for r in ok if best_by(r, t) is not None]
+            succ.append(100.0 * len(solved) / len(runs))
+            cost.append(statistics.mean(c / best[(r["scenario"], r["system"], r["query"])]
+                                        for r, c in solved) if solved else float("nan"))
+        top.plot(times, succ, marker="o", label=name)
+        bottom.plot(times, cost, marker="o", label=name)
+        first = [r["time_to_first"] if (r["solved"] and r["valid"]) else r.get("budget", budget) for r in runs]
+        st = None
+        if a.roadmaps:
+            files = glob.glob(os.path.join(a.roadmaps, f"roadmaps_{name}", "*.roadmap"))
+            if files:
+                st = roadmap_stats(files[0])
+        rows.append((name, len(runs), 100.0 * len(ok) / len(runs), statistics.median(first),
+                     statistics.median(r["cost"] for r in ok) if ok else float("nan"), cost[-1], st))
+    top.set_ylabel("success [%]")
+    top.set_ylim(0, 105)
+    bottom.set_ylabel("mean cost / best known cost")
+    for ax in (top, bottom):
+        ax.set_xlabel("time since the start of the run [s]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    n = len(configs[0][1])
+    fig.suptitle(f"DIRT-RoGuE roadmap ablation: {configs[0][1][0]['scenario']}, "
+                 f"{configs[0][1][0]['system']}, {n} runs per configuration, budget {budget:g} s")
+    fig.tight_layout()
+    tmp = a.out + ".tmp.png"
+    fig.savefig(tmp, dpi=110)
+    os.replace(tmp, a.out + ".png")
+    lines = ["| configuration | runs | success | median first [s] | median cost [s] | mean normalised cost at end "
+             "| milestones | edges | rollouts | dynamics steps | build [s] |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for name, runs, sr, first, med, norm, st in rows:
+        build = (f"{st[0]} | {st[2]} | {st[3]} | {st[4]} | {st[6]:.2f}" if st else "- | - | - | - | -")
+        lines.append(f"| {name} | {runs} | {sr:.0f}% | {first:.4f} | {med:.1f} | {norm:.3f} | {build} |")
+    tmp = a.out + ".tmp.md"
+    with open(tmp, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    os.replace(tmp, a.out + ".md")
+    print(f"wrote {a.out}.png and {a.out}.md")
+
+
+if __name__ == "__main__":
+    main()
