@@ -285,6 +285,24 @@ TEST_CASE("sac+her: a run resumed from its checkpoint ends exactly as the uninte
   CHECK(resumed.episodes() == straight.episodes());
   CHECK(resumed.agent().actor().parameters() == straight.agent().actor().parameters());
 
+  // A damaged checkpoint is refused, not half-loaded.
+  {
+    std::string image;
+    {
+      std::ifstream in(ckpt, std::ios::binary);
+      image.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const auto broken = temp_file("broken.ckpt");
+    image[image.size() / 2] ^= 0x01;
+    std::ofstream(broken, std::ios::binary) << image;
+    HerTrainParams b = point_training(1500);
+    b.checkpoint = broken;
+    CHECK_THROWS_WITH_AS((PointTrainer(PointMass{}, PointObservation{}, WeightedMetric<2>(),
+                                       point_policy_template(), point_sac(), point_task(), b, PointGoals{})),
+                         doctest::Contains("checksum mismatch"), CheckpointError);
+    std::filesystem::remove(broken);
+  }
+
   // A checkpoint of another run is refused, naming what differs.
   HerTrainParams other = point_training(1500);
   other.checkpoint = ckpt;

@@ -279,20 +279,12 @@ inline Policy decode_policy(std::string_view data, const std::filesystem::path& 
   if (version != PolicyFormat::version)
     throw fail("unsupported format version " + std::to_string(version) + " (this build reads version " +
                std::to_string(PolicyFormat::version) + ")");
-  header.u32();
-  const std::uint64_t declared = header.u64();
-  if (size < declared)
-    throw fail("truncated: file ends after " + std::to_string(size) + " bytes, expected " +
-               std::to_string(declared));
-  if (size > declared || declared < PolicyFormat::header_size + PolicyFormat::checksum_size)
-    throw fail("corrupt: file has " + std::to_string(size) + " bytes, the header declares " +
-               std::to_string(declared));
-  const std::string_view body = data.substr(0, size - PolicyFormat::checksum_size);
-  const std::uint64_t stored = detail::read_le64(data, size - PolicyFormat::checksum_size);
-  const std::uint64_t computed = detail::checksum_of(body);
-  if (stored != computed)
-    throw fail("corrupt: checksum mismatch (stored " + detail::format_hex(stored) + ", computed " +
-               detail::format_hex(computed) + ")");
+  std::string_view body;
+  try {
+    body = detail::verified_body(data, PolicyFormat::size_offset, PolicyFormat::header_size);
+  } catch (const std::runtime_error& e) {
+    throw fail(e.what());
+  }
   Policy p;
   try {
     detail::ByteReader r(body, PolicyFormat::header_size);

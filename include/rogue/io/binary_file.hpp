@@ -111,6 +111,34 @@ inline std::filesystem::path temporary_path_for(const std::filesystem::path& pat
 }
 
 
+/// The part of a file image before its trailing 8-byte checksum, after checking the total size
+/// stored at `size_offset` (u64) and the checksum (FNV-1a of everything before it). Throws
+/// std::runtime_error: "truncated: file ends after N bytes, expected M", "corrupt: file has N
+/// bytes, expected M (...)", "corrupt: the header declares an impossible size ...", "corrupt:
+/// checksum mismatch (stored ..., computed ...)". Requires data.size() >= header_size.
+inline std::string_view verified_body(std::string_view data, std::size_t size_offset,
+                                      std::size_t header_size) {
+  constexpr std::size_t checksum_size = 8;
+  const std::size_t size = data.size();
+  const std::uint64_t declared = read_le64(data, size_offset);
+  if (size < declared)
+    throw std::runtime_error("truncated: file ends after " + std::to_string(size) +
+                             " bytes, expected " + std::to_string(declared));
+  if (size > declared)
+    throw std::runtime_error("corrupt: file has " + std::to_string(size) + " bytes, expected " +
+                             std::to_string(declared) + " (trailing data, or a damaged header)");
+  if (declared < header_size + checksum_size)
+    throw std::runtime_error("corrupt: the header declares an impossible size of " +
+                             std::to_string(declared) + " bytes");
+  const std::string_view body = data.substr(0, size - checksum_size);
+  const std::uint64_t stored = read_le64(data, size - checksum_size);
+  const std::uint64_t computed = checksum_of(body);
+  if (stored != computed)
+    throw std::runtime_error("corrupt: checksum mismatch (stored " + format_hex(stored) +
+                             ", computed " + format_hex(computed) + ")");
+  return body;
+}
+
 /// Writes `image` to `path` through a temporary file beside it and a rename over it. Throws
 /// std::runtime_error saying what failed; the target is then left as it was. (rename is atomic on
 /// POSIX within a file system; the data is not fsync'ed, so a power cut may still lose it.)

@@ -424,14 +424,12 @@ class HerTrainer {
     const std::string_view all(data);
     detail::ByteReader h(all, 8);
     if (h.u32() != kVersion) throw fail("unsupported checkpoint version");
-    h.u32();
-    const std::uint64_t declared = h.u64();
-    if (declared != data.size())
-      throw fail("truncated or corrupt: " + std::to_string(data.size()) + " bytes, the header declares " +
-                 std::to_string(declared));
-    const std::string_view body = all.substr(0, data.size() - 8);
-    if (detail::read_le64(all, data.size() - 8) != detail::checksum_of(body))
-      throw fail("corrupt: checksum mismatch");
+    std::string_view body;
+    try {
+      body = detail::verified_body(all, 16, 24);
+    } catch (const std::runtime_error& e) {
+      throw fail(e.what());
+    }
     try {
       detail::ByteReader r(body, 24);
       Fingerprint fp;

@@ -169,22 +169,12 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
   if (file_dim != static_cast<std::uint32_t>(dim))
     throw fail("configuration dimension mismatch: the file has " + std::to_string(file_dim) +
                "-D milestones, asked for " + std::to_string(dim) + "-D");
-  const std::uint64_t declared = header.u64();
-  if (size < declared)
-    throw fail("truncated: file ends after " + std::to_string(size) + " bytes, expected " +
-               std::to_string(declared));
-  if (size > declared)
-    throw fail("corrupt: file has " + std::to_string(size) + " bytes, expected " +
-               std::to_string(declared) + " (trailing data, or a damaged header)");
-  if (declared < RoadmapFormat::header_size + RoadmapFormat::checksum_size)
-    throw fail("corrupt: the header declares an impossible size of " + std::to_string(declared) +
-               " bytes");
-  const std::string_view body = data.substr(0, size - RoadmapFormat::checksum_size);
-  const std::uint64_t stored = detail::read_le64(data, size - RoadmapFormat::checksum_size);
-  const std::uint64_t computed = detail::checksum_of(body);
-  if (stored != computed)
-    throw fail("corrupt: checksum mismatch (stored " + detail::format_hex(stored) + ", computed " +
-               detail::format_hex(computed) + ")");
+  std::string_view body;
+  try {
+    body = detail::verified_body(data, RoadmapFormat::size_offset, RoadmapFormat::header_size);
+  } catch (const std::runtime_error& e) {
+    throw fail(e.what());
+  }
 
   Roadmap<Config, Metric> roadmap(metric);
   Fingerprint fp;
