@@ -51,16 +51,9 @@
 namespace rogue {
 
 /// A weights file that cannot be written or is refused on loading. what() reads "<path>: <problem>".
-class PolicyFileError : public std::runtime_error {
+class PolicyFileError : public FileError {
  public:
-  PolicyFileError(const std::filesystem::path& path, const std::string& problem)
-      : std::runtime_error(path.string() + ": " + problem), path_(path), problem_(problem) {}
-  const std::filesystem::path& path() const { return path_; }
-  const std::string& problem() const { return problem_; }
-
- private:
-  std::filesystem::path path_;
-  std::string problem_;
+  using FileError::FileError;
 };
 
 /// A squashed-Gaussian policy network with the scaling of its inputs and outputs.

@@ -21,6 +21,25 @@
 
 #include "rogue/core/fingerprint.hpp"
 
+namespace rogue {
+
+/// A file that cannot be written, or that is refused on loading (roadmaps, weights,
+/// checkpoints derive from it). what() reads "<path>: <problem>".
+class FileError : public std::runtime_error {
+ public:
+  FileError(const std::filesystem::path& path, const std::string& problem)
+      : std::runtime_error(path.string() + ": " + problem), path_(path), problem_(problem) {}
+  const std::filesystem::path& path() const { return path_; }
+  /// The message without the path.
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::filesystem::path path_;
+  std::string problem_;
+};
+
+}  // namespace rogue
+
 namespace rogue::detail {
 
 class ByteWriter {

@@ -93,10 +93,9 @@ inline void write_learning_curve_csv(const std::filesystem::path& path,
 }
 
 /// A checkpoint that cannot be used. what() reads "<path>: <problem>".
-class CheckpointError : public std::runtime_error {
+class CheckpointError : public FileError {
  public:
-  CheckpointError(const std::filesystem::path& path, const std::string& problem)
-      : std::runtime_error(path.string() + ": " + problem) {}
+  using FileError::FileError;
 };
 
 template <System S, GoalObservation<S> O, class Metric, class Sampler = PlanarGoalSampler>

@@ -62,17 +62,9 @@ namespace rogue {
 
 /// A roadmap file that cannot be written, or that is refused on loading. what() reads
 /// "<path>: <problem>".
-class RoadmapFileError : public std::runtime_error {
+class RoadmapFileError : public FileError {
  public:
-  RoadmapFileError(const std::filesystem::path& path, const std::string& problem)
-      : std::runtime_error(path.string() + ": " + problem), path_(path), problem_(problem) {}
-  const std::filesystem::path& path() const { return path_; }
-  /// The message without the path.
-  const std::string& problem() const { return problem_; }
-
- private:
-  std::filesystem::path path_;
-  std::string problem_;
+  using FileError::FileError;
 };
 
 /// The roadmap file format's identification and layout constants.
