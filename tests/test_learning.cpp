@@ -193,11 +193,7 @@ TEST_CASE("policy file: corrupt, truncated, mismatched and missing files are ref
   p.net.initialise(rng);
   const auto path = temp_file("refuse.weights");
   save_policy(path, p);
-  std::string image;
-  {
-    std::ifstream in(path, std::ios::binary);
-    image.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  const std::string image = detail::read_whole_file(path, "weights");
   auto message = [&](const std::string& data, const PolicyExpectation& e) -> std::string {
     try {
       decode_policy(data, path, e);
@@ -287,11 +283,7 @@ TEST_CASE("sac+her: a run resumed from its checkpoint ends exactly as the uninte
 
   // A damaged checkpoint is refused, not half-loaded.
   {
-    std::string image;
-    {
-      std::ifstream in(ckpt, std::ios::binary);
-      image.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    }
+    std::string image = detail::read_whole_file(ckpt, "checkpoint");
     const auto broken = temp_file("broken.ckpt");
     image[image.size() / 2] ^= 0x01;
     std::ofstream(broken, std::ios::binary) << image;

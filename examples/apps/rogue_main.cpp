@@ -482,19 +482,28 @@ int main(int argc, char** argv) {
   bool bench_quick = false;
   auto* bench = app.add_subcommand(
       "bench", "the planning suite: planners x expansions x systems x scenarios x queries x seeds");
-  bench->add_option("--scenarios", bench_opt.scenarios, "scenarios (names or files)")->delimiter(',');
+  auto* bench_scenarios =
+      bench->add_option("--scenarios", bench_opt.scenarios, "scenarios (names or files)")->delimiter(',');
   bench->add_option("--systems", bench_opt.systems, "vehicles")->delimiter(',');
   bench->add_option("--planners", bench_opt.planners, "planners")->delimiter(',');
   bench->add_option("--expansions", bench_opt.expansions, "expansions")->delimiter(',');
-  bench->add_option("--queries", bench_opt.queries, "query indices (default: all)")->delimiter(',');
+  auto* bench_queries =
+      bench->add_option("--queries", bench_opt.queries, "query indices (default: all)")->delimiter(',');
   bench->add_option("--controller", bench_opt.controller, std::string("controller of rlg and rogue: ") +
                                                                ex::controller_names());
-  bench->add_option("--seeds", bench_opt.seeds, "seeds 1..N per run")->check(CLI::PositiveNumber);
-  bench->add_option("--time", bench_opt.budget, "budget per run, s")->check(CLI::PositiveNumber);
+  auto* bench_seeds =
+      bench->add_option("--seeds", bench_opt.seeds, "seeds 1..N per run")->check(CLI::PositiveNumber);
+  auto* bench_time = bench->add_option("--time", bench_opt.budget, "budget per run, s")->check(CLI::PositiveNumber);
   bench->add_option("--jobs", bench_opt.jobs, "parallel runs (0: one per core)");
   bench->add_option("--out", bench_opt.out, "results file (JSONL, appended; resumed)");
   bench->add_option("--roadmap-dir", bench_opt.roadmap_dir, "where roadmaps are cached");
-  bench->add_flag("--quick", bench_quick, "a handful of 0.5 s runs that check the pipeline");
+  // --quick picks its own scenarios, queries, seeds and budget: asking for both is an error, not
+  // a silent override.
+  bench->add_flag("--quick", bench_quick, "a handful of 0.5 s runs that check the pipeline")
+      ->excludes(bench_scenarios)
+      ->excludes(bench_queries)
+      ->excludes(bench_seeds)
+      ->excludes(bench_time);
   add_roadmap_options(*bench, bench_opt.roadmap);
 
   ex::SuiteOptions naive_opt;

@@ -48,33 +48,39 @@ Fingerprint policy_fingerprint(const S& s) {
   return fp;
 }
 
-inline Policy policy_template(const Unicycle& s, const GoalTaskParams& task = default_goal_task()) {
-  const auto& p = s.params();
+namespace detail {
+/// A PlanarObservation policy for s: positions scaled by the largest goal distance, sin/cos as
+/// they are, the two other state entries by `rest_bounds`; actions in +-`action_bounds`.
+template <class S>
+Policy planar_policy(const S& s, const GoalTaskParams& task, const Eigen::Vector2d& rest_bounds,
+                     const Eigen::Vector2d& action_bounds) {
   Policy pol;
   pol.obs_offset = Eigen::VectorXd::Zero(6);
   pol.obs_scale.resize(6);
-  pol.obs_scale << 1.0 / task.max_distance, 1.0 / task.max_distance, 1.0, 1.0, 1.0 / s.max_speed(),
-      1.0 / s.max_turn_rate();
-  const bool wheels = p.limits == UnicycleParams::LimitModel::wheels;
-  const double a = wheels ? p.max_wheel_accel : p.max_accel;
-  const double alpha = wheels ? 2.0 * p.max_wheel_accel / p.track_width : p.max_turn_accel;
-  pol.action_low = Eigen::Vector2d(-a, -alpha);
-  pol.action_high = Eigen::Vector2d(a, alpha);
+  pol.obs_scale << 1.0 / task.max_distance, 1.0 / task.max_distance, 1.0, 1.0, 1.0 / rest_bounds[0],
+      1.0 / rest_bounds[1];
+  pol.action_low = -action_bounds;
+  pol.action_high = action_bounds;
   pol.fingerprint = policy_fingerprint(s);
   return pol;
 }
+}  // namespace detail
 
+/// Observation (x, y, heading error, v, omega); actions (a, alpha) in the body bounds, or for the
+/// wheel model the box around the wheel-acceleration diamond.
+inline Policy policy_template(const Unicycle& s, const GoalTaskParams& task = default_goal_task()) {
+  const auto& p = s.params();
+  const bool wheels = p.limits == UnicycleParams::LimitModel::wheels;
+  const double a = wheels ? p.max_wheel_accel : p.max_accel;
+  const double alpha = wheels ? 2.0 * p.max_wheel_accel / p.track_width : p.max_turn_accel;
+  return detail::planar_policy(s, task, {s.max_speed(), s.max_turn_rate()}, {a, alpha});
+}
+
+/// Observation (x, y, heading error, phi, v); actions (steering rate, acceleration).
 inline Policy policy_template(const Car& s, const GoalTaskParams& task = default_goal_task()) {
   const auto& p = s.params();
-  Policy pol;
-  pol.obs_offset = Eigen::VectorXd::Zero(6);
-  pol.obs_scale.resize(6);
-  pol.obs_scale << 1.0 / task.max_distance, 1.0 / task.max_distance, 1.0, 1.0, 1.0 / p.max_steering,
-      1.0 / p.max_speed;
-  pol.action_low = Eigen::Vector2d(-p.max_steering_rate, -p.max_accel);
-  pol.action_high = Eigen::Vector2d(p.max_steering_rate, p.max_accel);
-  pol.fingerprint = policy_fingerprint(s);
-  return pol;
+  return detail::planar_policy(s, task, {p.max_steering, p.max_speed},
+                               {p.max_steering_rate, p.max_accel});
 }
 
 /// Loads a weights file for system `s`, refusing one trained for another system, other

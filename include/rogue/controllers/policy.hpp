@@ -59,6 +59,10 @@ class PolicyFileError : public FileError {
 /// A squashed-Gaussian policy network with the scaling of its inputs and outputs.
 struct Policy {
   using Vector = Eigen::VectorXd;
+  /// An action on the stack (the network outputs at most max_width numbers, half of them means),
+  /// so a query allocates nothing.
+  using ActionVector =
+      Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, Mlp<float>::max_width / 2, 1>;
   Mlp<float> net;      ///< inputs = observation size, outputs = 2 x action size
   Vector obs_offset;   ///< network input = (observation - obs_offset) .* obs_scale
   Vector obs_scale;
@@ -100,14 +104,14 @@ struct Policy {
 
   /// Maps squashed actions in [-1, 1] to the box [action_low, action_high].
   template <class A>
-  Vector scale_action(const Eigen::MatrixBase<A>& a) const {
+  ActionVector scale_action(const Eigen::MatrixBase<A>& a) const {
     return action_low + 0.5 * (a.template cast<double>().array() + 1.0).matrix().cwiseProduct(
                                   action_high - action_low);
   }
 
   /// The deterministic action for a raw observation, in control units (before any clamp).
   template <class Obs>
-  Vector act(const Eigen::MatrixBase<Obs>& obs) const {
+  ActionVector act(const Eigen::MatrixBase<Obs>& obs) const {
     const auto in = normalise(obs);
     Eigen::Matrix<float, Eigen::Dynamic, 1, Eigen::ColMajor, Mlp<float>::max_width, 1> out(
         net.output_size());
@@ -152,8 +156,8 @@ inline std::string policy_hash(const Policy& p) {
 }
 
 /// A policy's scaled action as the system's control, projected into the system's bounds.
-template <System S>
-typename S::Control policy_control(const S& system, const Eigen::VectorXd& scaled_action) {
+template <System S, class A>
+typename S::Control policy_control(const S& system, const Eigen::MatrixBase<A>& scaled_action) {
   typename S::Control u;
   if constexpr (S::Control::SizeAtCompileTime == Eigen::Dynamic) u.resize(scaled_action.size());
   for (Eigen::Index i = 0; i < scaled_action.size(); ++i) u[i] = scaled_action[i];
@@ -161,8 +165,7 @@ typename S::Control policy_control(const S& system, const Eigen::VectorXd& scale
 }
 
 /// A Policy as a Controller: control(x, q) = project(scale(tanh(mean(normalise(observe(x, q)))))).
-/// Holds its own copy of everything; const, no heap allocation per query except the small scaled
-/// action vector; copies are independent.
+/// Holds its own copy of everything; const, no heap allocation per query; copies are independent.
 template <System S, GoalObservation<S> O>
 class PolicyController {
  public:
@@ -202,23 +205,14 @@ struct PolicyFormat {
   static constexpr std::string_view magic{"ROGUEMLP", 8};
   static constexpr std::uint32_t version = 1;
   static constexpr std::size_t header_size = 24;
-  static constexpr std::size_t size_offset = 16;
-  static constexpr std::size_t checksum_size = 8;
 };
 
 namespace detail {
 
 inline std::string encode_policy(const Policy& p) {
   ByteWriter w;
-  w.bytes(PolicyFormat::magic);
-  w.u32(PolicyFormat::version);
-  w.u32(0);
-  w.u64(0);  // file size, patched below
-  w.u64(p.fingerprint.size());
-  for (const auto& [k, v] : p.fingerprint.entries()) {
-    w.text(k);
-    w.text(v);
-  }
+  w.header(PolicyFormat::magic, PolicyFormat::version, 0);
+  w.fingerprint(p.fingerprint);
   w.u32(p.net.hidden_activation() == Activation::relu ? 0u : 1u);
   w.u64(p.net.sizes().size());
   for (int s : p.net.sizes()) w.u64(static_cast<std::uint64_t>(s));
@@ -227,12 +221,7 @@ inline std::string encode_policy(const Policy& p) {
   const auto& params = p.net.parameters();
   w.u64(static_cast<std::uint64_t>(params.size()));
   for (Eigen::Index i = 0; i < params.size(); ++i) w.u32(std::bit_cast<std::uint32_t>(params[i]));
-  std::string& out = w.buffer();
-  const std::uint64_t size = out.size() + PolicyFormat::checksum_size;
-  for (std::size_t i = 0; i < 8; ++i)
-    out[PolicyFormat::size_offset + i] = static_cast<char>((size >> (8 * i)) & 0xFF);
-  w.u64(checksum_of(out));
-  return std::move(out);
+  return w.seal();
 }
 
 }  // namespace detail
@@ -274,20 +263,14 @@ inline Policy decode_policy(std::string_view data, const std::filesystem::path& 
                std::to_string(PolicyFormat::version) + ")");
   std::string_view body;
   try {
-    body = detail::verified_body(data, PolicyFormat::size_offset, PolicyFormat::header_size);
+    body = detail::verified_body(data, PolicyFormat::header_size);
   } catch (const std::runtime_error& e) {
     throw fail(e.what());
   }
   Policy p;
   try {
     detail::ByteReader r(body, PolicyFormat::header_size);
-    const std::uint64_t entries = r.u64();
-    r.need_items(entries, 16, "fingerprint entry");
-    for (std::uint64_t i = 0; i < entries; ++i) {
-      std::string key = r.text("a fingerprint key");
-      std::string value = r.text("a fingerprint value");
-      p.fingerprint.set(std::move(key), std::move(value));
-    }
+    p.fingerprint = r.fingerprint();
     const std::uint32_t act = r.u32();
     if (act > 1) throw std::runtime_error("corrupt: unknown activation code " + std::to_string(act));
     const std::uint64_t layers = r.u64();

@@ -42,6 +42,12 @@ class FileError : public std::runtime_error {
 
 namespace rogue::detail {
 
+inline std::uint64_t checksum_of(std::string_view data) {
+  Fnv1a h;
+  h.add_bytes(reinterpret_cast<const unsigned char*>(data.data()), data.size());
+  return h.value();
+}
+
 class ByteWriter {
  public:
   void bytes(std::string_view s) { out_.append(s); }
@@ -56,7 +62,33 @@ class ByteWriter {
     u64(s.size());
     bytes(s);
   }
-  std::string& buffer() { return out_; }
+  /// The header every rogue file starts with: 8-byte magic, u32 version, u32 `extra` (a
+  /// format-specific field), u64 file size (filled by seal()). 24 bytes.
+  void header(std::string_view magic, std::uint32_t version, std::uint32_t extra) {
+    bytes(magic);
+    u32(version);
+    u32(extra);
+    u64(0);
+  }
+  /// u64 entry count, then each key and value as text.
+  void fingerprint(const Fingerprint& fp) {
+    u64(fp.size());
+    for (const auto& [k, v] : fp.entries()) {
+      text(k);
+      text(v);
+    }
+  }
+  /// Writes the total size into the header and appends the checksum: the finished file image.
+  std::string seal() {
+    const std::uint64_t size = out_.size() + 8;
+    for (std::size_t i = 0; i < 8; ++i)
+      out_[size_offset + i] = static_cast<char>((size >> (8 * i)) & 0xFF);
+    const std::uint64_t sum = checksum_of(out_);
+    u64(sum);
+    return std::move(out_);
+  }
+  static constexpr std::size_t size_offset = 16;  ///< where header() puts the file size
+
 
  private:
   std::string out_;
@@ -70,6 +102,19 @@ class ByteReader {
   std::uint32_t u32() { return static_cast<std::uint32_t>(le(4)); }
   std::uint64_t u64() { return le(8); }
   double f64() { return std::bit_cast<double>(le(8)); }
+  /// What ByteWriter::fingerprint wrote; a key twice is corrupt.
+  Fingerprint fingerprint() {
+    Fingerprint fp;
+    const std::uint64_t entries = u64();
+    need_items(entries, 16, "fingerprint entry");
+    for (std::uint64_t i = 0; i < entries; ++i) {
+      std::string key = text("a fingerprint key");
+      std::string value = text("a fingerprint value");
+      if (fp.find(key)) throw std::runtime_error("corrupt: fingerprint key " + key + " twice");
+      fp.set(std::move(key), std::move(value));
+    }
+    return fp;
+  }
   std::string text(const char* what) {
     const std::uint64_t n = u64();
     need(n, what);
@@ -110,11 +155,6 @@ inline std::uint64_t read_le64(std::string_view data, std::size_t pos) {
   return v;
 }
 
-inline std::uint64_t checksum_of(std::string_view data) {
-  Fnv1a h;
-  h.add_bytes(reinterpret_cast<const unsigned char*>(data.data()), data.size());
-  return h.value();
-}
 
 /// A name beside `path` that no other writer (thread or process) picks at the same time.
 inline std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
@@ -131,15 +171,14 @@ inline std::filesystem::path temporary_path_for(const std::filesystem::path& pat
 
 
 /// The part of a file image before its trailing 8-byte checksum, after checking the total size
-/// stored at `size_offset` (u64) and the checksum (FNV-1a of everything before it). Throws
+/// in its header (ByteWriter::header) and the checksum (FNV-1a of everything before it). Throws
 /// std::runtime_error: "truncated: file ends after N bytes, expected M", "corrupt: file has N
 /// bytes, expected M (...)", "corrupt: the header declares an impossible size ...", "corrupt:
 /// checksum mismatch (stored ..., computed ...)". Requires data.size() >= header_size.
-inline std::string_view verified_body(std::string_view data, std::size_t size_offset,
-                                      std::size_t header_size) {
+inline std::string_view verified_body(std::string_view data, std::size_t header_size) {
   constexpr std::size_t checksum_size = 8;
   const std::size_t size = data.size();
-  const std::uint64_t declared = read_le64(data, size_offset);
+  const std::uint64_t declared = read_le64(data, ByteWriter::size_offset);
   if (size < declared)
     throw std::runtime_error("truncated: file ends after " + std::to_string(size) +
                              " bytes, expected " + std::to_string(declared));

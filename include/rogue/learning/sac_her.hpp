@@ -270,8 +270,8 @@ class HerTrainer {
         g = system_.to_config(buffer_[f].to);
       }
       const bool done = in_goal(tr.to, g);
-      b.obs.col(j) = normalised_observation(tr.from, g);
-      b.next_obs.col(j) = normalised_observation(tr.to, g);
+      b.obs.col(j) = template_.normalise(observation_.observe(tr.from, g));
+      b.next_obs.col(j) = template_.normalise(observation_.observe(tr.to, g));
       b.action.col(j) = tr.action;
       b.reward[j] = done ? 0.0f : -1.0f;
       b.done[j] = done ? 1.0f : 0.0f;
@@ -351,16 +351,8 @@ class HerTrainer {
   void save_checkpoint_if_asked() {
     if (p_.checkpoint.empty()) return;
     detail::ByteWriter w;
-    w.bytes(kMagic);
-    w.u32(kVersion);
-    w.u32(0);
-    w.u64(0);
-    const Fingerprint fp = checkpoint_fingerprint();
-    w.u64(fp.size());
-    for (const auto& [k, v] : fp.entries()) {
-      w.text(k);
-      w.text(v);
-    }
+    w.header(kMagic, kVersion, 0);
+    w.fingerprint(checkpoint_fingerprint());
     w.u64(decisions_);
     w.u64(episodes_);
     w.u64(agent_.updates());
@@ -398,12 +390,9 @@ class HerTrainer {
       for (Eigen::Index i = 0; i < t.action.size(); ++i) w.u32(std::bit_cast<std::uint32_t>(t.action[i]));
       w.u64(t.episode_end);
     }
-    std::string& out = w.buffer();
-    const std::uint64_t size = out.size() + 8;
-    for (std::size_t i = 0; i < 8; ++i) out[16 + i] = static_cast<char>((size >> (8 * i)) & 0xFF);
-    w.u64(detail::checksum_of(out));
+    const std::string image = w.seal();
     try {
-      detail::write_file_atomically(p_.checkpoint, out);
+      detail::write_file_atomically(p_.checkpoint, image);
     } catch (const std::runtime_error& e) {
       throw CheckpointError(p_.checkpoint, e.what());
     }
@@ -425,20 +414,13 @@ class HerTrainer {
     if (h.u32() != kVersion) throw fail("unsupported checkpoint version");
     std::string_view body;
     try {
-      body = detail::verified_body(all, 16, 24);
+      body = detail::verified_body(all, 24);
     } catch (const std::runtime_error& e) {
       throw fail(e.what());
     }
     try {
       detail::ByteReader r(body, 24);
-      Fingerprint fp;
-      const std::uint64_t entries = r.u64();
-      r.need_items(entries, 16, "fingerprint entry");
-      for (std::uint64_t i = 0; i < entries; ++i) {
-        std::string k = r.text("a key");
-        std::string v = r.text("a value");
-        fp.set(std::move(k), std::move(v));
-      }
+      const Fingerprint fp = r.fingerprint();
       const auto diff = fingerprint_mismatches(fp, checkpoint_fingerprint());
       if (!diff.empty()) {
         std::string s = "made for another training run: ";

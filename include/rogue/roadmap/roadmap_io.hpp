@@ -72,8 +72,6 @@ struct RoadmapFormat {
   static constexpr std::string_view magic{"ROGUERMP", 8};
   static constexpr std::uint32_t version = 1;
   static constexpr std::size_t header_size = 24;  ///< magic, version, dimension, file size
-  static constexpr std::size_t size_offset = 16;  ///< where the file size is stored
-  static constexpr std::size_t checksum_size = 8;
 };
 
 namespace detail {
@@ -83,16 +81,8 @@ template <class Config, class Metric>
 std::string encode_roadmap(const Roadmap<Config, Metric>& roadmap) {
   constexpr int dim = Roadmap<Config, Metric>::dimension;
   ByteWriter w;
-  w.bytes(RoadmapFormat::magic);
-  w.u32(RoadmapFormat::version);
-  w.u32(static_cast<std::uint32_t>(dim));
-  w.u64(0);  // file size, patched below
-  const Fingerprint& fp = roadmap.fingerprint();
-  w.u64(fp.size());
-  for (const auto& [k, v] : fp.entries()) {
-    w.text(k);
-    w.text(v);
-  }
+  w.header(RoadmapFormat::magic, RoadmapFormat::version, static_cast<std::uint32_t>(dim));
+  w.fingerprint(roadmap.fingerprint());
   const RoadmapStats& s = roadmap.stats();
   for (const std::uint64_t v : {s.milestones, s.rejected_milestones, s.edges, s.rollouts,
                                 s.dynamics_steps, s.controller_calls})
@@ -109,12 +99,7 @@ std::string encode_roadmap(const Roadmap<Config, Metric>& roadmap) {
       w.u64(boost::target(*e, g));
       w.f64(g[*e].duration);
     }
-  std::string& out = w.buffer();
-  const std::uint64_t size = out.size() + RoadmapFormat::checksum_size;
-  for (std::size_t i = 0; i < 8; ++i)
-    out[RoadmapFormat::size_offset + i] = static_cast<char>((size >> (8 * i)) & 0xFF);
-  w.u64(checksum_of(out));
-  return std::move(out);
+  return w.seal();
 }
 
 }  // namespace detail
@@ -163,7 +148,7 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
                "-D milestones, asked for " + std::to_string(dim) + "-D");
   std::string_view body;
   try {
-    body = detail::verified_body(data, RoadmapFormat::size_offset, RoadmapFormat::header_size);
+    body = detail::verified_body(data, RoadmapFormat::header_size);
   } catch (const std::runtime_error& e) {
     throw fail(e.what());
   }
@@ -172,14 +157,7 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
   Fingerprint fp;
   try {
     detail::ByteReader r(body, RoadmapFormat::header_size);
-    const std::uint64_t entries = r.u64();
-    r.need_items(entries, 16, "fingerprint entry");
-    for (std::uint64_t i = 0; i < entries; ++i) {
-      std::string key = r.text("a fingerprint key");
-      std::string value = r.text("a fingerprint value");
-      if (fp.find(key)) throw std::runtime_error("corrupt: fingerprint key " + key + " twice");
-      fp.set(std::move(key), std::move(value));
-    }
+    fp = r.fingerprint();
     RoadmapStats& st = roadmap.stats();
     st.milestones = r.u64();
     st.rejected_milestones = r.u64();
