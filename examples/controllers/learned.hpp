@@ -48,7 +48,6 @@ Fingerprint policy_fingerprint(const S& s) {
   return fp;
 }
 
-namespace detail {
 /// A PlanarObservation policy for s: positions scaled by the largest goal distance, sin/cos as
 /// they are, the two other state entries by `rest_bounds`; actions in +-`action_bounds`.
 template <class S>
@@ -64,7 +63,6 @@ Policy planar_policy(const S& s, const GoalTaskParams& task, const Eigen::Vector
   pol.fingerprint = policy_fingerprint(s);
   return pol;
 }
-}  // namespace detail
 
 /// Observation (x, y, heading error, v, omega); actions (a, alpha) in the body bounds, or for the
 /// wheel model the box around the wheel-acceleration diamond.
@@ -73,13 +71,13 @@ inline Policy policy_template(const Unicycle& s, const GoalTaskParams& task = de
   const bool wheels = p.limits == UnicycleParams::LimitModel::wheels;
   const double a = wheels ? p.max_wheel_accel : p.max_accel;
   const double alpha = wheels ? 2.0 * p.max_wheel_accel / p.track_width : p.max_turn_accel;
-  return detail::planar_policy(s, task, {s.max_speed(), s.max_turn_rate()}, {a, alpha});
+  return planar_policy(s, task, {s.max_speed(), s.max_turn_rate()}, {a, alpha});
 }
 
 /// Observation (x, y, heading error, phi, v); actions (steering rate, acceleration).
 inline Policy policy_template(const Car& s, const GoalTaskParams& task = default_goal_task()) {
   const auto& p = s.params();
-  return detail::planar_policy(s, task, {p.max_steering, p.max_speed},
+  return planar_policy(s, task, {p.max_steering, p.max_speed},
                                {p.max_steering_rate, p.max_accel});
 }
 
