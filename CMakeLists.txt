@@ -30,11 +30,31 @@ target_include_directories(rogue INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rogue INTERFACE Eigen3::Eigen Boost::headers yaml-cpp)
 
+# Optional: the MuJoCo adapter (include/rogue/mujoco/) is usable when MuJoCo is found. It is a
+# separate target so that users who do not want MuJoCo never link it.
+find_package(mujoco QUIET)
+if(TARGET mujoco::mujoco)
+  add_library(rogue_mujoco INTERFACE)
+  add_library(rogue::mujoco ALIAS rogue_mujoco)
+  target_link_libraries(rogue_mujoco INTERFACE rogue mujoco::mujoco)
+  target_compile_definitions(rogue_mujoco INTERFACE ROGUE_HAS_MUJOCO=1)
+  set(ROGUE_HAS_MUJOCO ON)
+  message(STATUS "rogue: MuJoCo ${mujoco_VERSION} found, building the MuJoCo adapter's tests and examples")
+else()
+  set(ROGUE_HAS_MUJOCO OFF)
+  message(STATUS "rogue: MuJoCo not found, the MuJoCo adapter is skipped")
+endif()
+
 # ---- install + export -------------------------------------------------------------------------
 install(DIRECTORY include/rogue DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS rogue EXPORT rogueTargets)
 set(ROGUE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rogue)
 install(EXPORT rogueTargets NAMESPACE rogue:: DESTINATION ${ROGUE_CMAKE_DIR})
+if(ROGUE_HAS_MUJOCO)
+  set_target_properties(rogue_mujoco PROPERTIES EXPORT_NAME mujoco)
+  install(TARGETS rogue_mujoco EXPORT rogueMujocoTargets)
+  install(EXPORT rogueMujocoTargets NAMESPACE rogue:: DESTINATION ${ROGUE_CMAKE_DIR})
+endif()
 configure_package_config_file(cmake/rogueConfig.cmake.in
   ${PROJECT_BINARY_DIR}/rogueConfig.cmake INSTALL_DESTINATION ${ROGUE_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/rogueConfigVersion.cmake
