@@ -93,6 +93,9 @@ if(ROGUE_BUILD_TESTS OR ROGUE_BUILD_EXAMPLES OR ROGUE_BUILD_BENCHMARKS)
     ROGUE_CONTROLLER_DIR="${PROJECT_SOURCE_DIR}/examples/controllers"
     ROGUE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
   target_link_libraries(rogue_examples INTERFACE rogue::rogue rogue_project_options)
+  if(ROGUE_HAS_MUJOCO)
+    target_link_libraries(rogue_examples INTERFACE rogue::mujoco)
+  endif()
 endif()
 
 if(ROGUE_BUILD_EXAMPLES)

@@ -4,7 +4,9 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string_view>
+#include <utility>
 
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/distance.hpp"
@@ -13,6 +15,7 @@
 #include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
 #include "rogue/core/propagator.hpp"
+#include "rogue/core/small_vector.hpp"
 #include "rogue/expansions/random.hpp"
 #include "rogue/planners/dirt.hpp"
 #include "rogue/planners/rrt.hpp"
@@ -152,4 +155,14 @@ TEST_CASE("every planner runs on the archetypes, with every nearest-neighbour st
   CHECK(b.solve({.iterations = 3000}).solved);
   CHECK(c.solve({.iterations = 3000}).solved);
   CHECK(d.solve({.iterations = 3000}).solved);
+}
+
+TEST_CASE("SmallVector keeps Eigen's alignment after it outgrows its inline storage") {
+  // A rollout of many held 4-d controls: with boost's default allocator the heap copy was only
+  // 16-byte aligned, and AVX code (-march=native) crashed on it.
+  rogue::SmallVector<std::pair<Eigen::Vector4d, int>, 2> v;
+  for (int i = 0; i < 300; ++i) v.emplace_back(Eigen::Vector4d::Constant(i), i);
+  for (const auto& e : v)
+    CHECK(reinterpret_cast<std::uintptr_t>(e.first.data()) % alignof(Eigen::Vector4d) == 0);
+  CHECK(v[299].first[3] == 299.0);
 }

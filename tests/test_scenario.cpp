@@ -403,6 +403,30 @@ TEST_CASE("a queries list replaces the robot's query; the robot's start and goal
   CHECK(sc.queries[1].goal == Eigen::Vector3d(4, 3, 1));
 }
 
+TEST_CASE("a MuJoCo scene is named relative to the scenario file; z_range bounds a flying robot") {
+  const Scenario sc = parse_scenario(
+      "environment: {min: [-6, -6], max: [6, 6]}\n"
+      "robots: [{type: x2, start: [0, 0, 1], goal: [4, 4, 2]}]\n"
+      "mujoco_model: ../worlds/pillars.xml\n"
+      "z_range: [0.3, 7.7]\n",
+      "/data/scenes/pillars.yaml");
+  CHECK(sc.mujoco_model == "/data/worlds/pillars.xml");
+  REQUIRE(sc.z_range.has_value());
+  CHECK((*sc.z_range)[1] == 7.7);
+  const Scenario planar = parse_scenario(
+      "environment: {min: [0, 0], max: [5, 5]}\nrobots: [{type: car, start: [1, 1, 0], goal: [4, 4, 0]}]\n",
+      "planar.yaml");
+  CHECK(planar.mujoco_model.empty());
+  CHECK(!planar.z_range.has_value());
+  check_contains(error_of([] {
+                   parse_scenario("environment: {min: [0, 0], max: [5, 5]}\n"
+                                  "robots: [{type: x2, start: [1, 1, 1], goal: [4, 4, 1]}]\n"
+                                  "z_range: [2, 1]\n",
+                                  "bad_z.yaml");
+                 }),
+                 {"bad_z.yaml", "z_range", "lo < hi", "(2, 1)"});
+}
+
 TEST_CASE("file-level errors name the file and say what is wrong") {
   check_contains(error_of([] { load_scenario(data_dir + "/no_such_scenario.yaml"); }),
                  {"no_such_scenario.yaml", "no such file"});

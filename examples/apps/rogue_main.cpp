@@ -30,13 +30,8 @@ namespace ex = rogue::examples;
 
 namespace {
 
-std::string scenario_dir() {
-  if (const char* env = std::getenv("ROGUE_SCENARIO_DIR")) return env;
-  return ROGUE_SCENARIO_DIR;
-}
-
 rogue::Scenario load(const std::string& name_or_path) {
-  return rogue::load_scenario(rogue::resolve_scenario(name_or_path, scenario_dir()));
+  return rogue::load_scenario(rogue::resolve_scenario(name_or_path, ex::scenario_dir()));
 }
 
 void add_budget_options(CLI::App& app, ex::RunConfig& cfg) {
@@ -64,7 +59,7 @@ void add_roadmap_options(CLI::App& app, ex::RoadmapOptions& o) {
 std::optional<ex::PlanarRoadmap> roadmap_for(const rogue::Scenario& sc, const ex::RunConfig& cfg,
                                              const std::string& path) {
   if (cfg.expansion != "rogue") return std::nullopt;
-  return ex::with_system(cfg.system, [&](const auto& s) {
+  return ex::with_system(cfg.system, sc, [&](const auto& s) {
     return ex::with_controller(cfg.controller, s, [&](const auto& c) {
       if (path.empty() || !std::filesystem::exists(path))
         std::fprintf(stderr, "building the %s roadmap for %s (%s)%s\n", sc.name.c_str(),
@@ -79,7 +74,7 @@ std::optional<ex::PlanarRoadmap> roadmap_for(const rogue::Scenario& sc, const ex
 int roadmap_build_command(const std::string& scenario, const ex::RunConfig& cfg,
                           const std::string& out) {
   const auto sc = load(scenario);
-  ex::with_system(cfg.system, [&](const auto& s) {
+  ex::with_system(cfg.system, sc, [&](const auto& s) {
     ex::with_controller(cfg.controller, s, [&](const auto& c) {
       const auto roadmap = ex::build_planar_roadmap(sc, s, c, cfg.roadmap);
       if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty())
@@ -252,8 +247,11 @@ int train_command(const TrainOptions& o) {
   const std::string curve = o.curve.empty() ? o.out + ".curve.csv" : o.curve;
   if (const auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty())
     std::filesystem::create_directories(dir);
-  return ex::with_system(o.system, [&](const auto& s) {
+  return ex::with_system(o.system, [&](const auto& s) -> int {
     using S = std::decay_t<decltype(s)>;
+    if constexpr (!requires { ex::policy_template(s, o.task); }) {
+      throw std::invalid_argument("train: no policy template for system '" + o.system + "' yet");
+    } else {
     rogue::SacParams sac{.hidden = o.hidden, .gamma = o.gamma, .actor_learning_rate = o.learning_rate,
                          .critic_learning_rate = o.learning_rate, .alpha_learning_rate = o.learning_rate};
     rogue::HerTrainParams hp{.decisions = o.decisions, .batch_size = o.batch, .seed = o.seed,
@@ -290,6 +288,7 @@ int train_command(const TrainOptions& o) {
                 e.median_time_to_reach, o.out.c_str(), curve.c_str());
     std::filesystem::remove(ckpt);
     return 0;
+    }
   });
 }
 
@@ -310,8 +309,12 @@ int controller_eval_command(const EvalOptions& o) {
     for (const std::string& name : names)
       ex::with_controller(name, s, [&](const auto& c) {
         const auto t0 = std::chrono::steady_clock::now();
-        const auto e =
-            rogue::evaluate_controller(s, c, ex::learned_goal_metric(), o.task, o.episodes, o.seed);
+        // A flying robot's goals are points in space, a ground robot's poses.
+        const auto e = ex::is_spatial(s)
+                           ? rogue::evaluate_controller(s, c, s.config_metric(), o.task, o.episodes,
+                                                        o.seed, rogue::SpatialGoalSampler{})
+                           : rogue::evaluate_controller(s, c, ex::learned_goal_metric(), o.task,
+                                                        o.episodes, o.seed);
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         rows.push_back({{"controller", name}, {"episodes", e.episodes}, {"reached", e.reached},
                         {"success_rate", e.success_rate()},
@@ -374,7 +377,7 @@ int naive_command(const ex::SuiteOptions& o) {
   for (const auto& name : o.scenarios) {
     const auto sc = load(name);
     for (const auto& system : o.systems)
-      ex::with_system(system, [&](const auto& s) {
+      ex::with_system(system, sc, [&](const auto& s) {
         ex::with_controller(o.controller, s, [&](const auto& c) {
           ex::RoadmapOptions ro = o.roadmap;
           const auto roadmap = ex::load_or_build_roadmap(ex::suite_roadmap_path(o, sc.name, system), sc, s, c, ro);

@@ -23,15 +23,23 @@ inline SvgCanvas world_canvas(const PlanarWorld& world, double pixels_per_metre 
   return c;
 }
 
+/// A state's top-view pose (x, y, heading). Our planar systems' states start with it; systems
+/// whose states do not (MuJoCo robots) overload this.
+template <class S, class State>
+std::array<double, 3> top_view_pose(const S&, const State& x) {
+  return {x[0], x[1], x[2]};
+}
+
 /// Tree edges drawn as straight segments from parent to child position (the true edge is curved).
-template <class Nodes>
-void draw_tree(SvgCanvas& c, const Nodes& nodes, const std::string& style) {
+template <class S, class Nodes>
+void draw_tree(SvgCanvas& c, const S& system, const Nodes& nodes, const std::string& style) {
   std::vector<std::array<double, 4>> segs;
   segs.reserve(nodes.size());
   for (const auto& n : nodes)
     if (n.parent >= 0 && !n.deleted) {
-      const auto& p = nodes[static_cast<std::size_t>(n.parent)].state;
-      segs.push_back({p[0], p[1], n.state[0], n.state[1]});
+      const auto p = top_view_pose(system, nodes[static_cast<std::size_t>(n.parent)].state);
+      const auto q = top_view_pose(system, n.state);
+      segs.push_back({p[0], p[1], q[0], q[1]});
     }
   c.segments(segs, style);
 }
@@ -50,17 +58,20 @@ inline void draw_footprint(SvgCanvas& c, const Footprint& fp, double x, double y
 }
 
 /// The plan's trajectory, with the footprint every `every` states.
-template <class Trajectory>
-void draw_trajectory(SvgCanvas& c, const Trajectory& traj, const Footprint& fp,
+template <class S, class Trajectory>
+void draw_trajectory(SvgCanvas& c, const S& system, const Trajectory& traj, const Footprint& fp,
                      const std::string& line_style, const std::string& body_style, int every = 20) {
   std::vector<std::pair<double, double>> pts;
   for (std::size_t i = 0; i < traj.size(); ++i) {
-    pts.emplace_back(traj[i][0], traj[i][1]);
+    const auto p = top_view_pose(system, traj[i]);
+    pts.emplace_back(p[0], p[1]);
     if (every > 0 && i % static_cast<std::size_t>(every) == 0)
-      draw_footprint(c, fp, traj[i][0], traj[i][1], traj[i][2], body_style);
+      draw_footprint(c, fp, p[0], p[1], p[2], body_style);
   }
-  if (!traj.empty())
-    draw_footprint(c, fp, traj.back()[0], traj.back()[1], traj.back()[2], body_style);
+  if (!traj.empty()) {
+    const auto p = top_view_pose(system, traj.back());
+    draw_footprint(c, fp, p[0], p[1], p[2], body_style);
+  }
   c.polyline(pts, line_style);
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "controllers/learned.hpp"
+#include "controllers/mujoco_controllers.hpp"
 #include "controllers/pose_reaching.hpp"
 #include "planning/setup.hpp"
 #include "rogue/roadmap/builder.hpp"
@@ -32,6 +33,10 @@ struct RoadmapOptions {
   double eps = 0.5;             ///< edge goal radius in the roadmap metric
   double control_period = 1.0;  ///< s
   double heading_weight = 0.5;  ///< roadmap metric: metres per radian
+  double z_spacing = 2.0;       ///< m, between the height levels of a flying robot's grid
+  /// Pairs further apart than this (position, m) are not tried; <= 0: the exact bound from the
+  /// system's max speed and T_max (every pair that could connect).
+  double reach_radius = 0.0;
   unsigned threads = 0;         ///< 0: all cores
   bool progress = true;         ///< progress lines on stderr
 };
@@ -50,10 +55,20 @@ inline std::string controller_dir() {
 /// (examples/controllers/<system>.weights) or "learned:FILE" (a weights file of `rogue train`).
 template <class S, class F>
 decltype(auto) with_controller(const std::string& name, const S& s, F&& f) {
-  if (name == "pose" || name == "pose_reaching") return f(PoseReaching<S>(s));
-  if (name == "learned")
-    return f(load_learned_controller(shipped_policy_path(controller_dir(), std::string(s.name())), s));
-  if (name.rfind("learned:", 0) == 0) return f(load_learned_controller(name.substr(8), s));
+  if (name == "pose" || name == "pose_reaching") {
+    if constexpr (requires { analytic_controller(s); })
+      return f(analytic_controller(s));
+    else
+      return f(PoseReaching<S>(s));
+  }
+  if constexpr (requires { policy_template(s); }) {
+    if (name == "learned")
+      return f(load_learned_controller(shipped_policy_path(controller_dir(), std::string(s.name())), s));
+    if (name.rfind("learned:", 0) == 0) return f(load_learned_controller(name.substr(8), s));
+  } else if (name == "learned" || name.rfind("learned:", 0) == 0) {
+    throw std::invalid_argument("no learned controller for system '" + std::string(s.name()) +
+                                "' yet: use --controller pose");
+  }
   throw std::invalid_argument("unknown controller '" + name + "' (expected one of: " +
                               controller_names() + ")");
 }
@@ -63,6 +78,58 @@ inline std::string world_hash(const PlanarWorld& w) {
   h.add_vector(w.min()).add_vector(w.max());
   for (const auto& b : w.boxes()) h.add_vector(b.center).add_vector(b.size);
   return h.hex();
+}
+
+/// The roadmap metric: se2_metric(1, heading_weight) for (x, y, heading) configurations; plain
+/// Euclidean for a flying robot's (x, y, z).
+template <class S>
+WeightedMetric<3> roadmap_metric(const S& s, const RoadmapOptions& o) {
+#if ROGUE_HAS_MUJOCO
+  if constexpr (requires { s.params().config; })
+    if (s.params().config == mujoco::ConfigMap::spatial) return s.config_metric();
+#endif
+  (void)s;
+  return se2_metric(1.0, o.heading_weight);
+}
+
+/// True for systems whose configuration is (x, y, z): their milestones are a 3-D grid.
+template <class S>
+bool is_spatial(const S& s) {
+#if ROGUE_HAS_MUJOCO
+  if constexpr (requires { s.params().config; })
+    return s.params().config == mujoco::ConfigMap::spatial;
+#endif
+  (void)s;
+  return false;
+}
+
+/// A flying robot's milestones: the x-y grid of grid_for at heights z_spacing apart inside the
+/// scenario's z_range, centred like the x and y axes; every configuration, valid or not.
+inline std::vector<Eigen::Vector3d> spatial_grid(const Scenario& sc, const RoadmapOptions& o) {
+  if (!sc.z_range)
+    throw ScenarioError(sc.file, "z_range", "a flying robot's scenario needs z_range: [lo, hi]");
+  auto axis = [](double lo, double hi, double spacing) {
+    const int n = std::max(1, static_cast<int>(std::floor((hi - lo) / spacing)));
+    const double margin = 0.5 * ((hi - lo) - (n - 1) * spacing);
+    std::vector<double> v;
+    for (int i = 0; i < n; ++i) v.push_back(lo + margin + i * spacing);
+    return v;
+  };
+  std::vector<Eigen::Vector3d> out;
+  for (double z : axis((*sc.z_range)[0], (*sc.z_range)[1], o.z_spacing))
+    for (double y : axis(sc.world.min().y(), sc.world.max().y(), o.spacing))
+      for (double x : axis(sc.world.min().x(), sc.world.max().x(), o.spacing)) out.emplace_back(x, y, z);
+  return out;
+}
+
+/// The valid milestones of a flying robot's grid, in spatial_grid order.
+template <class S, class V>
+std::vector<Eigen::Vector3d> valid_spatial_milestones(const Scenario& sc, const S& s, const V& v,
+                                                      const RoadmapOptions& o) {
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& q : spatial_grid(sc, o))
+    if (v.is_valid(s.from_config(q))) out.push_back(q);
+  return out;
 }
 
 inline MilestoneGrid<Eigen::Vector3d> grid_for(const Scenario& sc, const RoadmapOptions& o) {
@@ -77,6 +144,7 @@ inline RoadmapBuildParams build_params(const RoadmapOptions& o) {
   RoadmapBuildParams p;
   p.rollout = {.control_period = o.control_period, .max_duration = o.t_max, .goal_radius = o.eps};
   p.threads = o.threads;
+  p.reach_radius = o.reach_radius;
   p.progress = o.progress ? &std::cerr : nullptr;
   return p;
 }
@@ -86,8 +154,12 @@ inline RoadmapBuildParams build_params(const RoadmapOptions& o) {
 template <class S, class C>
 Fingerprint expected_fingerprint(const Scenario& sc, const S& s, const C& controller,
                                  const RoadmapOptions& o) {
-  Fingerprint fp = roadmap_fingerprint(s, se2_metric(1.0, o.heading_weight), grid_for(sc, o),
-                                       build_params(o));
+  Fingerprint fp = is_spatial(s)
+                       ? roadmap_fingerprint(s, roadmap_metric(s, o),
+                                             valid_spatial_milestones(sc, s, validity_for(sc, s), o),
+                                             build_params(o))
+                       : roadmap_fingerprint(s, roadmap_metric(s, o), grid_for(sc, o),
+                                             build_params(o));
   fp.set("scenario", sc.name);
   fp.set("world", world_hash(sc.world));
   fp.set("system_params", s.describe());
@@ -98,9 +170,12 @@ Fingerprint expected_fingerprint(const Scenario& sc, const S& s, const C& contro
 template <class S, class C>
 PlanarRoadmap build_planar_roadmap(const Scenario& sc, const S& s, const C& controller,
                                    const RoadmapOptions& o) {
-  PlanarValidity<S> validity(std::make_shared<const PlanarWorld>(sc.world), footprint_of(s), s);
-  auto roadmap = build_roadmap(s, validity, controller, se2_metric(1.0, o.heading_weight),
-                               grid_for(sc, o), build_params(o));
+  const auto validity = validity_for(sc, s);
+  auto roadmap = is_spatial(s) ? build_roadmap(s, validity, controller, roadmap_metric(s, o),
+                                               valid_spatial_milestones(sc, s, validity, o),
+                                               build_params(o))
+                               : build_roadmap(s, validity, controller, roadmap_metric(s, o),
+                                               grid_for(sc, o), build_params(o));
   const Fingerprint expected = expected_fingerprint(sc, s, controller, o);
   for (const auto& [k, v] : expected.entries()) roadmap.fingerprint().set(k, v);
   return roadmap;
@@ -113,7 +188,7 @@ PlanarRoadmap load_or_build_roadmap(const std::string& path, const Scenario& sc,
                                     const C& controller, const RoadmapOptions& o) {
   if (!path.empty() && std::filesystem::exists(path)) {
     return load_roadmap<Eigen::Vector3d>(path, expected_fingerprint(sc, s, controller, o),
-                                         se2_metric(1.0, o.heading_weight));
+                                         roadmap_metric(s, o));
   }
   auto roadmap = build_planar_roadmap(sc, s, controller, o);
   if (!path.empty()) {

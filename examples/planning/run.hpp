@@ -11,6 +11,7 @@
 #include <string>
 
 #include "planning/draw.hpp"
+#include "planning/draw_mujoco.hpp"
 #include "planning/roadmap_setup.hpp"
 #include "planning/setup.hpp"
 #include "rogue/expansions/controller_expansions.hpp"
@@ -142,7 +143,7 @@ void write_plan(const std::string& path, const Sol& s, const std::string& goal_t
 /// Draws the roadmap's edges, the milestones coloured by the wavefront (blue near the goal, red
 /// far, grey where the goal is unreachable) and the successor path from the start.
 inline void draw_roadmap(SvgCanvas& canvas, const PlanarRoadmap& roadmap,
-                         const QueryGuideData* guide) {
+                         const QueryGuideData* guide, bool headings = true) {
   std::vector<std::array<double, 4>> segs;
   const auto& g = roadmap.graph();
   for (auto [e, end] = boost::edges(g); e != end; ++e) {
@@ -166,7 +167,9 @@ inline void draw_roadmap(SvgCanvas& canvas, const PlanarRoadmap& roadmap,
       std::snprintf(style, sizeof style, "fill:rgb(%d,%d,%d)", static_cast<int>(40 + 200 * t),
                     static_cast<int>(90 + 40 * (1 - t)), static_cast<int>(230 - 200 * t));
     }
-    canvas.circle(q[0] + 0.12 * std::cos(q[2]), q[1] + 0.12 * std::sin(q[2]), 0.06, style);
+    // A milestone's heading shows as an offset of its dot (flying robots' milestones have none).
+    const double off = headings ? 0.12 : 0.0;
+    canvas.circle(q[0] + off * std::cos(q[2]), q[1] + off * std::sin(q[2]), 0.06, style);
   }
   std::vector<std::pair<double, double>> path;
   for (const std::size_t v : wavefront_path(guide->wavefront, guide->start.vertex)) {
@@ -176,11 +179,21 @@ inline void draw_roadmap(SvgCanvas& canvas, const PlanarRoadmap& roadmap,
   canvas.polyline(path, "stroke:#9467bd;stroke-width:2;stroke-dasharray:6,4");
 }
 
+/// The top view of scenario sc for system s: boxes of a planar world, or a MuJoCo scene's geoms.
+template <class S>
+SvgCanvas scene_canvas(const Scenario& sc, const S& s) {
+#if ROGUE_HAS_MUJOCO
+  if constexpr (requires { s.layout(); }) return mujoco_scene_canvas(sc, s.model(), s.layout());
+#endif
+  (void)s;
+  return world_canvas(sc.world);
+}
+
 /// Runs one configured planning query; returns the JSON summary. `roadmap` is needed by the
 /// rogue expansion only. Throws ScenarioError or std::invalid_argument for bad input.
 inline nlohmann::json run_query(const Scenario& sc, const RunConfig& cfg,
                                 const PlanarRoadmap* roadmap = nullptr) {
-  return with_system(cfg.system, [&](const auto& system) {
+  return with_system(cfg.system, sc, [&](const auto& system) {
     GoalTest goal = cfg.goal;
     if (goal.radius <= 0) goal.radius = sc.eps;
     const auto problem = make_problem(sc, cfg.query, system, goal);
@@ -223,12 +236,14 @@ inline nlohmann::json run_query(const Scenario& sc, const RunConfig& cfg,
                                     {"dynamics_steps", imp.dynamics_steps},
                                     {"cost", imp.cost}});
         if (!cfg.svg.empty()) {
-          auto canvas = world_canvas(sc.world);
-          if (roadmap && cfg.expansion == "rogue") draw_roadmap(canvas, *roadmap, guide);
-          draw_tree(canvas, planner.nodes(), "stroke:#4a90d9;stroke-width:0.7;stroke-opacity:0.6");
+          auto canvas = scene_canvas(sc, system);
+          if (roadmap && cfg.expansion == "rogue")
+            draw_roadmap(canvas, *roadmap, guide, !is_spatial(system));
+          draw_tree(canvas, system, planner.nodes(),
+                    "stroke:#4a90d9;stroke-width:0.7;stroke-opacity:0.6");
           draw_query(canvas, problem.start[0], problem.start[1], problem.goal[0], problem.goal[1],
                      problem.goal_radius);
-          draw_trajectory(canvas, s.trajectory, footprint_of(system),
+          draw_trajectory(canvas, system, s.trajectory, footprint_of(system),
                           s.solved ? "stroke:#d62728;stroke-width:3"
                                    : "stroke:#ff7f0e;stroke-width:3",
                           "fill:none;stroke:#d62728;stroke-width:1");

@@ -156,7 +156,7 @@ inline SuiteReport run_suite(const SuiteOptions& o, const std::map<std::string, 
     RoadmapOptions ro = o.roadmap;
     ro.progress = true;
     std::fprintf(stderr, "bench: roadmap %s\n", path.c_str());
-    with_system(r->cfg.system, [&](const auto& s) {
+    with_system(r->cfg.system, sc, [&](const auto& s) {
       with_controller(o.controller, s, [&](const auto& c) {
         roadmaps.emplace(path, load_or_build_roadmap(path, sc, s, c, ro));
       });

@@ -6,7 +6,7 @@
 /// the planner's cost in "dynamics steps" (the cost unit the paper reports for MuJoCo). One
 /// Propagator per thread: it is cheap to copy and holds no shared mutable state.
 
-#include <boost/container/small_vector.hpp>
+#include "rogue/core/small_vector.hpp"
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -33,7 +33,7 @@ struct RolloutParams {
 template <class State, class Control>
 struct RolloutResult {
   State end;
-  boost::container::small_vector<std::pair<Control, int>, 12> segments;  ///< (control, steps)
+  SmallVector<std::pair<Control, int>, 12> segments;  ///< (control, steps)
   int steps = 0;
   double duration = 0.0;
   bool valid = true;     ///< no invalid state was reached (the rollout stops at the first one)

@@ -11,7 +11,7 @@
 /// the goal heuristic (RoGuE: the roadmap's wavefront value). DIRT's greedy descent then continues
 /// from a child whose heuristic or guidance is better than its parent's.
 
-#include <boost/container/small_vector.hpp>
+#include "rogue/core/small_vector.hpp"
 #include <concepts>
 #include <limits>
 #include <vector>
@@ -25,7 +25,7 @@ namespace rogue {
 template <class State, class Control>
 struct Candidate {
   State end;
-  boost::container::small_vector<Segment<Control>, 1> segments;
+  SmallVector<Segment<Control>, 1> segments;
   int steps = 0;
   double duration = 0.0;
   bool valid = false;

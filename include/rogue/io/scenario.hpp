@@ -18,6 +18,9 @@
 /// default_system: unicycle         # optional name of the system to plan with
 /// queries:                         # optional, non-empty
 ///   - {start: [x, y, theta], goal: [x, y, theta]}
+/// mujoco_model: maze.xml            # optional: the world is this MuJoCo scene (relative paths are
+///                                  # against the scenario's directory); the obstacles are its geoms
+/// z_range: [0.3, 7.7]              # optional: bounds on a flying robot's height, lo < hi
 /// ```
 ///
 /// Which queries a scenario holds: the `queries` list when the file has one (then the robot's own
@@ -34,6 +37,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
@@ -92,6 +96,10 @@ struct Scenario {
   /// True when the queries are robots[0]'s start and goal (the file has no `queries` list); only
   /// changes the key path that messages name.
   bool queries_from_robot = false;
+  /// `mujoco_model` resolved against the scenario's directory; empty for a planar world.
+  std::string mujoco_model;
+  /// `z_range`: height bounds of a flying robot's root; nullopt when absent.
+  std::optional<std::array<double, 2>> z_range;
 };
 
 /// The key path of query i in its file: `queries[i]`, or `robots[0]` for a robot's own query.
@@ -267,6 +275,19 @@ class ScenarioReader {
 
     sc.world = environment(child(root, "environment"));
 
+    if (const YAML::Node n = child(root, "mujoco_model"); n.IsDefined()) {
+      const std::filesystem::path model = string(n, "mujoco_model");
+      sc.mujoco_model = (model.is_absolute() ? model
+                                             : std::filesystem::path(file_).parent_path() / model)
+                            .lexically_normal()
+                            .string();
+    }
+    if (const YAML::Node n = child(root, "z_range"); n.IsDefined()) {
+      const Eigen::Vector2d z = point(n, "z_range");
+      if (!(z[0] < z[1])) fail(n, "z_range", "[lo, hi] with lo < hi", format_vector(z));
+      sc.z_range = std::array<double, 2>{z[0], z[1]};
+    }
+
     const YAML::Node queries = child(root, "queries");
     const bool listed = queries.IsDefined();
     const YAML::Node robots = child(root, "robots");
@@ -419,6 +440,11 @@ std::string invalid_reason(const Validity& validity, const S& system, const type
       return "is in collision with obstacle " + std::to_string(*k) + " (centre " +
              format_vector(b.center) + ", size " + format_vector(b.size) + ")";
     }
+  }
+  if constexpr (requires {
+                  { validity.violation(x) } -> std::convertible_to<std::optional<std::string>>;
+                }) {
+    if (const std::optional<std::string> why = validity.violation(x)) return "is invalid: " + *why;
   }
   return "is not valid (in collision or outside the world bounds)";
 }

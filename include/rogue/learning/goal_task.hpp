@@ -67,6 +67,25 @@ struct PlanarGoalSampler {
   }
 };
 
+/// Goals in space for a flying robot whose configuration is (x, y, z): at rest at (0, 0,
+/// start_height), the goal at a distance uniform in [min_distance, max_distance] in a uniform
+/// azimuth and an elevation uniform in [-max_elevation, max_elevation] (so it stays off the floor).
+struct SpatialGoalSampler {
+  double start_height = 3.0;   ///< m
+  double max_elevation = 0.5;  ///< rad
+  template <System S>
+  std::pair<typename S::State, typename S::Config> sample(const S& system, const GoalTaskParams& p,
+                                                          Rng& rng) const {
+    const typename S::Config start(0.0, 0.0, start_height);
+    const double r = rng.uniform(p.min_distance, p.max_distance), azimuth = rng.angle();
+    const double elevation = rng.uniform(-max_elevation, max_elevation);
+    const typename S::Config goal =
+        start + r * typename S::Config(std::cos(elevation) * std::cos(azimuth),
+                                       std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+    return {system.from_config(start), goal};
+  }
+};
+
 /// How a controller did on the goal task.
 struct ControllerEvaluation {
   int episodes = 0;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "rogue/core/propagator.hpp"
+#include "rogue/core/small_vector.hpp"
 #include "rogue/expansions/expansion.hpp"
 #include "rogue/planners/budget.hpp"
 #include "rogue/planners/options.hpp"
@@ -35,7 +36,7 @@ struct TreeNode {
   unsigned expansions = 0;    ///< how many times this node generated candidates
   bool selectable = true;     ///< still in the nearest-neighbour structure
   bool deleted = false;       ///< removed from the tree (a dead leaf)
-  boost::container::small_vector<Segment<Control>, 1> edge;  ///< from the parent
+  SmallVector<Segment<Control>, 1> edge;  ///< from the parent
   std::vector<Candidate<State, Control>> pending;  ///< DIRT: generated, not yet tried
 };
 
@@ -82,7 +83,7 @@ class TreePlannerBase {
 
  protected:
   std::int32_t add_node(const State& x, std::int32_t parent,
-                        const boost::container::small_vector<Segment<Control>, 1>& edge,
+                        const SmallVector<Segment<Control>, 1>& edge,
                         double edge_cost) {
     Node& n = nodes_.emplace_back();
     n.state = x;

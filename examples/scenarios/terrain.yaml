@@ -11,7 +11,7 @@
 # moves at most 0.06 m in 2 s at zero controls: the throttle servo brakes but does not hold, so
 # on a slope s the car creeps downhill at about 0.57 s m/s).
 name: terrain
-mujoco_model: terrain.xml
+mujoco_model: mujoco/terrain.xml
 environment:
   min: [-9, -9]
   max: [9, 9]

@@ -9,7 +9,7 @@
 # centres of the cells between four pillars (2.8 m from the pillar axes) and at least 0.3 m from
 # the floor, the ceiling and every other obstacle (checked in MuJoCo with a 0.3 m contact margin).
 name: pillars
-mujoco_model: pillars.xml
+mujoco_model: mujoco/pillars.xml
 environment:
   min: [-6.2, -6.2]
   max: [6.2, 6.2]

@@ -12,7 +12,7 @@
 # (checked in MuJoCo with a 0.3 m contact margin, and again after 2 s at rest). The queries cross
 # the slippery rows or start and end on them.
 name: friction
-mujoco_model: friction.xml
+mujoco_model: mujoco/friction.xml
 environment:
   min: [-4.5, -4.5]
   max: [4.5, 4.5]

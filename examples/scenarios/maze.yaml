@@ -11,7 +11,7 @@
 # (checked in MuJoCo: no robot-wall contact with a 0.3 m contact margin, and none after 2 s at
 # rest).
 name: maze
-mujoco_model: maze.xml
+mujoco_model: mujoco/maze.xml
 environment:
   min: [-3, -3]
   max: [3, 3]

@@ -1,0 +1,41 @@
+#pragma once
+/// \file
+/// SmallVector: boost::container::small_vector whose heap storage keeps the alignment of its
+/// elements. Boost's default allocator ignores over-alignment, and Eigen's fixed-size vectorisable
+/// types (Eigen::Vector4d needs 32 bytes under AVX) then crash on aligned loads once a vector
+/// outgrows its inline capacity: a quadrotor's rollout of 200 held controls did. (Eigen's own
+/// aligned_allocator cannot be used: small_vector rebinds its allocator to void.)
+
+#include <boost/container/small_vector.hpp>
+#include <cstddef>
+#include <new>
+
+namespace rogue {
+
+/// Allocates with the element type's alignment (C++17 aligned operator new).
+template <class T>
+struct AlignedAllocator {
+  using value_type = T;
+  AlignedAllocator() noexcept = default;
+  template <class U>
+  AlignedAllocator(const AlignedAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(alignof(T))));
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    ::operator delete(p, n * sizeof(T), std::align_val_t(alignof(T)));
+  }
+  template <class U>
+  bool operator==(const AlignedAllocator<U>&) const noexcept {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const AlignedAllocator<U>&) const noexcept {
+    return false;
+  }
+};
+
+template <class T, std::size_t N>
+using SmallVector = boost::container::small_vector<T, N, AlignedAllocator<T>>;
+
+}  // namespace rogue
