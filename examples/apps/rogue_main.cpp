@@ -43,14 +43,26 @@ void add_budget_options(CLI::App& app, ex::RunConfig& cfg) {
 }
 
 void add_roadmap_options(CLI::App& app, ex::RoadmapOptions& o) {
-  app.add_option("--spacing", o.spacing, "roadmap grid spacing in x and y, m")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--headings", o.headings, "roadmap headings per grid point")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--tmax", o.t_max, "T_max of a roadmap edge rollout, s")->check(CLI::PositiveNumber);
-  app.add_option("--eps", o.eps, "roadmap edge goal radius")->check(CLI::PositiveNumber);
-  app.add_option("--control-period", o.control_period, "seconds each controller decision is held")
-      ->check(CLI::PositiveNumber);
+  // Unset flags take the system's and scenario's defaults (ex::for_scenario); `given` records
+  // which ones the user set.
+  auto mark = [&o](unsigned field) { return [&o, field](const std::string&) { o.given |= field; }; };
+  app.add_option("--spacing", o.spacing, "roadmap grid spacing in x and y, m (default 1, x2 2)")
+      ->check(CLI::PositiveNumber)->each(mark(ex::RoadmapOptions::kSpacing));
+  app.add_option("--headings", o.headings, "roadmap headings per grid point (default 4)")
+      ->check(CLI::PositiveNumber)->each(mark(ex::RoadmapOptions::kHeadings));
+  app.add_option("--tmax", o.t_max, "T_max of a roadmap edge rollout, s (default 10, MuJoCo robots 5)")
+      ->check(CLI::PositiveNumber)->each(mark(ex::RoadmapOptions::kTmax));
+  app.add_option("--eps", o.eps, "roadmap edge goal radius (default 0.5)")
+      ->check(CLI::PositiveNumber)->each(mark(ex::RoadmapOptions::kEps));
+  app.add_option("--control-period", o.control_period,
+                 "seconds each controller decision is held (default 1, mushr 0.2, x2 0.05)")
+      ->check(CLI::PositiveNumber)->each(mark(ex::RoadmapOptions::kControlPeriod));
+  app.add_option("--reach", o.reach_radius,
+                 "roadmap pairs further apart are not tried, m (default: every pair that could "
+                 "connect; mushr 3)")
+      ->check(CLI::PositiveNumber)->each(mark(ex::RoadmapOptions::kReach));
+  app.add_option("--z-spacing", o.z_spacing, "height between a flying robot's milestone levels, m")
+      ->check(CLI::PositiveNumber)->each(mark(ex::RoadmapOptions::kZSpacing));
   app.add_option("--threads", o.threads, "roadmap build threads (0: all cores)");
 }
 
@@ -71,9 +83,10 @@ std::optional<ex::PlanarRoadmap> roadmap_for(const rogue::Scenario& sc, const ex
   });
 }
 
-int roadmap_build_command(const std::string& scenario, const ex::RunConfig& cfg,
+int roadmap_build_command(const std::string& scenario, ex::RunConfig cfg,
                           const std::string& out) {
   const auto sc = load(scenario);
+  cfg.roadmap = ex::for_scenario(cfg.roadmap, sc, cfg.system);
   ex::with_system(cfg.system, sc, [&](const auto& s) {
     ex::with_controller(cfg.controller, s, [&](const auto& c) {
       const auto roadmap = ex::build_planar_roadmap(sc, s, c, cfg.roadmap);
@@ -110,6 +123,7 @@ void add_common_options(CLI::App& app, ex::RunConfig& cfg) {
 int plan_command(const std::string& scenario, ex::RunConfig cfg, bool json,
                  const std::string& roadmap_path) {
   const auto sc = load(scenario);
+  cfg.roadmap = ex::for_scenario(cfg.roadmap, sc, cfg.system);
   const auto roadmap = roadmap_for(sc, cfg, roadmap_path);
   const auto out = ex::run_query(sc, cfg, roadmap ? &*roadmap : nullptr);
   if (json) {
@@ -141,6 +155,7 @@ int plan_command(const std::string& scenario, ex::RunConfig cfg, bool json,
 int demo_command(const std::string& scenario, ex::RunConfig base, int seeds,
                  const std::string& out_dir) {
   const auto sc = load(scenario);
+  base.roadmap = ex::for_scenario(base.roadmap, sc, base.system);
   std::filesystem::create_directories(out_dir);
   ex::RunConfig guided = base;
   guided.expansion = "rogue";
@@ -329,7 +344,7 @@ int controller_eval_command(const EvalOptions& o) {
       return 0;
     }
     std::printf("%s: %d random goals %.0f to %.0f m away, random headings, empty world, T_max %.0f s, "
-                "eps %.2f in se2_metric(1, 0.5), decisions held %.1f s, seed %llu\n\n",
+                "eps %.2f in the goal metric, decisions held %g s, seed %llu\n\n",
                 o.system.c_str(), o.episodes, o.task.min_distance, o.task.max_distance,
                 o.task.max_duration, o.task.goal_radius, o.task.control_period,
                 static_cast<unsigned long long>(o.seed));
@@ -379,7 +394,7 @@ int naive_command(const ex::SuiteOptions& o) {
     for (const auto& system : o.systems)
       ex::with_system(system, sc, [&](const auto& s) {
         ex::with_controller(o.controller, s, [&](const auto& c) {
-          ex::RoadmapOptions ro = o.roadmap;
+          ex::RoadmapOptions ro = ex::for_scenario(o.roadmap, sc, system);
           const auto roadmap = ex::load_or_build_roadmap(ex::suite_roadmap_path(o, sc.name, system), sc, s, c, ro);
           ro.progress = false;
           for (std::size_t q = 0; q < sc.queries.size(); ++q) {
@@ -498,6 +513,8 @@ int main(int argc, char** argv) {
       bench->add_option("--seeds", bench_opt.seeds, "seeds 1..N per run")->check(CLI::PositiveNumber);
   auto* bench_time = bench->add_option("--time", bench_opt.budget, "budget per run, s")->check(CLI::PositiveNumber);
   bench->add_option("--jobs", bench_opt.jobs, "parallel runs (0: one per core)");
+  bench->add_option("--blossom", bench_opt.blossom,
+                    "candidates at a node's first expansion (0: DIRT 5 with random and rlg, else 1)");
   bench->add_option("--out", bench_opt.out, "results file (JSONL, appended; resumed)");
   bench->add_option("--roadmap-dir", bench_opt.roadmap_dir, "where roadmaps are cached");
   // --quick picks its own scenarios, queries, seeds and budget: asking for both is an error, not
@@ -520,6 +537,27 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
+    // Without --system, plan, demo and roadmap build use the scenario's default_system.
+    auto default_system = [](CLI::App* sub, const std::string& scenario, std::string& system) {
+      if (sub->count("--system") == 0) {
+        const auto sc = load(scenario);
+        if (!sc.default_system.empty()) system = sc.default_system;
+      }
+    };
+    if (*plan) default_system(plan, plan_scenario, plan_cfg.system);
+    if (*demo) default_system(demo, demo_scenario, demo_cfg.system);
+    if (*build) default_system(build, build_scenario, build_cfg.system);
+    // Without --tmax / --control-period / --eps, train and eval use the system's goal task.
+    auto task_defaults = [](CLI::App* sub, const std::string& system, rogue::GoalTaskParams& t) {
+      const rogue::GoalTaskParams d = ex::goal_task_for(system);
+      if (sub->count("--tmax") == 0) t.max_duration = d.max_duration;
+      if (sub->count("--control-period") == 0) t.control_period = d.control_period;
+      if (sub->count("--eps") == 0) t.goal_radius = d.goal_radius;
+      t.min_distance = d.min_distance;
+      t.max_distance = d.max_distance;
+    };
+    if (*train) task_defaults(train, train_opt.system, train_opt.task);
+    if (*eval) task_defaults(eval, eval_opt.system, eval_opt.task);
     if (*plan) return plan_command(plan_scenario, plan_cfg, json, plan_roadmap);
     if (*build) return roadmap_build_command(build_scenario, build_cfg, build_out);
     if (*demo) return demo_command(demo_scenario, demo_cfg, demo_seeds, demo_out);

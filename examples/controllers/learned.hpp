@@ -34,6 +34,19 @@ using LearnedController = PolicyController<S, PlanarObservation<S>>;
 /// (each decision held 1 s, T_max 10 s, eps 0.5), goals 1 to 5 m away.
 inline GoalTaskParams default_goal_task() { return {}; }
 
+/// The goal task of a system by name: the planar vehicles' default_goal_task; for the MuJoCo
+/// robots their roadmaps' decision period and T_max (mushr: 0.2 s and 5 s, goals 0.5 to 3 m; x2:
+/// 0.05 s and 5 s, goals 1 to 4 m away in space).
+inline GoalTaskParams goal_task_for(const std::string& system) {
+  if (system == "mushr")
+    return {.control_period = 0.2, .max_duration = 5.0, .goal_radius = 0.5, .min_distance = 0.5,
+            .max_distance = 3.0};
+  if (system == "x2")
+    return {.control_period = 0.05, .max_duration = 5.0, .goal_radius = 0.5, .min_distance = 1.0,
+            .max_distance = 4.0};
+  return default_goal_task();
+}
+
 /// The goal metric: the roadmap's (1 m per m, 0.5 m per rad of heading).
 inline WeightedMetric<3> learned_goal_metric() { return se2_metric(1.0, 0.5); }
 

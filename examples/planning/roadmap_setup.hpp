@@ -10,6 +10,7 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <yaml-cpp/yaml.h>
 
 #include "controllers/learned.hpp"
 #include "controllers/mujoco_controllers.hpp"
@@ -39,7 +40,63 @@ struct RoadmapOptions {
   double reach_radius = 0.0;
   unsigned threads = 0;         ///< 0: all cores
   bool progress = true;         ///< progress lines on stderr
+
+  /// Which fields the user set (command-line flags): for_scenario leaves those alone.
+  enum Field : unsigned {
+    kSpacing = 1, kHeadings = 2, kTmax = 4, kEps = 8, kControlPeriod = 16, kReach = 32, kZSpacing = 64
+  };
+  unsigned given = 0;
 };
+
+/// The options a system and scenario call for: the system's defaults (the paper's for the planar
+/// vehicles; shorter decisions and T_max for the physically simulated robots, which are faster
+/// and, for the quadrotor, unstable between decisions), then the scenario file's `roadmap:` map
+/// (e.g. `roadmap: {spacing: 2}` for a large scene), then whatever the user set, which wins.
+inline RoadmapOptions for_scenario(RoadmapOptions o, const Scenario& sc, const std::string& system) {
+  RoadmapOptions d;
+  if (system == "mushr") {
+    d.control_period = 0.2;
+    d.t_max = 5.0;
+    d.reach_radius = 3.0;
+  } else if (system == "x2") {
+    d.control_period = 0.05;
+    d.t_max = 5.0;
+    d.spacing = 2.0;
+    d.z_spacing = 2.0;
+  }
+  if (!sc.file.empty() && std::filesystem::is_regular_file(sc.file)) {
+    const YAML::Node root = YAML::LoadFile(sc.file);
+    if (const YAML::Node r = root["roadmap"]; r && r.IsMap()) {
+      auto read = [&](const char* key, double& field) {
+        if (!r[key]) return;
+        try {
+          field = r[key].as<double>();
+        } catch (const YAML::Exception&) {
+          throw ScenarioError(sc.file, std::string("roadmap.") + key, "expected a number");
+        }
+        if (!(field > 0) || !std::isfinite(field))
+          throw ScenarioError(sc.file, std::string("roadmap.") + key, "expected a number > 0");
+      };
+      read("spacing", d.spacing);
+      read("tmax", d.t_max);
+      read("eps", d.eps);
+      read("control_period", d.control_period);
+      read("reach_radius", d.reach_radius);
+      read("z_spacing", d.z_spacing);
+      double headings = d.headings;
+      read("headings", headings);
+      d.headings = static_cast<int>(headings);
+    }
+  }
+  if (!(o.given & RoadmapOptions::kSpacing)) o.spacing = d.spacing;
+  if (!(o.given & RoadmapOptions::kHeadings)) o.headings = d.headings;
+  if (!(o.given & RoadmapOptions::kTmax)) o.t_max = d.t_max;
+  if (!(o.given & RoadmapOptions::kEps)) o.eps = d.eps;
+  if (!(o.given & RoadmapOptions::kControlPeriod)) o.control_period = d.control_period;
+  if (!(o.given & RoadmapOptions::kReach)) o.reach_radius = d.reach_radius;
+  if (!(o.given & RoadmapOptions::kZSpacing)) o.z_spacing = d.z_spacing;
+  return o;
+}
 
 inline const char* controller_names() {
   return "pose, learned (the shipped policy for the system), learned:FILE";

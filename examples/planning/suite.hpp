@@ -38,6 +38,7 @@ struct SuiteOptions {
   std::string out = "out/suite.jsonl";
   std::string roadmap_dir = "out/roadmaps";
   RoadmapOptions roadmap;
+  int blossom = 0;  ///< 0: the planner's default (DIRT 5 with Random and RLG, 1 otherwise)
 };
 
 /// One run of the suite.
@@ -85,6 +86,13 @@ inline std::set<std::string> finished_runs(const std::string& path) {
   return done;
 }
 
+/// Whether a system belongs in a scenario: planar systems in planar worlds; in a MuJoCo scene only
+/// the robot it was made for (robots[0].type), since the scene includes that robot.
+inline bool suits(const Scenario& sc, const std::string& system) {
+  if (sc.mujoco_model.empty()) return !is_mujoco_system(system);
+  return system == sc.robot_type;
+}
+
 /// Every run of the matrix, scenario-major (so the roadmaps of one scenario are used together).
 inline std::vector<SuiteRun> suite_runs(const SuiteOptions& o,
                                         const std::map<std::string, Scenario>& scenarios) {
@@ -94,7 +102,8 @@ inline std::vector<SuiteRun> suite_runs(const SuiteOptions& o,
     std::vector<std::size_t> qs = o.queries;
     if (qs.empty())
       for (std::size_t q = 0; q < sc.queries.size(); ++q) qs.push_back(q);
-    for (const auto& system : o.systems)
+    for (const auto& system : o.systems) {
+      if (!suits(sc, system)) continue;
       for (const std::size_t q : qs) {
         if (q >= sc.queries.size())
           throw std::invalid_argument("bench: scenario " + name + " has " +
@@ -108,14 +117,16 @@ inline std::vector<SuiteRun> suite_runs(const SuiteOptions& o,
               r.cfg.planner = planner;
               r.cfg.expansion = expansion;
               r.cfg.controller = o.controller;
-              r.cfg.roadmap = o.roadmap;
+              r.cfg.roadmap = for_scenario(o.roadmap, sc, system);
               r.cfg.roadmap.progress = false;
+              r.cfg.blossom = o.blossom;
               r.cfg.query = q;
               r.cfg.seed = static_cast<std::uint64_t>(s);
               r.cfg.budget = Budget{.seconds = o.budget};
               runs.push_back(std::move(r));
             }
       }
+    }
   }
   return runs;
 }
@@ -153,7 +164,7 @@ inline SuiteReport run_suite(const SuiteOptions& o, const std::map<std::string, 
     const std::string path = suite_roadmap_path(o, r->scenario, r->cfg.system);
     if (roadmaps.count(path)) continue;
     const Scenario& sc = scenarios.at(r->scenario);
-    RoadmapOptions ro = o.roadmap;
+    RoadmapOptions ro = for_scenario(o.roadmap, sc, r->cfg.system);
     ro.progress = true;
     std::fprintf(stderr, "bench: roadmap %s\n", path.c_str());
     with_system(r->cfg.system, sc, [&](const auto& s) {

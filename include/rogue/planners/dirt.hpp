@@ -98,11 +98,13 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
                               this->rng_, this->propagator_, node.pending);
       ++node.expansions;
       for (auto& c : node.pending) c.sort_key = this->problem_.heuristic(c.end);
-      // Best (smallest heuristic) last, so candidates are popped best first.
-      std::stable_sort(node.pending.begin(), node.pending.end(),
-                       [](const CandidateType& a, const CandidateType& b) {
-                         return a.sort_key > b.sort_key;
-                       });
+      // Best (smallest heuristic) last, so candidates are popped best first. A stable insertion
+      // sort (a blossom is a handful of candidates): std::stable_sort's temporary buffer ignores
+      // the alignment of candidates holding Eigen vectors (libstdc++ 12), which crashed under AVX.
+      auto& p = node.pending;
+      for (std::size_t i = 1; i < p.size(); ++i)
+        for (std::size_t j = i; j > 0 && p[j - 1].sort_key < p[j].sort_key; --j)
+          std::swap(p[j - 1], p[j]);
     }
     while (!this->nodes_[parent].pending.empty()) {
       CandidateType c = std::move(this->nodes_[parent].pending.back());
