@@ -133,12 +133,7 @@ class MujocoSystem {
         throw ModelError(file, p_.name + ": sample_lower/sample_upper of actuator '" +
                                    model_.name(mjOBJ_ACTUATOR, i) + "' must lie within its ctrlrange");
     metric_ = make_state_metric();
-    const int a = layout_.root_qpos();
-    rest_height_ = m->qpos0[a + 2];
-    if (p_.config == ConfigMap::planar) {
-      const double g = ground_under(m->qpos0[a], m->qpos0[a + 1], yaw_of(m->qpos0 + a + 3));
-      if (std::isfinite(g)) rest_height_ -= g;
-    }
+    rest_height_ = rest_height_above_ground();
   }
 
   std::string_view name() const { return p_.name; }
@@ -292,6 +287,38 @@ class MujocoSystem {
       for (int i = 3; i < 6; ++i) w[v + i] = 0.1;
     }
     return WeightedMetric<NX>(w, wrapped);
+  }
+
+  // Height of the root above the lowest point of the robot's colliding geoms in qpos0: where the
+  // root rests above flat ground (it need not be where qpos0 puts it: a scene may put the origin
+  // on a hill).
+  double rest_height_above_ground() const {
+    const mjModel* m = model_.get();
+    detail::DataSlot::Use d(data_);
+    for (int i = 0; i < m->nq; ++i) d->qpos[i] = m->qpos0[i];
+    mj_kinematics(m, d.get());
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (layout_.geom_class(g) != RobotLayout::GeomClass::robot) continue;
+      if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;  // visual only
+      const double* R = d->geom_xmat + 9 * g;  // row-major: R[6..8] is the world z row
+      const double* size = m->geom_size + 3 * g;
+      double down = m->geom_rbound[g];
+      switch (m->geom_type[g]) {
+        case mjGEOM_SPHERE: down = size[0]; break;
+        case mjGEOM_BOX:
+          down = std::abs(R[6]) * size[0] + std::abs(R[7]) * size[1] + std::abs(R[8]) * size[2];
+          break;
+        case mjGEOM_CAPSULE: down = std::abs(R[8]) * size[1] + size[0]; break;
+        case mjGEOM_CYLINDER:
+          down = std::abs(R[8]) * size[1] + std::sqrt(std::max(0.0, 1.0 - R[8] * R[8])) * size[0];
+          break;
+        default: break;
+      }
+      lowest = std::min(lowest, d->geom_xpos[3 * g + 2] - down);
+    }
+    const double z0 = m->qpos0[layout_.root_qpos() + 2];
+    return std::isfinite(lowest) ? z0 - lowest : 0.0;
   }
 
   void load(mjData* d, const State& x) const {
