@@ -234,4 +234,21 @@ TEST_CASE("mujoco: parallel rollouts on copies give the serial results bit for b
   CHECK(parallel == serial);
 }
 
+TEST_CASE("mujoco: the configuration map is safe from many threads on one shared system") {
+  // The roadmap builder's workers call from_config on the one system they share; resting the
+  // robot on the ground once used the system's own mjData and tripped the two-thread guard.
+  const Slider s = slider();
+  std::vector<std::thread> pool;
+  std::vector<int> bad(4, 0);
+  for (int t = 0; t < 4; ++t)
+    pool.emplace_back([&, t] {
+      for (int k = 0; k < 2000; ++k) {
+        const Eigen::Vector3d q(-3.0 + 0.001 * k, 0.1 * t, 0.01 * k);
+        bad[t] += !(s.config_metric().distance(s.to_config(s.from_config(q)), q) < 1e-9);
+      }
+    });
+  for (auto& th : pool) th.join();
+  CHECK(bad == std::vector<int>(4, 0));
+}
+
 #endif  // ROGUE_HAS_MUJOCO

@@ -274,9 +274,11 @@ int train_command(const TrainOptions& o) {
                              .checkpoint = ckpt, .progress = true, .cancel = &g_interrupted};
     if (std::filesystem::exists(ckpt))
       std::fprintf(stderr, "train: resuming from %s\n", ckpt.c_str());
-    rogue::HerTrainer<S, rogue::PlanarObservation<S>, rogue::WeightedMetric<3>> trainer(
-        s, rogue::PlanarObservation<S>{}, ex::learned_goal_metric(), ex::policy_template(s, o.task), sac,
-        o.task, hp);
+    using O = typename ex::ObservationFor<S>::type;
+    using Sampler = typename ex::GoalSamplerFor<S>::type;
+    rogue::HerTrainer<S, O, rogue::WeightedMetric<3>, Sampler> trainer(
+        s, ex::ObservationFor<S>::make(s), ex::goal_metric_for(s), ex::policy_template(s, o.task),
+        sac, o.task, hp);
     const bool done = trainer.train();
     rogue::write_learning_curve_csv(curve, trainer.curve());
     draw_learning_curve(curve);
@@ -328,7 +330,7 @@ int controller_eval_command(const EvalOptions& o) {
         const auto e = ex::is_spatial(s)
                            ? rogue::evaluate_controller(s, c, s.config_metric(), o.task, o.episodes,
                                                         o.seed, rogue::SpatialGoalSampler{})
-                           : rogue::evaluate_controller(s, c, ex::learned_goal_metric(), o.task,
+                           : rogue::evaluate_controller(s, c, ex::goal_metric_for(s), o.task,
                                                         o.episodes, o.seed);
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         rows.push_back({{"controller", name}, {"episodes", e.episodes}, {"reached", e.reached},

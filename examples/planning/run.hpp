@@ -197,6 +197,9 @@ inline nlohmann::json run_query(const Scenario& sc, const RunConfig& cfg,
     GoalTest goal = cfg.goal;
     if (goal.radius <= 0) goal.radius = sc.eps;
     const auto problem = make_problem(sc, cfg.query, system, goal);
+    const std::string goal_test =
+        is_spatial(system) ? "||p - p_goal|| < " + detail::format_double(goal.radius) + " m (3-D)"
+                           : goal.describe();
     nlohmann::json out;
     with_expansion(cfg, problem, roadmap, [&](auto e, bool guided, const QueryGuideData* guide) {
       with_planner(cfg, problem, std::move(e), guided, [&](auto& planner) {
@@ -208,7 +211,7 @@ inline nlohmann::json run_query(const Scenario& sc, const RunConfig& cfg,
                {"expansion", cfg.expansion},
                {"controller", cfg.expansion == "random" ? std::string("none") : cfg.controller},
                {"seed", cfg.seed},
-               {"goal_test", goal.describe()},
+               {"goal_test", goal_test},
                {"solved", s.solved},
                {"approximate", s.approximate},
                {"valid", s.valid},
@@ -257,7 +260,7 @@ inline nlohmann::json run_query(const Scenario& sc, const RunConfig& cfg,
           canvas.text(problem.sample_lower[0] + 0.2, problem.sample_upper[1] - 0.5, title);
           canvas.save(cfg.svg);
         }
-        if (!cfg.plan_out.empty()) write_plan(cfg.plan_out, s, goal.describe());
+        if (!cfg.plan_out.empty()) write_plan(cfg.plan_out, s, goal_test);
       });
     });
     return out;

@@ -169,7 +169,15 @@ inline SuiteReport run_suite(const SuiteOptions& o, const std::map<std::string, 
     std::fprintf(stderr, "bench: roadmap %s\n", path.c_str());
     with_system(r->cfg.system, sc, [&](const auto& s) {
       with_controller(o.controller, s, [&](const auto& c) {
-        roadmaps.emplace(path, load_or_build_roadmap(path, sc, s, c, ro));
+        const auto& rm = roadmaps.emplace(path, load_or_build_roadmap(path, sc, s, c, ro)).first->second;
+        // The offline cost of the guide, as the paper's table reports it (engine calls).
+        const RoadmapStats& st = rm.stats();
+        std::fprintf(stderr, "bench: roadmap %s: %llu milestones, %llu edges, %llu rollouts, %llu "
+                     "dynamics steps, built in %.1f s\n", path.c_str(),
+                     static_cast<unsigned long long>(st.milestones),
+                     static_cast<unsigned long long>(st.edges),
+                     static_cast<unsigned long long>(st.rollouts),
+                     static_cast<unsigned long long>(st.dynamics_steps), st.seconds);
       });
     });
   }

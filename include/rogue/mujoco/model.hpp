@@ -212,7 +212,6 @@ class DataSlot {
   void make() {
     data_.reset(mj_makeData(model_.get()));
     if (!data_) throw ModelError(model_.label(), "MuJoCo could not allocate mjData");
-    mj_kinematics(model_.get(), data_.get());  // static geoms' poses, for ground rays
   }
 
   struct Deleter {

@@ -18,9 +18,10 @@
 /// - engine_steps(): mj_step calls made by this copy, the cost unit the paper reports. The
 ///   StepPropagator's dynamics_steps() counts step() calls: the two agree when frame_skip is 1.
 ///
-/// Threads: copies share the model and each has its own mjData. Use one copy per thread (the
-/// planners and the roadmap builder already copy their system per thread); a copy entered by two
-/// threads at once throws std::logic_error instead of corrupting its data.
+/// Threads: copies share the model and each has its own mjData. Use one copy per thread for step
+/// (the planners and the roadmap builder copy their system per thread); a copy stepped by two
+/// threads at once throws std::logic_error instead of corrupting its data. The configuration map,
+/// sampling and the metrics touch no mjData and are safe from any thread.
 
 #include <mujoco/mujoco.h>
 
@@ -102,6 +103,12 @@ class MujocoSystem {
   MujocoSystem(Model model, Params p)
       : model_(std::move(model)), p_(std::move(p)), layout_(model_, p_.robot), data_(model_) {
     const mjModel* m = model_.get();
+    {
+      mjData* d = mj_makeData(m);
+      if (!d) throw ModelError(model_.label(), "MuJoCo could not allocate mjData");
+      mj_kinematics(m, d);
+      statics_ = std::shared_ptr<const mjData>(d, [](const mjData* ptr) { mj_deleteData(const_cast<mjData*>(ptr)); });
+    }
     const std::string& file = model_.label();
     if (m->nq + m->nv + m->na != NX)
       throw ModelError(file, "the state has nq + nv + na = " + std::to_string(m->nq) + " + " +
@@ -245,19 +252,62 @@ class MujocoSystem {
     return WeightedMetric<3>({1.0, 1.0, 1.0}, {false, false, false});
   }
 
+  /// Hash of what makes the robot move as it does, without its world: the robot's bodies, joints,
+  /// geoms, every actuator, tendon and equality constraint, the physics options and frame_skip.
+  /// A controller trained in one scene is valid in another with the same robot_hash.
+  std::string robot_hash() const {
+    const mjModel* m = model_.get();
+    Fnv1a h;
+    auto add = [&h](const auto* p, int n) {
+      if (n > 0) h.add_bytes(reinterpret_cast<const unsigned char*>(p), sizeof(*p) * static_cast<std::size_t>(n));
+    };
+    for (int b = 0; b < m->nbody; ++b) {
+      bool robot = false;
+      for (int a = b; a > 0; a = m->body_parentid[a]) robot |= a == layout_.root_body();
+      if (!robot) continue;
+      add(m->body_mass + b, 1), add(m->body_inertia + 3 * b, 3), add(m->body_ipos + 3 * b, 3);
+      add(m->body_iquat + 4 * b, 4);
+      if (b != layout_.root_body()) add(m->body_pos + 3 * b, 3), add(m->body_quat + 4 * b, 4);
+      for (int j = m->body_jntadr[b]; j >= 0 && j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
+        add(m->jnt_type + j, 1), add(m->jnt_pos + 3 * j, 3), add(m->jnt_axis + 3 * j, 3);
+        add(m->jnt_range + 2 * j, 2), add(m->jnt_stiffness + j, 1);
+      }
+      for (int v = m->body_dofadr[b]; v >= 0 && v < m->body_dofadr[b] + m->body_dofnum[b]; ++v) {
+        add(m->dof_damping + v, 1), add(m->dof_armature + v, 1), add(m->dof_frictionloss + v, 1);
+      }
+      for (int g = m->body_geomadr[b]; g >= 0 && g < m->body_geomadr[b] + m->body_geomnum[b]; ++g) {
+        add(m->geom_type + g, 1), add(m->geom_size + 3 * g, 3), add(m->geom_pos + 3 * g, 3);
+        add(m->geom_quat + 4 * g, 4), add(m->geom_friction + 3 * g, 3), add(m->geom_solref + 2 * g, 2);
+        add(m->geom_solimp + 5 * g, 5), add(m->geom_solmix + g, 1), add(m->geom_priority + g, 1);
+        add(m->geom_condim + g, 1), add(m->geom_contype + g, 1), add(m->geom_conaffinity + g, 1);
+      }
+    }
+    add(m->actuator_trntype, m->nu), add(m->actuator_gear, 6 * m->nu), add(m->actuator_ctrlrange, 2 * m->nu);
+    add(m->actuator_forcerange, 2 * m->nu), add(m->actuator_gainprm, mjNGAIN * m->nu);
+    add(m->actuator_biasprm, mjNBIAS * m->nu), add(m->actuator_dyntype, m->nu);
+    add(m->actuator_dynprm, mjNDYN * m->nu);
+    add(m->tendon_num, m->ntendon), add(m->wrap_prm, m->nwrap);
+    add(m->eq_type, m->neq), add(m->eq_data, mjNEQDATA * m->neq);
+    add(&m->opt.timestep, 1), add(m->opt.gravity, 3), add(&m->opt.density, 1), add(&m->opt.viscosity, 1);
+    add(&m->opt.integrator, 1), add(&m->opt.cone, 1), add(&m->opt.impratio, 1);
+    h.add_u64(static_cast<std::uint64_t>(p_.frame_skip));
+    return h.hex();
+  }
+
   /// mj_step calls made by this copy since it was made (copies start at 0).
   std::uint64_t engine_steps() const { return engine_steps_; }
 
   /// Ground height under a planar configuration (the highest under its probe points).
+  /// Safe from any number of threads: it reads only the static geoms' poses, computed once.
   double ground_under(double x, double y, double yaw) const {
-    detail::DataSlot::Use d(data_);
     const mjModel* m = model_.get();
-    double g = detail::ground_height(m, d.get(), layout_, x, y);
+    const mjData* d = statics_.get();
+    double g = detail::ground_height(m, d, layout_, x, y);
     if (p_.ground_probe > 0) {
       const double c = std::cos(yaw) * p_.ground_probe, s = std::sin(yaw) * p_.ground_probe;
       const double dx[4] = {c, -c, -s, s}, dy[4] = {s, -s, c, -c};
       for (int k = 0; k < 4; ++k)
-        g = std::max(g, detail::ground_height(m, d.get(), layout_, x + dx[k], y + dy[k]));
+        g = std::max(g, detail::ground_height(m, d, layout_, x + dx[k], y + dy[k]));
     }
     return g;
   }
@@ -351,6 +401,8 @@ class MujocoSystem {
   Params p_;
   RobotLayout layout_;
   detail::DataSlot data_;
+  /// Poses of the static geoms (qpos0 kinematics), shared read-only by every copy and thread.
+  std::shared_ptr<const mjData> statics_;
   Control lower_, upper_, sample_lower_, sample_upper_;
   WeightedMetric<NX> metric_;
   double rest_height_ = 0.0;

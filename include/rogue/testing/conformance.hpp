@@ -95,7 +95,10 @@ struct ControllerConformanceParams {
   int trials = 200;            ///< random (state, goal) pairs for the bounds and determinism checks
   int rollouts = 100;          ///< rollouts from rest toward nearby goals
   std::uint64_t seed = 1;
-  double config_extent = 5.0;  ///< start configurations in [-extent, extent] per axis
+  double config_extent = 5.0;  ///< start configurations in centre +- extent per axis
+  /// Centre of the start configurations per axis; empty: the origin (a flying robot wants its
+  /// starts above the floor).
+  std::vector<double> config_centre{};
   double goal_offset = 1.5;    ///< goals differ from the start by up to this much per axis
   /// How the controller is run; T_max is generous because only progress is asked for.
   RolloutParams rollout{.control_period = 1.0, .max_duration = 20.0, .goal_radius = 0.5};
@@ -138,8 +141,11 @@ ConformanceReport check_controller(const S& s, const C& controller,
   StepPropagator<S, EmptyWorld> prop(s, EmptyWorld{});
   const auto metric = s.config_metric();
   double before = 0.0, after = 0.0;
+  if (!p.config_centre.empty() && p.config_centre.size() != static_cast<std::size_t>(like.size()))
+    throw std::invalid_argument("check_controller: config_centre must have one value per axis");
   for (int t = 0; t < p.rollouts; ++t) {
-    const auto q0 = detail::random_vector(like, rng, p.config_extent);
+    auto q0 = detail::random_vector(like, rng, p.config_extent);
+    for (std::size_t i = 0; i < p.config_centre.size(); ++i) q0[static_cast<int>(i)] += p.config_centre[i];
     auto q = q0;
     for (int i = 0; i < q.size(); ++i) q[i] += rng.uniform(-p.goal_offset, p.goal_offset);
     const auto x0 = s.from_config(q0);
