@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "controllers/learned.hpp"
 #include "planning/roadmap_setup.hpp"
 #include "rogue/expansions/controller_expansions.hpp"
 #include "rogue/planners/dirt.hpp"
@@ -163,6 +164,29 @@ TEST_CASE("mujoco analytic controllers pass the conformance kit") {
                                      .max_remaining_fraction = 0.25});
     CHECK_MESSAGE(r.ok(), r.str());
   }
+}
+
+TEST_CASE("mushr learned policy: trained in the empty scene, it loads in every car scene and reaches goals") {
+  const std::string weights = shipped_policy_path(ROGUE_CONTROLLER_DIR, "mushr").string();
+  const Mushr empty = empty_car();
+  const auto policy = load_learned_controller(weights, empty);
+  // The robot's hash, not the scene's, is what a policy is checked against.
+  for (const char* name : {"maze", "terrain", "friction"}) {
+    CAPTURE(name);
+    const Mushr s = make_mushr(mujoco::Model::load(scene(name).mujoco_model));
+    CHECK(s.robot_hash() == empty.robot_hash());
+    CHECK(s.describe() != empty.describe());
+    CHECK_NOTHROW(load_learned_controller(weights, s));
+  }
+  // ... and refused for another robot.
+  CHECK_THROWS_AS(load_learned_controller(weights, empty_quadrotor()), PolicyFileError);
+  // Seeded: 200 goals of the mushr task (0.5 to 3 m, T_max 5 s, decisions 0.2 s).
+  const auto e = evaluate_controller(empty, policy, goal_metric_for(empty), goal_task_for("mushr"), 200, 5);
+  const auto pose = evaluate_controller(empty, MushrPoseReaching(empty), goal_metric_for(empty),
+                                        goal_task_for("mushr"), 200, 5);
+  MESSAGE("mushr learned " << e.success_rate() << ", pose " << pose.success_rate());
+  CHECK(e.success_rate() >= 0.9);
+  CHECK(e.success_rate() > pose.success_rate());
 }
 
 TEST_CASE("mushr maze and x2 pillars: DIRT-RoGuE solves within an iteration cap, plans re-propagate") {

@@ -45,7 +45,7 @@ def main(argv):
     top.grid(alpha=0.3)
     top.legend(fontsize=8)
     bottom.set_yscale("log")
-    bottom.set_xlabel("environment decisions (1 s each)")
+    bottom.set_xlabel("environment decisions (controller queries)")
     bottom.grid(alpha=0.3)
     bottom.legend(fontsize=8)
     fig.tight_layout()

@@ -345,9 +345,10 @@ int controller_eval_command(const EvalOptions& o) {
                 << '\n';
       return 0;
     }
-    std::printf("%s: %d random goals %.0f to %.0f m away, random headings, empty world, T_max %.0f s, "
+    std::printf("%s: %d random goals %g to %g m away, %s, empty world, T_max %g s, "
                 "eps %.2f in the goal metric, decisions held %g s, seed %llu\n\n",
                 o.system.c_str(), o.episodes, o.task.min_distance, o.task.max_distance,
+                ex::is_spatial(s) ? "random directions in space" : "random headings",
                 o.task.max_duration, o.task.goal_radius, o.task.control_period,
                 static_cast<unsigned long long>(o.seed));
     std::printf("%-40s %8s %14s\n", "controller", "reached", "median time");
