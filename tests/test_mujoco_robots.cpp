@@ -5,6 +5,8 @@
 
 #include <doctest/doctest.h>
 
+#include "plan_check.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -37,18 +39,6 @@ int count_geoms(const mujoco::Model& m, const std::string& prefix) {
   return n;
 }
 
-template <class P, class Sol>
-void check_plan(const P& problem, const Sol& s) {
-  auto x = problem.start;
-  for (const auto& seg : s.plan) {
-    REQUIRE(problem.system.control_in_bounds(seg.control));
-    for (int k = 0; k < seg.steps; ++k) {
-      x = problem.system.step(x, seg.control, problem.system.time_step());
-      REQUIRE(problem.validity.is_valid(x));
-    }
-  }
-  CHECK(problem.in_goal(x));
-}
 
 }  // namespace
 
@@ -207,7 +197,7 @@ TEST_CASE("mushr maze and x2 pillars: DIRT-RoGuE solves within an iteration cap,
     const auto sol = planner.solve({.iterations = iterations, .stop_at_first_solution = true});
     REQUIRE(sol.solved);
     CHECK(sol.valid);
-    check_plan(problem, sol);
+    check_plan_independently(problem, sol);
     return sol.stats.dynamics_steps;
   };
   {

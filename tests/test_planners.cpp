@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include "plan_check.hpp"
+
 #include <string>
 
 #include "planning/setup.hpp"
@@ -20,27 +22,6 @@ PlanarProblem<Unicycle> treaded_problem(std::size_t query) {
   return make_problem(narrow(), query, Unicycle(UnicycleParams::treaded()), {.radius = 0.5});
 }
 
-/// Independent check of a returned plan: replay it step by step with the system and the validity
-/// checker directly (not through the planner's code) and require every state valid, every control
-/// in bounds and the end in the goal region.
-template <class P, class Sol>
-void check_plan_independently(const P& problem, const Sol& s) {
-  auto x = problem.start;
-  double t = 0;
-  for (const auto& seg : s.plan) {
-    REQUIRE(problem.system.control_in_bounds(seg.control));
-    REQUIRE(seg.steps > 0);
-    for (int k = 0; k < seg.steps; ++k) {
-      x = problem.system.step(x, seg.control, problem.system.time_step());
-      REQUIRE(problem.validity.is_valid(x));
-    }
-    t += seg.steps * problem.system.time_step();
-  }
-  CHECK(problem.in_goal(x));
-  CHECK(t == doctest::Approx(s.cost));
-  REQUIRE(!s.trajectory.empty());
-  CHECK(s.trajectory.back() == x);
-}
 
 }  // namespace
 

@@ -1,6 +1,8 @@
 // RoGuE end to end on Narrow: roadmap, query connection, wavefront guide, DIRT and RRT.
 #include <doctest/doctest.h>
 
+#include "plan_check.hpp"
+
 #include <string>
 
 #include "planning/roadmap_setup.hpp"
@@ -35,18 +37,6 @@ const PlanarRoadmap& roadmap() {
   return r;
 }
 
-template <class Sol>
-void check_plan(const P& problem, const Sol& s) {
-  auto x = problem.start;
-  for (const auto& seg : s.plan) {
-    REQUIRE(problem.system.control_in_bounds(seg.control));
-    for (int k = 0; k < seg.steps; ++k) {
-      x = problem.system.step(x, seg.control, problem.system.time_step());
-      REQUIRE(problem.validity.is_valid(x));
-    }
-  }
-  CHECK(problem.in_goal(x));
-}
 
 }  // namespace
 
@@ -82,7 +72,7 @@ TEST_CASE("DIRT-RoGuE solves every Narrow query for several seeds within an iter
       REQUIRE(s.solved);
       CHECK(s.valid);
       CHECK(s.stats.controller_calls > 0);
-      check_plan(problem, s);
+      check_plan_independently(problem, s);
       CHECK(planner.expansion_strategy().guided_expansions() > 0);
     }
   }
@@ -101,7 +91,7 @@ TEST_CASE("RRT-RoGuE solves Narrow queries within an iteration cap") {
       const auto s = planner.solve({.iterations = 100000, .stop_at_first_solution = true});
       REQUIRE(s.solved);
       CHECK(s.valid);
-      check_plan(problem, s);
+      check_plan_independently(problem, s);
     }
   }
 }
@@ -133,7 +123,7 @@ TEST_CASE("RLG expansion runs the controller toward random local goals") {
       problem, {}, RlgExpansion<Pose>(Pose(treaded())), 2);
   const auto s = planner.solve({.iterations = 40000, .stop_at_first_solution = true});
   REQUIRE(s.solved);
-  check_plan(problem, s);
+  check_plan_independently(problem, s);
   CHECK(s.stats.controller_calls >= s.stats.nodes_added - 1);
 }
 
