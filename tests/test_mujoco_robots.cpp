@@ -179,6 +179,18 @@ TEST_CASE("mushr learned policy: trained in the empty scene, it loads in every c
   CHECK(e.success_rate() > pose.success_rate());
 }
 
+TEST_CASE("x2 learned policy: loads in the pillars scene, refused for the car, reaches goals in space") {
+  const std::string weights = shipped_policy_path(ROGUE_CONTROLLER_DIR, "x2").string();
+  const X2 empty = empty_quadrotor();
+  const auto policy = load_learned_controller(weights, empty);
+  CHECK_NOTHROW(load_learned_controller(weights, make_x2(mujoco::Model::load(scene("pillars").mujoco_model))));
+  CHECK_THROWS_AS(load_learned_controller(weights, empty_car()), PolicyFileError);
+  const auto e = evaluate_controller(empty, policy, goal_metric_for(empty), goal_task_for("x2"), 200,
+                                     5, SpatialGoalSampler{});
+  MESSAGE("x2 learned " << e.success_rate());
+  CHECK(e.success_rate() >= 0.9);
+}
+
 TEST_CASE("mushr maze and x2 pillars: DIRT-RoGuE solves within an iteration cap, plans re-propagate") {
   auto solve = [](const Scenario& sc, const auto& s, const auto& controller, RoadmapOptions o,
                   std::size_t query, std::uint64_t iterations) {
