@@ -55,7 +55,9 @@ TEST_CASE("mushr: the MuSHR's facts: 5.8 kg, 27-d state, throttle c drives at ab
     for (int k = 0; k < 200; ++k) x = s.step(x, Mushr::Control(0.0, c), s.time_step());
     const double yaw = mujoco::yaw_of(x.data() + 3);
     CHECK(yaw == doctest::Approx(0.3).epsilon(0.02));  // straight on
-    CHECK(x[14] * std::cos(yaw) + x[15] * std::sin(yaw) == doctest::Approx(c).epsilon(0.05));
+    const double speed = x[14] * std::cos(yaw) + x[15] * std::sin(yaw);
+    MESSAGE("mushr: throttle " << c << " gives " << speed << " m/s after 2 s");
+    CHECK(speed == doctest::Approx(c).epsilon(0.05));
   }
   // Full steering at 0.5 m/s: a circle of about wheelbase / tan(0.38) = 0.74 m radius.
   Mushr::State x = s.from_config({0, 0, 0});
@@ -64,6 +66,7 @@ TEST_CASE("mushr: the MuSHR's facts: 5.8 kg, 27-d state, throttle c drives at ab
     x = s.step(x, Mushr::Control(0.38, 0.5), s.time_step());
     if (k > 300) min_y = std::min(min_y, x[1]), max_y = std::max(max_y, x[1]);
   }
+  MESSAGE("mushr: turning radius at full steering, 0.5 m/s: " << (max_y - min_y) / 2 << " m");
   CHECK((max_y - min_y) / 2 == doctest::Approx(0.77).epsilon(0.1));
   CHECK(mujoco::tilt_of(x.data() + 3) < 0.05);  // and it stays on its wheels
 }
@@ -77,6 +80,7 @@ TEST_CASE("x2: the X2's facts: 1.325 kg, 13-d state, hovers at mg/4 per rotor") 
   CHECK(s.control_upper() == X2::Control::Constant(5.0));
   X2::State x = s.from_config({0, 0, 2});
   for (int k = 0; k < 200; ++k) x = s.step(x, X2::Control::Constant(kX2Hover), s.time_step());
+  MESSAGE("x2: drift after 2 s at hover thrust: " << (x.head<3>() - Eigen::Vector3d(0, 0, 2)).norm() << " m");
   CHECK((x.head<3>() - Eigen::Vector3d(0, 0, 2)).norm() < 0.01);
   // Random controls centre on hover.
   Rng rng(1);

@@ -104,6 +104,9 @@ inline std::vector<SuiteRun> suite_runs(const SuiteOptions& o,
       for (std::size_t q = 0; q < sc.queries.size(); ++q) qs.push_back(q);
     for (const auto& system : o.systems) {
       if (!suits(sc, system)) continue;
+      // Once per scenario and system: for_scenario reads the scenario file's `roadmap:` map.
+      RoadmapOptions roadmap = for_scenario(o.roadmap, sc, system);
+      roadmap.progress = false;
       for (const std::size_t q : qs) {
         if (q >= sc.queries.size())
           throw std::invalid_argument("bench: scenario " + name + " has " +
@@ -117,8 +120,7 @@ inline std::vector<SuiteRun> suite_runs(const SuiteOptions& o,
               r.cfg.planner = planner;
               r.cfg.expansion = expansion;
               r.cfg.controller = o.controller;
-              r.cfg.roadmap = for_scenario(o.roadmap, sc, system);
-              r.cfg.roadmap.progress = false;
+              r.cfg.roadmap = roadmap;
               r.cfg.blossom = o.blossom;
               r.cfg.query = q;
               r.cfg.seed = static_cast<std::uint64_t>(s);

@@ -149,6 +149,8 @@ class RobotLayout {
   }
 
   int root_body() const { return root_; }
+  /// Whether `body` is the root body or one of its descendants.
+  bool is_robot_body(const mjModel* m, int body) const { return in_robot(m, body); }
   int root_qpos() const { return qpos_adr_; }  ///< x y z qw qx qy qz of the root
   int root_qvel() const { return qvel_adr_; }  ///< vx vy vz wx wy wz of the root
   GeomClass geom_class(int g) const { return classes_[static_cast<std::size_t>(g)]; }

@@ -262,9 +262,7 @@ class MujocoSystem {
       if (n > 0) h.add_bytes(reinterpret_cast<const unsigned char*>(p), sizeof(*p) * static_cast<std::size_t>(n));
     };
     for (int b = 0; b < m->nbody; ++b) {
-      bool robot = false;
-      for (int a = b; a > 0; a = m->body_parentid[a]) robot |= a == layout_.root_body();
-      if (!robot) continue;
+      if (!layout_.is_robot_body(m, b)) continue;
       add(m->body_mass + b, 1), add(m->body_inertia + 3 * b, 3), add(m->body_ipos + 3 * b, 3);
       add(m->body_iquat + 4 * b, 4);
       if (b != layout_.root_body()) add(m->body_pos + 3 * b, 3), add(m->body_quat + 4 * b, 4);
