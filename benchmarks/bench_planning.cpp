@@ -9,8 +9,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "planning/setup.hpp"
 #include "rogue/planners/dirt.hpp"
@@ -70,8 +70,8 @@ void BM_DynamicsStep(benchmark::State& state) {
     x = s.step(x, u, 0.1);
     benchmark::DoNotOptimize(x);
   }
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_DynamicsStep);
 
@@ -88,8 +88,8 @@ void BM_StepWithCollisionCheck(benchmark::State& state) {
     valid ^= p.validity.is_valid(x);
   }
   benchmark::DoNotOptimize(valid);
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_StepWithCollisionCheck);
 
@@ -126,7 +126,8 @@ BENCHMARK(BM_RrtRandom)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)-
 void BM_TreeInsert(benchmark::State& state) {
   rogue::Rng rng(5);
   std::vector<ex::Unicycle::State> states;
-  for (std::int64_t i = 0; i < state.range(0); ++i) states.push_back(narrow_problem().sample_state(rng));
+  for (std::int64_t i = 0; i < state.range(0); ++i)
+    states.push_back(narrow_problem().sample_state(rng));
   for (auto _ : state) {
     rogue::KdTree<ex::Unicycle::State, rogue::WeightedMetric<5>> nn(
         narrow_problem().system.state_metric());
@@ -137,9 +138,11 @@ void BM_TreeInsert(benchmark::State& state) {
   state.counters["inserts_per_s"] = benchmark::Counter(
       static_cast<double>(state.iterations() * state.range(0)), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_TreeInsert)->RangeMultiplier(10)->Range(1000, 100000)->Complexity(benchmark::oNLogN)
+BENCHMARK(BM_TreeInsert)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Complexity(benchmark::oNLogN)
     ->Unit(benchmark::kMillisecond);
-
 
 /// DIRT's selection on a tree of n nodes: sample a state, find the nodes whose dominance region
 /// holds it, pick one, or fall back to the nearest node. Region radii shrink with density as
@@ -189,8 +192,12 @@ void dirt_selection(benchmark::State& state, bool region_query) {
   state.counters["fallback_fraction"] = static_cast<double>(fallbacks) / iters;
   state.counters["regions_holding"] = static_cast<double>(held) / iters;
 }
-void BM_DirtSelection(benchmark::State& state) { dirt_selection(state, true); }
-void BM_DirtSelectionByMaxRadius(benchmark::State& state) { dirt_selection(state, false); }
+void BM_DirtSelection(benchmark::State& state) {
+  dirt_selection(state, true);
+}
+void BM_DirtSelectionByMaxRadius(benchmark::State& state) {
+  dirt_selection(state, false);
+}
 BENCHMARK(BM_DirtSelection)->RangeMultiplier(10)->Range(1000, 100000)->Complexity();
 BENCHMARK(BM_DirtSelectionByMaxRadius)->RangeMultiplier(10)->Range(1000, 100000)->Complexity();
 

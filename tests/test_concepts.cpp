@@ -130,15 +130,20 @@ static_assert(!rogue::Distance<archetype::NoControl, archetype::State>);
 
 // Options: the resolved types.
 static_assert(std::is_same_v<rogue::PlannerOptions<>::Expansion, rogue::RandomExpansion>);
-static_assert(std::is_same_v<
-              rogue::PlannerOptions<rogue::nearest<rogue::linear_scan>>::NearestStrategy,
-              rogue::linear_scan>);
+static_assert(
+    std::is_same_v<rogue::PlannerOptions<rogue::nearest<rogue::linear_scan>>::NearestStrategy,
+                   rogue::linear_scan>);
 
 namespace {
 P archetype_problem() {
-  return P{.system = {}, .validity = {}, .goal_metric = {}, .start = archetype::State(-5, 0),
-           .goal = archetype::Config(5.0), .goal_radius = 0.5,
-           .sample_lower = archetype::Config(-10.0), .sample_upper = archetype::Config(10.0),
+  return P{.system = {},
+           .validity = {},
+           .goal_metric = {},
+           .start = archetype::State(-5, 0),
+           .goal = archetype::Config(5.0),
+           .goal_radius = 0.5,
+           .sample_lower = archetype::Config(-10.0),
+           .sample_upper = archetype::Config(10.0),
            .heuristic_speed = 1.0};
 }
 }  // namespace

@@ -20,7 +20,9 @@ std::string shipped(const std::string& system) {
 }
 }  // namespace
 
-TEST_CASE("learned controllers: each shipped policy loads for its system and passes the conformance kit") {
+TEST_CASE(
+    "learned controllers: each shipped policy loads for its system and passes the conformance "
+    "kit") {
   const Unicycle treaded(UnicycleParams::treaded());
   const Car car;
   const auto t = load_learned_controller(shipped("treaded"), treaded);
@@ -78,7 +80,8 @@ TEST_CASE("learned controllers: DIRT-RoGuE with the learned treaded policy solve
     const auto data = prepare_query(roadmap, problem, controller, o);
     const Guide guide(treaded, roadmap, data->overlay, data->wavefront);
     CAPTURE(q);
-    Dirt<P, expansion<Rogue>> planner(problem, {.blossom = 1, .pruning = false}, Rogue(controller, guide), 1);
+    Dirt<P, expansion<Rogue>> planner(problem, {.blossom = 1, .pruning = false},
+                                      Rogue(controller, guide), 1);
     const auto s = planner.solve({.iterations = 30000, .stop_at_first_solution = true});
     REQUIRE(s.solved);
     CHECK(s.valid);

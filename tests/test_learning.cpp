@@ -69,12 +69,16 @@ struct PointGoals {
   std::pair<PointMass::State, PointMass::Config> sample(const PointMass& s, const GoalTaskParams& p,
                                                         Rng& rng) const {
     const double r = rng.uniform(p.min_distance, p.max_distance), b = rng.angle();
-    return {s.from_config(PointMass::Config::Zero()), PointMass::Config(r * std::cos(b), r * std::sin(b))};
+    return {s.from_config(PointMass::Config::Zero()),
+            PointMass::Config(r * std::cos(b), r * std::sin(b))};
   }
 };
 
 GoalTaskParams point_task() {
-  return {.control_period = 0.5, .max_duration = 5.0, .goal_radius = 0.3, .min_distance = 0.5,
+  return {.control_period = 0.5,
+          .max_duration = 5.0,
+          .goal_radius = 0.3,
+          .min_distance = 0.5,
           .max_distance = 2.0};
 }
 
@@ -175,18 +179,21 @@ TEST_CASE("policy file: save then load gives the same actions bit for bit") {
   p.net.initialise(rng);
   const auto path = temp_file("roundtrip.weights");
   save_policy(path, p);
-  const Policy q = load_policy(path, {.fingerprint = p.fingerprint, .observation_size = 4, .action_size = 2});
+  const Policy q =
+      load_policy(path, {.fingerprint = p.fingerprint, .observation_size = 4, .action_size = 2});
   CHECK(q.net.sizes() == p.net.sizes());
   CHECK(q.fingerprint == p.fingerprint);
   for (int i = 0; i < 50; ++i) {
     const Eigen::Vector4d obs = Eigen::Vector4d::Random() * 3;
     const Eigen::VectorXd a = p.act(obs), b = q.act(obs);
-    for (int k = 0; k < 2; ++k) CHECK(std::bit_cast<std::uint64_t>(a[k]) == std::bit_cast<std::uint64_t>(b[k]));
+    for (int k = 0; k < 2; ++k)
+      CHECK(std::bit_cast<std::uint64_t>(a[k]) == std::bit_cast<std::uint64_t>(b[k]));
   }
   std::filesystem::remove(path);
 }
 
-TEST_CASE("policy file: corrupt, truncated, mismatched and missing files are refused with a reason") {
+TEST_CASE(
+    "policy file: corrupt, truncated, mismatched and missing files are refused with a reason") {
   Policy p = point_policy_template();
   p.net = Mlp<float>({4, 8, 4}, Activation::tanh);
   Rng rng(2);
@@ -206,12 +213,14 @@ TEST_CASE("policy file: corrupt, truncated, mismatched and missing files are ref
   flipped[image.size() / 2] ^= 0x10;
   CHECK(message(flipped, {}).find("checksum") != std::string::npos);
   CHECK(message(image.substr(0, image.size() - 5), {}).find("truncated") != std::string::npos);
-  CHECK(message("ROGUERMP" + image.substr(8), {}).find("not a rogue weights file") != std::string::npos);
+  CHECK(message("ROGUERMP" + image.substr(8), {}).find("not a rogue weights file") !=
+        std::string::npos);
   Fingerprint other;
   other.set("system", "treaded");
   const std::string m = message(image, {.fingerprint = other});
   CHECK(m.find("trained for system=point_mass, asked for system=treaded") != std::string::npos);
-  CHECK(message(image, {.observation_size = 6}).find("network takes 4 observations") != std::string::npos);
+  CHECK(message(image, {.observation_size = 6}).find("network takes 4 observations") !=
+        std::string::npos);
   CHECK(message(image, {.action_size = 3}).find("gives 2 controls") != std::string::npos);
   CHECK(message(image, {}).empty());
   CHECK_THROWS_AS(load_policy(temp_file("does_not_exist.weights")), PolicyFileError);
@@ -232,28 +241,40 @@ TEST_CASE("policy controller: controls within bounds, and a size mismatch is ref
   wrong.net = Mlp<float>({5, 8, 4}, Activation::relu);
   wrong.obs_offset = Eigen::VectorXd::Zero(5);
   wrong.obs_scale = Eigen::VectorXd::Ones(5);
-  CHECK_THROWS_AS((PolicyController<PointMass, PointObservation>(PointMass{}, PointObservation{}, wrong)),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(
+      (PolicyController<PointMass, PointObservation>(PointMass{}, PointObservation{}, wrong)),
+      std::invalid_argument);
 }
 
 namespace {
 HerTrainParams point_training(std::uint64_t decisions) {
-  return {.decisions = decisions, .random_decisions = 500, .batch_size = 128, .seed = 7,
+  return {.decisions = decisions,
+          .random_decisions = 500,
+          .batch_size = 128,
+          .seed = 7,
           .eval_every = 0};
 }
 using PointTrainer = HerTrainer<PointMass, PointObservation, WeightedMetric<2>, PointGoals>;
-SacParams point_sac() { return {.hidden = {32, 32}, .gamma = 0.9, .actor_learning_rate = 1e-3,
-                                 .critic_learning_rate = 1e-3, .alpha_learning_rate = 1e-3}; }
+SacParams point_sac() {
+  return {.hidden = {32, 32},
+          .gamma = 0.9,
+          .actor_learning_rate = 1e-3,
+          .critic_learning_rate = 1e-3,
+          .alpha_learning_rate = 1e-3};
+}
 }  // namespace
 
-TEST_CASE("sac+her: learns to reach 90% of random point-mass goals within 6000 decisions (seeded)") {
-  PointTrainer trainer(PointMass{}, PointObservation{}, WeightedMetric<2>(), point_policy_template(),
-                       point_sac(), point_task(), point_training(6000), PointGoals{});
+TEST_CASE(
+    "sac+her: learns to reach 90% of random point-mass goals within 6000 decisions (seeded)") {
+  PointTrainer trainer(PointMass{}, PointObservation{}, WeightedMetric<2>(),
+                       point_policy_template(), point_sac(), point_task(), point_training(6000),
+                       PointGoals{});
   const ControllerEvaluation before = trainer.evaluate(200, 99);
   CHECK(trainer.train());
   const ControllerEvaluation after = trainer.evaluate(200, 99);
   MESSAGE("point mass: success " << before.success_rate() << " before, " << after.success_rate()
-                                 << " after training; median time " << after.median_time_to_reach << " s");
+                                 << " after training; median time " << after.median_time_to_reach
+                                 << " s");
   CHECK(after.success_rate() >= 0.9);
   CHECK(trainer.policy().fingerprint.find("trained_decisions") != nullptr);
 }
@@ -261,8 +282,9 @@ TEST_CASE("sac+her: learns to reach 90% of random point-mass goals within 6000 d
 TEST_CASE("sac+her: a run resumed from its checkpoint ends exactly as the uninterrupted run") {
   const auto ckpt = temp_file("resume.ckpt");
   std::filesystem::remove(ckpt);
-  PointTrainer straight(PointMass{}, PointObservation{}, WeightedMetric<2>(), point_policy_template(),
-                        point_sac(), point_task(), point_training(1500), PointGoals{});
+  PointTrainer straight(PointMass{}, PointObservation{}, WeightedMetric<2>(),
+                        point_policy_template(), point_sac(), point_task(), point_training(1500),
+                        PointGoals{});
   straight.train();
   HerTrainParams first = point_training(800);
   first.checkpoint = ckpt;
@@ -273,8 +295,8 @@ TEST_CASE("sac+her: a run resumed from its checkpoint ends exactly as the uninte
   }
   HerTrainParams second = point_training(1500);
   second.checkpoint = ckpt;
-  PointTrainer resumed(PointMass{}, PointObservation{}, WeightedMetric<2>(), point_policy_template(),
-                       point_sac(), point_task(), second, PointGoals{});
+  PointTrainer resumed(PointMass{}, PointObservation{}, WeightedMetric<2>(),
+                       point_policy_template(), point_sac(), point_task(), second, PointGoals{});
   CHECK(resumed.decisions() >= 800);
   resumed.train();
   CHECK(resumed.decisions() == straight.decisions());
@@ -289,9 +311,10 @@ TEST_CASE("sac+her: a run resumed from its checkpoint ends exactly as the uninte
     std::ofstream(broken, std::ios::binary) << image;
     HerTrainParams b = point_training(1500);
     b.checkpoint = broken;
-    CHECK_THROWS_WITH_AS((PointTrainer(PointMass{}, PointObservation{}, WeightedMetric<2>(),
-                                       point_policy_template(), point_sac(), point_task(), b, PointGoals{})),
-                         doctest::Contains("checksum mismatch"), CheckpointError);
+    CHECK_THROWS_WITH_AS(
+        (PointTrainer(PointMass{}, PointObservation{}, WeightedMetric<2>(), point_policy_template(),
+                      point_sac(), point_task(), b, PointGoals{})),
+        doctest::Contains("checksum mismatch"), CheckpointError);
     std::filesystem::remove(broken);
   }
 
@@ -299,9 +322,9 @@ TEST_CASE("sac+her: a run resumed from its checkpoint ends exactly as the uninte
   HerTrainParams other = point_training(1500);
   other.checkpoint = ckpt;
   other.seed = 8;
-  CHECK_THROWS_WITH_AS((PointTrainer(PointMass{}, PointObservation{}, WeightedMetric<2>(),
-                                     point_policy_template(), point_sac(), point_task(), other,
-                                     PointGoals{})),
-                       doctest::Contains("train.seed=7, asked for train.seed=8"), CheckpointError);
+  CHECK_THROWS_WITH_AS(
+      (PointTrainer(PointMass{}, PointObservation{}, WeightedMetric<2>(), point_policy_template(),
+                    point_sac(), point_task(), other, PointGoals{})),
+      doctest::Contains("train.seed=7, asked for train.seed=8"), CheckpointError);
   std::filesystem::remove(ckpt);
 }

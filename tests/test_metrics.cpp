@@ -26,7 +26,8 @@ TEST_CASE("weighted metric laws on random points: non-negative, symmetric, trian
   const WeightedMetric<5> d({1, 1, 0.5, 2, 0.3}, {false, false, true, false, false});
   auto sample = [&] {
     Eigen::Matrix<double, 5, 1> p;
-    p << rng.uniform(-5, 5), rng.uniform(-5, 5), rng.angle(), rng.uniform(-1, 1), rng.uniform(-1, 1);
+    p << rng.uniform(-5, 5), rng.uniform(-5, 5), rng.angle(), rng.uniform(-1, 1),
+        rng.uniform(-1, 1);
     return p;
   };
   for (int i = 0; i < 2000; ++i) {

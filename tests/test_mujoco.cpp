@@ -42,7 +42,9 @@ constexpr const char* kSlider = R"(
 using Slider = MujocoSystem<13, 2>;
 using SliderValidity = MujocoValidity<13>;
 
-Model slider_model() { return Model::from_xml(kSlider, "slider.xml"); }
+Model slider_model() {
+  return Model::from_xml(kSlider, "slider.xml");
+}
 Slider slider(int frame_skip = 1) {
   return Slider(slider_model(), {.name = "slider", .frame_skip = frame_skip, .max_speed = 3.0});
 }
@@ -58,13 +60,13 @@ TEST_CASE("mujoco: a model that does not fit is refused with a message naming wh
   CHECK_THROWS_WITH_AS(Wrong12(slider_model(), {}),
                        doctest::Contains("nq + nv + na = 7 + 6 + 0 = 13 numbers, expected 12"),
                        ModelError);
-  CHECK_THROWS_WITH_AS(Wrong3(slider_model(), {}),
-                       doctest::Contains("2 actuators, expected 3"), ModelError);
+  CHECK_THROWS_WITH_AS(Wrong3(slider_model(), {}), doctest::Contains("2 actuators, expected 3"),
+                       ModelError);
   CHECK_THROWS_WITH_AS(Slider(slider_model(), {.robot = {.root_body = "car"}}),
                        doctest::Contains("no body named 'car'"), ModelError);
-  CHECK_THROWS_WITH_AS(Model::from_xml("<mujoco><worldbody><geom type=\"box\"/></worldbody>",
-                                       "broken.xml"),
-                       doctest::Contains("broken.xml: MuJoCo could not load"), ModelError);
+  CHECK_THROWS_WITH_AS(
+      Model::from_xml("<mujoco><worldbody><geom type=\"box\"/></worldbody>", "broken.xml"),
+      doctest::Contains("broken.xml: MuJoCo could not load"), ModelError);
   CHECK_THROWS_WITH_AS(Model::load("/nonexistent/scene.xml"),
                        doctest::Contains("/nonexistent/scene.xml: no such file"), ModelError);
   std::string unlimited = kSlider;
@@ -85,7 +87,7 @@ TEST_CASE("mujoco: geoms are classed as robot, ground and obstacle") {
 TEST_CASE("mujoco: state round trip through the configuration map, at rest on the ground") {
   const Slider s = slider();
   for (const Eigen::Vector3d& q : {Eigen::Vector3d(0.5, -1.0, 0.3), Eigen::Vector3d(-1, 1, -3.0),
-                                  Eigen::Vector3d(-3.0, 0.2, 2.0)}) {
+                                   Eigen::Vector3d(-3.0, 0.2, 2.0)}) {
     const Slider::State x = s.from_config(q);
     CHECK(s.config_metric().distance(s.to_config(x), q) < 1e-12);
     CHECK(x.tail<6>().isZero());  // at rest
@@ -104,9 +106,9 @@ TEST_CASE("mujoco: validity comes from contacts with obstacles, bounds and tilt"
   const Slider s = slider();
   const SliderValidity v(slider_model(), {},
                          {.lower = {-5, -5, -1}, .upper = {5, 5, 5}, .max_tilt = 1.0});
-  CHECK(v.is_valid(s.from_config({0, 0, 0})));         // on the floor: allowed
-  CHECK(v.is_valid(s.from_config({-3, 0, 0})));        // on the floor patch: allowed
-  CHECK(v.is_valid(s.from_config({1.65, 0, 0})));      // 5 cm from the wall
+  CHECK(v.is_valid(s.from_config({0, 0, 0})));                   // on the floor: allowed
+  CHECK(v.is_valid(s.from_config({-3, 0, 0})));                  // on the floor patch: allowed
+  CHECK(v.is_valid(s.from_config({1.65, 0, 0})));                // 5 cm from the wall
   const auto inside = v.violation(s.from_config({1.85, 0, 0}));  // hull overlaps the wall
   REQUIRE(inside.has_value());
   CHECK(inside->find("robot geom 'hull' touches obstacle 'wall'") != std::string::npos);
@@ -132,8 +134,8 @@ TEST_CASE("mujoco: validity comes from contacts with obstacles, bounds and tilt"
     mj_forward(m.get(), d);
     bool oracle = false;
     for (int i = 0; i < d->ncon; ++i)
-      oracle |= d->contact[i].dist < 0 && v.layout().is_collision(d->contact[i].geom1,
-                                                                  d->contact[i].geom2);
+      oracle |= d->contact[i].dist < 0 &&
+                v.layout().is_collision(d->contact[i].geom1, d->contact[i].geom2);
     CHECK(v.is_valid(x) == !oracle);
     collisions += oracle;
   }
@@ -166,7 +168,8 @@ TEST_CASE("mujoco: step is a function of (state, control), whatever ran before a
 TEST_CASE("mujoco: pushing moves the robot as physics says") {
   const Slider s = slider();
   Slider::State x = s.from_config({0, 0, 0});
-  // 10 N on 1 kg against sliding friction 0.2 * 9.81 N (floor and hull both 0.2): a = 10 - 1.96 = 8.04 m/s^2 for 0.5 s.
+  // 10 N on 1 kg against sliding friction 0.2 * 9.81 N (floor and hull both 0.2): a = 10 - 1.96
+  // = 8.04 m/s^2 for 0.5 s.
   for (int k = 0; k < 50; ++k) x = s.step(x, Slider::Control(10, 0), s.time_step());
   CHECK(x[7] == doctest::Approx(8.04 * 0.5).epsilon(0.05));  // vx
   CHECK(std::abs(x[8]) < 1e-6);                              // vy

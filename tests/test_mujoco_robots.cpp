@@ -30,15 +30,18 @@ const Scenario& scene(const std::string& name) {
   return cache.at(name);
 }
 
-Mushr empty_car() { return make_mushr(mujoco::Model::load(dir + "/mujoco/empty_car.xml")); }
-X2 empty_quadrotor() { return make_x2(mujoco::Model::load(dir + "/mujoco/empty_quadrotor.xml")); }
+Mushr empty_car() {
+  return make_mushr(mujoco::Model::load(dir + "/mujoco/empty_car.xml"));
+}
+X2 empty_quadrotor() {
+  return make_x2(mujoco::Model::load(dir + "/mujoco/empty_quadrotor.xml"));
+}
 
 int count_geoms(const mujoco::Model& m, const std::string& prefix) {
   int n = 0;
   for (int g = 0; g < m->ngeom; ++g) n += m.name(mjOBJ_GEOM, g).rfind(prefix, 0) == 0;
   return n;
 }
-
 
 }  // namespace
 
@@ -80,7 +83,8 @@ TEST_CASE("x2: the X2's facts: 1.325 kg, 13-d state, hovers at mg/4 per rotor") 
   CHECK(s.control_upper() == X2::Control::Constant(5.0));
   X2::State x = s.from_config({0, 0, 2});
   for (int k = 0; k < 200; ++k) x = s.step(x, X2::Control::Constant(kX2Hover), s.time_step());
-  MESSAGE("x2: drift after 2 s at hover thrust: " << (x.head<3>() - Eigen::Vector3d(0, 0, 2)).norm() << " m");
+  MESSAGE("x2: drift after 2 s at hover thrust: " << (x.head<3>() - Eigen::Vector3d(0, 0, 2)).norm()
+                                                  << " m");
   CHECK((x.head<3>() - Eigen::Vector3d(0, 0, 2)).norm() < 0.01);
   // Random controls centre on hover.
   Rng rng(1);
@@ -115,9 +119,8 @@ TEST_CASE("mujoco scenes: layouts as specified, every query free at rest") {
   for (const char* name : {"maze", "terrain", "friction", "pillars"}) {
     CAPTURE(name);
     const Scenario& sc = scene(name);
-    with_system(sc.default_system, sc, [&](const auto& s) {
-      CHECK_NOTHROW(check_queries(sc, validity_for(sc, s), s));
-    });
+    with_system(sc.default_system, sc,
+                [&](const auto& s) { CHECK_NOTHROW(check_queries(sc, validity_for(sc, s), s)); });
   }
 }
 
@@ -141,26 +144,34 @@ TEST_CASE("mujoco analytic controllers pass the conformance kit") {
     // The car closes 34% of the distance on average here (0.83 m left of 1.24): a goal within
     // about a turning radius (0.77 m) across its heading makes the polar law orbit, as it does
     // for the planar car; hence 0.75 rather than the kit's default 0.5.
-    const auto r = check_controller(s, MushrPoseReaching(s),
-                                    {.trials = 100, .rollouts = 40, .config_extent = 3.0,
-                                     .rollout = {.control_period = 0.2, .max_duration = 10.0, .goal_radius = 0.5},
-                                     .max_remaining_fraction = 0.75});
+    const auto r = check_controller(
+        s, MushrPoseReaching(s),
+        {.trials = 100,
+         .rollouts = 40,
+         .config_extent = 3.0,
+         .rollout = {.control_period = 0.2, .max_duration = 10.0, .goal_radius = 0.5},
+         .max_remaining_fraction = 0.75});
     CHECK_MESSAGE(r.ok(), r.str());
   }
   {
     const X2 s = empty_quadrotor();
     // Starts 1 to 7 m above the floor; a rollout stops on entering the 0.3 m ball, so about 0.3
     // of 1.45 m remains when every goal is reached.
-    const auto r = check_controller(s, X2PositionControl(s),
-                                    {.trials = 100, .rollouts = 40, .config_extent = 3.0,
-                                     .config_centre = {0.0, 0.0, 4.0},
-                                     .rollout = {.control_period = 0.05, .max_duration = 10.0, .goal_radius = 0.3},
-                                     .max_remaining_fraction = 0.25});
+    const auto r = check_controller(
+        s, X2PositionControl(s),
+        {.trials = 100,
+         .rollouts = 40,
+         .config_extent = 3.0,
+         .config_centre = {0.0, 0.0, 4.0},
+         .rollout = {.control_period = 0.05, .max_duration = 10.0, .goal_radius = 0.3},
+         .max_remaining_fraction = 0.25});
     CHECK_MESSAGE(r.ok(), r.str());
   }
 }
 
-TEST_CASE("mushr learned policy: trained in the empty scene, it loads in every car scene and reaches goals") {
+TEST_CASE(
+    "mushr learned policy: trained in the empty scene, it loads in every car scene and reaches "
+    "goals") {
   const std::string weights = shipped_policy_path(ROGUE_CONTROLLER_DIR, "mushr").string();
   const Mushr empty = empty_car();
   const auto policy = load_learned_controller(weights, empty);
@@ -175,7 +186,8 @@ TEST_CASE("mushr learned policy: trained in the empty scene, it loads in every c
   // ... and refused for another robot.
   CHECK_THROWS_AS(load_learned_controller(weights, empty_quadrotor()), PolicyFileError);
   // Seeded: 200 goals of the mushr task (0.5 to 3 m, T_max 5 s, decisions 0.2 s).
-  const auto e = evaluate_controller(empty, policy, goal_metric_for(empty), goal_task_for("mushr"), 200, 5);
+  const auto e =
+      evaluate_controller(empty, policy, goal_metric_for(empty), goal_task_for("mushr"), 200, 5);
   const auto pose = evaluate_controller(empty, MushrPoseReaching(empty), goal_metric_for(empty),
                                         goal_task_for("mushr"), 200, 5);
   MESSAGE("mushr learned " << e.success_rate() << ", pose " << pose.success_rate());
@@ -183,19 +195,22 @@ TEST_CASE("mushr learned policy: trained in the empty scene, it loads in every c
   CHECK(e.success_rate() > pose.success_rate());
 }
 
-TEST_CASE("x2 learned policy: loads in the pillars scene, refused for the car, reaches goals in space") {
+TEST_CASE(
+    "x2 learned policy: loads in the pillars scene, refused for the car, reaches goals in space") {
   const std::string weights = shipped_policy_path(ROGUE_CONTROLLER_DIR, "x2").string();
   const X2 empty = empty_quadrotor();
   const auto policy = load_learned_controller(weights, empty);
-  CHECK_NOTHROW(load_learned_controller(weights, make_x2(mujoco::Model::load(scene("pillars").mujoco_model))));
+  CHECK_NOTHROW(load_learned_controller(
+      weights, make_x2(mujoco::Model::load(scene("pillars").mujoco_model))));
   CHECK_THROWS_AS(load_learned_controller(weights, empty_car()), PolicyFileError);
-  const auto e = evaluate_controller(empty, policy, goal_metric_for(empty), goal_task_for("x2"), 200,
-                                     5, SpatialGoalSampler{});
+  const auto e = evaluate_controller(empty, policy, goal_metric_for(empty), goal_task_for("x2"),
+                                     200, 5, SpatialGoalSampler{});
   MESSAGE("x2 learned " << e.success_rate());
   CHECK(e.success_rate() >= 0.9);
 }
 
-TEST_CASE("mushr maze and x2 pillars: DIRT-RoGuE solves within an iteration cap, plans re-propagate") {
+TEST_CASE(
+    "mushr maze and x2 pillars: DIRT-RoGuE solves within an iteration cap, plans re-propagate") {
   auto solve = [](const Scenario& sc, const auto& s, const auto& controller, RoadmapOptions o,
                   std::size_t query, std::uint64_t iterations) {
     using S = std::decay_t<decltype(s)>;

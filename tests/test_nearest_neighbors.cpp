@@ -146,7 +146,8 @@ void interleaved(const Metric& m, Rng& rng, int steps, int remove_every, double 
     // existing ones mostly shrink (and sometimes grow, which the structure must also follow).
     pair.set_reach(id, radius * rng.uniform(0.0, 1.5));
     for (int k = 0; k < 2; ++k) {
-      const auto j = static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(inserted) - 1));
+      const auto j =
+          static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(inserted) - 1));
       pair.set_reach(j, rng.uniform01() < 0.8 ? pair.oracle.reach(j) * rng.uniform01()
                                               : radius * rng.uniform(0.0, 2.0));
     }

@@ -22,7 +22,6 @@ PlanarProblem<Unicycle> treaded_problem(std::size_t query) {
   return make_problem(narrow(), query, Unicycle(UnicycleParams::treaded()), {.radius = 0.5});
 }
 
-
 }  // namespace
 
 TEST_CASE("DIRT-Random solves Narrow queries for several seeds within an iteration cap") {

@@ -50,8 +50,8 @@ double success_rate(const S& system, PoseReachingParams p, double period, double
     const double r = rng.uniform(r_min, r_max);
     const double b = rng.uniform(b_min, b_max) * (rng.uniform01() < 0.5 ? -1.0 : 1.0);
     const double h = rng.angle();
-    const auto res = prop.rollout(system.from_config({0, 0, 0}), c, polar_goal(r, b, h),
-                                  goal_metric, rp);
+    const auto res =
+        prop.rollout(system.from_config({0, 0, 0}), c, polar_goal(r, b, h), goal_metric, rp);
     reached += res.reached ? 1 : 0;
   }
   return static_cast<double>(reached) / n;
@@ -106,8 +106,8 @@ TEST_CASE("pose_reaching: closes the distance to goals 1 to 3 m ahead within T_m
         success_rate(s, PoseReachingParams::unicycle(), 1.0, 20.0, 200, 1.0, 3.0, 0.0, ahead, 3);
     CHECK_MESSAGE(rate >= 0.93, s.name(), " reached ", rate);
   }
-  const double rate = success_rate(Car{}, PoseReachingParams::car(), 1.0, 20.0, 200, 1.0, 3.0,
-                                   0.0, ahead, 3);
+  const double rate =
+      success_rate(Car{}, PoseReachingParams::car(), 1.0, 20.0, 200, 1.0, 3.0, 0.0, ahead, 3);
   CHECK_MESSAGE(rate >= 0.93, "car reached ", rate);
 }
 
@@ -144,7 +144,8 @@ TEST_CASE("pose_reaching: deterministic, and copies answer alike") {
     const PoseReaching c(system);
     const auto copy = c;
     for (int i = 0; i < 200; ++i) {
-      const auto x = system.sample_state({rng.uniform(-3, 3), rng.uniform(-3, 3), rng.angle()}, rng);
+      const auto x =
+          system.sample_state({rng.uniform(-3, 3), rng.uniform(-3, 3), rng.angle()}, rng);
       const Eigen::Vector3d q(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.angle());
       const auto u = c.control(x, q);
       CHECK(c.control(x, q) == u);
@@ -159,7 +160,7 @@ TEST_CASE("pose_reaching: a goal equal to the current pose gives no motion") {
   auto check = [](const auto& system) {
     const PoseReaching c(system);
     for (const Eigen::Vector3d& q : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1.5, -2.0, 2.0),
-                                    Eigen::Vector3d(-1.0, 3.0, -3.1)}) {
+                                     Eigen::Vector3d(-1.0, 3.0, -3.1)}) {
       auto x = system.from_config(q);
       CHECK(c.control(x, q).norm() < 1e-12);
       // Held for several periods, the robot stays where it is.
@@ -254,16 +255,26 @@ TEST_CASE("pose_reaching: success rates for random goals 1 to 5 m away") {
   };
   const double pi = std::numbers::pi;
   const std::vector<Row> rows = {
-      {"treaded", 1.0, 10.0, 0, pi, 0.73},         {"treaded", 1.0, 20.0, 0, pi, 0.96},
-      {"treaded", 0.5, 10.0, 0, pi, 0.76},         {"treaded", 0.5, 20.0, 0, pi, 0.97},
-      {"unicycle2", 1.0, 10.0, 0, pi, 0.63},       {"unicycle2", 1.0, 20.0, 0, pi, 0.98},
-      {"unicycle2", 0.5, 10.0, 0, pi, 0.61},       {"unicycle2", 0.5, 20.0, 0, pi, 0.98},
-      {"car", 1.0, 10.0, 0, pi, 0.73},             {"car", 1.0, 20.0, 0, pi, 0.95},
-      {"car", 0.5, 10.0, 0, pi, 0.70},             {"car", 0.5, 20.0, 0, pi, 0.96},
-      {"car", 1.0, 10.0, 0, pi / 2, 0.86},         {"car", 1.0, 10.0, pi / 2, pi, 0.60},
-      {"car", 1.0, 20.0, 0, pi / 2, 0.95},         {"car", 1.0, 20.0, pi / 2, pi, 0.94},
-      {"car-reverse", 1.0, 10.0, 0, pi, 0.50},     {"car-reverse", 1.0, 20.0, 0, pi, 0.78},
-      {"car-reverse", 1.0, 10.0, pi / 2, pi, 0.13}, {"car-reverse", 1.0, 20.0, pi / 2, pi, 0.60},
+      {"treaded", 1.0, 10.0, 0, pi, 0.73},
+      {"treaded", 1.0, 20.0, 0, pi, 0.96},
+      {"treaded", 0.5, 10.0, 0, pi, 0.76},
+      {"treaded", 0.5, 20.0, 0, pi, 0.97},
+      {"unicycle2", 1.0, 10.0, 0, pi, 0.63},
+      {"unicycle2", 1.0, 20.0, 0, pi, 0.98},
+      {"unicycle2", 0.5, 10.0, 0, pi, 0.61},
+      {"unicycle2", 0.5, 20.0, 0, pi, 0.98},
+      {"car", 1.0, 10.0, 0, pi, 0.73},
+      {"car", 1.0, 20.0, 0, pi, 0.95},
+      {"car", 0.5, 10.0, 0, pi, 0.70},
+      {"car", 0.5, 20.0, 0, pi, 0.96},
+      {"car", 1.0, 10.0, 0, pi / 2, 0.86},
+      {"car", 1.0, 10.0, pi / 2, pi, 0.60},
+      {"car", 1.0, 20.0, 0, pi / 2, 0.95},
+      {"car", 1.0, 20.0, pi / 2, pi, 0.94},
+      {"car-reverse", 1.0, 10.0, 0, pi, 0.50},
+      {"car-reverse", 1.0, 20.0, 0, pi, 0.78},
+      {"car-reverse", 1.0, 10.0, pi / 2, pi, 0.13},
+      {"car-reverse", 1.0, 20.0, pi / 2, pi, 0.60},
   };
   for (const auto& row : rows) {
     const std::string name = row.system;
@@ -278,7 +289,8 @@ TEST_CASE("pose_reaching: success rates for random goals 1 to 5 m away") {
                           row.b_min, row.b_max, 7);
     }
     char line[160];
-    std::snprintf(line, sizeof line, "%-11s period %.1f s  T_max %2.0f s  |bearing| in [%.2f, %.2f]: %5.1f%%",
+    std::snprintf(line, sizeof line,
+                  "%-11s period %.1f s  T_max %2.0f s  |bearing| in [%.2f, %.2f]: %5.1f%%",
                   row.system, row.period, row.t_max, row.b_min, row.b_max, 100 * rate);
     CHECK_MESSAGE(rate >= row.at_least, line);  // -s prints every line
   }

@@ -37,7 +37,6 @@ const PlanarRoadmap& roadmap() {
   return r;
 }
 
-
 }  // namespace
 
 TEST_CASE("the Narrow roadmap connects every query's start to its goal") {
@@ -119,8 +118,8 @@ TEST_CASE("guided DIRT needs far fewer iterations than DIRT-Random on the hardes
 
 TEST_CASE("RLG expansion runs the controller toward random local goals") {
   const auto problem = make_problem(narrow(), 5, treaded(), {.radius = 0.5});
-  Dirt<P, expansion<RlgExpansion<Pose>>> planner(
-      problem, {}, RlgExpansion<Pose>(Pose(treaded())), 2);
+  Dirt<P, expansion<RlgExpansion<Pose>>> planner(problem, {}, RlgExpansion<Pose>(Pose(treaded())),
+                                                 2);
   const auto s = planner.solve({.iterations = 40000, .stop_at_first_solution = true});
   REQUIRE(s.solved);
   check_plan_independently(problem, s);

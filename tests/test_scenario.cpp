@@ -251,8 +251,8 @@ TEST_CASE("narrow.yaml: four walls of two boxes, one gap each, eight queries") {
     at = gap;
   }
   through += (g0 - at).norm();
-  const double around = (Eigen::Vector2d(-8.5, 8.5) - s0).norm() + 17.0 +
-                        (g0 - Eigen::Vector2d(8.5, 8.5)).norm();
+  const double around =
+      (Eigen::Vector2d(-8.5, 8.5) - s0).norm() + 17.0 + (g0 - Eigen::Vector2d(8.5, 8.5)).norm();
   CHECK(through < around - 5.0);
 }
 
@@ -414,15 +414,17 @@ TEST_CASE("a MuJoCo scene is named relative to the scenario file; z_range bounds
   REQUIRE(sc.z_range.has_value());
   CHECK((*sc.z_range)[1] == 7.7);
   const Scenario planar = parse_scenario(
-      "environment: {min: [0, 0], max: [5, 5]}\nrobots: [{type: car, start: [1, 1, 0], goal: [4, 4, 0]}]\n",
+      "environment: {min: [0, 0], max: [5, 5]}\nrobots: [{type: car, start: [1, 1, 0], goal: [4, "
+      "4, 0]}]\n",
       "planar.yaml");
   CHECK(planar.mujoco_model.empty());
   CHECK(!planar.z_range.has_value());
   check_contains(error_of([] {
-                   parse_scenario("environment: {min: [0, 0], max: [5, 5]}\n"
-                                  "robots: [{type: x2, start: [1, 1, 1], goal: [4, 4, 1]}]\n"
-                                  "z_range: [2, 1]\n",
-                                  "bad_z.yaml");
+                   parse_scenario(
+                       "environment: {min: [0, 0], max: [5, 5]}\n"
+                       "robots: [{type: x2, start: [1, 1, 1], goal: [4, 4, 1]}]\n"
+                       "z_range: [2, 1]\n",
+                       "bad_z.yaml");
                  }),
                  {"bad_z.yaml", "z_range", "lo < hi", "(2, 1)"});
 }

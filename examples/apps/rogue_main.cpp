@@ -21,8 +21,8 @@
 #include <thread>
 #include <vector>
 
-#include "planning/run.hpp"
 #include "planning/naive.hpp"
+#include "planning/run.hpp"
 #include "planning/suite.hpp"
 #include "rogue/learning/sac_her.hpp"
 
@@ -45,24 +45,34 @@ void add_budget_options(CLI::App& app, ex::RunConfig& cfg) {
 void add_roadmap_options(CLI::App& app, ex::RoadmapOptions& o) {
   // Unset flags take the system's and scenario's defaults (ex::for_scenario); `given` records
   // which ones the user set.
-  auto mark = [&o](unsigned field) { return [&o, field](const std::string&) { o.given |= field; }; };
+  auto mark = [&o](unsigned field) {
+    return [&o, field](const std::string&) { o.given |= field; };
+  };
   app.add_option("--spacing", o.spacing, "roadmap grid spacing in x and y, m (default 1, x2 2)")
-      ->check(CLI::PositiveNumber)->each(mark(ex::RoadmapOptions::kSpacing));
+      ->check(CLI::PositiveNumber)
+      ->each(mark(ex::RoadmapOptions::kSpacing));
   app.add_option("--headings", o.headings, "roadmap headings per grid point (default 4)")
-      ->check(CLI::PositiveNumber)->each(mark(ex::RoadmapOptions::kHeadings));
-  app.add_option("--tmax", o.t_max, "T_max of a roadmap edge rollout, s (default 10, MuJoCo robots 5)")
-      ->check(CLI::PositiveNumber)->each(mark(ex::RoadmapOptions::kTmax));
+      ->check(CLI::PositiveNumber)
+      ->each(mark(ex::RoadmapOptions::kHeadings));
+  app.add_option("--tmax", o.t_max,
+                 "T_max of a roadmap edge rollout, s (default 10, MuJoCo robots 5)")
+      ->check(CLI::PositiveNumber)
+      ->each(mark(ex::RoadmapOptions::kTmax));
   app.add_option("--eps", o.eps, "roadmap edge goal radius (default 0.5)")
-      ->check(CLI::PositiveNumber)->each(mark(ex::RoadmapOptions::kEps));
+      ->check(CLI::PositiveNumber)
+      ->each(mark(ex::RoadmapOptions::kEps));
   app.add_option("--control-period", o.control_period,
                  "seconds each controller decision is held (default 1, mushr 0.2, x2 0.05)")
-      ->check(CLI::PositiveNumber)->each(mark(ex::RoadmapOptions::kControlPeriod));
+      ->check(CLI::PositiveNumber)
+      ->each(mark(ex::RoadmapOptions::kControlPeriod));
   app.add_option("--reach", o.reach_radius,
                  "roadmap pairs further apart are not tried, m (default: every pair that could "
                  "connect; mushr 3)")
-      ->check(CLI::PositiveNumber)->each(mark(ex::RoadmapOptions::kReach));
+      ->check(CLI::PositiveNumber)
+      ->each(mark(ex::RoadmapOptions::kReach));
   app.add_option("--z-spacing", o.z_spacing, "height between a flying robot's milestone levels, m")
-      ->check(CLI::PositiveNumber)->each(mark(ex::RoadmapOptions::kZSpacing));
+      ->check(CLI::PositiveNumber)
+      ->each(mark(ex::RoadmapOptions::kZSpacing));
   app.add_option("--threads", o.threads, "roadmap build threads (0: all cores)");
 }
 
@@ -83,8 +93,7 @@ std::optional<ex::PlanarRoadmap> roadmap_for(const rogue::Scenario& sc, const ex
   });
 }
 
-int roadmap_build_command(const std::string& scenario, ex::RunConfig cfg,
-                          const std::string& out) {
+int roadmap_build_command(const std::string& scenario, ex::RunConfig cfg, const std::string& out) {
   const auto sc = load(scenario);
   cfg.roadmap = ex::for_scenario(cfg.roadmap, sc, cfg.system);
   ex::with_system(cfg.system, sc, [&](const auto& s) {
@@ -94,14 +103,14 @@ int roadmap_build_command(const std::string& scenario, ex::RunConfig cfg,
         std::filesystem::create_directories(dir);
       rogue::save_roadmap(out, roadmap);
       const auto& st = roadmap.stats();
-      std::printf("%s: %llu milestones (%llu in collision), %llu edges, %llu rollouts, %llu "
-                  "dynamics steps, %.2f s (%.2f M steps/s)\nwrote %s\n",
-                  sc.name.c_str(), static_cast<unsigned long long>(st.milestones),
-                  static_cast<unsigned long long>(st.rejected_milestones),
-                  static_cast<unsigned long long>(st.edges),
-                  static_cast<unsigned long long>(st.rollouts),
-                  static_cast<unsigned long long>(st.dynamics_steps), st.seconds,
-                  static_cast<double>(st.dynamics_steps) / st.seconds / 1e6, out.c_str());
+      std::printf(
+          "%s: %llu milestones (%llu in collision), %llu edges, %llu rollouts, %llu "
+          "dynamics steps, %.2f s (%.2f M steps/s)\nwrote %s\n",
+          sc.name.c_str(), static_cast<unsigned long long>(st.milestones),
+          static_cast<unsigned long long>(st.rejected_milestones),
+          static_cast<unsigned long long>(st.edges), static_cast<unsigned long long>(st.rollouts),
+          static_cast<unsigned long long>(st.dynamics_steps), st.seconds,
+          static_cast<double>(st.dynamics_steps) / st.seconds / 1e6, out.c_str());
     });
   });
   return 0;
@@ -131,7 +140,8 @@ int plan_command(const std::string& scenario, ex::RunConfig cfg, bool json,
   } else {
     std::printf("%s query %zu, %s %s-%s seed %llu (goal test: %s)\n", sc.name.c_str(), cfg.query,
                 cfg.system.c_str(), cfg.planner.c_str(), cfg.expansion.c_str(),
-                static_cast<unsigned long long>(cfg.seed), out["goal_test"].get<std::string>().c_str());
+                static_cast<unsigned long long>(cfg.seed),
+                out["goal_test"].get<std::string>().c_str());
     if (out["solved"].get<bool>())
       std::printf("solved: cost %.2f s, first solution after %.3f s\n", out["cost"].get<double>(),
                   out["time_to_first"].get<double>());
@@ -169,8 +179,7 @@ int demo_command(const std::string& scenario, ex::RunConfig base, int seeds,
         c.planner = planner;
         c.expansion = expansion;
         c.seed = static_cast<std::uint64_t>(s);
-        if (s == 1)
-          c.svg = out_dir + "/" + sc.name + "_" + planner + "_" + c.expansion + ".svg";
+        if (s == 1) c.svg = out_dir + "/" + sc.name + "_" + planner + "_" + c.expansion + ".svg";
         runs.push_back(c);
       }
   std::vector<nlohmann::json> results(runs.size());
@@ -201,14 +210,15 @@ int demo_command(const std::string& scenario, ex::RunConfig base, int seeds,
   for (const auto& r : results) {
     const bool solved = r["solved"].get<bool>();
     bug |= solved && !r["valid"].get<bool>();
-    std::printf("%-14s %4llu %6s %6s %9s %8s %10llu %12llu\n",
-                (r["planner"].get<std::string>() + "-" + r["expansion"].get<std::string>()).c_str(),
-                static_cast<unsigned long long>(r["seed"].get<std::uint64_t>()),
-                solved ? "yes" : "no", r["valid"].get<bool>() ? "yes" : "NO",
-                solved ? std::to_string(r["time_to_first"].get<double>()).substr(0, 6).c_str() : "-",
-                solved ? std::to_string(r["cost"].get<double>()).substr(0, 6).c_str() : "-",
-                static_cast<unsigned long long>(r["iterations"].get<std::uint64_t>()),
-                static_cast<unsigned long long>(r["dynamics_steps"].get<std::uint64_t>()));
+    std::printf(
+        "%-14s %4llu %6s %6s %9s %8s %10llu %12llu\n",
+        (r["planner"].get<std::string>() + "-" + r["expansion"].get<std::string>()).c_str(),
+        static_cast<unsigned long long>(r["seed"].get<std::uint64_t>()), solved ? "yes" : "no",
+        r["valid"].get<bool>() ? "yes" : "NO",
+        solved ? std::to_string(r["time_to_first"].get<double>()).substr(0, 6).c_str() : "-",
+        solved ? std::to_string(r["cost"].get<double>()).substr(0, 6).c_str() : "-",
+        static_cast<unsigned long long>(r["iterations"].get<std::uint64_t>()),
+        static_cast<unsigned long long>(r["dynamics_steps"].get<std::uint64_t>()));
   }
   std::printf("\npictures:");
   for (const auto& r : runs)
@@ -217,10 +227,11 @@ int demo_command(const std::string& scenario, ex::RunConfig base, int seeds,
   return bug ? 3 : 0;
 }
 
-
 /// Set by SIGINT/SIGTERM: long commands stop cleanly (training saves its checkpoint first).
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_interrupt(int) { g_interrupted = true; }
+extern "C" void on_interrupt(int) {
+  g_interrupted = true;
+}
 
 struct TrainOptions {
   std::string system = "treaded";
@@ -248,7 +259,8 @@ void draw_learning_curve(const std::string& csv) {
     return;
   }
   const std::string png = std::filesystem::path(csv).replace_extension(".png").string();
-  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + png + "' '" + csv + "' >/dev/null";
+  const std::string cmd =
+      "/usr/bin/python3 '" + script + "' '" + png + "' '" + csv + "' >/dev/null";
   if (std::system(cmd.c_str()) != 0)
     std::fprintf(stderr, "train: drawing %s failed (the CSV is complete)\n", png.c_str());
   else
@@ -267,44 +279,54 @@ int train_command(const TrainOptions& o) {
     if constexpr (!requires { ex::policy_template(s, o.task); }) {
       throw std::invalid_argument("train: no policy template for system '" + o.system + "' yet");
     } else {
-    rogue::SacParams sac{.hidden = o.hidden, .gamma = o.gamma, .actor_learning_rate = o.learning_rate,
-                         .critic_learning_rate = o.learning_rate, .alpha_learning_rate = o.learning_rate};
-    rogue::HerTrainParams hp{.decisions = o.decisions, .batch_size = o.batch, .seed = o.seed,
-                             .eval_every = o.eval_every, .eval_episodes = o.eval_episodes,
-                             .checkpoint = ckpt, .progress = true, .cancel = &g_interrupted};
-    if (std::filesystem::exists(ckpt))
-      std::fprintf(stderr, "train: resuming from %s\n", ckpt.c_str());
-    using O = typename ex::ObservationFor<S>::type;
-    using Sampler = typename ex::GoalSamplerFor<S>::type;
-    rogue::HerTrainer<S, O, rogue::WeightedMetric<3>, Sampler> trainer(
-        s, ex::ObservationFor<S>::make(s), ex::goal_metric_for(s), ex::policy_template(s, o.task),
-        sac, o.task, hp);
-    const bool done = trainer.train();
-    rogue::write_learning_curve_csv(curve, trainer.curve());
-    draw_learning_curve(curve);
-    if (!done) {
-      std::fprintf(stderr, "train: interrupted after %llu decisions; checkpoint %s (run the same "
-                   "command to resume); curve %s\n",
-                   static_cast<unsigned long long>(trainer.decisions()), ckpt.c_str(), curve.c_str());
-      return 130;
-    }
-    rogue::Policy policy = trainer.policy();
-    std::string hidden;
-    for (int h : o.hidden) hidden += (hidden.empty() ? "" : ",") + std::to_string(h);
-    policy.fingerprint.set("trained_with",
-                           "rogue train --system " + o.system + " --decisions " +
-                               std::to_string(o.decisions) + " --hidden " + hidden + " --seed " +
-                               std::to_string(o.seed));
-    rogue::save_policy(o.out, policy);
-    const auto e = trainer.evaluate(1000, 1);
-    std::printf("trained %s for %llu decisions (%llu episodes) in %.0f s; deterministic policy "
-                "reaches %.1f%% of 1000 random goals (median %.2f s)\nwrote %s and %s\n",
-                o.system.c_str(), static_cast<unsigned long long>(trainer.decisions()),
-                static_cast<unsigned long long>(trainer.episodes()),
-                trainer.curve().empty() ? 0.0 : trainer.curve().back().seconds, 100 * e.success_rate(),
-                e.median_time_to_reach, o.out.c_str(), curve.c_str());
-    std::filesystem::remove(ckpt);
-    return 0;
+      rogue::SacParams sac{.hidden = o.hidden,
+                           .gamma = o.gamma,
+                           .actor_learning_rate = o.learning_rate,
+                           .critic_learning_rate = o.learning_rate,
+                           .alpha_learning_rate = o.learning_rate};
+      rogue::HerTrainParams hp{.decisions = o.decisions,
+                               .batch_size = o.batch,
+                               .seed = o.seed,
+                               .eval_every = o.eval_every,
+                               .eval_episodes = o.eval_episodes,
+                               .checkpoint = ckpt,
+                               .progress = true,
+                               .cancel = &g_interrupted};
+      if (std::filesystem::exists(ckpt))
+        std::fprintf(stderr, "train: resuming from %s\n", ckpt.c_str());
+      using O = typename ex::ObservationFor<S>::type;
+      using Sampler = typename ex::GoalSamplerFor<S>::type;
+      rogue::HerTrainer<S, O, rogue::WeightedMetric<3>, Sampler> trainer(
+          s, ex::ObservationFor<S>::make(s), ex::goal_metric_for(s), ex::policy_template(s, o.task),
+          sac, o.task, hp);
+      const bool done = trainer.train();
+      rogue::write_learning_curve_csv(curve, trainer.curve());
+      draw_learning_curve(curve);
+      if (!done) {
+        std::fprintf(stderr,
+                     "train: interrupted after %llu decisions; checkpoint %s (run the same "
+                     "command to resume); curve %s\n",
+                     static_cast<unsigned long long>(trainer.decisions()), ckpt.c_str(),
+                     curve.c_str());
+        return 130;
+      }
+      rogue::Policy policy = trainer.policy();
+      std::string hidden;
+      for (int h : o.hidden) hidden += (hidden.empty() ? "" : ",") + std::to_string(h);
+      policy.fingerprint.set("trained_with", "rogue train --system " + o.system + " --decisions " +
+                                                 std::to_string(o.decisions) + " --hidden " +
+                                                 hidden + " --seed " + std::to_string(o.seed));
+      rogue::save_policy(o.out, policy);
+      const auto e = trainer.evaluate(1000, 1);
+      std::printf(
+          "trained %s for %llu decisions (%llu episodes) in %.0f s; deterministic policy "
+          "reaches %.1f%% of 1000 random goals (median %.2f s)\nwrote %s and %s\n",
+          o.system.c_str(), static_cast<unsigned long long>(trainer.decisions()),
+          static_cast<unsigned long long>(trainer.episodes()),
+          trainer.curve().empty() ? 0.0 : trainer.curve().back().seconds, 100 * e.success_rate(),
+          e.median_time_to_reach, o.out.c_str(), curve.c_str());
+      std::filesystem::remove(ckpt);
+      return 0;
     }
   });
 }
@@ -332,25 +354,32 @@ int controller_eval_command(const EvalOptions& o) {
                                                         o.seed, rogue::SpatialGoalSampler{})
                            : rogue::evaluate_controller(s, c, ex::goal_metric_for(s), o.task,
                                                         o.episodes, o.seed);
-        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        rows.push_back({{"controller", name}, {"episodes", e.episodes}, {"reached", e.reached},
+        const double secs =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        rows.push_back({{"controller", name},
+                        {"episodes", e.episodes},
+                        {"reached", e.reached},
                         {"success_rate", e.success_rate()},
-                        {"median_time_to_reach", e.median_time_to_reach}, {"seconds", secs}});
+                        {"median_time_to_reach", e.median_time_to_reach},
+                        {"seconds", secs}});
       });
     if (o.json) {
-      std::cout << nlohmann::json{{"system", o.system}, {"max_duration", o.task.max_duration},
+      std::cout << nlohmann::json{{"system", o.system},
+                                  {"max_duration", o.task.max_duration},
                                   {"control_period", o.task.control_period},
-                                  {"eps", o.task.goal_radius}, {"seed", o.seed}, {"results", rows}}
+                                  {"eps", o.task.goal_radius},
+                                  {"seed", o.seed},
+                                  {"results", rows}}
                        .dump()
                 << '\n';
       return 0;
     }
-    std::printf("%s: %d random goals %g to %g m away, %s, empty world, T_max %g s, "
-                "eps %.2f in the goal metric, decisions held %g s, seed %llu\n\n",
-                o.system.c_str(), o.episodes, o.task.min_distance, o.task.max_distance,
-                ex::is_spatial(s) ? "random directions in space" : "random headings",
-                o.task.max_duration, o.task.goal_radius, o.task.control_period,
-                static_cast<unsigned long long>(o.seed));
+    std::printf(
+        "%s: %d random goals %g to %g m away, %s, empty world, T_max %g s, "
+        "eps %.2f in the goal metric, decisions held %g s, seed %llu\n\n",
+        o.system.c_str(), o.episodes, o.task.min_distance, o.task.max_distance,
+        ex::is_spatial(s) ? "random directions in space" : "random headings", o.task.max_duration,
+        o.task.goal_radius, o.task.control_period, static_cast<unsigned long long>(o.seed));
     std::printf("%-40s %8s %14s\n", "controller", "reached", "median time");
     for (const auto& r : rows)
       std::printf("%-40s %7.1f%% %12.2f s\n", r["controller"].get<std::string>().c_str(),
@@ -376,13 +405,15 @@ int bench_command(ex::SuiteOptions o, bool quick) {
     scenarios.emplace(name, std::move(sc));
   }
   const auto rep = ex::run_suite(o, scenarios, &g_interrupted);
-  std::fprintf(stderr,
-               "bench: %zu runs in the matrix: %zu already done, %zu run now (%zu solved, %zu invalid, "
-               "%zu errors)%s; results in %s\n",
-               rep.total, rep.skipped, rep.ran, rep.solved, rep.invalid, rep.failed,
-               rep.interrupted ? ", INTERRUPTED: run the same command to resume" : "", o.out.c_str());
+  std::fprintf(
+      stderr,
+      "bench: %zu runs in the matrix: %zu already done, %zu run now (%zu solved, %zu invalid, "
+      "%zu errors)%s; results in %s\n",
+      rep.total, rep.skipped, rep.ran, rep.solved, rep.invalid, rep.failed,
+      rep.interrupted ? ", INTERRUPTED: run the same command to resume" : "", o.out.c_str());
   std::fprintf(stderr, "bench: figures: /usr/bin/python3 tools/plot_suite.py --out %s %s\n",
-               (std::filesystem::path(o.out).parent_path() / "suite").string().c_str(), o.out.c_str());
+               (std::filesystem::path(o.out).parent_path() / "suite").string().c_str(),
+               o.out.c_str());
   if (rep.invalid) return 3;
   if (rep.failed) return 2;
   return rep.interrupted ? 130 : 0;
@@ -391,14 +422,17 @@ int bench_command(ex::SuiteOptions o, bool quick) {
 /// The naive alternative: execute the roadmap's shortest path with the controller, every query.
 int naive_command(const ex::SuiteOptions& o) {
   std::size_t total = 0, reached = 0, collided = 0;
-  std::printf("| scenario | system | query | path milestones | legs done | result |\n|---|---|---|---|---|---|\n");
+  std::printf(
+      "| scenario | system | query | path milestones | legs done | result "
+      "|\n|---|---|---|---|---|---|\n");
   for (const auto& name : o.scenarios) {
     const auto sc = load(name);
     for (const auto& system : o.systems)
       ex::with_system(system, sc, [&](const auto& s) {
         ex::with_controller(o.controller, s, [&](const auto& c) {
           ex::RoadmapOptions ro = ex::for_scenario(o.roadmap, sc, system);
-          const auto roadmap = ex::load_or_build_roadmap(ex::suite_roadmap_path(o, sc.name, system), sc, s, c, ro);
+          const auto roadmap =
+              ex::load_or_build_roadmap(ex::suite_roadmap_path(o, sc.name, system), sc, s, c, ro);
           ro.progress = false;
           for (std::size_t q = 0; q < sc.queries.size(); ++q) {
             const auto problem = ex::make_problem(sc, q, s, {.radius = sc.eps});
@@ -407,13 +441,14 @@ int naive_command(const ex::SuiteOptions& o) {
             reached += r.reached;
             collided += r.collided;
             std::printf("| %s | %s | %zu | %zu | %zu | %s |\n", sc.name.c_str(), system.c_str(), q,
-                        r.milestones, r.legs_done, r.reached ? "reached the goal" : r.failure.c_str());
+                        r.milestones, r.legs_done,
+                        r.reached ? "reached the goal" : r.failure.c_str());
           }
         });
       });
   }
-  std::printf("\n%zu of %zu executions reached the goal, %zu collided (controller %s)\n", reached, total,
-              collided, o.controller.c_str());
+  std::printf("\n%zu of %zu executions reached the goal, %zu collided (controller %s)\n", reached,
+              total, collided, o.controller.c_str());
   return 0;
 }
 
@@ -470,9 +505,11 @@ int main(int argc, char** argv) {
   TrainOptions train_opt;
   auto* train = app.add_subcommand("train", "train a goal-reaching policy with SAC + HER");
   train->add_option("--system", train_opt.system, std::string("vehicle: ") + ex::system_names());
-  train->add_option("--out", train_opt.out, "weights file to write (also <out>.curve.csv and .png)")->required();
+  train->add_option("--out", train_opt.out, "weights file to write (also <out>.curve.csv and .png)")
+      ->required();
   train->add_option("--decisions", train_opt.decisions, "environment decisions in all");
-  train->add_option("--hidden", train_opt.hidden, "hidden layer widths, e.g. 64,64")->delimiter(',');
+  train->add_option("--hidden", train_opt.hidden, "hidden layer widths, e.g. 64,64")
+      ->delimiter(',');
   train->add_option("--seed", train_opt.seed, "random seed");
   train->add_option("--batch", train_opt.batch, "batch size")->check(CLI::PositiveNumber);
   train->add_option("--gamma", train_opt.gamma, "discount")->check(CLI::Range(0.0, 0.9999));
@@ -491,7 +528,8 @@ int main(int argc, char** argv) {
   auto* eval = controller_cmd->add_subcommand(
       "eval", "success rate and median time to random goals, beside the pose-reaching law");
   eval->add_option("--system", eval_opt.system, std::string("vehicle: ") + ex::system_names());
-  eval->add_option("--controller", eval_opt.controller, std::string("controller: ") + ex::controller_names());
+  eval->add_option("--controller", eval_opt.controller,
+                   std::string("controller: ") + ex::controller_names());
   eval->add_option("--episodes", eval_opt.episodes, "random goals")->check(CLI::PositiveNumber);
   eval->add_option("--seed", eval_opt.seed, "seed of the goals");
   eval->add_option("--tmax", eval_opt.task.max_duration, "T_max, s")->check(CLI::PositiveNumber);
@@ -504,20 +542,24 @@ int main(int argc, char** argv) {
   auto* bench = app.add_subcommand(
       "bench", "the planning suite: planners x expansions x systems x scenarios x queries x seeds");
   auto* bench_scenarios =
-      bench->add_option("--scenarios", bench_opt.scenarios, "scenarios (names or files)")->delimiter(',');
+      bench->add_option("--scenarios", bench_opt.scenarios, "scenarios (names or files)")
+          ->delimiter(',');
   bench->add_option("--systems", bench_opt.systems, "vehicles")->delimiter(',');
   bench->add_option("--planners", bench_opt.planners, "planners")->delimiter(',');
   bench->add_option("--expansions", bench_opt.expansions, "expansions")->delimiter(',');
   auto* bench_queries =
-      bench->add_option("--queries", bench_opt.queries, "query indices (default: all)")->delimiter(',');
-  bench->add_option("--controller", bench_opt.controller, std::string("controller of rlg and rogue: ") +
-                                                               ex::controller_names());
-  auto* bench_seeds =
-      bench->add_option("--seeds", bench_opt.seeds, "seeds 1..N per run")->check(CLI::PositiveNumber);
-  auto* bench_time = bench->add_option("--time", bench_opt.budget, "budget per run, s")->check(CLI::PositiveNumber);
+      bench->add_option("--queries", bench_opt.queries, "query indices (default: all)")
+          ->delimiter(',');
+  bench->add_option("--controller", bench_opt.controller,
+                    std::string("controller of rlg and rogue: ") + ex::controller_names());
+  auto* bench_seeds = bench->add_option("--seeds", bench_opt.seeds, "seeds 1..N per run")
+                          ->check(CLI::PositiveNumber);
+  auto* bench_time = bench->add_option("--time", bench_opt.budget, "budget per run, s")
+                         ->check(CLI::PositiveNumber);
   bench->add_option("--jobs", bench_opt.jobs, "parallel runs (0: one per core)");
-  bench->add_option("--blossom", bench_opt.blossom,
-                    "candidates at a node's first expansion (0: DIRT 5 with random and rlg, else 1)");
+  bench->add_option(
+      "--blossom", bench_opt.blossom,
+      "candidates at a node's first expansion (0: DIRT 5 with random and rlg, else 1)");
   bench->add_option("--out", bench_opt.out, "results file (JSONL, appended; resumed)");
   bench->add_option("--roadmap-dir", bench_opt.roadmap_dir, "where roadmaps are cached");
   // --quick picks its own scenarios, queries, seeds and budget: asking for both is an error, not
@@ -534,7 +576,8 @@ int main(int argc, char** argv) {
       "naive", "execute the roadmap's shortest path with the controller, milestone by milestone");
   naive->add_option("--scenarios", naive_opt.scenarios, "scenarios")->delimiter(',');
   naive->add_option("--systems", naive_opt.systems, "vehicles")->delimiter(',');
-  naive->add_option("--controller", naive_opt.controller, std::string("controller: ") + ex::controller_names());
+  naive->add_option("--controller", naive_opt.controller,
+                    std::string("controller: ") + ex::controller_names());
   naive->add_option("--roadmap-dir", naive_opt.roadmap_dir, "where roadmaps are cached");
   add_roadmap_options(*naive, naive_opt.roadmap);
 

@@ -37,7 +37,8 @@ class MushrObservation {
   static constexpr int size = 8;
   using Observation = Eigen::Matrix<float, size, 1>;
   explicit MushrObservation(const Mushr& s)
-      : root_(s.layout().root_qpos()), root_v_(s.model()->nq + s.layout().root_qvel()),
+      : root_(s.layout().root_qpos()),
+        root_v_(s.model()->nq + s.layout().root_qvel()),
         rack_(s.model()->jnt_qposadr[s.model().id(mjOBJ_JOINT, "steer_rack")]) {
     if (s.model().id(mjOBJ_JOINT, "steer_rack") < 0)
       throw mujoco::ModelError(s.model().label(), "mushr: no joint named steer_rack");
@@ -71,7 +72,8 @@ class X2Observation {
     quat.normalize();
     const Eigen::Matrix3d R = quat.toRotationMatrix();
     const double yaw = std::atan2(R(1, 0), R(0, 0));
-    const Eigen::Matrix3d Rz_t = Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d Rz_t =
+        Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     const Eigen::Matrix3d B = Rz_t * R;
     Observation o;
     o.segment<3>(0) = (Rz_t * (q - x.head<3>())).cast<float>();
@@ -121,23 +123,33 @@ struct GoalSamplerFor<X2> {
 
 /// The goal task the shipped policies were trained and are evaluated on: the paper's setting
 /// (each decision held 1 s, T_max 10 s, eps 0.5), goals 1 to 5 m away.
-inline GoalTaskParams default_goal_task() { return {}; }
+inline GoalTaskParams default_goal_task() {
+  return {};
+}
 
 /// The goal task of a system by name: the planar vehicles' default_goal_task; for the MuJoCo
 /// robots their roadmaps' decision period and T_max (mushr: 0.2 s and 5 s, goals 0.5 to 3 m; x2:
 /// 0.05 s and 5 s, goals 1 to 4 m away in space).
 inline GoalTaskParams goal_task_for(const std::string& system) {
   if (system == "mushr")
-    return {.control_period = 0.2, .max_duration = 5.0, .goal_radius = 0.5, .min_distance = 0.5,
+    return {.control_period = 0.2,
+            .max_duration = 5.0,
+            .goal_radius = 0.5,
+            .min_distance = 0.5,
             .max_distance = 3.0};
   if (system == "x2")
-    return {.control_period = 0.05, .max_duration = 5.0, .goal_radius = 0.5, .min_distance = 1.0,
+    return {.control_period = 0.05,
+            .max_duration = 5.0,
+            .goal_radius = 0.5,
+            .min_distance = 1.0,
             .max_distance = 4.0};
   return default_goal_task();
 }
 
 /// The goal metric: the roadmap's (1 m per m, 0.5 m per rad of heading).
-inline WeightedMetric<3> learned_goal_metric() { return se2_metric(1.0, 0.5); }
+inline WeightedMetric<3> learned_goal_metric() {
+  return se2_metric(1.0, 0.5);
+}
 
 /// The goal metric of a system's policy: learned_goal_metric, or the Euclidean metric in space for
 /// the quadrotor.
@@ -146,7 +158,9 @@ WeightedMetric<3> goal_metric_for(const S&) {
   return learned_goal_metric();
 }
 #if ROGUE_HAS_MUJOCO
-inline WeightedMetric<3> goal_metric_for(const X2& s) { return s.config_metric(); }
+inline WeightedMetric<3> goal_metric_for(const X2& s) {
+  return s.config_metric();
+}
 
 /// A MuJoCo robot's policy depends on the robot, not on the scene it was trained in.
 template <int NX, int NU>
@@ -199,8 +213,7 @@ inline Policy policy_template(const Unicycle& s, const GoalTaskParams& task = de
 /// Observation (x, y, heading error, phi, v); actions (steering rate, acceleration).
 inline Policy policy_template(const Car& s, const GoalTaskParams& task = default_goal_task()) {
   const auto& p = s.params();
-  return planar_policy(s, task, {p.max_steering, p.max_speed},
-                               {p.max_steering_rate, p.max_accel});
+  return planar_policy(s, task, {p.max_steering, p.max_speed}, {p.max_steering_rate, p.max_accel});
 }
 
 #if ROGUE_HAS_MUJOCO
@@ -231,8 +244,8 @@ inline Policy policy_template(const Mushr& s, const GoalTaskParams& task = goal_
 /// full [0, 5] N box centres on 2.5 N, below hover, and the untrained policy falls and flips).
 inline Policy policy_template(const X2& s, const GoalTaskParams& task = goal_task_for("x2")) {
   Eigen::VectorXd scale(15);
-  scale << task.max_distance, task.max_distance, task.max_distance, 1, 1, 1, 1, 1, 1, 2.5, 2.5,
-      2.5, 3, 3, 3;
+  scale << task.max_distance, task.max_distance, task.max_distance, 1, 1, 1, 1, 1, 1, 2.5, 2.5, 2.5,
+      3, 3, 3;
   return scaled_policy(s, scale, Eigen::VectorXd::Constant(4, kX2Hover - 1.75),
                        Eigen::VectorXd::Constant(4, kX2Hover + 1.75));
 }

@@ -35,7 +35,7 @@ struct MushrPoseReachingParams {
     p.lookahead = 0.3;
     return p;
   }();
-  double wheelbase = 0.2965;   ///< m
+  double wheelbase = 0.2965;            ///< m
   double min_speed_for_steering = 0.3;  ///< m/s: the turn-rate-to-angle map below this speed
 };
 
@@ -43,8 +43,10 @@ class MushrPoseReaching {
  public:
   using System = Mushr;
   explicit MushrPoseReaching(const Mushr& s, MushrPoseReachingParams p = {})
-      : lower_(s.control_lower()), upper_(s.control_upper()),
-        root_(s.layout().root_qpos()), root_v_(s.model()->nq + s.layout().root_qvel()),
+      : lower_(s.control_lower()),
+        upper_(s.control_upper()),
+        root_(s.layout().root_qpos()),
+        root_v_(s.model()->nq + s.layout().root_qvel()),
         p_(std::move(p)) {
     p_.law.validate();
   }
@@ -81,13 +83,13 @@ class MushrPoseReaching {
 };
 
 struct X2PositionControlParams {
-  double k_position = 2.0;    ///< 1/s^2: acceleration per metre of error
-  double k_velocity = 2.5;    ///< 1/s: acceleration per m/s of velocity
-  double max_error = 1.5;     ///< m: the position error is saturated here (limits the speed)
+  double k_position = 2.0;  ///< 1/s^2: acceleration per metre of error
+  double k_velocity = 2.5;  ///< 1/s: acceleration per m/s of velocity
+  double max_error = 1.5;   ///< m: the position error is saturated here (limits the speed)
   double max_horizontal_accel = 3.0;  ///< m/s^2: limits the tilt (about 17 deg)
   double max_vertical_accel = 3.0;    ///< m/s^2
-  double k_rotation = 60.0;   ///< 1/s^2 (times the inertia): torque per radian of attitude error
-  double k_rate = 12.0;       ///< 1/s (times the inertia): torque per rad/s of body rate
+  double k_rotation = 60.0;  ///< 1/s^2 (times the inertia): torque per radian of attitude error
+  double k_rate = 12.0;      ///< 1/s (times the inertia): torque per rad/s of body rate
   double gravity = 9.81;
 };
 
@@ -104,16 +106,18 @@ class X2PositionControl {
     // thrust sites' positions in the root frame at qpos0 (sites may sit on child bodies).
     mjData* d = mj_makeData(m);
     mj_kinematics(m, d);
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> root_rot(d->xmat + 9 * body);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> root_rot(d->xmat +
+                                                                                  9 * body);
     const Eigen::Map<const Eigen::Vector3d> root_pos(d->xpos + 3 * body);
     Eigen::Matrix4d mix;
     for (int i = 0; i < 4; ++i) {
       if (m->actuator_trntype[i] != mjTRN_SITE)
-        throw mujoco::ModelError(s.model().label(), "x2: actuator " + std::to_string(i) +
-                                                        " must act on a thrust site");
+        throw mujoco::ModelError(
+            s.model().label(), "x2: actuator " + std::to_string(i) + " must act on a thrust site");
       const int site = m->actuator_trnid[2 * i];
       const Eigen::Vector3d r =
-          root_rot.transpose() * (Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site) - root_pos);
+          root_rot.transpose() *
+          (Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site) - root_pos);
       const double* g = m->actuator_gear + 6 * i;
       mix(0, i) = g[2];
       mix(1, i) = r[1] * g[2] + g[3];
@@ -149,8 +153,7 @@ class X2PositionControl {
     Rd.col(2) = b3;
     const Eigen::Matrix3d E = 0.5 * (Rd.transpose() * R - R.transpose() * Rd);
     const Eigen::Vector3d e_rot(E(2, 1), E(0, 2), E(1, 0));
-    const Eigen::Vector3d torque =
-        inertia_.cwiseProduct(-p_.k_rotation * e_rot - p_.k_rate * rate);
+    const Eigen::Vector3d torque = inertia_.cwiseProduct(-p_.k_rotation * e_rot - p_.k_rate * rate);
     const double thrust = force.dot(R.col(2));
     Eigen::Vector4d wrench(thrust, torque.x(), torque.y(), torque.z());
     Eigen::Vector4d f = unmix_ * wrench;
@@ -175,8 +178,12 @@ class X2PositionControl {
 };
 
 /// The analytic controller of each MuJoCo robot.
-inline MushrPoseReaching analytic_controller(const Mushr& s) { return MushrPoseReaching(s); }
-inline X2PositionControl analytic_controller(const X2& s) { return X2PositionControl(s); }
+inline MushrPoseReaching analytic_controller(const Mushr& s) {
+  return MushrPoseReaching(s);
+}
+inline X2PositionControl analytic_controller(const X2& s) {
+  return X2PositionControl(s);
+}
 
 }  // namespace rogue::examples
 

@@ -67,9 +67,9 @@ namespace rogue::examples {
 /// defaults were tuned for the paper's setting (eps = 0.5 in se2_metric(1.0, 0.5), control period
 /// 1 s, start at rest); the file comment says what they achieve.
 struct PoseReachingParams {
-  double k_rho = 0.7;     ///< speed per metre of distance, 1/s (> 0)
-  double k_alpha = 3.0;   ///< turn rate per radian of bearing, 1/s (> k_rho)
-  double k_beta = -0.7;   ///< turn rate per radian of goal heading off the line, 1/s (< 0)
+  double k_rho = 0.7;         ///< speed per metre of distance, 1/s (> 0)
+  double k_alpha = 3.0;       ///< turn rate per radian of bearing, 1/s (> k_rho)
+  double k_beta = -0.7;       ///< turn rate per radian of goal heading off the line, 1/s (< 0)
   bool allow_reverse = true;  ///< approach a goal behind the robot backwards
   /// Bearing margin, rad, by which a robot already moving one way keeps going that way: without
   /// it a goal near abeam flips the direction at every query, and the robot only brakes.
@@ -194,7 +194,7 @@ inline VelocityCommand polar_law(double x, double y, double theta, double v,
 /// Stateless apart from its gains and a copy of the system (for its bounds), so copies are
 /// independent and can run on separate threads.
 template <class S>
-  requires std::same_as<S, Unicycle> || std::same_as<S, Car>
+requires std::same_as<S, Unicycle> || std::same_as<S, Car>
 class PoseReaching {
  public:
   using System = S;

@@ -35,8 +35,7 @@ inline SvgCanvas mujoco_scene_canvas(const Scenario& sc, const mujoco::Model& mo
   const mjModel* m = model.get();
   mjData* d = mj_makeData(m);
   mj_kinematics(m, d);
-  const double z_top =
-      sc.z_range ? (*sc.z_range)[1] : std::numeric_limits<double>::infinity();
+  const double z_top = sc.z_range ? (*sc.z_range)[1] : std::numeric_limits<double>::infinity();
   // Extent: the bounds and every static geom that has a finite size.
   double lo_x = sc.world.min().x(), lo_y = sc.world.min().y();
   double hi_x = sc.world.max().x(), hi_y = sc.world.max().y();
@@ -113,7 +112,8 @@ inline SvgCanvas mujoco_scene_canvas(const Scenario& sc, const mujoco::Model& mo
   }
   const auto mid = 0.5 * (sc.world.min() + sc.world.max());
   const auto size = sc.world.max() - sc.world.min();
-  c.box(mid.x(), mid.y(), size.x(), size.y(), "fill:none;stroke:#333;stroke-width:1;stroke-dasharray:4,3");
+  c.box(mid.x(), mid.y(), size.x(), size.y(),
+        "fill:none;stroke:#333;stroke-width:1;stroke-dasharray:4,3");
   mj_deleteData(d);
   return c;
 }

@@ -28,8 +28,8 @@ struct NaiveExecution {
 
 /// Runs the naive execution for one query of `roadmap` with `controller`.
 template <class P, class C>
-NaiveExecution execute_roadmap_path(const PlanarRoadmap& roadmap, const P& problem, const C& controller,
-                                    const RoadmapOptions& o) {
+NaiveExecution execute_roadmap_path(const PlanarRoadmap& roadmap, const P& problem,
+                                    const C& controller, const RoadmapOptions& o) {
   NaiveExecution r;
   const auto data = prepare_query(roadmap, problem, controller, o);
   const auto path = wavefront_path(data->wavefront, data->start.vertex);
@@ -41,7 +41,8 @@ NaiveExecution execute_roadmap_path(const PlanarRoadmap& roadmap, const P& probl
   r.path_found = true;
   StepPropagator prop(problem.system, problem.validity);
   const auto metric = se2_metric(1.0, o.heading_weight);
-  const RolloutParams rp{.control_period = o.control_period, .max_duration = o.t_max, .goal_radius = o.eps};
+  const RolloutParams rp{
+      .control_period = o.control_period, .max_duration = o.t_max, .goal_radius = o.eps};
   auto x = problem.start;
   for (std::size_t i = 1; i < path.size(); ++i) {
     const Eigen::Vector3d q = milestone(roadmap, data->overlay, path[i]);
@@ -50,7 +51,8 @@ NaiveExecution execute_roadmap_path(const PlanarRoadmap& roadmap, const P& probl
     x = roll.end;
     if (!roll.valid) {
       r.collided = true;
-      r.failure = "collision on leg " + std::to_string(i) + " of " + std::to_string(path.size() - 1);
+      r.failure =
+          "collision on leg " + std::to_string(i) + " of " + std::to_string(path.size() - 1);
       return r;
     }
     if (!roll.reached) {

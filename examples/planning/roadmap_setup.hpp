@@ -3,6 +3,7 @@
 /// Roadmaps for the example programs: build one for a scenario, system and controller, save it,
 /// load it back checked against what it is asked for, and prepare the per-query guide.
 
+#include <yaml-cpp/yaml.h>
 #include <Eigen/Core>
 #include <cstdlib>
 #include <filesystem>
@@ -10,7 +11,6 @@
 #include <memory>
 #include <numbers>
 #include <string>
-#include <yaml-cpp/yaml.h>
 
 #include "controllers/learned.hpp"
 #include "controllers/mujoco_controllers.hpp"
@@ -28,7 +28,7 @@ using PlanarRoadmap = Roadmap<Eigen::Vector3d, WeightedMetric<3>>;
 /// How a roadmap is built (the paper's defaults: 1 m grid, 4 headings, T_max 10 s, eps 0.5, each
 /// controller decision held 1 s).
 struct RoadmapOptions {
-  double spacing = 1.0;         ///< m, in x and y
+  double spacing = 1.0;  ///< m, in x and y
   int headings = 4;
   double t_max = 10.0;          ///< s
   double eps = 0.5;             ///< edge goal radius in the roadmap metric
@@ -38,12 +38,18 @@ struct RoadmapOptions {
   /// Pairs further apart than this (position, m) are not tried; <= 0: the exact bound from the
   /// system's max speed and T_max (every pair that could connect).
   double reach_radius = 0.0;
-  unsigned threads = 0;         ///< 0: all cores
-  bool progress = true;         ///< progress lines on stderr
+  unsigned threads = 0;  ///< 0: all cores
+  bool progress = true;  ///< progress lines on stderr
 
   /// Which fields the user set (command-line flags): for_scenario leaves those alone.
   enum Field : unsigned {
-    kSpacing = 1, kHeadings = 2, kTmax = 4, kEps = 8, kControlPeriod = 16, kReach = 32, kZSpacing = 64
+    kSpacing = 1,
+    kHeadings = 2,
+    kTmax = 4,
+    kEps = 8,
+    kControlPeriod = 16,
+    kReach = 32,
+    kZSpacing = 64
   };
   unsigned given = 0;
 };
@@ -52,7 +58,8 @@ struct RoadmapOptions {
 /// vehicles; shorter decisions and T_max for the physically simulated robots, which are faster
 /// and, for the quadrotor, unstable between decisions), then the scenario file's `roadmap:` map
 /// (e.g. `roadmap: {spacing: 2}` for a large scene), then whatever the user set, which wins.
-inline RoadmapOptions for_scenario(RoadmapOptions o, const Scenario& sc, const std::string& system) {
+inline RoadmapOptions for_scenario(RoadmapOptions o, const Scenario& sc,
+                                   const std::string& system) {
   RoadmapOptions d;
   if (system == "mushr") {
     d.control_period = 0.2;
@@ -120,14 +127,15 @@ decltype(auto) with_controller(const std::string& name, const S& s, F&& f) {
   }
   if constexpr (requires { policy_template(s); }) {
     if (name == "learned")
-      return f(load_learned_controller(shipped_policy_path(controller_dir(), std::string(s.name())), s));
+      return f(
+          load_learned_controller(shipped_policy_path(controller_dir(), std::string(s.name())), s));
     if (name.rfind("learned:", 0) == 0) return f(load_learned_controller(name.substr(8), s));
   } else if (name == "learned" || name.rfind("learned:", 0) == 0) {
     throw std::invalid_argument("no learned controller for system '" + std::string(s.name()) +
                                 "' yet: use --controller pose");
   }
-  throw std::invalid_argument("unknown controller '" + name + "' (expected one of: " +
-                              controller_names() + ")");
+  throw std::invalid_argument("unknown controller '" + name +
+                              "' (expected one of: " + controller_names() + ")");
 }
 
 inline std::string world_hash(const PlanarWorld& w) {
@@ -175,7 +183,8 @@ inline std::vector<Eigen::Vector3d> spatial_grid(const Scenario& sc, const Roadm
   std::vector<Eigen::Vector3d> out;
   for (double z : axis((*sc.z_range)[0], (*sc.z_range)[1], o.z_spacing))
     for (double y : axis(sc.world.min().y(), sc.world.max().y(), o.spacing))
-      for (double x : axis(sc.world.min().x(), sc.world.max().x(), o.spacing)) out.emplace_back(x, y, z);
+      for (double x : axis(sc.world.min().x(), sc.world.max().x(), o.spacing))
+        out.emplace_back(x, y, z);
   return out;
 }
 
@@ -211,12 +220,12 @@ inline RoadmapBuildParams build_params(const RoadmapOptions& o) {
 template <class S, class C>
 Fingerprint expected_fingerprint(const Scenario& sc, const S& s, const C& controller,
                                  const RoadmapOptions& o) {
-  Fingerprint fp = is_spatial(s)
-                       ? roadmap_fingerprint(s, roadmap_metric(s, o),
-                                             valid_spatial_milestones(sc, s, validity_for(sc, s), o),
-                                             build_params(o))
-                       : roadmap_fingerprint(s, roadmap_metric(s, o), grid_for(sc, o),
-                                             build_params(o));
+  Fingerprint fp =
+      is_spatial(s)
+          ? roadmap_fingerprint(s, roadmap_metric(s, o),
+                                valid_spatial_milestones(sc, s, validity_for(sc, s), o),
+                                build_params(o))
+          : roadmap_fingerprint(s, roadmap_metric(s, o), grid_for(sc, o), build_params(o));
   fp.set("scenario", sc.name);
   fp.set("world", world_hash(sc.world));
   fp.set("system_params", s.describe());
@@ -228,11 +237,11 @@ template <class S, class C>
 PlanarRoadmap build_planar_roadmap(const Scenario& sc, const S& s, const C& controller,
                                    const RoadmapOptions& o) {
   const auto validity = validity_for(sc, s);
-  auto roadmap = is_spatial(s) ? build_roadmap(s, validity, controller, roadmap_metric(s, o),
-                                               valid_spatial_milestones(sc, s, validity, o),
-                                               build_params(o))
-                               : build_roadmap(s, validity, controller, roadmap_metric(s, o),
-                                               grid_for(sc, o), build_params(o));
+  auto roadmap = is_spatial(s)
+                     ? build_roadmap(s, validity, controller, roadmap_metric(s, o),
+                                     valid_spatial_milestones(sc, s, validity, o), build_params(o))
+                     : build_roadmap(s, validity, controller, roadmap_metric(s, o), grid_for(sc, o),
+                                     build_params(o));
   const Fingerprint expected = expected_fingerprint(sc, s, controller, o);
   for (const auto& [k, v] : expected.entries()) roadmap.fingerprint().set(k, v);
   return roadmap;
@@ -268,7 +277,8 @@ template <class P, class C>
 std::unique_ptr<QueryGuideData> prepare_query(const PlanarRoadmap& roadmap, const P& problem,
                                               C controller, const RoadmapOptions& o) {
   if (roadmap.empty()) throw std::invalid_argument("the roadmap has no milestones");
-  auto d = std::make_unique<QueryGuideData>(QueryGuideData{QueryGraph<Eigen::Vector3d>(roadmap), {}, {}, {}});
+  auto d = std::make_unique<QueryGuideData>(
+      QueryGuideData{QueryGraph<Eigen::Vector3d>(roadmap), {}, {}, {}});
   auto params = build_params(o);
   params.progress = nullptr;
   d->goal = connect_goal(roadmap, d->overlay, problem.system, problem.validity, controller,

@@ -3,10 +3,10 @@
 /// One planning run as the example programs do it: build the problem from a scenario query, run
 /// the chosen planner and expansion, and report a result (JSON-ready) with an optional picture.
 
-#include <nlohmann/json.hpp>
 #include <cstdint>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -23,21 +23,25 @@ namespace rogue::examples {
 
 struct RunConfig {
   std::string system = "treaded";
-  std::string planner = "dirt";     ///< dirt | rrt
-  std::string expansion = "random"; ///< random | rlg | rogue
-  std::string controller = "pose";  ///< the controller RLG and RoGuE hand local goals to
-  RoadmapOptions roadmap;           ///< how the roadmap is (or was) built
+  std::string planner = "dirt";      ///< dirt | rrt
+  std::string expansion = "random";  ///< random | rlg | rogue
+  std::string controller = "pose";   ///< the controller RLG and RoGuE hand local goals to
+  RoadmapOptions roadmap;            ///< how the roadmap is (or was) built
   std::uint64_t seed = 1;
   std::size_t query = 0;
   Budget budget{.seconds = 10.0};
-  GoalTest goal{.radius = 0.0};    ///< radius 0: the scenario's eps
-  int blossom = 0;                  ///< 0: the planner's default (DIRT 5, RRT 1)
-  std::string svg;                  ///< picture of tree and plan, when not empty
-  std::string plan_out;             ///< time-stamped controls and states (.json or .csv)
+  GoalTest goal{.radius = 0.0};  ///< radius 0: the scenario's eps
+  int blossom = 0;               ///< 0: the planner's default (DIRT 5, RRT 1)
+  std::string svg;               ///< picture of tree and plan, when not empty
+  std::string plan_out;          ///< time-stamped controls and states (.json or .csv)
 };
 
-inline const char* planner_names() { return "dirt, rrt"; }
-inline const char* expansion_names() { return "random, rlg, rogue"; }
+inline const char* planner_names() {
+  return "dirt, rrt";
+}
+inline const char* expansion_names() {
+  return "random, rlg, rogue";
+}
 
 /// Calls f(planner) with a planner of the configured kind over `problem`, growing by `e`.
 /// Blossom defaults follow the paper: 5 for DIRT with Random and RLG, 1 for RoGuE and for RRT.
@@ -54,8 +58,8 @@ void with_planner(const RunConfig& cfg, const P& problem, E e, bool guided, F&& 
                                  std::move(e), cfg.seed);
     f(planner);
   } else {
-    throw std::invalid_argument("unknown planner '" + cfg.planner + "' (expected one of: " +
-                                planner_names() + ")");
+    throw std::invalid_argument("unknown planner '" + cfg.planner +
+                                "' (expected one of: " + planner_names() + ")");
   }
 }
 
@@ -80,8 +84,8 @@ void with_expansion(const RunConfig& cfg, const P& problem, const PlanarRoadmap*
       f(RogueExpansion(c, guide, cp), true, data.get());
     });
   } else {
-    throw std::invalid_argument("unknown expansion '" + cfg.expansion + "' (expected one of: " +
-                                expansion_names() + ")");
+    throw std::invalid_argument("unknown expansion '" + cfg.expansion +
+                                "' (expected one of: " + expansion_names() + ")");
   }
 }
 
@@ -122,10 +126,11 @@ void write_plan(const std::string& path, const Sol& s, const std::string& goal_t
       j["duration"] = s.cost;
       double t = 0;
       for (const auto& seg : s.plan) {
-        j["controls"].push_back({{"t", t},
-                                 {"u", std::vector<double>(seg.control.data(),
-                                                           seg.control.data() + seg.control.size())},
-                                 {"duration", seg.steps * dt}});
+        j["controls"].push_back(
+            {{"t", t},
+             {"u",
+              std::vector<double>(seg.control.data(), seg.control.data() + seg.control.size())},
+             {"duration", seg.steps * dt}});
         t += seg.steps * dt;
       }
       for (std::size_t k = 0; k < s.trajectory.size(); ++k)
@@ -218,8 +223,8 @@ inline nlohmann::json run_query(const Scenario& sc, const RunConfig& cfg,
                {"validation", s.validation_message},
                {"cost", s.solved ? nlohmann::json(s.cost) : nlohmann::json(nullptr)},
                {"goal_distance", s.goal_distance},
-               {"time_to_first", s.solved ? nlohmann::json(s.time_to_first_solution())
-                                          : nlohmann::json(nullptr)},
+               {"time_to_first",
+                s.solved ? nlohmann::json(s.time_to_first_solution()) : nlohmann::json(nullptr)},
                {"seconds", s.stats.seconds},
                {"iterations", s.stats.iterations},
                {"dynamics_steps", s.stats.dynamics_steps},
@@ -246,17 +251,18 @@ inline nlohmann::json run_query(const Scenario& sc, const RunConfig& cfg,
                     "stroke:#4a90d9;stroke-width:0.7;stroke-opacity:0.6");
           draw_query(canvas, problem.start[0], problem.start[1], problem.goal[0], problem.goal[1],
                      problem.goal_radius);
-          draw_trajectory(canvas, system, s.trajectory, footprint_of(system),
-                          s.solved ? "stroke:#d62728;stroke-width:3"
-                                   : "stroke:#ff7f0e;stroke-width:3",
-                          "fill:none;stroke:#d62728;stroke-width:1");
+          draw_trajectory(
+              canvas, system, s.trajectory, footprint_of(system),
+              s.solved ? "stroke:#d62728;stroke-width:3" : "stroke:#ff7f0e;stroke-width:3",
+              "fill:none;stroke:#d62728;stroke-width:1");
           char title[200];
           std::snprintf(title, sizeof title, "%s-%s seed %llu: %s", cfg.planner.c_str(),
                         cfg.expansion.c_str(), static_cast<unsigned long long>(cfg.seed),
-                        s.solved ? ("cost " + std::to_string(s.cost).substr(0, 5) + " s, first after " +
-                                    std::to_string(s.time_to_first_solution()).substr(0, 5) + " s")
-                                       .c_str()
-                                 : "not solved");
+                        s.solved
+                            ? ("cost " + std::to_string(s.cost).substr(0, 5) + " s, first after " +
+                               std::to_string(s.time_to_first_solution()).substr(0, 5) + " s")
+                                  .c_str()
+                            : "not solved");
           canvas.text(problem.sample_lower[0] + 0.2, problem.sample_upper[1] - 0.5, title);
           canvas.save(cfg.svg);
         }

@@ -54,7 +54,9 @@ inline const char* system_names() {
 #endif
 }
 
-inline bool is_mujoco_system(const std::string& name) { return name == "mushr" || name == "x2"; }
+inline bool is_mujoco_system(const std::string& name) {
+  return name == "mushr" || name == "x2";
+}
 
 /// The directory of the built-in scenarios (ROGUE_SCENARIO_DIR in the environment overrides it).
 inline std::string scenario_dir() {
@@ -71,22 +73,24 @@ decltype(auto) with_system(const std::string& name, const Scenario& sc, F&& f) {
   const bool mujoco_scene = !sc.mujoco_model.empty();
   if (is_mujoco_system(name) && !mujoco_scene)
     throw ScenarioError(sc.file, "mujoco_model",
-                        "system '" + name + "' needs a MuJoCo scene, and this scenario is a planar "
-                        "world (try maze, terrain, friction or pillars)");
+                        "system '" + name +
+                            "' needs a MuJoCo scene, and this scenario is a planar "
+                            "world (try maze, terrain, friction or pillars)");
   if (!is_mujoco_system(name) && mujoco_scene &&
       (name == "treaded" || name == "unicycle2" || name == "unicycle2_v0" || name == "car"))
     throw ScenarioError(sc.file, "mujoco_model",
                         "this scenario is a MuJoCo scene (" + sc.mujoco_model +
                             "); plan with mushr or x2, not the planar system '" + name + "'");
   if (name == "treaded") return f(Unicycle(UnicycleParams::treaded()));
-  if (name == "unicycle2" || name == "unicycle2_v0") return f(Unicycle(UnicycleParams::unicycle2()));
+  if (name == "unicycle2" || name == "unicycle2_v0")
+    return f(Unicycle(UnicycleParams::unicycle2()));
   if (name == "car") return f(Car{});
 #if ROGUE_HAS_MUJOCO
   if (name == "mushr") return f(make_mushr(mujoco::Model::load(sc.mujoco_model)));
   if (name == "x2") return f(make_x2(mujoco::Model::load(sc.mujoco_model)));
 #endif
-  throw std::invalid_argument("unknown system '" + name + "' (expected one of: " +
-                              system_names() + ")");
+  throw std::invalid_argument("unknown system '" + name + "' (expected one of: " + system_names() +
+                              ")");
 }
 
 /// Calls f with the system called `name` in its empty world: the planar systems as they are, the
@@ -96,8 +100,10 @@ decltype(auto) with_system(const std::string& name, F&& f) {
   Scenario empty;
   empty.file = "(empty world)";
 #if ROGUE_HAS_MUJOCO
-  if (name == "mushr") empty.mujoco_model = empty_world_file(scenario_dir(), static_cast<Mushr*>(nullptr));
-  if (name == "x2") empty.mujoco_model = empty_world_file(scenario_dir(), static_cast<X2*>(nullptr));
+  if (name == "mushr")
+    empty.mujoco_model = empty_world_file(scenario_dir(), static_cast<Mushr*>(nullptr));
+  if (name == "x2")
+    empty.mujoco_model = empty_world_file(scenario_dir(), static_cast<X2*>(nullptr));
 #endif
   return with_system(name, empty, std::forward<F>(f));
 }
@@ -114,18 +120,18 @@ template <class S>
 PlanarProblem<S> make_problem(const Scenario& sc, std::size_t i, const S& s, GoalTest goal = {}) {
   PlanarValidity<S> validity = validity_for(sc, s);
   check_query(sc, i, validity, s);
-  PlanarProblem<S> p{.system = s,
-                     .validity = validity,
-                     .goal_metric = se2_metric(1.0, goal.heading_weight),
-                     .start = start_state(sc, i, s),
-                     .goal = goal_config(sc, i, s),
-                     .goal_radius = goal.radius,
-                     .sample_lower = {sc.world.min().x(), sc.world.min().y(), -M_PI},
-                     .sample_upper = {sc.world.max().x(), sc.world.max().y(), M_PI},
-                     // d/dt of the goal distance is at most the speed combined with the weighted
-                     // turn rate, so the heuristic stays admissible.
-                     .heuristic_speed = std::hypot(s.max_speed(),
-                                                   goal.heading_weight * s.max_turn_rate())};
+  PlanarProblem<S> p{
+      .system = s,
+      .validity = validity,
+      .goal_metric = se2_metric(1.0, goal.heading_weight),
+      .start = start_state(sc, i, s),
+      .goal = goal_config(sc, i, s),
+      .goal_radius = goal.radius,
+      .sample_lower = {sc.world.min().x(), sc.world.min().y(), -M_PI},
+      .sample_upper = {sc.world.max().x(), sc.world.max().y(), M_PI},
+      // d/dt of the goal distance is at most the speed combined with the weighted
+      // turn rate, so the heuristic stays admissible.
+      .heuristic_speed = std::hypot(s.max_speed(), goal.heading_weight * s.max_turn_rate())};
   return p;
 }
 
@@ -164,9 +170,8 @@ MujocoProblem<NX, NU> make_problem(const Scenario& sc, std::size_t i,
       .goal_radius = goal.radius,
       .sample_lower = {lower.x(), lower.y(), planar ? -M_PI : lower.z()},
       .sample_upper = {upper.x(), upper.y(), planar ? M_PI : upper.z()},
-      .heuristic_speed =
-          planar ? std::hypot(s.max_speed(), goal.heading_weight * s.max_turn_rate())
-                 : s.max_speed()};
+      .heuristic_speed = planar ? std::hypot(s.max_speed(), goal.heading_weight * s.max_turn_rate())
+                                : s.max_speed()};
 }
 #endif
 

@@ -30,7 +30,7 @@ struct SuiteOptions {
   std::vector<std::string> systems{"treaded", "car"};
   std::vector<std::string> planners{"dirt", "rrt"};
   std::vector<std::string> expansions{"rogue", "rlg", "random"};
-  std::string controller = "pose";   ///< of RLG and RoGuE
+  std::string controller = "pose";  ///< of RLG and RoGuE
   int seeds = 10;
   double budget = 10.0;              ///< seconds per run
   std::vector<std::size_t> queries;  ///< empty: every query of each scenario
@@ -46,15 +46,18 @@ struct SuiteRun {
   std::string scenario;
   RunConfig cfg;
   /// What identifies a run in the results file (resume skips a run whose key is there).
-  std::string key() const { return run_key(scenario, cfg.system, cfg.planner, cfg.expansion,
-                                           cfg.expansion == "random" ? "none" : cfg.controller,
-                                           cfg.query, cfg.seed, cfg.budget.seconds); }
+  std::string key() const {
+    return run_key(scenario, cfg.system, cfg.planner, cfg.expansion,
+                   cfg.expansion == "random" ? "none" : cfg.controller, cfg.query, cfg.seed,
+                   cfg.budget.seconds);
+  }
   static std::string run_key(const std::string& scenario, const std::string& system,
                              const std::string& planner, const std::string& expansion,
                              const std::string& controller, std::size_t query, std::uint64_t seed,
                              double budget) {
     return scenario + "/" + system + "/" + planner + "-" + expansion + "/" + controller + "/q" +
-           std::to_string(query) + "/s" + std::to_string(seed) + "/" + detail::format_double(budget) + "s";
+           std::to_string(query) + "/s" + std::to_string(seed) + "/" +
+           detail::format_double(budget) + "s";
   }
 };
 
@@ -70,18 +73,20 @@ inline std::set<std::string> finished_runs(const std::string& path) {
   while (std::getline(in, line)) {
     ++number;
     if (line.empty()) continue;
-    if (bad) throw std::runtime_error(path + ":" + std::to_string(*bad) + ": not a JSON result line");
+    if (bad)
+      throw std::runtime_error(path + ":" + std::to_string(*bad) + ": not a JSON result line");
     try {
       const auto j = nlohmann::json::parse(line);
-      done.insert(SuiteRun::run_key(j.at("scenario"), j.at("system"), j.at("planner"), j.at("expansion"),
-                                    j.value("controller", std::string("pose")), j.at("query"),
-                                    j.at("seed"), j.at("budget")));
+      done.insert(SuiteRun::run_key(j.at("scenario"), j.at("system"), j.at("planner"),
+                                    j.at("expansion"), j.value("controller", std::string("pose")),
+                                    j.at("query"), j.at("seed"), j.at("budget")));
     } catch (const nlohmann::json::exception&) {
       bad = number;
     }
   }
   if (bad)
-    std::fprintf(stderr, "bench: %s:%zu: ignoring a cut-off last line (an interrupted run is redone)\n",
+    std::fprintf(stderr,
+                 "bench: %s:%zu: ignoring a cut-off last line (an interrupted run is redone)\n",
                  path.c_str(), *bad);
   return done;
 }
@@ -110,8 +115,8 @@ inline std::vector<SuiteRun> suite_runs(const SuiteOptions& o,
       for (const std::size_t q : qs) {
         if (q >= sc.queries.size())
           throw std::invalid_argument("bench: scenario " + name + " has " +
-                                      std::to_string(sc.queries.size()) + " queries, asked for query " +
-                                      std::to_string(q));
+                                      std::to_string(sc.queries.size()) +
+                                      " queries, asked for query " + std::to_string(q));
         for (const auto& planner : o.planners)
           for (const auto& expansion : o.expansions)
             for (int s = 1; s <= o.seeds; ++s) {
@@ -139,7 +144,8 @@ inline std::string suite_roadmap_path(const SuiteOptions& o, const std::string& 
   std::string c = o.controller;
   for (char& ch : c)
     if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  return (std::filesystem::path(o.roadmap_dir) / (scenario + "_" + system + "_" + c + ".roadmap")).string();
+  return (std::filesystem::path(o.roadmap_dir) / (scenario + "_" + system + "_" + c + ".roadmap"))
+      .string();
 }
 
 /// What a suite did.
@@ -149,7 +155,8 @@ struct SuiteReport {
 };
 
 /// Runs the suite; `stop` (may be null) is checked between runs. Progress on stderr.
-inline SuiteReport run_suite(const SuiteOptions& o, const std::map<std::string, Scenario>& scenarios,
+inline SuiteReport run_suite(const SuiteOptions& o,
+                             const std::map<std::string, Scenario>& scenarios,
                              const std::atomic<bool>* stop) {
   const auto all = suite_runs(o, scenarios);
   const auto done = finished_runs(o.out);
@@ -157,7 +164,10 @@ inline SuiteReport run_suite(const SuiteOptions& o, const std::map<std::string, 
   rep.total = all.size();
   std::vector<const SuiteRun*> todo;
   for (const auto& r : all)
-    if (done.count(r.key())) ++rep.skipped; else todo.push_back(&r);
+    if (done.count(r.key()))
+      ++rep.skipped;
+    else
+      todo.push_back(&r);
   // Roadmaps first, one per (scenario, system) that a pending RoGuE run needs; each build uses
   // every core.
   std::map<std::string, PlanarRoadmap> roadmaps;
@@ -171,20 +181,22 @@ inline SuiteReport run_suite(const SuiteOptions& o, const std::map<std::string, 
     std::fprintf(stderr, "bench: roadmap %s\n", path.c_str());
     with_system(r->cfg.system, sc, [&](const auto& s) {
       with_controller(o.controller, s, [&](const auto& c) {
-        const auto& rm = roadmaps.emplace(path, load_or_build_roadmap(path, sc, s, c, ro)).first->second;
+        const auto& rm =
+            roadmaps.emplace(path, load_or_build_roadmap(path, sc, s, c, ro)).first->second;
         // The offline cost of the guide, as the paper's table reports it (engine calls).
         const RoadmapStats& st = rm.stats();
-        std::fprintf(stderr, "bench: roadmap %s: %llu milestones, %llu edges, %llu rollouts, %llu "
-                     "dynamics steps, built in %.1f s\n", path.c_str(),
-                     static_cast<unsigned long long>(st.milestones),
+        std::fprintf(stderr,
+                     "bench: roadmap %s: %llu milestones, %llu edges, %llu rollouts, %llu "
+                     "dynamics steps, built in %.1f s\n",
+                     path.c_str(), static_cast<unsigned long long>(st.milestones),
                      static_cast<unsigned long long>(st.edges),
                      static_cast<unsigned long long>(st.rollouts),
                      static_cast<unsigned long long>(st.dynamics_steps), st.seconds);
       });
     });
   }
-  std::fprintf(stderr, "bench: %zu runs of %.1f s, %zu already in %s, %zu to go\n", rep.total, o.budget,
-               rep.skipped, o.out.c_str(), todo.size());
+  std::fprintf(stderr, "bench: %zu runs of %.1f s, %zu already in %s, %zu to go\n", rep.total,
+               o.budget, rep.skipped, o.out.c_str(), todo.size());
   if (const auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty())
     std::filesystem::create_directories(dir);
   std::ofstream out(o.out, std::ios::app);
@@ -202,7 +214,8 @@ inline SuiteReport run_suite(const SuiteOptions& o, const std::map<std::string, 
       std::string error;
       try {
         const PlanarRoadmap* rm = nullptr;
-        if (r.cfg.expansion == "rogue") rm = &roadmaps.at(suite_roadmap_path(o, r.scenario, r.cfg.system));
+        if (r.cfg.expansion == "rogue")
+          rm = &roadmaps.at(suite_roadmap_path(o, r.scenario, r.cfg.system));
         j = run_query(sc, r.cfg, rm);
         j["budget"] = r.cfg.budget.seconds;
       } catch (const std::exception& e) {
@@ -221,11 +234,13 @@ inline SuiteReport run_suite(const SuiteOptions& o, const std::map<std::string, 
       if (solved) ++rep.solved;
       if (solved && !valid) {
         ++rep.invalid;
-        std::fprintf(stderr, "BUG: %s returned a plan that fails re-propagation: %s\n", r.key().c_str(),
-                     j["validation"].get<std::string>().c_str());
+        std::fprintf(stderr, "BUG: %s returned a plan that fails re-propagation: %s\n",
+                     r.key().c_str(), j["validation"].get<std::string>().c_str());
       }
-      std::fprintf(stderr, "bench: [%zu/%zu] %s %s\n", rep.skipped + rep.ran, rep.total, r.key().c_str(),
-                   solved ? ("solved, cost " + detail::format_double(j["cost"].get<double>()) + " s, first after " +
+      std::fprintf(stderr, "bench: [%zu/%zu] %s %s\n", rep.skipped + rep.ran, rep.total,
+                   r.key().c_str(),
+                   solved ? ("solved, cost " + detail::format_double(j["cost"].get<double>()) +
+                             " s, first after " +
                              detail::format_double(j["time_to_first"].get<double>()) + " s")
                                 .c_str()
                           : "not solved");

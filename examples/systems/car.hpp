@@ -69,10 +69,9 @@ class Car {
   /// Every parameter, for roadmap fingerprints and reports.
   std::string describe() const {
     char b[320];
-    std::snprintf(b, sizeof b,
-                  "%s L=%g phi=%g v=[%g,%g] phi_rate=%g a=%g body=%gx%g dt=%g", p_.name.c_str(),
-                  p_.wheelbase, p_.max_steering, p_.min_speed, p_.max_speed, p_.max_steering_rate,
-                  p_.max_accel, p_.body_length, p_.body_width, p_.time_step);
+    std::snprintf(b, sizeof b, "%s L=%g phi=%g v=[%g,%g] phi_rate=%g a=%g body=%gx%g dt=%g",
+                  p_.name.c_str(), p_.wheelbase, p_.max_steering, p_.min_speed, p_.max_speed,
+                  p_.max_steering_rate, p_.max_accel, p_.body_length, p_.body_width, p_.time_step);
     return b;
   }
   double time_step() const { return p_.time_step; }

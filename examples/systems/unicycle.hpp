@@ -9,8 +9,8 @@
 /// - `LimitModel::wheels`: a differential drive of track width b whose wheel speeds
 ///   v -+ omega b/2 stay within +-max_wheel_speed and wheel accelerations a -+ alpha b/2 within
 ///   +-max_wheel_accel. We keep (v, omega) as the state and express the wheel limits in that form:
-///   the admissible (a, alpha) and (v, omega) sets are diamonds, not boxes. The `treaded` preset (the
-///   RoGuE paper's vehicle) is this model.
+///   the admissible (a, alpha) and (v, omega) sets are diamonds, not boxes. The `treaded` preset
+///   (the RoGuE paper's vehicle) is this model.
 ///
 /// Velocities that would leave their bounds saturate at the bound (the wheel speeds saturate in
 /// the wheel model), so every control in bounds is admissible from every state. Note that this
@@ -35,16 +35,16 @@ struct UnicycleParams {
   enum class LimitModel { body, wheels };
   std::string name = "unicycle2";
   LimitModel limits = LimitModel::body;
-  double max_speed = 0.5;       ///< |v| bound, m/s (body model)
-  double max_turn_rate = 0.5;   ///< |omega| bound, rad/s (body model)
-  double max_accel = 0.25;      ///< |a| bound, m/s^2 (body model)
-  double max_turn_accel = 0.25; ///< |alpha| bound, rad/s^2 (body model)
-  double track_width = 0.6;     ///< b, m (wheel model)
-  double max_wheel_speed = 0.7; ///< m/s (wheel model)
-  double max_wheel_accel = 0.2; ///< m/s^2 (wheel model)
-  double body_length = 0.5;     ///< footprint along the heading, m
-  double body_width = 0.25;     ///< footprint across the heading, m
-  double time_step = 0.1;       ///< integration step, s
+  double max_speed = 0.5;        ///< |v| bound, m/s (body model)
+  double max_turn_rate = 0.5;    ///< |omega| bound, rad/s (body model)
+  double max_accel = 0.25;       ///< |a| bound, m/s^2 (body model)
+  double max_turn_accel = 0.25;  ///< |alpha| bound, rad/s^2 (body model)
+  double track_width = 0.6;      ///< b, m (wheel model)
+  double max_wheel_speed = 0.7;  ///< m/s (wheel model)
+  double max_wheel_accel = 0.2;  ///< m/s^2 (wheel model)
+  double body_length = 0.5;      ///< footprint along the heading, m
+  double body_width = 0.25;      ///< footprint across the heading, m
+  double time_step = 0.1;        ///< integration step, s
 
   /// The RoGuE paper's treaded vehicle: track 0.6 m, wheels +-0.7 m/s and +-0.2 m/s^2, body
   /// 0.9 x 0.6 m, step 0.1 s.
@@ -99,13 +99,13 @@ class Unicycle {
   /// Every parameter, for roadmap fingerprints and reports.
   std::string describe() const {
     char b[320];
-    std::snprintf(b, sizeof b,
-                  "%s limits=%s v=%g w=%g a=%g alpha=%g track=%g wheel_v=%g wheel_a=%g body=%gx%g "
-                  "dt=%g",
-                  p_.name.c_str(), p_.limits == UnicycleParams::LimitModel::body ? "body" : "wheels",
-                  p_.max_speed, p_.max_turn_rate, p_.max_accel, p_.max_turn_accel, p_.track_width,
-                  p_.max_wheel_speed, p_.max_wheel_accel, p_.body_length, p_.body_width,
-                  p_.time_step);
+    std::snprintf(
+        b, sizeof b,
+        "%s limits=%s v=%g w=%g a=%g alpha=%g track=%g wheel_v=%g wheel_a=%g body=%gx%g "
+        "dt=%g",
+        p_.name.c_str(), p_.limits == UnicycleParams::LimitModel::body ? "body" : "wheels",
+        p_.max_speed, p_.max_turn_rate, p_.max_accel, p_.max_turn_accel, p_.track_width,
+        p_.max_wheel_speed, p_.max_wheel_accel, p_.body_length, p_.body_width, p_.time_step);
     return b;
   }
   double time_step() const { return p_.time_step; }

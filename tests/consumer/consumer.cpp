@@ -20,7 +20,9 @@ struct PointMass {
   double time_step() const { return 0.1; }
   Config to_config(const State& s) const { return s.head<2>(); }
   State from_config(const Config& q) const { return State(q[0], q[1], 0, 0); }
-  Control sample_control(rogue::Rng& r) const { return Control(r.uniform(-1, 1), r.uniform(-1, 1)); }
+  Control sample_control(rogue::Rng& r) const {
+    return Control(r.uniform(-1, 1), r.uniform(-1, 1));
+  }
   bool control_in_bounds(const Control& u) const { return u.cwiseAbs().maxCoeff() <= 1.0; }
   State sample_state(const Config& q, rogue::Rng& r) const {
     return State(q[0], q[1], r.uniform(-1, 1), r.uniform(-1, 1));
@@ -38,10 +40,15 @@ struct OpenBox {
 };
 
 int main() {
-  rogue::Problem<PointMass, OpenBox> problem{.system = {}, .validity = {},
-      .goal_metric = {}, .start = PointMass::State(-4, -4, 0, 0), .goal = {4, 4},
-      .goal_radius = 0.5, .sample_lower = {-5, -5}, .sample_upper = {5, 5},
-      .heuristic_speed = std::sqrt(2.0)};
+  rogue::Problem<PointMass, OpenBox> problem{.system = {},
+                                             .validity = {},
+                                             .goal_metric = {},
+                                             .start = PointMass::State(-4, -4, 0, 0),
+                                             .goal = {4, 4},
+                                             .goal_radius = 0.5,
+                                             .sample_lower = {-5, -5},
+                                             .sample_upper = {5, 5},
+                                             .heuristic_speed = std::sqrt(2.0)};
   rogue::Dirt<decltype(problem)> planner(problem);
   const auto solution = planner.solve({.iterations = 20000});
   std::printf("solved=%d valid=%d cost=%.2f\n", solution.solved, solution.valid, solution.cost);

@@ -13,10 +13,9 @@
 namespace rogue {
 
 template <class C, class S>
-concept Controller =
-    System<S> && std::copy_constructible<C> &&
+concept Controller = System<S> && std::copy_constructible<C> &&
     requires(C& c, const typename S::State& x, const typename S::Config& q) {
-      { c.control(x, q) } -> std::convertible_to<typename S::Control>;
-    };
+  { c.control(x, q) } -> std::convertible_to<typename S::Control>;
+};
 
 }  // namespace rogue

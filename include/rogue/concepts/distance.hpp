@@ -14,7 +14,8 @@ namespace rogue {
 /// `d.distance(a, b)` is a metric: non-negative, symmetric, zero on equal points, triangle
 /// inequality. It is never squared.
 template <class D, class Point>
-concept Distance = std::copy_constructible<D> && requires(const D& d, const Point& a, const Point& b) {
+concept Distance = std::copy_constructible<D> &&
+    requires(const D& d, const Point& a, const Point& b) {
   { d.distance(a, b) } -> std::convertible_to<double>;
 };
 
@@ -27,14 +28,13 @@ concept Distance = std::copy_constructible<D> && requires(const D& d, const Poin
 ///   and any value in [lo, hi] (for a wrapped axis, the shortest way round the circle);
 /// - `d.axis_lower(axis)`, `d.axis_upper(axis)`: the range of the axis (infinite unless wrapped).
 template <class D, class Point>
-concept AxisDecomposableDistance =
-    Distance<D, Point> &&
+concept AxisDecomposableDistance = Distance<D, Point> &&
     requires(const D& d, const Point& a, const Point& b, int axis, double v, double lo, double hi) {
-      { D::dimension } -> std::convertible_to<int>;
-      { d.squared_distance(a, b) } -> std::convertible_to<double>;
-      { d.squared_axis_gap(axis, v, lo, hi) } -> std::convertible_to<double>;
-      { d.axis_lower(axis) } -> std::convertible_to<double>;
-      { d.axis_upper(axis) } -> std::convertible_to<double>;
-    };
+  { D::dimension } -> std::convertible_to<int>;
+  { d.squared_distance(a, b) } -> std::convertible_to<double>;
+  { d.squared_axis_gap(axis, v, lo, hi) } -> std::convertible_to<double>;
+  { d.axis_lower(axis) } -> std::convertible_to<double>;
+  { d.axis_upper(axis) } -> std::convertible_to<double>;
+};
 
 }  // namespace rogue

@@ -52,12 +52,12 @@ concept NearestNeighbors = requires(N& n, const N& cn, const Point& p, double r,
 /// NearestNeighbors whose points also carry a region radius ("reach"), with the query for the
 /// regions that hold a point: what DIRT's selection and dominance updates ask.
 template <class N, class Point>
-concept RegionNearestNeighbors =
-    NearestNeighbors<N, Point> && requires(N& n, const N& cn, const Point& p, double r,
-                                           std::size_t id, std::vector<Neighbor>& out) {
-      n.set_reach(id, r);
-      { cn.reach(id) } -> std::convertible_to<double>;
-      cn.containing(p, out);
-    };
+concept RegionNearestNeighbors = NearestNeighbors<N, Point> &&
+    requires(N& n, const N& cn, const Point& p, double r, std::size_t id,
+             std::vector<Neighbor>& out) {
+  n.set_reach(id, r);
+  { cn.reach(id) } -> std::convertible_to<double>;
+  cn.containing(p, out);
+};
 
 }  // namespace rogue

@@ -25,16 +25,19 @@ struct PropagationResult {
 };
 
 template <class P>
-concept Propagator = requires { typename P::SystemType; } &&
-    System<typename P::SystemType> &&
-    requires(P& p, const P& cp, const typename P::SystemType::State& x,
-             const typename P::SystemType::Control& u, int steps,
-             std::vector<typename P::SystemType::State>* trajectory) {
-      { p.apply(x, u, steps) } -> std::same_as<PropagationResult<typename P::SystemType::State>>;
-      { p.apply(x, u, steps, trajectory) } ->
-          std::same_as<PropagationResult<typename P::SystemType::State>>;
-      { cp.dynamics_steps() } -> std::convertible_to<std::uint64_t>;
-      { cp.system() } -> std::convertible_to<const typename P::SystemType&>;
-    };
+concept Propagator = requires {
+  typename P::SystemType;
+}
+&&System<typename P::SystemType>&& requires(
+    P& p, const P& cp, const typename P::SystemType::State& x,
+    const typename P::SystemType::Control& u, int steps,
+    std::vector<typename P::SystemType::State>* trajectory) {
+  { p.apply(x, u, steps) } -> std::same_as<PropagationResult<typename P::SystemType::State>>;
+  {
+    p.apply(x, u, steps, trajectory)
+    } -> std::same_as<PropagationResult<typename P::SystemType::State>>;
+  { cp.dynamics_steps() } -> std::convertible_to<std::uint64_t>;
+  { cp.system() } -> std::convertible_to<const typename P::SystemType&>;
+};
 
 }  // namespace rogue

@@ -3,8 +3,8 @@
 /// The System role: deterministic dynamics with a configuration map.
 ///
 /// A System is built from small concepts so that a type which fails tells you which piece it
-/// misses. Notation: `s` a const System, `x` a State, `u` a Control, `q` a Config, `dt` a duration in
-/// seconds, `rng` a rogue::Rng.
+/// misses. Notation: `s` a const System, `x` a State, `u` a Control, `q` a Config, `dt` a duration
+/// in seconds, `rng` a rogue::Rng.
 ///
 /// Associated types: `State`, `Control`, `Config` (fixed-size Eigen vectors in our systems).
 ///
@@ -37,24 +37,22 @@ concept HasSystemTypes = requires {
 };
 
 template <class S>
-concept SteppableSystem =
-    HasSystemTypes<S> && requires(const S& s, const typename S::State& x,
-                                  const typename S::Control& u, double dt) {
-      { s.step(x, u, dt) } -> std::same_as<typename S::State>;
-      { s.time_step() } -> std::convertible_to<double>;
-    };
+concept SteppableSystem = HasSystemTypes<S> &&
+    requires(const S& s, const typename S::State& x, const typename S::Control& u, double dt) {
+  { s.step(x, u, dt) } -> std::same_as<typename S::State>;
+  { s.time_step() } -> std::convertible_to<double>;
+};
 
 template <class S>
-concept ConfigMappedSystem =
-    HasSystemTypes<S> && requires(const S& s, const typename S::State& x,
-                                  const typename S::Config& q) {
-      { s.to_config(x) } -> std::same_as<typename S::Config>;
-      { s.from_config(q) } -> std::same_as<typename S::State>;
-    };
+concept ConfigMappedSystem = HasSystemTypes<S> &&
+    requires(const S& s, const typename S::State& x, const typename S::Config& q) {
+  { s.to_config(x) } -> std::same_as<typename S::Config>;
+  { s.from_config(q) } -> std::same_as<typename S::State>;
+};
 
 template <class S>
-concept SamplingSystem = HasSystemTypes<S> && requires(const S& s, const typename S::Control& u,
-                                                       const typename S::Config& q, Rng& rng) {
+concept SamplingSystem = HasSystemTypes<S> &&
+    requires(const S& s, const typename S::Control& u, const typename S::Config& q, Rng& rng) {
   { s.sample_control(rng) } -> std::same_as<typename S::Control>;
   { s.control_in_bounds(u) } -> std::same_as<bool>;
   { s.sample_state(q, rng) } -> std::same_as<typename S::State>;
@@ -70,7 +68,7 @@ concept MeasuredSystem = HasSystemTypes<S> && requires(const S& s) {
 
 template <class S>
 concept System = std::copy_constructible<S> && SteppableSystem<S> && ConfigMappedSystem<S> &&
-                 SamplingSystem<S> && MeasuredSystem<S>;
+    SamplingSystem<S> && MeasuredSystem<S>;
 
 template <System S>
 using StateOf = typename S::State;

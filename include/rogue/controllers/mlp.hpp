@@ -28,7 +28,9 @@ namespace rogue {
 
 enum class Activation { relu, tanh };
 
-inline std::string_view to_string(Activation a) { return a == Activation::relu ? "relu" : "tanh"; }
+inline std::string_view to_string(Activation a) {
+  return a == Activation::relu ? "relu" : "tanh";
+}
 
 template <class Scalar = float>
 class Mlp {
@@ -50,7 +52,8 @@ class Mlp {
 
   /// `sizes` = {inputs, hidden..., outputs}; parameters zero (see initialise).
   Mlp(std::vector<int> sizes, Activation hidden) : sizes_(std::move(sizes)), hidden_(hidden) {
-    if (sizes_.size() < 2) throw std::invalid_argument("Mlp: needs at least an input and an output size");
+    if (sizes_.size() < 2)
+      throw std::invalid_argument("Mlp: needs at least an input and an output size");
     Eigen::Index n = 0;
     for (std::size_t l = 0; l + 1 < sizes_.size(); ++l) {
       if (sizes_[l] < 1 || sizes_[l + 1] < 1)
@@ -59,8 +62,8 @@ class Mlp {
     }
     for (int s : sizes_)
       if (s > max_width)
-        throw std::invalid_argument("Mlp: layer of " + std::to_string(s) + " units exceeds max_width " +
-                                    std::to_string(max_width));
+        throw std::invalid_argument("Mlp: layer of " + std::to_string(s) +
+                                    " units exceeds max_width " + std::to_string(max_width));
     params_ = Vector::Zero(n);
   }
 
@@ -70,7 +73,8 @@ class Mlp {
       const double bound = 1.0 / std::sqrt(static_cast<double>(sizes_[l]));
       Scalar* p = params_.data() + offset(l);
       const Eigen::Index count = static_cast<Eigen::Index>(sizes_[l + 1]) * (sizes_[l] + 1);
-      for (Eigen::Index i = 0; i < count; ++i) p[i] = static_cast<Scalar>(rng.uniform(-bound, bound));
+      for (Eigen::Index i = 0; i < count; ++i)
+        p[i] = static_cast<Scalar>(rng.uniform(-bound, bound));
     }
   }
 
@@ -83,10 +87,13 @@ class Mlp {
   const Vector& parameters() const { return params_; }
   Vector& parameters() { return params_; }
 
-  WeightMap weight(int l) const { return WeightMap(params_.data() + offset(l), sizes_[l + 1], sizes_[l]); }
+  WeightMap weight(int l) const {
+    return WeightMap(params_.data() + offset(l), sizes_[l + 1], sizes_[l]);
+  }
   BiasMap bias(int l) const {
-    return BiasMap(params_.data() + offset(l) + static_cast<Eigen::Index>(sizes_[l + 1]) * sizes_[l],
-                   sizes_[l + 1]);
+    return BiasMap(
+        params_.data() + offset(l) + static_cast<Eigen::Index>(sizes_[l + 1]) * sizes_[l],
+        sizes_[l + 1]);
   }
 
   /// y = f(x) for one input; no heap allocation.
@@ -124,8 +131,9 @@ class Mlp {
       const Matrix& in = cache.activations[static_cast<std::size_t>(l)];
       if (grad) {
         Eigen::Map<Matrix> gw(grad->data() + offset(l), sizes_[l + 1], sizes_[l]);
-        Eigen::Map<Vector> gb(grad->data() + offset(l) + static_cast<Eigen::Index>(sizes_[l + 1]) * sizes_[l],
-                              sizes_[l + 1]);
+        Eigen::Map<Vector> gb(
+            grad->data() + offset(l) + static_cast<Eigen::Index>(sizes_[l + 1]) * sizes_[l],
+            sizes_[l + 1]);
         gw.noalias() += delta * in.transpose();
         gb += delta.rowwise().sum();
       }

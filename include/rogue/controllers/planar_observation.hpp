@@ -18,8 +18,8 @@
 namespace rogue {
 
 template <System S>
-requires(S::State::SizeAtCompileTime >= 3 && S::Config::SizeAtCompileTime == 3)
-struct PlanarObservation {
+requires(S::State::SizeAtCompileTime >= 3 &&
+         S::Config::SizeAtCompileTime == 3) struct PlanarObservation {
   static constexpr int size = 4 + static_cast<int>(S::State::SizeAtCompileTime) - 3;
   using Observation = Eigen::Matrix<float, size, 1>;
 

@@ -50,7 +50,8 @@
 
 namespace rogue {
 
-/// A weights file that cannot be written or is refused on loading. what() reads "<path>: <problem>".
+/// A weights file that cannot be written or is refused on loading. what() reads "<path>:
+/// <problem>".
 class PolicyFileError : public FileError {
  public:
   using FileError::FileError;
@@ -63,11 +64,11 @@ struct Policy {
   /// so a query allocates nothing.
   using ActionVector =
       Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, Mlp<float>::max_width / 2, 1>;
-  Mlp<float> net;      ///< inputs = observation size, outputs = 2 x action size
-  Vector obs_offset;   ///< network input = (observation - obs_offset) .* obs_scale
+  Mlp<float> net;     ///< inputs = observation size, outputs = 2 x action size
+  Vector obs_offset;  ///< network input = (observation - obs_offset) .* obs_scale
   Vector obs_scale;
-  Vector action_low;   ///< tanh output -1 maps here ...
-  Vector action_high;  ///< ... and +1 here
+  Vector action_low;          ///< tanh output -1 maps here ...
+  Vector action_high;         ///< ... and +1 here
   Fingerprint fingerprint{};  ///< what it was trained for
 
   int observation_size() const { return net.input_size(); }
@@ -77,16 +78,18 @@ struct Policy {
   void check() const {
     if (net.num_layers() < 1) throw std::invalid_argument("policy: no network");
     if (net.output_size() % 2 != 0)
-      throw std::invalid_argument("policy: the network must output 2 x (action size) numbers, has " +
-                                  std::to_string(net.output_size()));
+      throw std::invalid_argument(
+          "policy: the network must output 2 x (action size) numbers, has " +
+          std::to_string(net.output_size()));
     if (obs_offset.size() != observation_size() || obs_scale.size() != observation_size())
-      throw std::invalid_argument("policy: observation scaling has " +
-                                  std::to_string(obs_offset.size()) + "/" +
-                                  std::to_string(obs_scale.size()) + " entries, the network takes " +
-                                  std::to_string(observation_size()));
+      throw std::invalid_argument(
+          "policy: observation scaling has " + std::to_string(obs_offset.size()) + "/" +
+          std::to_string(obs_scale.size()) + " entries, the network takes " +
+          std::to_string(observation_size()));
     if (action_low.size() != action_size() || action_high.size() != action_size())
-      throw std::invalid_argument("policy: action scaling has " + std::to_string(action_low.size()) +
-                                  "/" + std::to_string(action_high.size()) +
+      throw std::invalid_argument("policy: action scaling has " +
+                                  std::to_string(action_low.size()) + "/" +
+                                  std::to_string(action_high.size()) +
                                   " entries, the network gives " + std::to_string(action_size()));
     if (!obs_offset.allFinite() || !obs_scale.allFinite() || !action_low.allFinite() ||
         !action_high.allFinite() || !net.parameters().allFinite())
@@ -99,14 +102,16 @@ struct Policy {
   template <class Obs>
   Eigen::Matrix<float, Eigen::Dynamic, 1, Eigen::ColMajor, Mlp<float>::max_width, 1> normalise(
       const Eigen::MatrixBase<Obs>& obs) const {
-    return ((obs.template cast<double>() - obs_offset).cwiseProduct(obs_scale)).template cast<float>();
+    return ((obs.template cast<double>() - obs_offset).cwiseProduct(obs_scale))
+        .template cast<float>();
   }
 
   /// Maps squashed actions in [-1, 1] to the box [action_low, action_high].
   template <class A>
   ActionVector scale_action(const Eigen::MatrixBase<A>& a) const {
-    return action_low + 0.5 * (a.template cast<double>().array() + 1.0).matrix().cwiseProduct(
-                                  action_high - action_low);
+    return action_low + 0.5 * (a.template cast<double>().array() + 1.0)
+                                  .matrix()
+                                  .cwiseProduct(action_high - action_low);
   }
 
   /// The deterministic action for a raw observation, in control units (before any clamp).
@@ -124,8 +129,8 @@ struct Policy {
 /// (size O::size). Observations should be in the robot's frame, so that a policy trained at the
 /// origin works anywhere.
 template <class O, class S>
-concept GoalObservation = System<S> && requires(const O& o, const typename S::State& x,
-                                                const typename S::Config& q) {
+concept GoalObservation = System<S> &&
+    requires(const O& o, const typename S::State& x, const typename S::Config& q) {
   { O::size } -> std::convertible_to<int>;
   { o.observe(x, q) } -> std::convertible_to<Eigen::Matrix<float, O::size, 1>>;
   { o.name() } -> std::convertible_to<std::string_view>;
@@ -136,7 +141,9 @@ namespace detail {
 /// the control itself otherwise.
 template <class S>
 typename S::Control project_control(const S& s, const typename S::Control& u) {
-  if constexpr (requires { { s.clamp_control(u) } -> std::convertible_to<typename S::Control>; })
+  if constexpr (requires {
+                  { s.clamp_control(u) } -> std::convertible_to<typename S::Control>;
+                })
     return s.clamp_control(u);
   else
     return u;
@@ -149,7 +156,10 @@ inline std::string policy_hash(const Policy& p) {
   h.add_string(p.fingerprint.describe());
   h.add_u64(p.net.hidden_activation() == Activation::relu ? 0 : 1);
   for (int s : p.net.sizes()) h.add_u64(static_cast<std::uint64_t>(s));
-  h.add_vector(p.obs_offset).add_vector(p.obs_scale).add_vector(p.action_low).add_vector(p.action_high);
+  h.add_vector(p.obs_offset)
+      .add_vector(p.obs_scale)
+      .add_vector(p.action_low)
+      .add_vector(p.action_high);
   for (Eigen::Index i = 0; i < p.net.parameters().size(); ++i)
     h.add_u64(std::bit_cast<std::uint32_t>(p.net.parameters()[i]));
   return h.hex();
@@ -170,12 +180,14 @@ template <System S, GoalObservation<S> O>
 class PolicyController {
  public:
   PolicyController(S system, O observation, Policy policy)
-      : system_(std::move(system)), observation_(std::move(observation)), policy_(std::move(policy)) {
+      : system_(std::move(system)),
+        observation_(std::move(observation)),
+        policy_(std::move(policy)) {
     policy_.check();
     if (policy_.observation_size() != O::size)
       throw std::invalid_argument("PolicyController: the policy takes " +
-                                  std::to_string(policy_.observation_size()) +
-                                  " observations, " + std::string(observation_.name()) + " gives " +
+                                  std::to_string(policy_.observation_size()) + " observations, " +
+                                  std::string(observation_.name()) + " gives " +
                                   std::to_string(O::size));
     const int m = static_cast<int>(S::Control::SizeAtCompileTime);
     if (m != Eigen::Dynamic && policy_.action_size() != m)
@@ -251,7 +263,8 @@ inline Policy decode_policy(std::string_view data, const std::filesystem::path& 
   auto fail = [&](const std::string& problem) { return PolicyFileError(path, problem); };
   const std::size_t size = data.size();
   if (size == 0) throw fail("empty file (0 bytes): not a rogue weights file");
-  if (size < PolicyFormat::magic.size() || data.substr(0, PolicyFormat::magic.size()) != PolicyFormat::magic)
+  if (size < PolicyFormat::magic.size() ||
+      data.substr(0, PolicyFormat::magic.size()) != PolicyFormat::magic)
     throw fail("not a rogue weights file (no \"ROGUEMLP\" magic at the start)");
   if (size < PolicyFormat::header_size)
     throw fail("truncated: file ends after " + std::to_string(size) + " bytes, expected at least " +
@@ -259,8 +272,8 @@ inline Policy decode_policy(std::string_view data, const std::filesystem::path& 
   detail::ByteReader header(data, PolicyFormat::magic.size());
   const std::uint32_t version = header.u32();
   if (version != PolicyFormat::version)
-    throw fail("unsupported format version " + std::to_string(version) + " (this build reads version " +
-               std::to_string(PolicyFormat::version) + ")");
+    throw fail("unsupported format version " + std::to_string(version) +
+               " (this build reads version " + std::to_string(PolicyFormat::version) + ")");
   std::string_view body;
   try {
     body = detail::verified_body(data, PolicyFormat::header_size);
@@ -272,10 +285,12 @@ inline Policy decode_policy(std::string_view data, const std::filesystem::path& 
     detail::ByteReader r(body, PolicyFormat::header_size);
     p.fingerprint = r.fingerprint();
     const std::uint32_t act = r.u32();
-    if (act > 1) throw std::runtime_error("corrupt: unknown activation code " + std::to_string(act));
+    if (act > 1)
+      throw std::runtime_error("corrupt: unknown activation code " + std::to_string(act));
     const std::uint64_t layers = r.u64();
     r.need_items(layers, 8, "layer size");
-    if (layers < 2) throw std::runtime_error("corrupt: " + std::to_string(layers) + " layer sizes, need >= 2");
+    if (layers < 2)
+      throw std::runtime_error("corrupt: " + std::to_string(layers) + " layer sizes, need >= 2");
     std::vector<int> sizes;
     for (std::uint64_t i = 0; i < layers; ++i) {
       const std::uint64_t s = r.u64();
@@ -291,7 +306,8 @@ inline Policy decode_policy(std::string_view data, const std::filesystem::path& 
     const int in = sizes.front(), m = sizes.back() / 2;
     if (expected.observation_size > 0 && in != expected.observation_size)
       throw std::runtime_error("shape mismatch: the network takes " + std::to_string(in) +
-                               " observations, asked for " + std::to_string(expected.observation_size));
+                               " observations, asked for " +
+                               std::to_string(expected.observation_size));
     if (expected.action_size > 0 && m != expected.action_size)
       throw std::runtime_error("shape mismatch: the network gives " + std::to_string(m) +
                                " controls, asked for " + std::to_string(expected.action_size));
@@ -306,7 +322,8 @@ inline Policy decode_policy(std::string_view data, const std::filesystem::path& 
     read_vec(p.action_high, m);
     const std::uint64_t n = r.u64();
     if (n != static_cast<std::uint64_t>(p.net.num_parameters()))
-      throw std::runtime_error("shape mismatch: " + std::to_string(n) + " parameters stored, layer sizes need " +
+      throw std::runtime_error("shape mismatch: " + std::to_string(n) +
+                               " parameters stored, layer sizes need " +
                                std::to_string(p.net.num_parameters()));
     r.need_items(n, 4, "parameter");
     auto& params = p.net.parameters();
@@ -333,7 +350,8 @@ inline Policy decode_policy(std::string_view data, const std::filesystem::path& 
 }
 
 /// Loads a weights file; see the file comment for what is refused.
-inline Policy load_policy(const std::filesystem::path& path, const PolicyExpectation& expected = {}) {
+inline Policy load_policy(const std::filesystem::path& path,
+                          const PolicyExpectation& expected = {}) {
   std::string data;
   try {
     data = detail::read_whole_file(path, "weights");

@@ -20,6 +20,8 @@ inline double wrap_angle(double a) {
 }
 
 /// Signed shortest difference a - b on the circle, in [-pi, pi).
-inline double angle_difference(double a, double b) { return wrap_angle(a - b); }
+inline double angle_difference(double a, double b) {
+  return wrap_angle(a - b);
+}
 
 }  // namespace rogue

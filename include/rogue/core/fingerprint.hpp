@@ -29,9 +29,9 @@ inline std::string format_hex(std::uint64_t v) {
 
 }  // namespace detail
 
-/// 64-bit FNV-1a: the hash of roadmap and weights files' checksums and of fingerprint entries (world hashes,
-/// milestone lists). Multi-byte values are hashed as their little-endian bytes, so a hash does not
-/// depend on the machine.
+/// 64-bit FNV-1a: the hash of roadmap and weights files' checksums and of fingerprint entries
+/// (world hashes, milestone lists). Multi-byte values are hashed as their little-endian bytes, so a
+/// hash does not depend on the machine.
 class Fnv1a {
  public:
   static constexpr std::uint64_t offset_basis = 14695981039346656037ull;

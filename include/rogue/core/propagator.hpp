@@ -6,13 +6,13 @@
 /// the planner's cost in "dynamics steps" (the cost unit the paper reports for MuJoCo). One
 /// Propagator per thread: it is cheap to copy and holds no shared mutable state.
 
-#include "rogue/core/small_vector.hpp"
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
+#include "rogue/core/small_vector.hpp"
 
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/propagator.hpp"
@@ -49,13 +49,15 @@ class StepPropagator {
   using Control = typename S::Control;
   using Result = PropagationResult<State>;
 
-  StepPropagator(S system, V validity) : system_(std::move(system)), validity_(std::move(validity)) {}
+  StepPropagator(S system, V validity)
+      : system_(std::move(system)), validity_(std::move(validity)) {}
 
   /// Holds u for `steps` integration steps from x, stopping at the first invalid state. With a
   /// trajectory pointer, appends every valid state reached (not x itself).
   Result apply(const State& x, const Control& u, int steps,
                std::vector<State>* trajectory = nullptr) {
-    return apply_until(x, u, steps, [](const State&) { return false; }, trajectory);
+    return apply_until(
+        x, u, steps, [](const State&) { return false; }, trajectory);
   }
 
   /// As apply, and also stops (validly) right after the first state for which `stop(state)` holds,
@@ -87,11 +89,9 @@ class StepPropagator {
   /// `stop(state)` holds, or after max_duration. A controller that returns a control outside the
   /// system's bounds is a programming error: std::logic_error, never a silent clamp.
   template <class C, class Metric, class Stop>
-    requires Controller<C, S>
-  RolloutResult<State, Control> rollout(const State& x, C& controller,
-                                        const typename S::Config& q, const Metric& metric,
-                                        const RolloutParams& p, Stop&& stop,
-                                        std::vector<State>* trajectory = nullptr) {
+  requires Controller<C, S> RolloutResult<State, Control> rollout(
+      const State& x, C& controller, const typename S::Config& q, const Metric& metric,
+      const RolloutParams& p, Stop&& stop, std::vector<State>* trajectory = nullptr) {
     RolloutResult<State, Control> r{x, {}, 0, 0.0, true, false, 0};
     const double dt = system_.time_step();
     const int period = std::max(1, static_cast<int>(std::lround(p.control_period / dt)));
@@ -126,12 +126,11 @@ class StepPropagator {
 
   /// rollout without an extra stop condition.
   template <class C, class Metric>
-    requires Controller<C, S>
-  RolloutResult<State, Control> rollout(const State& x, C& controller,
-                                        const typename S::Config& q, const Metric& metric,
-                                        const RolloutParams& p,
-                                        std::vector<State>* trajectory = nullptr) {
-    return rollout(x, controller, q, metric, p, [](const State&) { return false; }, trajectory);
+  requires Controller<C, S> RolloutResult<State, Control> rollout(
+      const State& x, C& controller, const typename S::Config& q, const Metric& metric,
+      const RolloutParams& p, std::vector<State>* trajectory = nullptr) {
+    return rollout(
+        x, controller, q, metric, p, [](const State&) { return false; }, trajectory);
   }
 
   bool is_valid(const State& x) const { return validity_.is_valid(x); }

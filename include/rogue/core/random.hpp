@@ -37,7 +37,8 @@ class Rng {
     // Rejection keeps the draw unbiased.
     const std::uint64_t limit = max() - max() % span;
     std::uint64_t r;
-    do r = engine_(); while (r >= limit);
+    do r = engine_();
+    while (r >= limit);
     return lo + static_cast<std::int64_t>(r % span);
   }
   /// Uniform angle in [-pi, pi).

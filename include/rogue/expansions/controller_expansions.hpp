@@ -8,7 +8,8 @@
 ///   node asks the guide (a roadmap with its wavefront) for the local goal: the successor of the
 ///   node's nearest milestone, or a random configuration where no successor exists; every LATER
 ///   expansion of that node applies a random control, which keeps DIRT probabilistically complete
-///   and asymptotically optimal. Its guidance (the roadmap cost-to-go) drives DIRT's greedy descent.
+///   and asymptotically optimal. Its guidance (the roadmap cost-to-go) drives DIRT's greedy
+///   descent.
 ///
 /// In both, the controller is queried once per candidate and its control held for
 /// `control_period` (the duration the controller was trained with), so a tree edge is one
@@ -47,17 +48,16 @@ namespace detail {
 
 /// Queries the controller at x toward q and propagates its control for the control period.
 template <class P, class Prop, class C>
-void controller_candidate(const P& problem, const typename P::State& x,
-                          const typename P::Config& q, C& controller, int period_steps,
-                          Prop& propagator, std::uint64_t& calls,
+void controller_candidate(const P& problem, const typename P::State& x, const typename P::Config& q,
+                          C& controller, int period_steps, Prop& propagator, std::uint64_t& calls,
                           std::vector<Candidate<typename P::State, typename P::Control>>& out) {
   const typename P::Control u = controller.control(x, q);
   ++calls;
   if (!problem.system.control_in_bounds(u))
     throw std::logic_error(std::string(problem.system.name()) +
                            ": the controller returned a control outside the bounds");
-  const auto r = propagator.apply_until(x, u, period_steps,
-                                        [&](const auto& y) { return problem.in_goal(y); });
+  const auto r =
+      propagator.apply_until(x, u, period_steps, [&](const auto& y) { return problem.in_goal(y); });
   append_candidate(out, u, r);
 }
 

@@ -11,10 +11,10 @@
 /// the goal heuristic (RoGuE: the roadmap's wavefront value). DIRT's greedy descent then continues
 /// from a child whose heuristic or guidance is better than its parent's.
 
-#include "rogue/core/small_vector.hpp"
 #include <concepts>
 #include <limits>
 #include <vector>
+#include "rogue/core/small_vector.hpp"
 
 #include "rogue/planners/solution.hpp"
 

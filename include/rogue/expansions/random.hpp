@@ -3,8 +3,8 @@
 /// Random expansion: a blossom of `count` random (control, duration) pairs.
 ///
 /// Durations are drawn uniformly in whole integration steps between min_duration and
-/// max_duration seconds (one unit, seconds, for every expansion; the original driver mixed steps and
-/// seconds). A segment that enters the goal region stops there.
+/// max_duration seconds (one unit, seconds, for every expansion; the original driver mixed steps
+/// and seconds). A segment that enters the goal region stops there.
 
 #include <algorithm>
 #include <cmath>

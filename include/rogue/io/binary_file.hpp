@@ -89,7 +89,6 @@ class ByteWriter {
   }
   static constexpr std::size_t size_offset = 16;  ///< where header() puts the file size
 
-
  private:
   std::string out_;
 };
@@ -155,7 +154,6 @@ inline std::uint64_t read_le64(std::string_view data, std::size_t pos) {
   return v;
 }
 
-
 /// A name beside `path` that no other writer (thread or process) picks at the same time.
 inline std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
   static std::atomic<std::uint64_t> counter{0};
@@ -168,7 +166,6 @@ inline std::filesystem::path temporary_path_for(const std::filesystem::path& pat
   tmp += ".tmp-" + h.hex().substr(2);
   return tmp;
 }
-
 
 /// The part of a file image before its trailing 8-byte checksum, after checking the total size
 /// in its header (ByteWriter::header) and the checksum (FNV-1a of everything before it). Throws

@@ -19,7 +19,8 @@
 /// queries:                         # optional, non-empty
 ///   - {start: [x, y, theta], goal: [x, y, theta]}
 /// mujoco_model: maze.xml            # optional: the world is this MuJoCo scene (relative paths are
-///                                  # against the scenario's directory); the obstacles are its geoms
+///                                  # against the scenario's directory); the obstacles are its
+///                                  geoms
 /// z_range: [0.3, 7.7]              # optional: bounds on a flying robot's height, lo < hi
 /// ```
 ///
@@ -277,10 +278,10 @@ class ScenarioReader {
 
     if (const YAML::Node n = child(root, "mujoco_model"); n.IsDefined()) {
       const std::filesystem::path model = string(n, "mujoco_model");
-      sc.mujoco_model = (model.is_absolute() ? model
-                                             : std::filesystem::path(file_).parent_path() / model)
-                            .lexically_normal()
-                            .string();
+      sc.mujoco_model =
+          (model.is_absolute() ? model : std::filesystem::path(file_).parent_path() / model)
+              .lexically_normal()
+              .string();
     }
     if (const YAML::Node n = child(root, "z_range"); n.IsDefined()) {
       const Eigen::Vector2d z = point(n, "z_range");

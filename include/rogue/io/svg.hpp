@@ -6,12 +6,12 @@
 /// temporary name and renamed, so an interrupted run never leaves a half-written picture.
 
 #include <array>
-#include <utility>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rogue {

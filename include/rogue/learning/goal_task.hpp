@@ -33,10 +33,13 @@ struct GoalTaskParams {
   double max_distance = 5.0;    ///< ... and at most
 
   RolloutParams rollout() const {
-    return {.control_period = control_period, .max_duration = max_duration, .goal_radius = goal_radius};
+    return {
+        .control_period = control_period, .max_duration = max_duration, .goal_radius = goal_radius};
   }
   /// Decisions per episode.
-  int horizon() const { return std::max(1, static_cast<int>(std::lround(max_duration / control_period))); }
+  int horizon() const {
+    return std::max(1, static_cast<int>(std::lround(max_duration / control_period)));
+  }
   void validate() const {
     if (!(control_period > 0) || !(max_duration >= control_period) || !(goal_radius > 0) ||
         !(min_distance >= 0) || !(max_distance >= min_distance) || !std::isfinite(max_duration) ||
@@ -81,7 +84,8 @@ struct SpatialGoalSampler {
     const double elevation = rng.uniform(-max_elevation, max_elevation);
     const typename S::Config goal =
         start + r * typename S::Config(std::cos(elevation) * std::cos(azimuth),
-                                       std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+                                       std::cos(elevation) * std::sin(azimuth),
+                                       std::sin(elevation));
     return {system.from_config(start), goal};
   }
 };
@@ -98,10 +102,9 @@ struct ControllerEvaluation {
 /// rollout (exactly how the roadmap builder and the RoGuE expansion run it), in an empty world.
 /// Seeded: the same seed draws the same goals, whatever the controller.
 template <System S, class C, class Metric, class Sampler = PlanarGoalSampler>
-requires Controller<C, S> && Distance<Metric, typename S::Config>
-ControllerEvaluation evaluate_controller(const S& system, C controller, const Metric& metric,
-                                         const GoalTaskParams& task, int episodes, std::uint64_t seed,
-                                         const Sampler& sampler = {}) {
+requires Controller<C, S> && Distance<Metric, typename S::Config> ControllerEvaluation
+evaluate_controller(const S& system, C controller, const Metric& metric, const GoalTaskParams& task,
+                    int episodes, std::uint64_t seed, const Sampler& sampler = {}) {
   StepPropagator<S, EmptyWorld> prop(system, EmptyWorld{});
   Rng rng(seed);
   ControllerEvaluation e;

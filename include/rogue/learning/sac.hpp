@@ -31,7 +31,7 @@ struct SacParams {
   std::vector<int> hidden{64, 64};  ///< hidden layer widths, actor and critics alike
   Activation activation = Activation::relu;
   double gamma = 0.95;
-  double tau = 0.005;               ///< Polyak factor of the target critics
+  double tau = 0.005;  ///< Polyak factor of the target critics
   double actor_learning_rate = 3e-4;
   double critic_learning_rate = 3e-4;
   double alpha_learning_rate = 3e-4;
@@ -120,7 +120,8 @@ class SacAgent {
     Net::Cache c;
     const Eigen::RowVectorXf t1 = q1_target_.forward(x2, c);
     const Eigen::RowVectorXf t2 = q2_target_.forward(x2, c);
-    Eigen::RowVectorXf y = b.reward.array() + static_cast<float>(p_.gamma) * (1.0f - b.done.array()) *
+    Eigen::RowVectorXf y = b.reward.array() + static_cast<float>(p_.gamma) *
+                                                  (1.0f - b.done.array()) *
                                                   (t1.cwiseMin(t2).array() - alpha * logp2.array());
     y = y.cwiseMax(static_cast<float>(std::max<double>(p_.target_min, -1e30)))
             .cwiseMin(static_cast<float>(std::min<double>(p_.target_max, 1e30)));
@@ -149,7 +150,10 @@ class SacAgent {
     Matrix d1 = Matrix::Zero(1, n), d2 = Matrix::Zero(1, n);
     double qmin_sum = 0.0;
     for (Eigen::Index j = 0; j < n; ++j) {
-      if (v1[j] <= v2[j]) d1(0, j) = -inv_n; else d2(0, j) = -inv_n;
+      if (v1[j] <= v2[j])
+        d1(0, j) = -inv_n;
+      else
+        d2(0, j) = -inv_n;
       qmin_sum += std::min(v1[j], v2[j]);
     }
     Matrix dx1, dx2;
@@ -198,7 +202,9 @@ class SacAgent {
   Net& actor_net() { return actor_; }
   Net& critic(int i) { return i == 0 ? q1_ : q2_; }
   Net& target_critic(int i) { return i == 0 ? q1_target_ : q2_target_; }
-  Adam<float>& optimiser(int i) { return i == 0 ? actor_opt_ : i == 1 ? q1_opt_ : i == 2 ? q2_opt_ : alpha_opt_; }
+  Adam<float>& optimiser(int i) {
+    return i == 0 ? actor_opt_ : i == 1 ? q1_opt_ : i == 2 ? q2_opt_ : alpha_opt_;
+  }
   double& log_alpha() { return log_alpha_; }
   std::uint64_t& update_count() { return updates_; }
 

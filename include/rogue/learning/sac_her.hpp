@@ -51,14 +51,14 @@ struct HerTrainParams {
   std::uint64_t random_decisions = 2'000;  ///< uniform random actions before the policy acts
   int updates_per_decision = 1;            ///< gradient updates per decision after warm-up
   int batch_size = 256;
-  int relabel_k = 4;                       ///< HER future: relabelled with probability k/(k+1)
+  int relabel_k = 4;  ///< HER future: relabelled with probability k/(k+1)
   std::uint64_t seed = 1;
-  std::uint64_t eval_every = 10'000;       ///< decisions between evaluations (0: never)
+  std::uint64_t eval_every = 10'000;  ///< decisions between evaluations (0: never)
   int eval_episodes = 200;
-  std::uint64_t eval_seed = 0x5EED;        ///< goals of every evaluation (the same each time)
-  std::filesystem::path checkpoint{};      ///< resume from / save to here; empty: none
-  std::uint64_t checkpoint_every = 25'000; ///< decisions between checkpoints
-  bool progress = false;                   ///< a line on stderr every few seconds
+  std::uint64_t eval_seed = 0x5EED;           ///< goals of every evaluation (the same each time)
+  std::filesystem::path checkpoint{};         ///< resume from / save to here; empty: none
+  std::uint64_t checkpoint_every = 25'000;    ///< decisions between checkpoints
+  bool progress = false;                      ///< a line on stderr every few seconds
   const std::atomic<bool>* cancel = nullptr;  ///< stops between episodes, after a checkpoint
 };
 
@@ -107,10 +107,15 @@ class HerTrainer {
 
   /// `policy` supplies the observation normalisation, the action box and the fingerprint; its
   /// network is replaced by the trained actor.
-  HerTrainer(S system, O observation, Metric metric, Policy policy, SacParams sac, GoalTaskParams task,
-             HerTrainParams train, Sampler sampler = {})
-      : system_(std::move(system)), observation_(std::move(observation)), metric_(std::move(metric)),
-        template_(std::move(policy)), task_(task), p_(std::move(train)), sampler_(sampler),
+  HerTrainer(S system, O observation, Metric metric, Policy policy, SacParams sac,
+             GoalTaskParams task, HerTrainParams train, Sampler sampler = {})
+      : system_(std::move(system)),
+        observation_(std::move(observation)),
+        metric_(std::move(metric)),
+        template_(std::move(policy)),
+        task_(task),
+        p_(std::move(train)),
+        sampler_(sampler),
         rng_(p_.seed) {
     task_.validate();
     if (p_.batch_size < 1 || p_.relabel_k < 0 || p_.updates_per_decision < 0)
@@ -137,7 +142,8 @@ class HerTrainer {
     const auto t0 = std::chrono::steady_clock::now();
     const double seconds_before = curve_.empty() ? 0.0 : curve_.back().seconds;
     auto elapsed = [&] {
-      return seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return seconds_before +
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
     double last_print = -1e9;
     std::uint64_t next_eval = next_multiple(decisions_, p_.eval_every);
@@ -181,7 +187,9 @@ class HerTrainer {
     p.fingerprint.set("trained_decisions", decisions_);
     return p;
   }
-  PolicyController<S, O> controller() const { return PolicyController<S, O>(system_, observation_, policy()); }
+  PolicyController<S, O> controller() const {
+    return PolicyController<S, O>(system_, observation_, policy());
+  }
 
   /// The deterministic policy on `episodes` goals drawn from `seed`.
   ControllerEvaluation evaluate(int episodes, std::uint64_t seed) const {
@@ -197,7 +205,7 @@ class HerTrainer {
   struct Transition {
     State from, to;
     Config goal;
-    Eigen::VectorXf action;  ///< in [-1, 1]
+    Eigen::VectorXf action;         ///< in [-1, 1]
     std::uint64_t episode_end = 0;  ///< one past the episode's last transition
   };
 
@@ -235,7 +243,8 @@ class HerTrainer {
       episode.push_back({x, y, goal, a, 0});
       x = y;
       ++decisions_;
-      if (decisions_ > p_.random_decisions && buffer_.size() + episode.size() >= static_cast<std::size_t>(p_.batch_size))
+      if (decisions_ > p_.random_decisions &&
+          buffer_.size() + episode.size() >= static_cast<std::size_t>(p_.batch_size))
         for (int k = 0; k < p_.updates_per_decision; ++k) update();
     }
     const std::uint64_t end = buffer_.size() + episode.size();
@@ -261,12 +270,13 @@ class HerTrainer {
     b.done.resize(n);
     const double keep = 1.0 / (p_.relabel_k + 1.0);
     for (int j = 0; j < n; ++j) {
-      const auto i = static_cast<std::size_t>(rng_.uniform_int(0, static_cast<std::int64_t>(buffer_.size()) - 1));
+      const auto i = static_cast<std::size_t>(
+          rng_.uniform_int(0, static_cast<std::int64_t>(buffer_.size()) - 1));
       const Transition& tr = buffer_[i];
       Config g = tr.goal;
       if (rng_.uniform01() >= keep) {
-        const auto f = static_cast<std::size_t>(
-            rng_.uniform_int(static_cast<std::int64_t>(i), static_cast<std::int64_t>(tr.episode_end) - 1));
+        const auto f = static_cast<std::size_t>(rng_.uniform_int(
+            static_cast<std::int64_t>(i), static_cast<std::int64_t>(tr.episode_end) - 1));
         g = system_.to_config(buffer_[f].to);
       }
       const bool done = in_goal(tr.to, g);
@@ -310,14 +320,14 @@ class HerTrainer {
 
   void print(const LearningCurvePoint& c, bool eval) const {
     if (eval)
-      std::fprintf(stderr,
-                   "train: %llu/%llu decisions, %llu episodes, eval success %.1f%% (median %.1f s), "
-                   "train success %.1f%%, Q loss %.4f, alpha %.4f, %.0f decisions/s\n",
-                   static_cast<unsigned long long>(c.decisions),
-                   static_cast<unsigned long long>(p_.decisions),
-                   static_cast<unsigned long long>(c.episodes), 100 * c.eval_success,
-                   c.eval_median_time, 100 * c.train_success, c.critic_loss, c.alpha,
-                   c.decisions_per_second);
+      std::fprintf(
+          stderr,
+          "train: %llu/%llu decisions, %llu episodes, eval success %.1f%% (median %.1f s), "
+          "train success %.1f%%, Q loss %.4f, alpha %.4f, %.0f decisions/s\n",
+          static_cast<unsigned long long>(c.decisions),
+          static_cast<unsigned long long>(p_.decisions),
+          static_cast<unsigned long long>(c.episodes), 100 * c.eval_success, c.eval_median_time,
+          100 * c.train_success, c.critic_loss, c.alpha, c.decisions_per_second);
     else
       std::fprintf(stderr, "train: %llu/%llu decisions, train success %.1f%%, %.0f s\n",
                    static_cast<unsigned long long>(c.decisions),
@@ -332,14 +342,16 @@ class HerTrainer {
   Fingerprint checkpoint_fingerprint() const {
     Fingerprint fp = template_.fingerprint;
     const SacParams& s = agent_.params();
-    fp.set("sac.hidden", detail::format_values(Eigen::Map<const Eigen::VectorXi>(s.hidden.data(),
-                                                  static_cast<Eigen::Index>(s.hidden.size()))
-                                                  .cast<double>()));
+    fp.set("sac.hidden",
+           detail::format_values(Eigen::Map<const Eigen::VectorXi>(
+                                     s.hidden.data(), static_cast<Eigen::Index>(s.hidden.size()))
+                                     .cast<double>()));
     fp.set("sac.activation", std::string(to_string(s.activation)));
     fp.set("sac.gamma", s.gamma);
     fp.set("sac.tau", s.tau);
-    fp.set("sac.learning_rates", detail::format_values(Eigen::Vector3d(
-                                     s.actor_learning_rate, s.critic_learning_rate, s.alpha_learning_rate)));
+    fp.set("sac.learning_rates",
+           detail::format_values(Eigen::Vector3d(s.actor_learning_rate, s.critic_learning_rate,
+                                                 s.alpha_learning_rate)));
     fp.set("train.seed", p_.seed);
     fp.set("train.batch_size", p_.batch_size);
     fp.set("train.relabel_k", p_.relabel_k);
@@ -362,7 +374,8 @@ class HerTrainer {
       w.u64(static_cast<std::uint64_t>(v.size()));
       for (Eigen::Index i = 0; i < v.size(); ++i) w.u32(std::bit_cast<std::uint32_t>(v[i]));
     };
-    for (Mlp<float>* net : {&a.actor_net(), &a.critic(0), &a.critic(1), &a.target_critic(0), &a.target_critic(1)})
+    for (Mlp<float>* net :
+         {&a.actor_net(), &a.critic(0), &a.critic(1), &a.target_critic(0), &a.target_critic(1)})
       put_vec(net->parameters());
     for (int i = 0; i < 4; ++i) {
       Adam<float>& o = a.optimiser(i);
@@ -378,8 +391,8 @@ class HerTrainer {
       w.u64(c.decisions);
       w.u64(c.episodes);
       w.u64(c.updates);
-      for (double v : {c.train_success, c.eval_success, c.eval_median_time, c.critic_loss, c.actor_loss,
-                       c.alpha, c.entropy, c.seconds, c.decisions_per_second})
+      for (double v : {c.train_success, c.eval_success, c.eval_median_time, c.critic_loss,
+                       c.actor_loss, c.alpha, c.entropy, c.seconds, c.decisions_per_second})
         w.f64(v);
     }
     w.u64(buffer_.size());
@@ -387,7 +400,8 @@ class HerTrainer {
       for (Eigen::Index i = 0; i < t.from.size(); ++i) w.f64(t.from[i]);
       for (Eigen::Index i = 0; i < t.to.size(); ++i) w.f64(t.to[i]);
       for (Eigen::Index i = 0; i < t.goal.size(); ++i) w.f64(t.goal[i]);
-      for (Eigen::Index i = 0; i < t.action.size(); ++i) w.u32(std::bit_cast<std::uint32_t>(t.action[i]));
+      for (Eigen::Index i = 0; i < t.action.size(); ++i)
+        w.u32(std::bit_cast<std::uint32_t>(t.action[i]));
       w.u64(t.episode_end);
     }
     const std::string image = w.seal();
@@ -435,11 +449,12 @@ class HerTrainer {
       auto get_vec = [&](Eigen::VectorXf& v) {
         const std::uint64_t n = r.u64();
         if (n != static_cast<std::uint64_t>(v.size()))
-          throw std::runtime_error("a parameter vector has " + std::to_string(n) + " entries, expected " +
-                                   std::to_string(v.size()));
+          throw std::runtime_error("a parameter vector has " + std::to_string(n) +
+                                   " entries, expected " + std::to_string(v.size()));
         for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = std::bit_cast<float>(r.u32());
       };
-      for (Mlp<float>* net : {&a.actor_net(), &a.critic(0), &a.critic(1), &a.target_critic(0), &a.target_critic(1)})
+      for (Mlp<float>* net :
+           {&a.actor_net(), &a.critic(0), &a.critic(1), &a.target_critic(0), &a.target_critic(1)})
         get_vec(net->parameters());
       for (int i = 0; i < 4; ++i) {
         Adam<float>& o = a.optimiser(i);
@@ -484,7 +499,8 @@ class HerTrainer {
         for (int i = 0; i < m; ++i) t.action[i] = std::bit_cast<float>(r.u32());
         t.episode_end = r.u64();
         if (t.episode_end <= k || t.episode_end > nb)
-          throw std::runtime_error("corrupt: transition " + std::to_string(k) + " has a bad episode end");
+          throw std::runtime_error("corrupt: transition " + std::to_string(k) +
+                                   " has a bad episode end");
         buffer_.push_back(std::move(t));
       }
       if (r.position() != body.size()) throw std::runtime_error("corrupt: unread bytes");

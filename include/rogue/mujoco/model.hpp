@@ -109,8 +109,9 @@ class Model {
 
 /// How the robot and the ground are recognised in a model.
 struct RobotSpec {
-  std::string root_body = "robot";    ///< root of the robot's body tree; its first joint is free
-  std::string ground_prefix = "floor";  ///< geoms named so (besides planes and height fields) are ground
+  std::string root_body = "robot";  ///< root of the robot's body tree; its first joint is free
+  std::string ground_prefix =
+      "floor";  ///< geoms named so (besides planes and height fields) are ground
 };
 
 /// The robot's place in a model: its free joint's addresses and the class of every geom.
@@ -126,8 +127,8 @@ class RobotLayout {
                                           "' (RobotSpec::root_body: the robot's root body)");
     const int j = m->body_jntadr[root_];
     if (j < 0 || m->jnt_type[j] != mjJNT_FREE)
-      throw ModelError(model.label(), "body '" + spec.root_body +
-                                          "' must have a free joint as its first joint");
+      throw ModelError(model.label(),
+                       "body '" + spec.root_body + "' must have a free joint as its first joint");
     qpos_adr_ = m->jnt_qposadr[j];
     qvel_adr_ = m->jnt_dofadr[j];
     for (int b = 0; b < m->nbody; ++b)
@@ -226,8 +227,8 @@ class DataSlot {
 
 /// Height of the highest ground geom below (x, y) (a vertical ray from far above, hitting ground
 /// geoms only), or -infinity when there is none. Static geoms' poses must be current in d.
-inline double ground_height(const mjModel* m, const mjData* d, const RobotLayout& layout,
-                            double x, double y) {
+inline double ground_height(const mjModel* m, const mjData* d, const RobotLayout& layout, double x,
+                            double y) {
   constexpr double top = 1e4;
   const mjtNum from[3] = {x, y, top};
   const mjtNum down[3] = {0, 0, -1};

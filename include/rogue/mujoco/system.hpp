@@ -7,10 +7,11 @@
 /// - Control: one number per actuator (NU), within the actuators' ctrlrange.
 /// - step(x, u, dt): copies x and u into this copy's mjData and calls mj_step frame_skip times
 ///   (time_step() = frame_skip * the model's timestep). The solver's warm start is cleared before
-///   every mj_step, so a step is a function of (x, u) alone: the same inputs give the same bits, in any order, in
-///   any copy. A step the engine could not complete (MuJoCo's bad-qacc reset) returns a NaN state,
-///   which no validity check accepts, instead of the reset state. With frame_skip > 1, contacts
-///   between robot and obstacles at intermediate steps make the step return a NaN state too.
+///   every mj_step, so a step is a function of (x, u) alone: the same inputs give the same bits, in
+///   any order, in any copy. A step the engine could not complete (MuJoCo's bad-qacc reset) returns
+///   a NaN state, which no validity check accepts, instead of the reset state. With frame_skip > 1,
+///   contacts between robot and obstacles at intermediate steps make the step return a NaN state
+///   too.
 /// - Config: (x, y, yaw) of the root body for a ground robot (ConfigMap::planar) or (x, y, z) for
 ///   a flying one (ConfigMap::spatial). from_config places the robot at rest: the model's qpos0
 ///   with the root moved there (a ground robot at the ground height under it plus its resting
@@ -107,7 +108,8 @@ class MujocoSystem {
       mjData* d = mj_makeData(m);
       if (!d) throw ModelError(model_.label(), "MuJoCo could not allocate mjData");
       mj_kinematics(m, d);
-      statics_ = std::shared_ptr<const mjData>(d, [](const mjData* ptr) { mj_deleteData(const_cast<mjData*>(ptr)); });
+      statics_ = std::shared_ptr<const mjData>(
+          d, [](const mjData* ptr) { mj_deleteData(const_cast<mjData*>(ptr)); });
     }
     const std::string& file = model_.label();
     if (m->nq + m->nv + m->na != NX)
@@ -128,8 +130,8 @@ class MujocoSystem {
       upper_[i] = hi;
     }
     if (p_.frame_skip < 1)
-      throw ModelError(file, p_.name + ": frame_skip must be >= 1, got " +
-                                 std::to_string(p_.frame_skip));
+      throw ModelError(file,
+                       p_.name + ": frame_skip must be >= 1, got " + std::to_string(p_.frame_skip));
     if (!(p_.max_speed > 0) || !std::isfinite(p_.max_speed))
       throw ModelError(file, p_.name + ": max_speed must be finite and > 0");
     sample_lower_ = p_.sample_lower.value_or(lower_);
@@ -138,7 +140,8 @@ class MujocoSystem {
       if (!(lower_[i] <= sample_lower_[i] && sample_lower_[i] <= sample_upper_[i] &&
             sample_upper_[i] <= upper_[i]))
         throw ModelError(file, p_.name + ": sample_lower/sample_upper of actuator '" +
-                                   model_.name(mjOBJ_ACTUATOR, i) + "' must lie within its ctrlrange");
+                                   model_.name(mjOBJ_ACTUATOR, i) +
+                                   "' must lie within its ctrlrange");
     metric_ = make_state_metric();
     rest_height_ = rest_height_above_ground();
   }
@@ -259,7 +262,9 @@ class MujocoSystem {
     const mjModel* m = model_.get();
     Fnv1a h;
     auto add = [&h](const auto* p, int n) {
-      if (n > 0) h.add_bytes(reinterpret_cast<const unsigned char*>(p), sizeof(*p) * static_cast<std::size_t>(n));
+      if (n > 0)
+        h.add_bytes(reinterpret_cast<const unsigned char*>(p),
+                    sizeof(*p) * static_cast<std::size_t>(n));
     };
     for (int b = 0; b < m->nbody; ++b) {
       if (!layout_.is_robot_body(m, b)) continue;
@@ -275,18 +280,21 @@ class MujocoSystem {
       }
       for (int g = m->body_geomadr[b]; g >= 0 && g < m->body_geomadr[b] + m->body_geomnum[b]; ++g) {
         add(m->geom_type + g, 1), add(m->geom_size + 3 * g, 3), add(m->geom_pos + 3 * g, 3);
-        add(m->geom_quat + 4 * g, 4), add(m->geom_friction + 3 * g, 3), add(m->geom_solref + 2 * g, 2);
+        add(m->geom_quat + 4 * g, 4), add(m->geom_friction + 3 * g, 3),
+            add(m->geom_solref + 2 * g, 2);
         add(m->geom_solimp + 5 * g, 5), add(m->geom_solmix + g, 1), add(m->geom_priority + g, 1);
         add(m->geom_condim + g, 1), add(m->geom_contype + g, 1), add(m->geom_conaffinity + g, 1);
       }
     }
-    add(m->actuator_trntype, m->nu), add(m->actuator_gear, 6 * m->nu), add(m->actuator_ctrlrange, 2 * m->nu);
+    add(m->actuator_trntype, m->nu), add(m->actuator_gear, 6 * m->nu),
+        add(m->actuator_ctrlrange, 2 * m->nu);
     add(m->actuator_forcerange, 2 * m->nu), add(m->actuator_gainprm, mjNGAIN * m->nu);
     add(m->actuator_biasprm, mjNBIAS * m->nu), add(m->actuator_dyntype, m->nu);
     add(m->actuator_dynprm, mjNDYN * m->nu);
     add(m->tendon_num, m->ntendon), add(m->wrap_prm, m->nwrap);
     add(m->eq_type, m->neq), add(m->eq_data, mjNEQDATA * m->neq);
-    add(&m->opt.timestep, 1), add(m->opt.gravity, 3), add(&m->opt.density, 1), add(&m->opt.viscosity, 1);
+    add(&m->opt.timestep, 1), add(m->opt.gravity, 3), add(&m->opt.density, 1),
+        add(&m->opt.viscosity, 1);
     add(&m->opt.integrator, 1), add(&m->opt.cone, 1), add(&m->opt.impratio, 1);
     h.add_u64(static_cast<std::uint64_t>(p_.frame_skip));
     return h.hex();
@@ -353,15 +361,20 @@ class MujocoSystem {
       const double* size = m->geom_size + 3 * g;
       double down = m->geom_rbound[g];
       switch (m->geom_type[g]) {
-        case mjGEOM_SPHERE: down = size[0]; break;
+        case mjGEOM_SPHERE:
+          down = size[0];
+          break;
         case mjGEOM_BOX:
           down = std::abs(R[6]) * size[0] + std::abs(R[7]) * size[1] + std::abs(R[8]) * size[2];
           break;
-        case mjGEOM_CAPSULE: down = std::abs(R[8]) * size[1] + size[0]; break;
+        case mjGEOM_CAPSULE:
+          down = std::abs(R[8]) * size[1] + size[0];
+          break;
         case mjGEOM_CYLINDER:
           down = std::abs(R[8]) * size[1] + std::sqrt(std::max(0.0, 1.0 - R[8] * R[8])) * size[0];
           break;
-        default: break;
+        default:
+          break;
       }
       lowest = std::min(lowest, d->geom_xpos[3 * g + 2] - down);
     }
@@ -459,11 +472,11 @@ class MujocoValidity {
     for (int i = 0; i < d->ncon; ++i) {
       const mjContact& c = d->contact[i];
       if (c.dist < 0 && layout_.is_collision(c.geom1, c.geom2)) {
-        const bool first_is_robot =
-            layout_.geom_class(c.geom1) == RobotLayout::GeomClass::robot;
+        const bool first_is_robot = layout_.geom_class(c.geom1) == RobotLayout::GeomClass::robot;
         return "robot geom '" + model_.name(mjOBJ_GEOM, first_is_robot ? c.geom1 : c.geom2) +
-               "' touches obstacle '" + model_.name(mjOBJ_GEOM, first_is_robot ? c.geom2 : c.geom1) +
-               "' (" + std::to_string(-c.dist) + " m deep)";
+               "' touches obstacle '" +
+               model_.name(mjOBJ_GEOM, first_is_robot ? c.geom2 : c.geom1) + "' (" +
+               std::to_string(-c.dist) + " m deep)";
       }
     }
     return std::nullopt;

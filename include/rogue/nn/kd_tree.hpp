@@ -286,7 +286,7 @@ class KdTree {
     std::uint32_t count = 0;  // points stored below, removed ones included until a rebuild
     int axis = -1;            // split axis; -1 for a leaf
     std::uint32_t parent = none;
-    double max_reach = 0.0;   // largest reach of a point below (exact after every set_reach)
+    double max_reach = 0.0;  // largest reach of a point below (exact after every set_reach)
   };
   struct Leaf {
     std::array<Point, bucket_size> points;  // mapped into the axis ranges
@@ -633,10 +633,10 @@ class KdTree {
   std::array<double, D> box_lo_ = filled(std::numeric_limits<double>::infinity());
   std::array<double, D> box_hi_ = filled(-std::numeric_limits<double>::infinity());
 
-  std::vector<Point> points_;          // as inserted, by id
-  std::vector<std::uint8_t> removed_;  // by id
-  std::vector<double> reach_;          // by id: region radius for containing()
-  std::vector<std::uint32_t> leaf_of_; // by id: the leaf node holding it
+  std::vector<Point> points_;           // as inserted, by id
+  std::vector<std::uint8_t> removed_;   // by id
+  std::vector<double> reach_;           // by id: region radius for containing()
+  std::vector<std::uint32_t> leaf_of_;  // by id: the leaf node holding it
   std::vector<Node> nodes_;
   // A deque, not a vector: growing it never copies the (large) leaves, and each page is touched
   // once; with a doubling vector, first-touch page faults were most of the insertion time.

@@ -25,7 +25,7 @@ struct PlannerStats {
   std::uint64_t dynamics_steps = 0;  ///< calls to the dynamics by the planner (not by validation)
   std::uint64_t controller_calls = 0;
   std::uint64_t nodes_added = 0;
-  std::uint64_t nodes_alive = 0;       ///< in the nearest-neighbour structure (selectable)
+  std::uint64_t nodes_alive = 0;         ///< in the nearest-neighbour structure (selectable)
   std::uint64_t candidates_invalid = 0;  ///< expansions that collided
   std::uint64_t candidates_bounded = 0;  ///< dropped by branch and bound
   std::uint64_t candidates_pruned = 0;   ///< dropped as dominated (DIRT pruning)

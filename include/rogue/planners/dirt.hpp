@@ -30,8 +30,8 @@
 namespace rogue {
 
 struct DirtParams {
-  int blossom = 5;       ///< candidates generated at a node's first expansion
-  bool pruning = true;   ///< remove dominated nodes and candidates
+  int blossom = 5;      ///< candidates generated at a node's first expansion
+  bool pruning = true;  ///< remove dominated nodes and candidates
 };
 
 template <class ProblemT, class... Options>
@@ -67,7 +67,8 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
     // query whose cost follows the regions near x, not the largest radius in the tree.
     this->nn_.containing(x, this->neighbors_);
     region_holders_.clear();
-    for (const auto& nb : this->neighbors_) region_holders_.push_back(static_cast<std::int32_t>(nb.id));
+    for (const auto& nb : this->neighbors_)
+      region_holders_.push_back(static_cast<std::int32_t>(nb.id));
     if (region_holders_.empty()) return -1;
     // The structure returns neighbours in its own order; sorting makes the choice depend on the
     // seed only, not on the nearest-neighbour strategy.
@@ -136,9 +137,10 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
     neighbor_copy_.insert(neighbor_copy_.end(), this->neighbors_.begin(), this->neighbors_.end());
     std::sort(neighbor_copy_.begin(), neighbor_copy_.end(),
               [](const Neighbor& a, const Neighbor& b) { return a.id < b.id; });
-    neighbor_copy_.erase(std::unique(neighbor_copy_.begin(), neighbor_copy_.end(),
-                                     [](const Neighbor& a, const Neighbor& b) { return a.id == b.id; }),
-                         neighbor_copy_.end());
+    neighbor_copy_.erase(
+        std::unique(neighbor_copy_.begin(), neighbor_copy_.end(),
+                    [](const Neighbor& a, const Neighbor& b) { return a.id == b.id; }),
+        neighbor_copy_.end());
     for (const auto& nb : neighbor_copy_)
       if (f_new > f(static_cast<std::int32_t>(nb.id))) radius = std::min(radius, nb.distance);
     if (params_.pruning) {

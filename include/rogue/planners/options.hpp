@@ -2,7 +2,8 @@
 /// \file
 /// Compile-time planner options, given as tags in any order:
 ///
-///   rogue::Dirt<MyProblem, rogue::expansion<rogue::RandomExpansion>, rogue::nearest<rogue::linear_scan>>
+///   rogue::Dirt<MyProblem, rogue::expansion<rogue::RandomExpansion>,
+///   rogue::nearest<rogue::linear_scan>>
 ///
 /// - `expansion<E>`: how nodes grow (default RandomExpansion);
 /// - `nearest<Strategy>`: nearest-neighbour structure for the tree (default kd_tree).
@@ -62,7 +63,8 @@ struct select_option {
 };
 
 template <class O>
-inline constexpr bool is_known_option = is_option<expansion, O>::value || is_option<nearest, O>::value;
+inline constexpr bool is_known_option =
+    is_option<expansion, O>::value || is_option<nearest, O>::value;
 
 template <class... Options>
 struct check_options {

@@ -19,7 +19,8 @@
 namespace rogue {
 
 template <System S, ValidityChecker<typename S::State> V,
-          Distance<typename S::Config> GoalMetric = decltype(std::declval<const S&>().config_metric())>
+          Distance<typename S::Config> GoalMetric =
+              decltype(std::declval<const S&>().config_metric())>
 struct Problem {
   using SystemType = S;
   using ValidityType = V;

@@ -17,8 +17,8 @@
 namespace rogue {
 
 struct RrtParams {
-  int blossom = 1;         ///< candidates per expansion
-  double goal_bias = 0.05; ///< probability of sampling the goal
+  int blossom = 1;          ///< candidates per expansion
+  double goal_bias = 0.05;  ///< probability of sampling the goal
 };
 
 template <class ProblemT, class... Options>
@@ -54,8 +54,8 @@ class Rrt : public detail::TreePlannerBase<ProblemT, Options...> {
     const auto parent = static_cast<std::int32_t>(this->nn_.nearest(sample)->id);
     auto& node = this->nodes_[parent];
     this->scratch_.clear();
-    this->expansion_.expand(problem, ExpansionRequest<State>{node.state, node.expansions,
-                                                             params_.blossom},
+    this->expansion_.expand(problem,
+                            ExpansionRequest<State>{node.state, node.expansions, params_.blossom},
                             rng, this->propagator_, this->scratch_);
     ++node.expansions;
     const CandidateType* best = nullptr;

@@ -31,11 +31,11 @@ struct Solution {
   /// region. A planner result with solved && !valid is a bug; `validation_message` says why.
   bool valid = false;
   std::string validation_message;
-  double cost = std::numeric_limits<double>::infinity();  ///< plan duration, s
+  double cost = std::numeric_limits<double>::infinity();           ///< plan duration, s
   double goal_distance = std::numeric_limits<double>::infinity();  ///< of the plan's end state
   double time_step = 0.0;
   std::vector<Segment<Control>> plan;
-  std::vector<State> trajectory;  ///< the start, then one state per integration step
+  std::vector<State> trajectory;          ///< the start, then one state per integration step
   std::vector<Improvement> improvements;  ///< anytime record: every time the best cost improved
   PlannerStats stats;
 

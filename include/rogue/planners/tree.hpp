@@ -33,9 +33,9 @@ struct TreeNode {
   double heuristic = 0.0;     ///< h: admissible time-to-goal, s
   double radius = 0.0;        ///< DIRT's dominance radius (state metric)
   double guidance = std::numeric_limits<double>::infinity();  ///< expansion's cost-to-go
-  unsigned expansions = 0;    ///< how many times this node generated candidates
-  bool selectable = true;     ///< still in the nearest-neighbour structure
-  bool deleted = false;       ///< removed from the tree (a dead leaf)
+  unsigned expansions = 0;                ///< how many times this node generated candidates
+  bool selectable = true;                 ///< still in the nearest-neighbour structure
+  bool deleted = false;                   ///< removed from the tree (a dead leaf)
   SmallVector<Segment<Control>, 1> edge;  ///< from the parent
   std::vector<Candidate<State, Control>> pending;  ///< DIRT: generated, not yet tried
 };
@@ -83,8 +83,7 @@ class TreePlannerBase {
 
  protected:
   std::int32_t add_node(const State& x, std::int32_t parent,
-                        const SmallVector<Segment<Control>, 1>& edge,
-                        double edge_cost) {
+                        const SmallVector<Segment<Control>, 1>& edge, double edge_cost) {
     Node& n = nodes_.emplace_back();
     n.state = x;
     n.parent = parent;

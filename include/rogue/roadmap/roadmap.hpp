@@ -41,9 +41,9 @@
 #include <vector>
 
 #include "rogue/concepts/distance.hpp"
+#include "rogue/concepts/nearest_neighbors.hpp"
 #include "rogue/core/fingerprint.hpp"
 #include "rogue/core/finite.hpp"
-#include "rogue/concepts/nearest_neighbors.hpp"
 #include "rogue/nn/kd_tree.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 

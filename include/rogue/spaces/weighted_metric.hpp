@@ -4,9 +4,9 @@
 ///
 /// distance(a, b) = sqrt( sum_i w_i^2 * diff_i(a_i, b_i)^2 ), where diff_i is a_i - b_i on a plain
 /// axis and the shortest signed angle on a wrapped axis (values in [-pi, pi)). The weights multiply
-/// the coordinate differences (w_i, not w_i^2, is "metres per unit"), so a weight of zero removes an
-/// axis, e.g. heading from a position-only goal test. Distances are true distances, never squared;
-/// the squared form has its own name.
+/// the coordinate differences (w_i, not w_i^2, is "metres per unit"), so a weight of zero removes
+/// an axis, e.g. heading from a position-only goal test. Distances are true distances, never
+/// squared; the squared form has its own name.
 
 #include <Eigen/Core>
 #include <array>
@@ -28,7 +28,10 @@ class WeightedMetric {
   using Point = Eigen::Matrix<double, N, 1>;
 
   /// All axes plain with unit weight (the Euclidean metric of R^N).
-  WeightedMetric() { weights_.fill(1.0); wrapped_.fill(false); }
+  WeightedMetric() {
+    weights_.fill(1.0);
+    wrapped_.fill(false);
+  }
   WeightedMetric(const std::array<double, N>& weights, const std::array<bool, N>& wrapped)
       : weights_(weights), wrapped_(wrapped) {
     for (int i = 0; i < N; ++i)
@@ -48,7 +51,9 @@ class WeightedMetric {
     }
     return s;
   }
-  double distance(const Point& a, const Point& b) const { return std::sqrt(squared_distance(a, b)); }
+  double distance(const Point& a, const Point& b) const {
+    return std::sqrt(squared_distance(a, b));
+  }
 
   /// Smallest squared weighted difference between v and any value in [lo, hi].
   double squared_axis_gap(int axis, double v, double lo, double hi) const {
@@ -85,10 +90,11 @@ class WeightedMetric {
 template <int N>
 using EuclideanMetric = WeightedMetric<N>;
 
-/// Weighted SE(2) over (x, y, heading): sqrt(wxy^2 (dx^2 + dy^2) + wtheta^2 dtheta^2), heading wrapped.
-/// `se2_metric(1.0, 0.0)` is the position-only goal test.
+/// Weighted SE(2) over (x, y, heading): sqrt(wxy^2 (dx^2 + dy^2) + wtheta^2 dtheta^2), heading
+/// wrapped. `se2_metric(1.0, 0.0)` is the position-only goal test.
 inline WeightedMetric<3> se2_metric(double position_weight = 1.0, double heading_weight = 1.0) {
-  return WeightedMetric<3>({position_weight, position_weight, heading_weight}, {false, false, true});
+  return WeightedMetric<3>({position_weight, position_weight, heading_weight},
+                           {false, false, true});
 }
 
 static_assert(AxisDecomposableDistance<WeightedMetric<3>, Eigen::Vector3d>);

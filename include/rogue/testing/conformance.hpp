@@ -77,10 +77,12 @@ ConformanceReport check_system(const S& s, ConformanceParams p = {}) {
     if (!all_finite(a)) fail(t, "step produced a non-finite state");
     const auto q2 = detail::random_vector(like, rng, p.config_extent);
     const double d12 = cm.distance(q, q2), d21 = cm.distance(q2, q);
-    if (!(d12 >= 0) || std::abs(d12 - d21) > 1e-9 * (1 + d12)) fail(t, "config metric not symmetric");
+    if (!(d12 >= 0) || std::abs(d12 - d21) > 1e-9 * (1 + d12))
+      fail(t, "config metric not symmetric");
     if (!(cm.distance(q, q) == 0)) fail(t, "config metric: d(q, q) != 0");
     const double s12 = sm.distance(x, a), s21 = sm.distance(a, x);
-    if (!(s12 >= 0) || std::abs(s12 - s21) > 1e-9 * (1 + s12)) fail(t, "state metric not symmetric");
+    if (!(s12 >= 0) || std::abs(s12 - s21) > 1e-9 * (1 + s12))
+      fail(t, "state metric not symmetric");
     auto y = x;
     for (int k = 0; k < 50; ++k) y = s.step(y, s.sample_control(rng), s.time_step());
     if (!all_finite(y)) fail(t, "state became non-finite after 50 random steps");
@@ -92,14 +94,14 @@ ConformanceReport check_system(const S& s, ConformanceParams p = {}) {
 
 /// What check_controller tries.
 struct ControllerConformanceParams {
-  int trials = 200;            ///< random (state, goal) pairs for the bounds and determinism checks
-  int rollouts = 100;          ///< rollouts from rest toward nearby goals
+  int trials = 200;    ///< random (state, goal) pairs for the bounds and determinism checks
+  int rollouts = 100;  ///< rollouts from rest toward nearby goals
   std::uint64_t seed = 1;
   double config_extent = 5.0;  ///< start configurations in centre +- extent per axis
   /// Centre of the start configurations per axis; empty: the origin (a flying robot wants its
   /// starts above the floor).
   std::vector<double> config_centre{};
-  double goal_offset = 1.5;    ///< goals differ from the start by up to this much per axis
+  double goal_offset = 1.5;  ///< goals differ from the start by up to this much per axis
   /// How the controller is run; T_max is generous because only progress is asked for.
   RolloutParams rollout{.control_period = 1.0, .max_duration = 20.0, .goal_radius = 0.5};
   /// Mean final distance (config metric) must be at most this fraction of the mean initial one.
@@ -112,9 +114,8 @@ struct ControllerConformanceParams {
 /// goals (run through StepPropagator, which also refuses out-of-bounds controls) close the
 /// distance in the config metric on average.
 template <System S, class C>
-  requires Controller<C, S>
-ConformanceReport check_controller(const S& s, const C& controller,
-                                   ControllerConformanceParams p = {}) {
+requires Controller<C, S> ConformanceReport check_controller(const S& s, const C& controller,
+                                                             ControllerConformanceParams p = {}) {
   ConformanceReport r;
   Rng rng(p.seed);
   auto fail = [&](int trial, const std::string& what) {
@@ -145,7 +146,8 @@ ConformanceReport check_controller(const S& s, const C& controller,
     throw std::invalid_argument("check_controller: config_centre must have one value per axis");
   for (int t = 0; t < p.rollouts; ++t) {
     auto q0 = detail::random_vector(like, rng, p.config_extent);
-    for (std::size_t i = 0; i < p.config_centre.size(); ++i) q0[static_cast<int>(i)] += p.config_centre[i];
+    for (std::size_t i = 0; i < p.config_centre.size(); ++i)
+      q0[static_cast<int>(i)] += p.config_centre[i];
     auto q = q0;
     for (int i = 0; i < q.size(); ++i) q[i] += rng.uniform(-p.goal_offset, p.goal_offset);
     const auto x0 = s.from_config(q0);
