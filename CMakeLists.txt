@@ -21,6 +21,7 @@ include(CMakePackageConfigHelpers)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)  # Boost.Graph is header-only for what we use
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # plan and result records (io/)
 
 add_library(rogue INTERFACE)
 add_library(rogue::rogue ALIAS rogue)
@@ -28,7 +29,8 @@ target_compile_features(rogue INTERFACE cxx_std_20)
 target_include_directories(rogue INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(rogue INTERFACE Eigen3::Eigen Boost::headers yaml-cpp)
+target_link_libraries(rogue INTERFACE Eigen3::Eigen Boost::headers yaml-cpp
+                      nlohmann_json::nlohmann_json)
 
 # Optional: the MuJoCo adapter (include/rogue/mujoco/) is usable when MuJoCo is found. It is a
 # separate target so that users who do not want MuJoCo never link it.

@@ -17,14 +17,14 @@
 #include "rogue/planners/rrt.hpp"
 
 namespace ex = rogue::examples;
-using P = ex::PlanarProblem<ex::Unicycle>;
+using P = ex::PlanarProblem<rogue::Unicycle>;
 
 namespace {
 
 const P& narrow_problem() {
   static const P p = [] {
     const auto sc = rogue::load_scenario(std::string(ROGUE_SCENARIO_DIR) + "/narrow.yaml");
-    return ex::make_problem(sc, 0, ex::Unicycle(ex::UnicycleParams::treaded()), {.radius = 0.5});
+    return ex::make_problem(sc, 0, rogue::Unicycle(rogue::UnicycleParams::treaded()), {.radius = 0.5});
   }();
   return p;
 }
@@ -65,7 +65,7 @@ double checked_limit() {
 void BM_DynamicsStep(benchmark::State& state) {
   const auto& s = narrow_problem().system;
   auto x = s.from_config({0, 0, 0});
-  const ex::Unicycle::Control u(0.1, 0.05);
+  const rogue::Unicycle::Control u(0.1, 0.05);
   for (auto _ : state) {
     x = s.step(x, u, 0.1);
     benchmark::DoNotOptimize(x);
@@ -78,9 +78,9 @@ BENCHMARK(BM_DynamicsStep);
 void BM_StepWithCollisionCheck(benchmark::State& state) {
   const P& p = narrow_problem();
   rogue::Rng rng(2);
-  std::vector<ex::Unicycle::State> starts;
+  std::vector<rogue::Unicycle::State> starts;
   for (int i = 0; i < 4096; ++i) starts.push_back(p.sample_state(rng));
-  const ex::Unicycle::Control u(0.1, 0.05);
+  const rogue::Unicycle::Control u(0.1, 0.05);
   std::size_t i = 0;
   bool valid = false;
   for (auto _ : state) {
@@ -125,11 +125,11 @@ BENCHMARK(BM_RrtRandom)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)-
 /// Tree insertion: n random states into the KD-tree, one at a time, as the planners insert.
 void BM_TreeInsert(benchmark::State& state) {
   rogue::Rng rng(5);
-  std::vector<ex::Unicycle::State> states;
+  std::vector<rogue::Unicycle::State> states;
   for (std::int64_t i = 0; i < state.range(0); ++i)
     states.push_back(narrow_problem().sample_state(rng));
   for (auto _ : state) {
-    rogue::KdTree<ex::Unicycle::State, rogue::WeightedMetric<5>> nn(
+    rogue::KdTree<rogue::Unicycle::State, rogue::WeightedMetric<5>> nn(
         narrow_problem().system.state_metric());
     for (const auto& x : states) nn.insert(x);
     benchmark::DoNotOptimize(nn.size());
@@ -155,7 +155,7 @@ void dirt_selection(benchmark::State& state, bool region_query) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const P& problem = narrow_problem();
   rogue::Rng rng(9);
-  rogue::KdTree<ex::Unicycle::State, rogue::WeightedMetric<5>> nn(problem.system.state_metric());
+  rogue::KdTree<rogue::Unicycle::State, rogue::WeightedMetric<5>> nn(problem.system.state_metric());
   const double spacing = 6.0 * std::pow(static_cast<double>(n), -1.0 / 5.0);
   double max_radius = 0;
   for (std::size_t i = 0; i < n; ++i) {

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include "controllers/learned.hpp"
-#include "controllers/pose_reaching.hpp"
+#include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/controllers/mlp.hpp"
 #include "rogue/learning/sac.hpp"
 
@@ -37,11 +37,11 @@ void BM_MlpEvaluate(benchmark::State& state) {
 BENCHMARK(BM_MlpEvaluate)->Arg(64)->Arg(256);
 
 void BM_PolicyControl(benchmark::State& state) {
-  const ex::Unicycle s(ex::UnicycleParams::treaded());
+  const rogue::Unicycle s(rogue::UnicycleParams::treaded());
   rogue::Policy p = ex::policy_template(s);
   p.net = random_net(static_cast<int>(state.range(0)));
-  const ex::LearnedController<ex::Unicycle> c(s, rogue::PlanarObservation<ex::Unicycle>{}, p);
-  ex::Unicycle::State x = ex::Unicycle::State::Zero();
+  const ex::LearnedController<rogue::Unicycle> c(s, rogue::PlanarObservation<rogue::Unicycle>{}, p);
+  rogue::Unicycle::State x = rogue::Unicycle::State::Zero();
   const Eigen::Vector3d q(3, 1, 0.5);
   for (auto _ : state) {
     benchmark::DoNotOptimize(c.control(x, q));
@@ -51,9 +51,9 @@ void BM_PolicyControl(benchmark::State& state) {
 BENCHMARK(BM_PolicyControl)->Arg(64)->Arg(256);
 
 void BM_PoseReachingControl(benchmark::State& state) {
-  const ex::Unicycle s(ex::UnicycleParams::treaded());
-  const ex::PoseReaching<ex::Unicycle> c(s);
-  ex::Unicycle::State x = ex::Unicycle::State::Zero();
+  const rogue::Unicycle s(rogue::UnicycleParams::treaded());
+  const rogue::PoseReaching<rogue::Unicycle> c(s);
+  rogue::Unicycle::State x = rogue::Unicycle::State::Zero();
   const Eigen::Vector3d q(3, 1, 0.5);
   for (auto _ : state) {
     benchmark::DoNotOptimize(c.control(x, q));

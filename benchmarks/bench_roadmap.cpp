@@ -23,7 +23,7 @@
 #include <utility>
 #include <vector>
 
-#include "controllers/pose_reaching.hpp"
+#include "rogue/controllers/pose_reaching.hpp"
 #include "planning/setup.hpp"
 #include "rogue/roadmap/builder.hpp"
 #include "rogue/roadmap/wavefront.hpp"
@@ -37,9 +37,9 @@ namespace {
 /// Test-only controller (as in tests/test_roadmap.cpp): turn toward the goal, drive when facing
 /// it, then turn to the goal heading; velocity targets reached in one period, clamped.
 struct TurnThenDrive {
-  explicit TurnThenDrive(ex::Unicycle s) : system(std::move(s)) {}
-  ex::Unicycle system;
-  ex::Unicycle::Control control(const ex::Unicycle::State& x, const Config& q) const {
+  explicit TurnThenDrive(rogue::Unicycle s) : system(std::move(s)) {}
+  rogue::Unicycle system;
+  rogue::Unicycle::Control control(const rogue::Unicycle::State& x, const Config& q) const {
     const double dx = q[0] - x[0], dy = q[1] - x[1];
     const double rho = std::hypot(dx, dy);
     double v_des = 0.0, w_des = 0.0;
@@ -51,7 +51,7 @@ struct TurnThenDrive {
     } else {
       w_des = 0.8 * rogue::angle_difference(q[2], x[2]);
     }
-    return system.clamp_control(ex::Unicycle::Control(v_des - x[3], w_des - x[4]));
+    return system.clamp_control(rogue::Unicycle::Control(v_des - x[3], w_des - x[4]));
   }
 };
 
@@ -165,9 +165,9 @@ void BM_SuccessorLookup(benchmark::State& state) {
   const std::size_t goal = overlay.add_milestone(r.milestone(centre(n)) + Config(0.3, 0.3, 0));
   overlay.add_edge(centre(n), goal, 0.5);
   const rogue::Wavefront w = rogue::compute_wavefront(r, overlay, goal);
-  const ex::Unicycle sys(ex::UnicycleParams::treaded());
-  const rogue::WavefrontGuide<ex::Unicycle, rogue::WeightedMetric<3>> guide(sys, r, overlay, w);
-  std::vector<ex::Unicycle::State> xs;
+  const rogue::Unicycle sys(rogue::UnicycleParams::treaded());
+  const rogue::WavefrontGuide<rogue::Unicycle, rogue::WeightedMetric<3>> guide(sys, r, overlay, w);
+  std::vector<rogue::Unicycle::State> xs;
   for (const Config& q : random_queries(n, 4096)) xs.push_back(sys.from_config(q));
   std::size_t i = 0;
   double sink = 0;
@@ -187,7 +187,7 @@ BENCHMARK(BM_SuccessorLookup)
 template <class C>
 void build_narrow(benchmark::State& state) {
   const auto sc = rogue::load_scenario(std::string(ROGUE_SCENARIO_DIR) + "/narrow.yaml");
-  const ex::Unicycle sys(ex::UnicycleParams::treaded());
+  const rogue::Unicycle sys(rogue::UnicycleParams::treaded());
   const auto problem = ex::make_problem(sc, 0, sys, {.radius = 0.5});
   const rogue::MilestoneGrid<Config> grid{.lower = {-10, -10, 0},
                                           .upper = {10, 10, 0},
@@ -227,7 +227,7 @@ BENCHMARK(BM_BuildNarrowTurnThenDrive)
 
 /// The analytic pose-reaching controller (examples/controllers/pose_reaching.hpp).
 void BM_BuildNarrowPoseReaching(benchmark::State& state) {
-  build_narrow<ex::PoseReaching<ex::Unicycle>>(state);
+  build_narrow<rogue::PoseReaching<rogue::Unicycle>>(state);
 }
 BENCHMARK(BM_BuildNarrowPoseReaching)
     ->Arg(1)

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "controllers/pose_reaching.hpp"
+#include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/core/propagator.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 #include "rogue/testing/conformance.hpp"
-#include "systems/car.hpp"
-#include "systems/unicycle.hpp"
+#include "rogue/systems/car.hpp"
+#include "rogue/systems/unicycle.hpp"
 
 using namespace rogue;
 using namespace rogue::examples;

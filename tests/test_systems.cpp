@@ -4,8 +4,8 @@
 #include <numbers>
 
 #include "rogue/testing/conformance.hpp"
-#include "systems/car.hpp"
-#include "systems/unicycle.hpp"
+#include "rogue/systems/car.hpp"
+#include "rogue/systems/unicycle.hpp"
 
 using namespace rogue;
 using namespace rogue::examples;

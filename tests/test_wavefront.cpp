@@ -8,7 +8,7 @@
 
 #include "rogue/expansions/controller_expansions.hpp"
 #include "rogue/roadmap/wavefront.hpp"
-#include "systems/unicycle.hpp"
+#include "rogue/systems/unicycle.hpp"
 
 using namespace rogue;
 
@@ -196,7 +196,7 @@ TEST_CASE("Wavefront over an overlay equals the wavefront over the merged roadma
 }
 
 TEST_CASE("WavefrontGuide: the nearest milestone's successor is the local goal") {
-  using rogue::examples::Unicycle;
+  using rogue::Unicycle;
   const Unicycle sys;
   Roadmap<Config> r(sys.config_metric());
   for (int i = 0; i < 4; ++i) r.add_milestone(Config(2.0 * i, 0, 0));  // 0 -> 1 -> 2, 3 alone

@@ -153,6 +153,7 @@ int plan_command(const std::string& scenario, ex::RunConfig cfg, bool json,
                 static_cast<unsigned long long>(out["dynamics_steps"].get<std::uint64_t>()),
                 out["seconds"].get<double>(), out["validation"].get<std::string>().c_str());
     if (!cfg.svg.empty()) std::printf("wrote %s\n", cfg.svg.c_str());
+    if (!cfg.plan_out.empty()) std::printf("wrote %s\n", cfg.plan_out.c_str());
   }
   if (out["solved"].get<bool>() && !out["valid"].get<bool>()) {
     std::cerr << "BUG: the planner returned a plan that fails re-propagation: "

@@ -23,9 +23,9 @@
 #include "rogue/learning/goal_task.hpp"
 #include "rogue/learning/sac.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
-#include "systems/car.hpp"
+#include "rogue/systems/car.hpp"
 #include "systems/mujoco_robots.hpp"
-#include "systems/unicycle.hpp"
+#include "rogue/systems/unicycle.hpp"
 
 namespace rogue::examples {
 

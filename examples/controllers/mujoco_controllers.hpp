@@ -18,7 +18,7 @@
 #include <cstdio>
 #include <string>
 
-#include "controllers/pose_reaching.hpp"
+#include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/core/angles.hpp"
 #include "systems/mujoco_robots.hpp"
 

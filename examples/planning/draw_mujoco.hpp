@@ -15,17 +15,23 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/draw/svg.hpp"
 #include "rogue/io/scenario.hpp"
-#include "rogue/io/svg.hpp"
 #include "rogue/mujoco/system.hpp"
 
-namespace rogue::examples {
+namespace rogue::mujoco {
 
+/// The top-view pose of a MuJoCo robot: its root body's position and yaw. Found by argument-
+/// dependent lookup from rogue's drawing functions (draw/planar.hpp).
 template <int NX, int NU, class State>
-std::array<double, 3> top_view_pose(const mujoco::MujocoSystem<NX, NU>& s, const State& x) {
+std::array<double, 3> top_view_pose(const MujocoSystem<NX, NU>& s, const State& x) {
   const int a = s.layout().root_qpos();
-  return {x[a], x[a + 1], mujoco::yaw_of(x.data() + a + 3)};
+  return {x[a], x[a + 1], yaw_of(x.data() + a + 3)};
 }
+
+}  // namespace rogue::mujoco
+
+namespace rogue::examples {
 
 /// The canvas of a MuJoCo scene: the root-position bounds, every obstacle whose bottom is below
 /// the robot's height range (a ceiling above it is left out), height fields and ground patches.

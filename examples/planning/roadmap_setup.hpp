@@ -14,8 +14,8 @@
 
 #include "controllers/learned.hpp"
 #include "controllers/mujoco_controllers.hpp"
-#include "controllers/pose_reaching.hpp"
 #include "planning/setup.hpp"
+#include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/roadmap/builder.hpp"
 #include "rogue/roadmap/roadmap.hpp"
 #include "rogue/roadmap/roadmap_io.hpp"

@@ -10,12 +10,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "planning/draw.hpp"
 #include "planning/draw_mujoco.hpp"
 #include "planning/roadmap_setup.hpp"
 #include "planning/setup.hpp"
+#include "rogue/draw/planar.hpp"
 #include "rogue/expansions/controller_expansions.hpp"
 #include "rogue/expansions/random.hpp"
+#include "rogue/io/plan_writer.hpp"
 #include "rogue/planners/dirt.hpp"
 #include "rogue/planners/rrt.hpp"
 
@@ -87,62 +88,6 @@ void with_expansion(const RunConfig& cfg, const P& problem, const PlanarRoadmap*
     throw std::invalid_argument("unknown expansion '" + cfg.expansion +
                                 "' (expected one of: " + expansion_names() + ")");
   }
-}
-
-/// Writes the plan as time-stamped controls and the states they produce; .csv or .json by the
-/// file's extension. Atomic: a temporary file renamed into place.
-template <class Sol>
-void write_plan(const std::string& path, const Sol& s, const std::string& goal_test) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw std::runtime_error(path + ": cannot open for writing");
-    const double dt = s.time_step;
-    if (std::filesystem::path(path).extension() == ".csv") {
-      f << "# solved=" << s.solved << " approximate=" << s.approximate << " valid=" << s.valid
-        << " goal_test=" << goal_test << "\n";
-      f << "t";
-      for (int i = 0; i < s.trajectory.front().size(); ++i) f << ",x" << i;
-      for (int i = 0; i < (s.plan.empty() ? 0 : s.plan.front().control.size()); ++i) f << ",u" << i;
-      f << "\n";
-      std::size_t k = 0;
-      for (const auto& seg : s.plan)
-        for (int j = 0; j < seg.steps; ++j, ++k) {
-          f << static_cast<double>(k) * dt;
-          for (int i = 0; i < s.trajectory[k].size(); ++i) f << ',' << s.trajectory[k][i];
-          for (int i = 0; i < seg.control.size(); ++i) f << ',' << seg.control[i];
-          f << '\n';
-        }
-      f << static_cast<double>(k) * dt;
-      for (int i = 0; i < s.trajectory[k].size(); ++i) f << ',' << s.trajectory[k][i];
-      f << '\n';
-    } else {
-      nlohmann::json j;
-      j["solved"] = s.solved;
-      j["approximate"] = s.approximate;
-      j["valid"] = s.valid;
-      j["goal_test"] = goal_test;
-      j["time_step"] = dt;
-      j["duration"] = s.cost;
-      double t = 0;
-      for (const auto& seg : s.plan) {
-        j["controls"].push_back(
-            {{"t", t},
-             {"u",
-              std::vector<double>(seg.control.data(), seg.control.data() + seg.control.size())},
-             {"duration", seg.steps * dt}});
-        t += seg.steps * dt;
-      }
-      for (std::size_t k = 0; k < s.trajectory.size(); ++k)
-        j["states"].push_back(
-            {{"t", static_cast<double>(k) * dt},
-             {"x", std::vector<double>(s.trajectory[k].data(),
-                                       s.trajectory[k].data() + s.trajectory[k].size())}});
-      f << j.dump(1) << '\n';
-    }
-    if (!f) throw std::runtime_error(path + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
 }
 
 /// Draws the roadmap's edges, the milestones coloured by the wavefront (blue near the goal, red
@@ -266,7 +211,7 @@ inline nlohmann::json run_query(const Scenario& sc, const RunConfig& cfg,
           canvas.text(problem.sample_lower[0] + 0.2, problem.sample_upper[1] - 0.5, title);
           canvas.save(cfg.svg);
         }
-        if (!cfg.plan_out.empty()) write_plan(cfg.plan_out, s, goal_test);
+        if (!cfg.plan_out.empty()) write_plan(cfg.plan_out, system, s, goal_test);
       });
     });
     return out;

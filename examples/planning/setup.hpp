@@ -15,9 +15,9 @@
 #include "rogue/io/scenario.hpp"
 #include "rogue/planners/problem.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
-#include "systems/car.hpp"
+#include "rogue/systems/car.hpp"
+#include "rogue/systems/unicycle.hpp"
 #include "systems/mujoco_robots.hpp"
-#include "systems/unicycle.hpp"
 
 namespace rogue::examples {
 
@@ -37,13 +37,6 @@ struct GoalTest {
     return buf;
   }
 };
-
-inline Footprint footprint_of(const Unicycle& s) {
-  return Footprint::rectangle(s.params().body_length, s.params().body_width);
-}
-inline Footprint footprint_of(const Car& s) {
-  return Footprint::rectangle(s.params().body_length, s.params().body_width);
-}
 
 /// The names `with_system` accepts.
 inline const char* system_names() {

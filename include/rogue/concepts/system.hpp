@@ -20,6 +20,10 @@
 /// - `s.max_speed()` -> double > 0: an upper bound on the speed in the config metric's position
 ///   units per second, used for admissible time heuristics.
 /// - `s.name()` -> something convertible to std::string_view, used in reports and fingerprints.
+///
+/// Optional capabilities, detected where used:
+/// - `s.state_components()`, `s.control_components()` -> a range of Component (name and unit of
+///   each entry): plan writers label their columns with them (x0, x1, ... and u0, ... otherwise).
 
 #include <concepts>
 #include <string_view>
@@ -28,6 +32,12 @@
 #include "rogue/core/random.hpp"
 
 namespace rogue {
+
+/// The name and unit of one entry of a state or control vector, for self-describing outputs.
+struct Component {
+  std::string_view name;
+  std::string_view unit;
+};
 
 template <class S>
 concept HasSystemTypes = requires {

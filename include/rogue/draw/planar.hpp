@@ -8,10 +8,10 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/draw/svg.hpp"
 #include "rogue/environment/planar_world.hpp"
-#include "rogue/io/svg.hpp"
 
-namespace rogue::examples {
+namespace rogue {
 
 inline SvgCanvas world_canvas(const PlanarWorld& world, double pixels_per_metre = 36.0) {
   SvgCanvas c(world.min().x(), world.min().y(), world.max().x(), world.max().y(), pixels_per_metre);
@@ -24,7 +24,7 @@ inline SvgCanvas world_canvas(const PlanarWorld& world, double pixels_per_metre 
 }
 
 /// A state's top-view pose (x, y, heading). Our planar systems' states start with it; systems
-/// whose states do not (MuJoCo robots) overload this.
+/// whose states do not overload it in their own namespace (found by argument-dependent lookup).
 template <class S, class State>
 std::array<double, 3> top_view_pose(const S&, const State& x) {
   return {x[0], x[1], x[2]};
@@ -80,4 +80,4 @@ inline void draw_query(SvgCanvas& c, double sx, double sy, double gx, double gy,
   c.circle(sx, sy, 0.15, "fill:#1f77b4");
 }
 
-}  // namespace rogue::examples
+}  // namespace rogue

@@ -57,10 +57,10 @@
 
 #include "rogue/concepts/controller.hpp"
 #include "rogue/core/angles.hpp"
-#include "systems/car.hpp"
-#include "systems/unicycle.hpp"
+#include "rogue/systems/car.hpp"
+#include "rogue/systems/unicycle.hpp"
 
-namespace rogue::examples {
+namespace rogue {
 
 /// Gains and options of PoseReaching. A default-constructed value is the unicycle preset; use
 /// `car()` for the Car (PoseReaching picks the right preset when given no parameters). The
@@ -302,7 +302,7 @@ class PoseReaching {
   PoseReachingParams p_;
 };
 
-static_assert(rogue::Controller<PoseReaching<Unicycle>, Unicycle>);
-static_assert(rogue::Controller<PoseReaching<Car>, Car>);
+static_assert(Controller<PoseReaching<Unicycle>, Unicycle>);
+static_assert(Controller<PoseReaching<Car>, Car>);
 
-}  // namespace rogue::examples
+}  // namespace rogue

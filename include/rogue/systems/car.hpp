@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -19,9 +20,10 @@
 #include "rogue/concepts/system.hpp"
 #include "rogue/core/angles.hpp"
 #include "rogue/core/random.hpp"
+#include "rogue/environment/geometry.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 
-namespace rogue::examples {
+namespace rogue {
 
 struct CarParams {
   std::string name = "car";
@@ -123,10 +125,22 @@ class Car {
   }
   WeightedMetric<3> config_metric() const { return se2_metric(1.0, 0.5); }
 
+  static constexpr std::array<Component, 5> state_components() {
+    return {{{"x", "m"}, {"y", "m"}, {"heading", "rad"}, {"steering", "rad"}, {"v", "m/s"}}};
+  }
+  static constexpr std::array<Component, 2> control_components() {
+    return {{{"steering_rate", "rad/s"}, {"accel", "m/s^2"}}};
+  }
+
  private:
   CarParams p_;
 };
 
-static_assert(rogue::System<Car>);
+static_assert(System<Car>);
 
-}  // namespace rogue::examples
+/// The car's body seen from above: a body_length x body_width rectangle centred on (x, y).
+inline Footprint footprint_of(const Car& s) {
+  return Footprint::rectangle(s.params().body_length, s.params().body_width);
+}
+
+}  // namespace rogue

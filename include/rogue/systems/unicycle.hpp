@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -27,9 +28,10 @@
 #include "rogue/concepts/system.hpp"
 #include "rogue/core/angles.hpp"
 #include "rogue/core/random.hpp"
+#include "rogue/environment/geometry.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 
-namespace rogue::examples {
+namespace rogue {
 
 struct UnicycleParams {
   enum class LimitModel { body, wheels };
@@ -192,6 +194,13 @@ class Unicycle {
   /// Default configuration metric: SE(2), 0.5 m per radian of heading.
   WeightedMetric<3> config_metric() const { return se2_metric(1.0, 0.5); }
 
+  static constexpr std::array<Component, 5> state_components() {
+    return {{{"x", "m"}, {"y", "m"}, {"heading", "rad"}, {"v", "m/s"}, {"omega", "rad/s"}}};
+  }
+  static constexpr std::array<Component, 2> control_components() {
+    return {{{"a", "m/s^2"}, {"alpha", "rad/s^2"}}};
+  }
+
  private:
   void saturate_velocity(State& n) const {
     if (p_.limits == UnicycleParams::LimitModel::body) {
@@ -210,6 +219,11 @@ class Unicycle {
   UnicycleParams p_;
 };
 
-static_assert(rogue::System<Unicycle>);
+static_assert(System<Unicycle>);
 
-}  // namespace rogue::examples
+/// The vehicle's body seen from above: a body_length x body_width rectangle centred on (x, y).
+inline Footprint footprint_of(const Unicycle& s) {
+  return Footprint::rectangle(s.params().body_length, s.params().body_width);
+}
+
+}  // namespace rogue
