@@ -12,19 +12,20 @@
 #include <string>
 #include <vector>
 
-#include "planning/setup.hpp"
+#include "rogue/io/scenario_problem.hpp"
 #include "rogue/planners/dirt.hpp"
 #include "rogue/planners/rrt.hpp"
+#include "rogue/systems/unicycle.hpp"
 
-namespace ex = rogue::examples;
-using P = ex::PlanarProblem<rogue::Unicycle>;
+using P = rogue::PlanarProblem<rogue::Unicycle>;
 
 namespace {
 
 const P& narrow_problem() {
   static const P p = [] {
     const auto sc = rogue::load_scenario(std::string(ROGUE_SCENARIO_DIR) + "/narrow.yaml");
-    return ex::make_problem(sc, 0, rogue::Unicycle(rogue::UnicycleParams::treaded()), {.radius = 0.5});
+    return rogue::planar_problem(sc, 0, rogue::Unicycle(rogue::UnicycleParams::treaded()),
+                                 {.radius = 0.5});
   }();
   return p;
 }

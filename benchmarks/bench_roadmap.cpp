@@ -24,11 +24,12 @@
 #include <vector>
 
 #include "rogue/controllers/pose_reaching.hpp"
-#include "planning/setup.hpp"
+#include "rogue/io/scenario_problem.hpp"
 #include "rogue/roadmap/builder.hpp"
+#include "rogue/roadmap/query.hpp"
 #include "rogue/roadmap/wavefront.hpp"
+#include "rogue/systems/unicycle.hpp"
 
-namespace ex = rogue::examples;
 using Config = Eigen::Vector3d;
 using Roadmap = rogue::Roadmap<Config>;
 
@@ -161,12 +162,15 @@ BENCHMARK(BM_NearestMilestone)
 void BM_SuccessorLookup(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const Roadmap& r = synthetic(n);
-  rogue::QueryGraph<Config> overlay(r);
-  const std::size_t goal = overlay.add_milestone(r.milestone(centre(n)) + Config(0.3, 0.3, 0));
-  overlay.add_edge(centre(n), goal, 0.5);
-  const rogue::Wavefront w = rogue::compute_wavefront(r, overlay, goal);
+  auto query = std::make_shared<rogue::RoadmapQuery<Config, rogue::WeightedMetric<3>>>();
+  query->roadmap = std::make_shared<const Roadmap>(r);
+  query->overlay = rogue::QueryGraph<Config>(r);
+  const std::size_t goal =
+      query->overlay.add_milestone(r.milestone(centre(n)) + Config(0.3, 0.3, 0));
+  query->overlay.add_edge(centre(n), goal, 0.5);
+  query->wavefront = rogue::compute_wavefront(r, query->overlay, goal);
   const rogue::Unicycle sys(rogue::UnicycleParams::treaded());
-  const rogue::WavefrontGuide<rogue::Unicycle, rogue::WeightedMetric<3>> guide(sys, r, overlay, w);
+  const rogue::WavefrontGuide<rogue::Unicycle, rogue::WeightedMetric<3>> guide(sys, query);
   std::vector<rogue::Unicycle::State> xs;
   for (const Config& q : random_queries(n, 4096)) xs.push_back(sys.from_config(q));
   std::size_t i = 0;
@@ -188,12 +192,8 @@ template <class C>
 void build_narrow(benchmark::State& state) {
   const auto sc = rogue::load_scenario(std::string(ROGUE_SCENARIO_DIR) + "/narrow.yaml");
   const rogue::Unicycle sys(rogue::UnicycleParams::treaded());
-  const auto problem = ex::make_problem(sc, 0, sys, {.radius = 0.5});
-  const rogue::MilestoneGrid<Config> grid{.lower = {-10, -10, 0},
-                                          .upper = {10, 10, 0},
-                                          .spacing_x = 1.0,
-                                          .spacing_y = 1.0,
-                                          .headings = 4};
+  const auto problem = rogue::planar_problem(sc, 0, sys, {.radius = 0.5});
+  const rogue::MilestoneGrid<Config> grid = rogue::se2_grid({-10, -10}, {10, 10}, 1.0, 4);
   rogue::RoadmapBuildParams params;
   params.threads = static_cast<unsigned>(state.range(0));
   rogue::RoadmapStats stats;
@@ -225,7 +225,7 @@ BENCHMARK(BM_BuildNarrowTurnThenDrive)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 
-/// The analytic pose-reaching controller (examples/controllers/pose_reaching.hpp).
+/// The analytic pose-reaching controller (rogue/controllers/pose_reaching.hpp).
 void BM_BuildNarrowPoseReaching(benchmark::State& state) {
   build_narrow<rogue::PoseReaching<rogue::Unicycle>>(state);
 }

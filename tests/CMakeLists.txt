@@ -1,16 +1,32 @@
 find_package(doctest REQUIRED)
 
-# One test program from every tests/test_*.cpp: each file is one unit; CONFIGURE_DEPENDS picks up
-# new files without editing this list.
+# The library's tests: one program from every tests/test_*.cpp (each file is one unit;
+# CONFIGURE_DEPENDS picks up new files). It links the library alone, not examples/: a library
+# test that included the program's glue would not compile. The scenario files are data.
 file(GLOB ROGUE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(rogue_tests main.cpp ${ROGUE_TEST_SOURCES})
-target_link_libraries(rogue_tests PRIVATE rogue_examples doctest::doctest)
-target_compile_definitions(rogue_tests PRIVATE ROGUE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(rogue_tests PRIVATE rogue::rogue rogue_project_options doctest::doctest)
+if(ROGUE_HAS_MUJOCO)
+  target_link_libraries(rogue_tests PRIVATE rogue::mujoco)
+endif()
+target_compile_definitions(rogue_tests PRIVATE
+  ROGUE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  ROGUE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/examples/scenarios")
 # One CTest entry per unit (file), so ctest -j runs units in parallel. (doctest_discover_tests
 # mangles test names that contain brackets or commas.)
 foreach(src IN LISTS ROGUE_TEST_SOURCES)
   get_filename_component(unit ${src} NAME_WE)
   add_test(NAME ${unit} COMMAND rogue_tests --source-file=*${unit}.cpp --no-version)
+endforeach()
+
+# Tests of the example programs' parts (learned controllers, MuJoCo robots, the CLI), separate.
+file(GLOB ROGUE_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)
+add_executable(rogue_cli_tests main.cpp ${ROGUE_CLI_TEST_SOURCES})
+target_link_libraries(rogue_cli_tests PRIVATE rogue_examples doctest::doctest)
+target_include_directories(rogue_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+foreach(src IN LISTS ROGUE_CLI_TEST_SOURCES)
+  get_filename_component(unit ${src} NAME_WE)
+  add_test(NAME cli_${unit} COMMAND rogue_cli_tests --source-file=*${unit}.cpp --no-version)
 endforeach()
 
 # Every public header compiles on its own: one generated translation unit per header.
@@ -37,6 +53,12 @@ add_subdirectory(consumer)
 
 # The benchmark-suite pipeline: `rogue bench --quick`, resume, figures (checks form, not speed).
 if(TARGET rogue_cli)
+  # The CLI's records are those it gave before the library took over its parts (iteration-capped
+  # runs: exact apart from wall-clock fields).
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME cli_records
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_cli_records.py
+            $<TARGET_FILE:rogue_cli>)
   add_test(NAME suite_quick
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_suite_quick.sh $<TARGET_FILE:rogue_cli>
             ${CMAKE_CURRENT_BINARY_DIR}/suite_quick)

@@ -4,12 +4,13 @@
 
 #include <string>
 
-#include "planning/setup.hpp"
+#include "rogue/io/scenario_problem.hpp"
 #include "rogue/planners/dirt.hpp"
 #include "rogue/planners/rrt.hpp"
+#include "rogue/systems/car.hpp"
+#include "rogue/systems/unicycle.hpp"
 
 using namespace rogue;
-using namespace rogue::examples;
 
 namespace {
 
@@ -19,7 +20,7 @@ const Scenario& narrow() {
 }
 
 PlanarProblem<Unicycle> treaded_problem(std::size_t query) {
-  return make_problem(narrow(), query, Unicycle(UnicycleParams::treaded()), {.radius = 0.5});
+  return planar_problem(narrow(), query, Unicycle(UnicycleParams::treaded()), {.radius = 0.5});
 }
 
 }  // namespace
@@ -56,7 +57,7 @@ TEST_CASE("RRT-Random solves Narrow queries for several seeds within an iteratio
 }
 
 TEST_CASE("DIRT works for the car as well") {
-  const auto problem = make_problem(narrow(), 5, Car{}, {.radius = 0.5});
+  const auto problem = planar_problem(narrow(), 5, Car{}, {.radius = 0.5});
   Dirt<PlanarProblem<Car>> planner(problem, {}, RandomExpansion{}, 4);
   const auto s = planner.solve({.iterations = 60000, .stop_at_first_solution = true});
   REQUIRE(s.solved);
@@ -170,7 +171,7 @@ TEST_CASE("re-propagation tolerates rounding drift of the tree's end state, not 
   // Regression: built with -march=native, GCC fuses a * b + c differently in different inlined
   // copies of Car::step, so the tree's end state and the re-propagated one differed by ~1e-15 and
   // every car plan was reported invalid.
-  const auto problem = make_problem(narrow(), 5, Car{}, {.radius = 0.5});
+  const auto problem = planar_problem(narrow(), 5, Car{}, {.radius = 0.5});
   Dirt<PlanarProblem<Car>> planner(problem, {}, RandomExpansion{}, 4);
   auto s = planner.solve({.iterations = 60000, .stop_at_first_solution = true});
   REQUIRE(s.solved);

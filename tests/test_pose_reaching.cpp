@@ -9,12 +9,11 @@
 #include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/core/propagator.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
-#include "rogue/testing/conformance.hpp"
 #include "rogue/systems/car.hpp"
 #include "rogue/systems/unicycle.hpp"
+#include "rogue/testing/conformance.hpp"
 
 using namespace rogue;
-using namespace rogue::examples;
 
 namespace {
 
@@ -241,7 +240,7 @@ TEST_CASE("check_controller: passes the pose-reaching law, flags broken controll
   CHECK(wild.str().find("out of bounds") != std::string::npos);
 }
 
-// The numbers in the header comment of examples/controllers/pose_reaching.hpp come from here:
+// The numbers in the header comment of include/rogue/controllers/pose_reaching.hpp come from here:
 // rollouts from rest at the origin toward 1000 goals 1 to 5 m away, bearing and heading uniform,
 // eps = 0.5 in se2_metric(1.0, 0.5), empty world, the default preset of each system, the
 // controller's tracking period equal to the control period. Run with `-s` to print them. The

@@ -14,12 +14,13 @@
 #include <string>
 #include <vector>
 
-#include "planning/setup.hpp"
+#include "rogue/io/scenario_problem.hpp"
 #include "rogue/roadmap/builder.hpp"
 #include "rogue/roadmap/roadmap.hpp"
+#include "rogue/systems/car.hpp"
+#include "rogue/systems/unicycle.hpp"
 
 using namespace rogue;
-using namespace rogue::examples;
 
 namespace {
 
@@ -239,11 +240,8 @@ TEST_CASE("Fingerprint: ordered keys, replacement in place, exact numbers, named
 }
 
 TEST_CASE("Milestone grid: cell centres in the box, headings evenly spaced in [-pi, pi)") {
-  const MilestoneGrid<Config> g{.lower = {-10, -4, 0},
-                                .upper = {10, 4, 0},
-                                .spacing_x = 1.0,
-                                .spacing_y = 2.0,
-                                .headings = 4};
+  MilestoneGrid<Config> g = se2_grid({-10, -4}, {10, 4}, 1.0, 4);
+  g.axes[1].spacing = 2.0;
   const auto qs = grid_configurations(g);
   REQUIRE(qs.size() == 20u * 4u * 4u);
   CHECK(qs[0] == Config(-9.5, -3, -std::numbers::pi));
@@ -253,16 +251,54 @@ TEST_CASE("Milestone grid: cell centres in the box, headings evenly spaced in [-
   CHECK(qs.back()[0] == 9.5);
   CHECK(qs.back()[1] == 3.0);
   // A box narrower than the spacing still gets its centre.
-  const auto one = grid_configurations(
-      MilestoneGrid<Config>{.lower = {0, 0, 0}, .upper = {0.5, 0.2, 0}, .headings = 1});
+  const auto one = grid_configurations(se2_grid({0, 0}, {0.5, 0.2}, 1.0, 1));
   REQUIRE(one.size() == 1);
   CHECK(one[0] == Config(0.25, 0.1, -std::numbers::pi));
-  CHECK_THROWS_AS(grid_configurations(MilestoneGrid<Config>{
-                      .lower = {0, 0, 0}, .upper = {1, 1, 0}, .spacing_x = 0.0}),
-                  std::invalid_argument);
-  CHECK_THROWS_AS(grid_configurations(
-                      MilestoneGrid<Config>{.lower = {0, 0, 0}, .upper = {1, 1, 0}, .headings = 0}),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(grid_configurations(se2_grid({0, 0}, {1, 1}, 0.0)), std::invalid_argument);
+  CHECK_THROWS_AS(grid_configurations(se2_grid({0, 0}, {1, 1}, 1.0, 0)), std::invalid_argument);
+}
+
+TEST_CASE("Milestone grid in N dimensions: any axes, wrapped or fixed, in the nesting asked for") {
+  // A double integrator's (x, y): axis 0 fastest by default.
+  MilestoneGrid<Eigen::Vector2d> plane;
+  plane.axes = {GridAxis::open(0, 3, 1), GridAxis::open(0, 2, 1)};
+  const auto xy = grid_configurations(plane);
+  REQUIRE(xy.size() == 6);
+  CHECK(xy[0] == Eigen::Vector2d(0.5, 0.5));
+  CHECK(xy[1] == Eigen::Vector2d(1.5, 0.5));
+  CHECK(xy[3] == Eigen::Vector2d(0.5, 1.5));
+  // A flying robot's (x, y, z) with z held fixed, and a 4-D grid with a wrapped last axis, in a
+  // nesting that puts axis 0 slowest: every combination once (brute-force count and set).
+  MilestoneGrid<Eigen::Vector3d> flat;
+  flat.axes = {GridAxis::open(-1, 1, 1), GridAxis::open(-1, 1, 1), GridAxis::fixed(1.5)};
+  for (const auto& q : grid_configurations(flat)) CHECK(q[2] == 1.5);
+  using Q4 = Eigen::Vector4d;
+  MilestoneGrid<Q4> four;
+  four.axes = {GridAxis::open(0, 2, 1), GridAxis::open(0, 3, 1), GridAxis::open(0, 1, 0.5),
+               GridAxis::wrapped_axis(0, 1, 5)};
+  four.nesting = {0, 1, 2, 3};
+  const auto qs = grid_configurations(four);
+  REQUIRE(qs.size() == 2u * 3u * 2u * 5u);
+  CHECK(qs[1] == Q4(0.5, 0.5, 0.25, 0.2));  // the last axis fastest
+  CHECK(qs.back() == Q4(1.5, 2.5, 0.75, 0.8));
+  std::size_t distinct = 0;
+  for (std::size_t i = 0; i < qs.size(); ++i) {
+    bool seen = false;
+    for (std::size_t j = 0; j < i && !seen; ++j) seen = qs[j] == qs[i];
+    distinct += !seen;
+  }
+  CHECK(distinct == qs.size());
+  // What cannot be a grid is refused by name.
+  four.nesting = {0, 1, 1, 3};
+  CHECK_THROWS_WITH_AS(grid_configurations(four), doctest::Contains("nesting"),
+                       std::invalid_argument);
+  four.nesting = {0, 1, 2, 3};
+  four.axes[1].spacing = 1e-300;  // would overflow the cell count
+  CHECK_THROWS_WITH_AS(grid_configurations(four), doctest::Contains("axis 1: spacing"),
+                       std::invalid_argument);
+  four.axes[1] = GridAxis::open(0, std::numeric_limits<double>::infinity(), 1);
+  CHECK_THROWS_WITH_AS(grid_configurations(four), doctest::Contains("axis 1: lower and upper"),
+                       std::invalid_argument);
 }
 
 TEST_CASE("Builder: holonomic edges match the closed form, pruning included") {
@@ -273,7 +309,7 @@ TEST_CASE("Builder: holonomic edges match the closed form, pruning included") {
   const Holonomic sys;
   const RoadmapBuildParams params{
       .rollout = {.control_period = 1.0, .max_duration = 4.0, .goal_radius = 0.43}, .threads = 2};
-  const MilestoneGrid<Config> grid{.lower = {0, 0, 0}, .upper = {8, 5, 0}, .headings = 2};
+  const MilestoneGrid<Config> grid = se2_grid({0, 0}, {8, 5}, 1.0, 2);
   const auto r =
       build_roadmap(sys, AlwaysValid{}, StraightLine{}, sys.config_metric(), grid, params);
   const auto qs = grid_configurations(grid);
@@ -309,11 +345,7 @@ TEST_CASE("Builder: identical roadmaps with 1 and 2 threads on Narrow; sampled e
   const Unicycle sys(UnicycleParams::treaded());
   const auto validity = narrow_validity(sys);
   const TurnThenDrive controller{sys};
-  const MilestoneGrid<Config> grid{.lower = {-10, -10, 0},
-                                   .upper = {10, 10, 0},
-                                   .spacing_x = 2.0,
-                                   .spacing_y = 2.0,
-                                   .headings = 4};
+  const MilestoneGrid<Config> grid = se2_grid({-10, -10}, {10, 10}, 2.0, 4);
   const std::vector<Config> extras{Config(-8.5, 0, 0), Config(8.5, 0, 0)};
   RoadmapBuildParams params;
   params.threads = 1;
@@ -375,7 +407,7 @@ TEST_CASE("Builder: open world, reach-radius pruning finds the same edges as all
   // T_max = 5 s: reach radius 0.7 * 5 + 0.5 = 4 m, well below the grid's 15 m span, so pruning
   // skips about half the pairs.
   const RoadmapBuildParams params{.rollout = {.max_duration = 5.0}, .threads = 2};
-  const MilestoneGrid<Config> grid{.lower = {0, 0, 0}, .upper = {16, 4, 0}};
+  const MilestoneGrid<Config> grid = se2_grid({0, 0}, {16, 4}, 1.0);
   const auto qs = grid_configurations(grid);
   const auto pruned =
       build_roadmap(sys, AlwaysValid{}, controller, sys.config_metric(), qs, params);
@@ -397,8 +429,7 @@ TEST_CASE("Builder: explicit milestones must be valid; grid points in collision 
   CHECK_THROWS_WITH_AS(build_roadmap(sys, validity, controller, sys.config_metric(), bad),
                        "build_roadmap: milestone 1 (-6, 0, 0) is in collision",
                        std::invalid_argument);
-  const MilestoneGrid<Config> grid{
-      .lower = {-10, -10, 0}, .upper = {10, 10, 0}, .spacing_x = 4, .spacing_y = 4, .headings = 1};
+  const MilestoneGrid<Config> grid = se2_grid({-10, -10}, {10, 10}, 4, 1);
   CHECK_THROWS_AS(build_roadmap(sys, validity, controller, sys.config_metric(), grid, {}, bad),
                   std::invalid_argument);
 }
@@ -406,8 +437,7 @@ TEST_CASE("Builder: explicit milestones must be valid; grid points in collision 
 TEST_CASE("Builder: progress reports, cancellation and worker exceptions end cleanly") {
   const Unicycle sys(UnicycleParams::treaded());
   const auto validity = narrow_validity(sys);
-  const MilestoneGrid<Config> grid{
-      .lower = {-10, -10, 0}, .upper = {10, 10, 0}, .spacing_x = 2, .spacing_y = 2, .headings = 2};
+  const MilestoneGrid<Config> grid = se2_grid({-10, -10}, {10, 10}, 2, 2);
 
   SUBCASE("progress") {
     std::ostringstream log;
@@ -483,8 +513,7 @@ TEST_CASE("Query connection: start and goal in an overlay, the shared roadmap un
   const auto validity = narrow_validity(sys);
   TurnThenDrive controller{sys};
   const RoadmapBuildParams params{.threads = 2};
-  const MilestoneGrid<Config> grid{
-      .lower = {-10, -10, 0}, .upper = {10, 10, 0}, .spacing_x = 2, .spacing_y = 2, .headings = 4};
+  const MilestoneGrid<Config> grid = se2_grid({-10, -10}, {10, 10}, 2, 4);
   const auto roadmap = build_roadmap(sys, validity, controller, sys.config_metric(), grid, params);
   const auto before = roadmap;
 

@@ -1,24 +1,27 @@
-// RoGuE end to end on Narrow: roadmap, query connection, wavefront guide, DIRT and RRT.
+// RoGuE end to end on Narrow with the library alone: roadmap from the milestone grid, RogueTree
+// (query connection, wavefront guide, DIRT and RRT), many queries on one shared roadmap.
 #include <doctest/doctest.h>
 
 #include "plan_check.hpp"
 
+#include <memory>
 #include <string>
+#include <vector>
 
-#include "planning/roadmap_setup.hpp"
-#include "rogue/expansions/controller_expansions.hpp"
-#include "rogue/planners/dirt.hpp"
-#include "rogue/planners/rrt.hpp"
+#include "rogue/controllers/pose_reaching.hpp"
+#include "rogue/core/parallel_for.hpp"
+#include "rogue/io/scenario_problem.hpp"
+#include "rogue/planners/rogue_tree.hpp"
+#include "rogue/roadmap/builder.hpp"
+#include "rogue/systems/unicycle.hpp"
 
 using namespace rogue;
-using namespace rogue::examples;
 
 namespace {
 
 using P = PlanarProblem<Unicycle>;
 using Pose = PoseReaching<Unicycle>;
-using Guide = WavefrontGuide<Unicycle, WeightedMetric<3>>;
-using Rogue = RogueExpansion<Pose, Guide>;
+using NarrowRoadmap = Roadmap<Eigen::Vector3d>;
 
 const Scenario& narrow() {
   static const Scenario sc = load_scenario(std::string(ROGUE_SCENARIO_DIR) + "/narrow.yaml");
@@ -28,86 +31,155 @@ const Unicycle& treaded() {
   static const Unicycle s(UnicycleParams::treaded());
   return s;
 }
-const PlanarRoadmap& roadmap() {
-  static const PlanarRoadmap r = [] {
-    RoadmapOptions o;
-    o.progress = false;
-    return build_planar_roadmap(narrow(), treaded(), Pose(treaded()), o);
-  }();
+/// The paper's roadmap: 1 m grid, 4 headings, T_max 10 s, eps 0.5, decisions held 1 s.
+const std::shared_ptr<const NarrowRoadmap>& roadmap() {
+  static const auto r = std::make_shared<const NarrowRoadmap>(build_roadmap(
+      treaded(), planar_validity(narrow(), treaded()), Pose(treaded()), se2_metric(1.0, 0.5),
+      se2_grid(narrow().world.min(), narrow().world.max(), 1.0)));
   return r;
+}
+P problem(std::size_t q) {
+  return planar_problem(narrow(), q, treaded(), {.radius = 0.5});
 }
 
 }  // namespace
 
-TEST_CASE("the Narrow roadmap connects every query's start to its goal") {
-  const RoadmapOptions o;
-  CHECK(roadmap().num_milestones() > 1000);
-  CHECK(roadmap().num_edges() > 20 * roadmap().num_milestones());
+TEST_CASE("RogueTree connects every Narrow query's start to its goal through the roadmap") {
+  CHECK(roadmap()->num_milestones() > 1000);
+  CHECK(roadmap()->num_edges() > 20 * roadmap()->num_milestones());
   for (std::size_t q = 0; q < narrow().queries.size(); ++q) {
-    const auto problem = make_problem(narrow(), q, treaded(), {.radius = 0.5});
-    const auto data = prepare_query(roadmap(), problem, Pose(treaded()), o);
     CAPTURE(q);
-    CHECK(data->start.edges > 0);
-    CHECK(data->goal.edges > 0);
-    const double w = data->wavefront.cost_to_go[data->start.vertex];
+    const RogueTree<P, Pose> planner(problem(q), Pose(treaded()), roadmap());
+    const auto& query = planner.query();
+    CHECK(query.start.edges > 0);
+    CHECK(query.goal.edges > 0);
+    CHECK(query.seconds > 0);
+    const double w = query.start_cost_to_go();
     CHECK(std::isfinite(w));
     // The roadmap's cost-to-go can't beat physics: at least the straight-line time.
-    CHECK(w >= problem.heuristic(problem.start) - 1e-9);
+    CHECK(w >= problem(q).heuristic(problem(q).start) - 1e-9);
   }
 }
 
-TEST_CASE("DIRT-RoGuE solves every Narrow query for several seeds within an iteration cap") {
-  const RoadmapOptions o;
-  for (std::size_t q = 0; q < narrow().queries.size(); ++q) {
-    const auto problem = make_problem(narrow(), q, treaded(), {.radius = 0.5});
-    const auto data = prepare_query(roadmap(), problem, Pose(treaded()), o);
-    const Guide guide(treaded(), roadmap(), data->overlay, data->wavefront);
+TEST_CASE("DIRT-RoGuE (RogueTree) solves every Narrow query for several seeds within a cap") {
+  for (std::size_t q = 0; q < narrow().queries.size(); ++q)
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       CAPTURE(q);
       CAPTURE(seed);
-      Dirt<P, expansion<Rogue>> planner(problem, {.blossom = 1, .pruning = false},
-                                        Rogue(Pose(treaded()), guide), seed);
+      RogueTree<P, Pose> planner(problem(q), Pose(treaded()), roadmap(), {}, seed);
       const auto s = planner.solve({.iterations = 30000, .stop_at_first_solution = true});
       REQUIRE(s.solved);
       CHECK(s.valid);
       CHECK(s.stats.controller_calls > 0);
-      check_plan_independently(problem, s);
+      check_plan_independently(problem(q), s);
       CHECK(planner.expansion_strategy().guided_expansions() > 0);
     }
-  }
 }
 
-TEST_CASE("RRT-RoGuE solves Narrow queries within an iteration cap") {
-  const RoadmapOptions o;
-  for (std::size_t q : {0u, 3u, 7u}) {
-    const auto problem = make_problem(narrow(), q, treaded(), {.radius = 0.5});
-    const auto data = prepare_query(roadmap(), problem, Pose(treaded()), o);
-    const Guide guide(treaded(), roadmap(), data->overlay, data->wavefront);
+TEST_CASE("RRT-RoGuE (RogueTree with tree<rrt>) solves Narrow queries within a cap") {
+  for (std::size_t q : {0u, 3u, 7u})
     for (std::uint64_t seed = 1; seed <= 2; ++seed) {
       CAPTURE(q);
       CAPTURE(seed);
-      Rrt<P, expansion<Rogue>> planner(problem, {}, Rogue(Pose(treaded()), guide), seed);
+      RogueTree<P, Pose, tree<rrt>> planner(problem(q), Pose(treaded()), roadmap(), {}, seed);
       const auto s = planner.solve({.iterations = 100000, .stop_at_first_solution = true});
       REQUIRE(s.solved);
       CHECK(s.valid);
-      check_plan_independently(problem, s);
+      check_plan_independently(problem(q), s);
     }
+}
+
+TEST_CASE("RogueTree is the paper's pipeline: the same tree as DIRT with RoGuE assembled by hand") {
+  // The oracle: connect goal, then start, wavefront, guide, DIRT with blossom 1 and no pruning.
+  const auto p = problem(2);
+  const auto query =
+      prepare_query(roadmap(), p.system, p.validity, Pose(treaded()), p.start, p.goal);
+  using Guide = WavefrontGuide<Unicycle, WeightedMetric<3>>;
+  using Rogue = RogueExpansion<Pose, Guide>;
+  Dirt<P, expansion<Rogue>> by_hand(p, {.blossom = 1, .pruning = false},
+                                    Rogue(Pose(treaded()), Guide(treaded(), query)), 5);
+  RogueTree<P, Pose> tree(p, Pose(treaded()), roadmap(), {}, 5);
+  const auto a = by_hand.solve({.iterations = 5000});
+  const auto b = tree.solve({.iterations = 5000});
+  CHECK(a.solved == b.solved);
+  CHECK(a.cost == b.cost);
+  CHECK(a.stats.dynamics_steps == b.stats.dynamics_steps);
+  CHECK(a.stats.nodes_added == b.stats.nodes_added);
+  REQUIRE(a.plan.size() == b.plan.size());
+  for (std::size_t i = 0; i < a.plan.size(); ++i) CHECK(a.plan[i].control == b.plan[i].control);
+  CHECK(tree.query().start_cost_to_go() == query->start_cost_to_go());
+}
+
+TEST_CASE("RogueTree owns its query and shares the roadmap: it outlives every caller handle") {
+  auto mine = std::make_shared<const NarrowRoadmap>(*roadmap());
+  RogueTree<P, Pose> planner(problem(1), Pose(treaded()), mine);
+  const std::weak_ptr<const NarrowRoadmap> watch = mine;
+  mine.reset();  // the caller lets go; the planner's query keeps the roadmap alive
+  CHECK_FALSE(watch.expired());
+  const auto s = planner.solve({.iterations = 30000, .stop_at_first_solution = true});
+  CHECK(s.solved);
+  CHECK(s.valid);
+}
+
+TEST_CASE("many queries on one roadmap from several threads give the sequential results") {
+  const std::size_t n = narrow().queries.size();
+  auto run = [&](std::size_t q) {
+    RogueTree<P, Pose> planner(problem(q), Pose(treaded()), roadmap(), {}, 7);
+    return planner.solve({.iterations = 4000});
+  };
+  std::vector<double> sequential(n), parallel(n);
+  std::vector<std::uint64_t> steps_sequential(n), steps_parallel(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    const auto s = run(q);
+    sequential[q] = s.cost;
+    steps_sequential[q] = s.stats.dynamics_steps;
   }
+  parallel_for(n, {.threads = 2}, [&](std::size_t q) {
+    const auto s = run(q);
+    parallel[q] = s.cost;
+    steps_parallel[q] = s.stats.dynamics_steps;
+  });
+  CHECK(parallel == sequential);
+  CHECK(steps_parallel == steps_sequential);
+}
+
+TEST_CASE("RogueTree with stand-in milestones: no connection rollouts, still guided to the goal") {
+  RogueTreeParams params;
+  params.connect = QueryConnect::stand_in;
+  RogueTree<P, Pose> planner(problem(4), Pose(treaded()), roadmap(), params, 3);
+  CHECK(planner.query().overlay.num_extra() == 0);
+  CHECK(planner.query().start.rollouts == 0);
+  const auto s = planner.solve({.iterations = 30000, .stop_at_first_solution = true});
+  REQUIRE(s.solved);
+  check_plan_independently(problem(4), s);
+}
+
+TEST_CASE("RogueTree refuses what cannot work, and says what") {
+  CHECK_THROWS_WITH_AS((RogueTree<P, Pose>(problem(0), Pose(treaded()), nullptr)),
+                       doctest::Contains("no milestones"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(
+      (RogueTree<P, Pose>(problem(0), Pose(treaded()), std::make_shared<const NarrowRoadmap>())),
+      doctest::Contains("no milestones"), std::invalid_argument);
+  RogueTreeParams other_eps;
+  other_eps.connection.rollout.goal_radius = 0.3;
+  CHECK_THROWS_WITH_AS((RogueTree<P, Pose>(problem(0), Pose(treaded()), roadmap(), other_eps)),
+                       doctest::Contains("eps is 0.3 but the roadmap was built with 0.5"),
+                       std::invalid_argument);
+  auto in_wall = problem(0);
+  in_wall.start[0] = narrow().world.boxes().front().center.x();
+  in_wall.start[1] = narrow().world.boxes().front().center.y();
+  CHECK_THROWS_WITH_AS((RogueTree<P, Pose>(in_wall, Pose(treaded()), roadmap())),
+                       doctest::Contains("problem.start is in collision"), std::invalid_argument);
 }
 
 TEST_CASE("guided DIRT needs far fewer iterations than DIRT-Random on the hardest query") {
   // Query 0 crosses all four walls. Same seeds, same cap: RoGuE's first solutions come at least 5x
   // sooner in iterations (a run that fails counts as the whole cap).
-  const RoadmapOptions o;
-  const auto problem = make_problem(narrow(), 0, treaded(), {.radius = 0.5});
-  const auto data = prepare_query(roadmap(), problem, Pose(treaded()), o);
-  const Guide guide(treaded(), roadmap(), data->overlay, data->wavefront);
   const std::uint64_t cap = 60000;
   std::uint64_t guided = 0, random = 0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    Dirt<P, expansion<Rogue>> a(problem, {.blossom = 1, .pruning = false},
-                                Rogue(Pose(treaded()), guide), seed);
-    Dirt<P> b(problem, {}, RandomExpansion{}, seed);
+    RogueTree<P, Pose> a(problem(0), Pose(treaded()), roadmap(), {}, seed);
+    Dirt<P> b(problem(0), {}, RandomExpansion{}, seed);
     const auto sa = a.solve({.iterations = cap, .stop_at_first_solution = true});
     const auto sb = b.solve({.iterations = cap, .stop_at_first_solution = true});
     guided += sa.solved ? sa.improvements.front().iterations : cap;
@@ -117,12 +189,11 @@ TEST_CASE("guided DIRT needs far fewer iterations than DIRT-Random on the hardes
 }
 
 TEST_CASE("RLG expansion runs the controller toward random local goals") {
-  const auto problem = make_problem(narrow(), 5, treaded(), {.radius = 0.5});
-  Dirt<P, expansion<RlgExpansion<Pose>>> planner(problem, {}, RlgExpansion<Pose>(Pose(treaded())),
-                                                 2);
+  const auto p = problem(5);
+  Dirt<P, expansion<RlgExpansion<Pose>>> planner(p, {}, RlgExpansion<Pose>(Pose(treaded())), 2);
   const auto s = planner.solve({.iterations = 40000, .stop_at_first_solution = true});
   REQUIRE(s.solved);
-  check_plan_independently(problem, s);
+  check_plan_independently(p, s);
   CHECK(s.stats.controller_calls >= s.stats.nodes_added - 1);
 }
 
@@ -132,8 +203,7 @@ TEST_CASE("a controller that leaves the control bounds is reported, not clamped 
       return {5.0, 0.0};
     }
   };
-  const auto problem = make_problem(narrow(), 5, treaded(), {.radius = 0.5});
-  Dirt<P, expansion<RlgExpansion<Wild>>> planner(problem, {}, RlgExpansion<Wild>(Wild{}), 2);
+  Dirt<P, expansion<RlgExpansion<Wild>>> planner(problem(5), {}, RlgExpansion<Wild>(Wild{}), 2);
   CHECK_THROWS_WITH_AS(planner.solve({.iterations = 10}),
                        doctest::Contains("controller returned a control outside the bounds"),
                        std::logic_error);

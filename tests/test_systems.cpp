@@ -3,12 +3,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "rogue/testing/conformance.hpp"
 #include "rogue/systems/car.hpp"
 #include "rogue/systems/unicycle.hpp"
+#include "rogue/testing/conformance.hpp"
 
 using namespace rogue;
-using namespace rogue::examples;
 
 TEST_CASE("example systems pass the conformance kit") {
   for (const auto& p : {UnicycleParams::treaded(), UnicycleParams::unicycle2()}) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "rogue/expansions/controller_expansions.hpp"
+#include "rogue/roadmap/query.hpp"
 #include "rogue/roadmap/wavefront.hpp"
 #include "rogue/systems/unicycle.hpp"
 
@@ -198,15 +199,18 @@ TEST_CASE("Wavefront over an overlay equals the wavefront over the merged roadma
 TEST_CASE("WavefrontGuide: the nearest milestone's successor is the local goal") {
   using rogue::Unicycle;
   const Unicycle sys;
-  Roadmap<Config> r(sys.config_metric());
+  auto built = std::make_shared<Roadmap<Config>>(sys.config_metric());
+  Roadmap<Config>& r = *built;
   for (int i = 0; i < 4; ++i) r.add_milestone(Config(2.0 * i, 0, 0));  // 0 -> 1 -> 2, 3 alone
   r.add_edge(0, 1, 3.0);
   r.add_edge(1, 2, 3.0);
-  QueryGraph<Config> overlay(r);
-  const std::size_t goal = overlay.add_milestone(Config(5.0, 0, 0));
-  overlay.add_edge(2, goal, 1.0);
-  const Wavefront w = compute_wavefront(r, overlay, goal);
-  const WavefrontGuide<Unicycle, WeightedMetric<3>> guide(sys, r, overlay, w);
+  auto query = std::make_shared<RoadmapQuery<Config, WeightedMetric<3>>>();
+  query->roadmap = built;
+  query->overlay = QueryGraph<Config>(r);
+  const std::size_t goal = query->overlay.add_milestone(Config(5.0, 0, 0));
+  query->overlay.add_edge(2, goal, 1.0);
+  query->wavefront = compute_wavefront(r, query->overlay, goal);
+  const WavefrontGuide<Unicycle, WeightedMetric<3>> guide(sys, query);
   static_assert(RoadmapGuide<WavefrontGuide<Unicycle, WeightedMetric<3>>, Unicycle::State, Config>);
 
   auto at = [&](double x) { return sys.from_config(Config(x, 0.1, 0)); };
@@ -220,7 +224,9 @@ TEST_CASE("WavefrontGuide: the nearest milestone's successor is the local goal")
   CHECK_FALSE(guide.local_goal(at(6.2)));  // milestone 3 cannot reach the goal
   CHECK(guide.cost_to_go(at(6.2)) == inf);
 
-  const Wavefront other = compute_wavefront(r, 0);
-  CHECK_THROWS_AS((WavefrontGuide<Unicycle, WeightedMetric<3>>(sys, r, overlay, other)),
+  auto other = std::make_shared<RoadmapQuery<Config, WeightedMetric<3>>>(*query);
+  other->wavefront = compute_wavefront(r, 0);  // over the roadmap alone, not roadmap + overlay
+  CHECK_THROWS_AS((WavefrontGuide<Unicycle, WeightedMetric<3>>(sys, other)), std::invalid_argument);
+  CHECK_THROWS_AS((WavefrontGuide<Unicycle, WeightedMetric<3>>(sys, nullptr)),
                   std::invalid_argument);
 }

@@ -24,6 +24,7 @@
 #include "planning/naive.hpp"
 #include "planning/run.hpp"
 #include "planning/suite.hpp"
+#include "rogue/core/parallel_for.hpp"
 #include "rogue/learning/sac_her.hpp"
 
 namespace ex = rogue::examples;
@@ -78,17 +79,17 @@ void add_roadmap_options(CLI::App& app, ex::RoadmapOptions& o) {
 
 /// The roadmap a run needs: loaded from `path` when it exists (and matches), else built (and
 /// saved to `path` when one is given).
-std::optional<ex::PlanarRoadmap> roadmap_for(const rogue::Scenario& sc, const ex::RunConfig& cfg,
-                                             const std::string& path) {
-  if (cfg.expansion != "rogue") return std::nullopt;
+std::shared_ptr<const ex::PlanarRoadmap> roadmap_for(const rogue::Scenario& sc,
+                                                     const ex::RunConfig& cfg,
+                                                     const std::string& path) {
+  if (cfg.expansion != "rogue") return nullptr;
   return ex::with_system(cfg.system, sc, [&](const auto& s) {
     return ex::with_controller(cfg.controller, s, [&](const auto& c) {
       if (path.empty() || !std::filesystem::exists(path))
         std::fprintf(stderr, "building the %s roadmap for %s (%s)%s\n", sc.name.c_str(),
                      cfg.system.c_str(), cfg.controller.c_str(),
                      path.empty() ? "" : (", saving to " + path).c_str());
-      return std::optional<ex::PlanarRoadmap>(
-          ex::load_or_build_roadmap(path, sc, s, c, cfg.roadmap));
+      return ex::load_or_build_roadmap(path, sc, s, c, cfg.roadmap);
     });
   });
 }
@@ -134,7 +135,7 @@ int plan_command(const std::string& scenario, ex::RunConfig cfg, bool json,
   const auto sc = load(scenario);
   cfg.roadmap = ex::for_scenario(cfg.roadmap, sc, cfg.system);
   const auto roadmap = roadmap_for(sc, cfg, roadmap_path);
-  const auto out = ex::run_query(sc, cfg, roadmap ? &*roadmap : nullptr);
+  const auto out = ex::run_query(sc, cfg, roadmap);
   if (json) {
     std::cout << out.dump() << '\n';
   } else {
@@ -184,23 +185,16 @@ int demo_command(const std::string& scenario, ex::RunConfig base, int seeds,
         runs.push_back(c);
       }
   std::vector<nlohmann::json> results(runs.size());
-  std::atomic<std::size_t> next{0};
   std::mutex io;
   std::fprintf(stderr, "demo: %zu runs of %.0f s on %s query %zu, %u threads\n", runs.size(),
                base.budget.seconds, sc.name.c_str(), base.query,
                std::max(1u, std::thread::hardware_concurrency()));
-  auto worker = [&] {
-    for (std::size_t i; (i = next++) < runs.size();) {
-      results[i] = ex::run_query(sc, runs[i], &*roadmap);
-      const std::lock_guard lock(io);
-      std::fprintf(stderr, "  done %s-%s seed %llu\n", runs[i].planner.c_str(),
-                   runs[i].expansion.c_str(), static_cast<unsigned long long>(runs[i].seed));
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < std::max(1u, std::thread::hardware_concurrency()); ++t)
-    pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  rogue::parallel_for(runs.size(), {}, [&](std::size_t i) {
+    results[i] = ex::run_query(sc, runs[i], roadmap);
+    const std::lock_guard lock(io);
+    std::fprintf(stderr, "  done %s-%s seed %llu\n", runs[i].planner.c_str(),
+                 runs[i].expansion.c_str(), static_cast<unsigned long long>(runs[i].seed));
+  });
 
   std::printf("\n%s, query %zu, %s, goal test: %s, budget %.1f s per run\n\n", sc.name.c_str(),
               base.query, base.system.c_str(), results[0]["goal_test"].get<std::string>().c_str(),

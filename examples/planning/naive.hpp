@@ -28,10 +28,11 @@ struct NaiveExecution {
 
 /// Runs the naive execution for one query of `roadmap` with `controller`.
 template <class P, class C>
-NaiveExecution execute_roadmap_path(const PlanarRoadmap& roadmap, const P& problem,
-                                    const C& controller, const RoadmapOptions& o) {
+NaiveExecution execute_roadmap_path(const std::shared_ptr<const PlanarRoadmap>& roadmap,
+                                    const P& problem, const C& controller,
+                                    const RoadmapOptions& o) {
   NaiveExecution r;
-  const auto data = prepare_query(roadmap, problem, controller, o);
+  const auto data = prepare_planar_query(roadmap, problem, controller, o);
   const auto path = wavefront_path(data->wavefront, data->start.vertex);
   r.milestones = path.size();
   if (path.empty()) {
@@ -45,7 +46,7 @@ NaiveExecution execute_roadmap_path(const PlanarRoadmap& roadmap, const P& probl
       .control_period = o.control_period, .max_duration = o.t_max, .goal_radius = o.eps};
   auto x = problem.start;
   for (std::size_t i = 1; i < path.size(); ++i) {
-    const Eigen::Vector3d q = milestone(roadmap, data->overlay, path[i]);
+    const Eigen::Vector3d q = data->milestone(path[i]);
     const auto roll = prop.rollout(x, controller, q, metric, rp);
     r.duration += roll.duration;
     x = roll.end;

@@ -17,6 +17,7 @@
 #include "planning/setup.hpp"
 #include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/roadmap/builder.hpp"
+#include "rogue/roadmap/query.hpp"
 #include "rogue/roadmap/roadmap.hpp"
 #include "rogue/roadmap/roadmap_io.hpp"
 #include "rogue/roadmap/wavefront.hpp"
@@ -168,42 +169,19 @@ bool is_spatial(const S& s) {
   return false;
 }
 
-/// A flying robot's milestones: the x-y grid of grid_for at heights z_spacing apart inside the
-/// scenario's z_range, centred like the x and y axes; every configuration, valid or not.
-inline std::vector<Eigen::Vector3d> spatial_grid(const Scenario& sc, const RoadmapOptions& o) {
+/// The milestone grid of system s in scenario sc: (x, y, heading) over the world for ground
+/// robots (se2_grid); for a flying robot (x, y, z) over the world and the scenario's z_range,
+/// z_spacing apart in height.
+template <class S>
+MilestoneGrid<Eigen::Vector3d> grid_for(const Scenario& sc, const S& s, const RoadmapOptions& o) {
+  const Eigen::Vector2d lo = sc.world.min(), hi = sc.world.max();
+  if (!is_spatial(s)) return se2_grid(lo, hi, o.spacing, o.headings);
   if (!sc.z_range)
     throw ScenarioError(sc.file, "z_range", "a flying robot's scenario needs z_range: [lo, hi]");
-  auto axis = [](double lo, double hi, double spacing) {
-    const int n = std::max(1, static_cast<int>(std::floor((hi - lo) / spacing)));
-    const double margin = 0.5 * ((hi - lo) - (n - 1) * spacing);
-    std::vector<double> v;
-    for (int i = 0; i < n; ++i) v.push_back(lo + margin + i * spacing);
-    return v;
-  };
-  std::vector<Eigen::Vector3d> out;
-  for (double z : axis((*sc.z_range)[0], (*sc.z_range)[1], o.z_spacing))
-    for (double y : axis(sc.world.min().y(), sc.world.max().y(), o.spacing))
-      for (double x : axis(sc.world.min().x(), sc.world.max().x(), o.spacing))
-        out.emplace_back(x, y, z);
-  return out;
-}
-
-/// The valid milestones of a flying robot's grid, in spatial_grid order.
-template <class S, class V>
-std::vector<Eigen::Vector3d> valid_spatial_milestones(const Scenario& sc, const S& s, const V& v,
-                                                      const RoadmapOptions& o) {
-  std::vector<Eigen::Vector3d> out;
-  for (const auto& q : spatial_grid(sc, o))
-    if (v.is_valid(s.from_config(q))) out.push_back(q);
-  return out;
-}
-
-inline MilestoneGrid<Eigen::Vector3d> grid_for(const Scenario& sc, const RoadmapOptions& o) {
-  return {.lower = {sc.world.min().x(), sc.world.min().y(), -std::numbers::pi},
-          .upper = {sc.world.max().x(), sc.world.max().y(), std::numbers::pi},
-          .spacing_x = o.spacing,
-          .spacing_y = o.spacing,
-          .headings = o.headings};
+  MilestoneGrid<Eigen::Vector3d> g;
+  g.axes = {GridAxis::open(lo.x(), hi.x(), o.spacing), GridAxis::open(lo.y(), hi.y(), o.spacing),
+            GridAxis::open((*sc.z_range)[0], (*sc.z_range)[1], o.z_spacing)};
+  return g;
 }
 
 inline RoadmapBuildParams build_params(const RoadmapOptions& o) {
@@ -221,11 +199,7 @@ template <class S, class C>
 Fingerprint expected_fingerprint(const Scenario& sc, const S& s, const C& controller,
                                  const RoadmapOptions& o) {
   Fingerprint fp =
-      is_spatial(s)
-          ? roadmap_fingerprint(s, roadmap_metric(s, o),
-                                valid_spatial_milestones(sc, s, validity_for(sc, s), o),
-                                build_params(o))
-          : roadmap_fingerprint(s, roadmap_metric(s, o), grid_for(sc, o), build_params(o));
+      roadmap_fingerprint(s, roadmap_metric(s, o), grid_for(sc, s, o), build_params(o));
   fp.set("scenario", sc.name);
   fp.set("world", world_hash(sc.world));
   fp.set("system_params", s.describe());
@@ -237,11 +211,8 @@ template <class S, class C>
 PlanarRoadmap build_planar_roadmap(const Scenario& sc, const S& s, const C& controller,
                                    const RoadmapOptions& o) {
   const auto validity = validity_for(sc, s);
-  auto roadmap = is_spatial(s)
-                     ? build_roadmap(s, validity, controller, roadmap_metric(s, o),
-                                     valid_spatial_milestones(sc, s, validity, o), build_params(o))
-                     : build_roadmap(s, validity, controller, roadmap_metric(s, o), grid_for(sc, o),
-                                     build_params(o));
+  auto roadmap = build_roadmap(s, validity, controller, roadmap_metric(s, o), grid_for(sc, s, o),
+                               build_params(o));
   const Fingerprint expected = expected_fingerprint(sc, s, controller, o);
   for (const auto& [k, v] : expected.entries()) roadmap.fingerprint().set(k, v);
   return roadmap;
@@ -250,11 +221,13 @@ PlanarRoadmap build_planar_roadmap(const Scenario& sc, const S& s, const C& cont
 /// Loads `path` when it exists (refusing a file built for something else), otherwise builds the
 /// roadmap and saves it there (atomically). An empty path only builds.
 template <class S, class C>
-PlanarRoadmap load_or_build_roadmap(const std::string& path, const Scenario& sc, const S& s,
-                                    const C& controller, const RoadmapOptions& o) {
+std::shared_ptr<const PlanarRoadmap> load_or_build_roadmap(const std::string& path,
+                                                           const Scenario& sc, const S& s,
+                                                           const C& controller,
+                                                           const RoadmapOptions& o) {
   if (!path.empty() && std::filesystem::exists(path)) {
-    return load_roadmap<Eigen::Vector3d>(path, expected_fingerprint(sc, s, controller, o),
-                                         roadmap_metric(s, o));
+    return std::make_shared<const PlanarRoadmap>(load_roadmap<Eigen::Vector3d>(
+        path, expected_fingerprint(sc, s, controller, o), roadmap_metric(s, o)));
   }
   auto roadmap = build_planar_roadmap(sc, s, controller, o);
   if (!path.empty()) {
@@ -262,31 +235,19 @@ PlanarRoadmap load_or_build_roadmap(const std::string& path, const Scenario& sc,
       std::filesystem::create_directories(dir);
     save_roadmap(path, roadmap);
   }
-  return roadmap;
+  return std::make_shared<const PlanarRoadmap>(std::move(roadmap));
 }
 
-/// One query's view of a shared roadmap: the overlay with start and goal connected, and the
-/// wavefront toward the goal.
-struct QueryGuideData {
-  QueryGraph<Eigen::Vector3d> overlay;
-  Wavefront wavefront;
-  QueryConnection start, goal;
-};
+/// One query of the example programs over a shared roadmap (prepare_query, RogueTree).
+using PlanarQuery = RoadmapQuery<Eigen::Vector3d, WeightedMetric<3>>;
 
+/// prepare_query with the connection a roadmap of options `o` was built with.
 template <class P, class C>
-std::unique_ptr<QueryGuideData> prepare_query(const PlanarRoadmap& roadmap, const P& problem,
-                                              C controller, const RoadmapOptions& o) {
-  if (roadmap.empty()) throw std::invalid_argument("the roadmap has no milestones");
-  auto d = std::make_unique<QueryGuideData>(
-      QueryGuideData{QueryGraph<Eigen::Vector3d>(roadmap), {}, {}, {}});
-  auto params = build_params(o);
-  params.progress = nullptr;
-  d->goal = connect_goal(roadmap, d->overlay, problem.system, problem.validity, controller,
-                         problem.goal, params);
-  d->start = connect_start(roadmap, d->overlay, problem.system, problem.validity, controller,
-                           problem.start, params);
-  d->wavefront = compute_wavefront(roadmap, d->overlay, d->goal.vertex);
-  return d;
+std::shared_ptr<const PlanarQuery> prepare_planar_query(
+    const std::shared_ptr<const PlanarRoadmap>& roadmap, const P& problem, const C& controller,
+    const RoadmapOptions& o) {
+  return prepare_query(roadmap, problem.system, problem.validity, controller, problem.start,
+                       problem.goal, build_params(o));
 }
 
 }  // namespace rogue::examples

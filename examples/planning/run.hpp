@@ -14,10 +14,12 @@
 #include "planning/roadmap_setup.hpp"
 #include "planning/setup.hpp"
 #include "rogue/draw/planar.hpp"
+#include "rogue/draw/roadmap.hpp"
 #include "rogue/expansions/controller_expansions.hpp"
 #include "rogue/expansions/random.hpp"
 #include "rogue/io/plan_writer.hpp"
 #include "rogue/planners/dirt.hpp"
+#include "rogue/planners/rogue_tree.hpp"
 #include "rogue/planners/rrt.hpp"
 
 namespace rogue::examples {
@@ -45,88 +47,58 @@ inline const char* expansion_names() {
 }
 
 /// Calls f(planner) with a planner of the configured kind over `problem`, growing by `e`.
-/// Blossom defaults follow the paper: 5 for DIRT with Random and RLG, 1 for RoGuE and for RRT.
-/// RoGuE runs DIRT without pruning, as the authors' implementation does.
+/// Blossom defaults follow the paper: 5 for DIRT with Random and RLG, 1 for RRT.
 template <class E, class P, class F>
-void with_planner(const RunConfig& cfg, const P& problem, E e, bool guided, F&& f) {
+void with_planner(const RunConfig& cfg, const P& problem, E e, F&& f) {
   if (cfg.planner == "dirt") {
-    const int blossom = cfg.blossom > 0 ? cfg.blossom : (guided ? 1 : 5);
-    Dirt<P, expansion<E>> planner(problem, {.blossom = blossom, .pruning = !guided}, std::move(e),
-                                  cfg.seed);
-    f(planner);
+    Dirt<P, expansion<E>> planner(problem, {.blossom = cfg.blossom > 0 ? cfg.blossom : 5},
+                                  std::move(e), cfg.seed);
+    f(planner, static_cast<const PlanarQuery*>(nullptr));
   } else if (cfg.planner == "rrt") {
     Rrt<P, expansion<E>> planner(problem, {.blossom = cfg.blossom > 0 ? cfg.blossom : 1},
                                  std::move(e), cfg.seed);
-    f(planner);
+    f(planner, static_cast<const PlanarQuery*>(nullptr));
   } else {
     throw std::invalid_argument("unknown planner '" + cfg.planner +
                                 "' (expected one of: " + planner_names() + ")");
   }
 }
 
-/// Calls f(expansion, guided, guide_data) with the configured expansion for this problem; the
-/// RoGuE guide needs the roadmap and connects the query's start and goal to it first.
+/// Calls f(planner, query) with the configured planner and expansion for this problem; query is
+/// the RoGuE query (overlay and wavefront) or null for the other expansions. RoGuE is the
+/// library's RogueTree with the paper's settings (DIRT blossom 1 without pruning, RRT blossom 1).
 template <class P, class F>
-void with_expansion(const RunConfig& cfg, const P& problem, const PlanarRoadmap* roadmap, F&& f) {
-  const ControllerExpansionParams cp{.control_period = cfg.roadmap.control_period};
+void with_configured_planner(const RunConfig& cfg, const P& problem,
+                             const std::shared_ptr<const PlanarRoadmap>& roadmap, F&& f) {
   if (cfg.expansion == "random") {
-    f(RandomExpansion{}, false, static_cast<const QueryGuideData*>(nullptr));
+    with_planner(cfg, problem, RandomExpansion{}, f);
   } else if (cfg.expansion == "rlg") {
     with_controller(cfg.controller, problem.system, [&](const auto& c) {
-      f(RlgExpansion(c, cp), false, static_cast<const QueryGuideData*>(nullptr));
+      with_planner(cfg, problem, RlgExpansion(c, {.control_period = cfg.roadmap.control_period}),
+                   f);
     });
   } else if (cfg.expansion == "rogue") {
     if (!roadmap) throw std::invalid_argument("the rogue expansion needs a roadmap");
     with_controller(cfg.controller, problem.system, [&](const auto& c) {
-      const auto data = prepare_query(*roadmap, problem, c, cfg.roadmap);
-      using S = typename P::SystemType;
-      WavefrontGuide<S, WeightedMetric<3>> guide(problem.system, *roadmap, data->overlay,
-                                                 data->wavefront);
-      f(RogueExpansion(c, guide, cp), true, data.get());
+      using C = std::decay_t<decltype(c)>;
+      RogueTreeParams params{.connection = build_params(cfg.roadmap)};
+      if (cfg.blossom > 0) params.dirt.blossom = params.rrt.blossom = cfg.blossom;
+      auto run = [&](auto& planner) { f(planner, &planner.query()); };
+      if (cfg.planner == "dirt") {
+        RogueTree<P, C, tree<dirt>> planner(problem, c, roadmap, params, cfg.seed);
+        run(planner);
+      } else if (cfg.planner == "rrt") {
+        RogueTree<P, C, tree<rrt>> planner(problem, c, roadmap, params, cfg.seed);
+        run(planner);
+      } else {
+        throw std::invalid_argument("unknown planner '" + cfg.planner +
+                                    "' (expected one of: " + planner_names() + ")");
+      }
     });
   } else {
     throw std::invalid_argument("unknown expansion '" + cfg.expansion +
                                 "' (expected one of: " + expansion_names() + ")");
   }
-}
-
-/// Draws the roadmap's edges, the milestones coloured by the wavefront (blue near the goal, red
-/// far, grey where the goal is unreachable) and the successor path from the start.
-inline void draw_roadmap(SvgCanvas& canvas, const PlanarRoadmap& roadmap,
-                         const QueryGuideData* guide, bool headings = true) {
-  std::vector<std::array<double, 4>> segs;
-  const auto& g = roadmap.graph();
-  for (auto [e, end] = boost::edges(g); e != end; ++e) {
-    const auto& a = roadmap.milestone(boost::source(*e, g));
-    const auto& b = roadmap.milestone(boost::target(*e, g));
-    segs.push_back({a[0], a[1], b[0], b[1]});
-  }
-  canvas.segments(segs, "stroke:#999;stroke-width:0.3;stroke-opacity:0.25");
-  if (!guide) return;
-  double worst = 0;
-  for (double c : guide->wavefront.cost_to_go)
-    if (std::isfinite(c)) worst = std::max(worst, c);
-  for (std::size_t v = 0; v < roadmap.num_milestones(); ++v) {
-    const auto& q = roadmap.milestone(v);
-    const double c = guide->wavefront.cost_to_go[v];
-    char style[96];
-    if (!std::isfinite(c)) {
-      std::snprintf(style, sizeof style, "fill:#bbbbbb");
-    } else {
-      const double t = worst > 0 ? c / worst : 0;
-      std::snprintf(style, sizeof style, "fill:rgb(%d,%d,%d)", static_cast<int>(40 + 200 * t),
-                    static_cast<int>(90 + 40 * (1 - t)), static_cast<int>(230 - 200 * t));
-    }
-    // A milestone's heading shows as an offset of its dot (flying robots' milestones have none).
-    const double off = headings ? 0.12 : 0.0;
-    canvas.circle(q[0] + off * std::cos(q[2]), q[1] + off * std::sin(q[2]), 0.06, style);
-  }
-  std::vector<std::pair<double, double>> path;
-  for (const std::size_t v : wavefront_path(guide->wavefront, guide->start.vertex)) {
-    const auto& q = milestone(roadmap, guide->overlay, v);
-    path.emplace_back(q[0], q[1]);
-  }
-  canvas.polyline(path, "stroke:#9467bd;stroke-width:2;stroke-dasharray:6,4");
 }
 
 /// The top view of scenario sc for system s: boxes of a planar world, or a MuJoCo scene's geoms.
@@ -142,7 +114,7 @@ SvgCanvas scene_canvas(const Scenario& sc, const S& s) {
 /// Runs one configured planning query; returns the JSON summary. `roadmap` is needed by the
 /// rogue expansion only. Throws ScenarioError or std::invalid_argument for bad input.
 inline nlohmann::json run_query(const Scenario& sc, const RunConfig& cfg,
-                                const PlanarRoadmap* roadmap = nullptr) {
+                                const std::shared_ptr<const PlanarRoadmap>& roadmap = nullptr) {
   return with_system(cfg.system, sc, [&](const auto& system) {
     GoalTest goal = cfg.goal;
     if (goal.radius <= 0) goal.radius = sc.eps;
@@ -151,8 +123,8 @@ inline nlohmann::json run_query(const Scenario& sc, const RunConfig& cfg,
         is_spatial(system) ? "||p - p_goal|| < " + detail::format_double(goal.radius) + " m (3-D)"
                            : goal.describe();
     nlohmann::json out;
-    with_expansion(cfg, problem, roadmap, [&](auto e, bool guided, const QueryGuideData* guide) {
-      with_planner(cfg, problem, std::move(e), guided, [&](auto& planner) {
+    with_configured_planner(cfg, problem, roadmap, [&](auto& planner, const PlanarQuery* guide) {
+      {
         const auto s = planner.solve(cfg.budget);
         out = {{"scenario", sc.name},
                {"query", cfg.query},
@@ -181,7 +153,7 @@ inline nlohmann::json run_query(const Scenario& sc, const RunConfig& cfg,
               {"start_edges", guide->start.edges},
               {"goal_edges", guide->goal.edges},
               {"dynamics_steps", guide->start.dynamics_steps + guide->goal.dynamics_steps},
-              {"start_cost_to_go", guide->wavefront.cost_to_go[guide->start.vertex]}};
+              {"start_cost_to_go", guide->start_cost_to_go()}};
         }
         for (const auto& imp : s.improvements)
           out["anytime"].push_back({{"seconds", imp.seconds},

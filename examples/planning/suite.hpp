@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "planning/run.hpp"
+#include "rogue/core/parallel_for.hpp"
 
 namespace rogue::examples {
 
@@ -170,7 +171,7 @@ inline SuiteReport run_suite(const SuiteOptions& o,
       todo.push_back(&r);
   // Roadmaps first, one per (scenario, system) that a pending RoGuE run needs; each build uses
   // every core.
-  std::map<std::string, PlanarRoadmap> roadmaps;
+  std::map<std::string, std::shared_ptr<const PlanarRoadmap>> roadmaps;
   for (const SuiteRun* r : todo) {
     if (r->cfg.expansion != "rogue") continue;
     const std::string path = suite_roadmap_path(o, r->scenario, r->cfg.system);
@@ -184,7 +185,7 @@ inline SuiteReport run_suite(const SuiteOptions& o,
         const auto& rm =
             roadmaps.emplace(path, load_or_build_roadmap(path, sc, s, c, ro)).first->second;
         // The offline cost of the guide, as the paper's table reports it (engine calls).
-        const RoadmapStats& st = rm.stats();
+        const RoadmapStats& st = rm->stats();
         std::fprintf(stderr,
                      "bench: roadmap %s: %llu milestones, %llu edges, %llu rollouts, %llu "
                      "dynamics steps, built in %.1f s\n",
@@ -202,54 +203,45 @@ inline SuiteReport run_suite(const SuiteOptions& o,
   std::ofstream out(o.out, std::ios::app);
   if (!out) throw std::runtime_error("bench: cannot append to " + o.out);
   std::mutex io;
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (;;) {
-      if (stop && stop->load()) return;
-      const std::size_t i = next++;
-      if (i >= todo.size()) return;
-      const SuiteRun& r = *todo[i];
-      const Scenario& sc = scenarios.at(r.scenario);
-      nlohmann::json j;
-      std::string error;
-      try {
-        const PlanarRoadmap* rm = nullptr;
-        if (r.cfg.expansion == "rogue")
-          rm = &roadmaps.at(suite_roadmap_path(o, r.scenario, r.cfg.system));
-        j = run_query(sc, r.cfg, rm);
-        j["budget"] = r.cfg.budget.seconds;
-      } catch (const std::exception& e) {
-        error = e.what();
-      }
-      const std::lock_guard lock(io);
-      if (!error.empty()) {
-        ++rep.failed;
-        std::fprintf(stderr, "bench: %s: error: %s\n", r.key().c_str(), error.c_str());
-        continue;
-      }
-      ++rep.ran;
-      out << j.dump() << '\n';
-      out.flush();  // each finished run is on disk before the next starts: resume loses nothing
-      const bool solved = j["solved"].get<bool>(), valid = j["valid"].get<bool>();
-      if (solved) ++rep.solved;
-      if (solved && !valid) {
-        ++rep.invalid;
-        std::fprintf(stderr, "BUG: %s returned a plan that fails re-propagation: %s\n",
-                     r.key().c_str(), j["validation"].get<std::string>().c_str());
-      }
-      std::fprintf(stderr, "bench: [%zu/%zu] %s %s\n", rep.skipped + rep.ran, rep.total,
-                   r.key().c_str(),
-                   solved ? ("solved, cost " + detail::format_double(j["cost"].get<double>()) +
-                             " s, first after " +
-                             detail::format_double(j["time_to_first"].get<double>()) + " s")
-                                .c_str()
-                          : "not solved");
+  ParallelOptions parallel{.threads = o.jobs, .cancel = stop};
+  parallel_for(todo.size(), parallel, [&](std::size_t i) {
+    const SuiteRun& r = *todo[i];
+    const Scenario& sc = scenarios.at(r.scenario);
+    nlohmann::json j;
+    std::string error;
+    try {
+      std::shared_ptr<const PlanarRoadmap> rm;
+      if (r.cfg.expansion == "rogue")
+        rm = roadmaps.at(suite_roadmap_path(o, r.scenario, r.cfg.system));
+      j = run_query(sc, r.cfg, rm);
+      j["budget"] = r.cfg.budget.seconds;
+    } catch (const std::exception& e) {
+      error = e.what();
     }
-  };
-  const unsigned n = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < n; ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+    const std::lock_guard lock(io);
+    if (!error.empty()) {
+      ++rep.failed;
+      std::fprintf(stderr, "bench: %s: error: %s\n", r.key().c_str(), error.c_str());
+      return;
+    }
+    ++rep.ran;
+    out << j.dump() << '\n';
+    out.flush();  // each finished run is on disk before the next starts: resume loses nothing
+    const bool solved = j["solved"].get<bool>(), valid = j["valid"].get<bool>();
+    if (solved) ++rep.solved;
+    if (solved && !valid) {
+      ++rep.invalid;
+      std::fprintf(stderr, "BUG: %s returned a plan that fails re-propagation: %s\n",
+                   r.key().c_str(), j["validation"].get<std::string>().c_str());
+    }
+    std::fprintf(
+        stderr, "bench: [%zu/%zu] %s %s\n", rep.skipped + rep.ran, rep.total, r.key().c_str(),
+        solved
+            ? ("solved, cost " + detail::format_double(j["cost"].get<double>()) +
+               " s, first after " + detail::format_double(j["time_to_first"].get<double>()) + " s")
+                  .c_str()
+            : "not solved");
+  });
   rep.interrupted = stop && stop->load() && rep.skipped + rep.ran + rep.failed < rep.total;
   return rep;
 }

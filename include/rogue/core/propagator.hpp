@@ -21,28 +21,14 @@
 
 namespace rogue {
 
-/// How a controller is run toward a local goal.
-struct RolloutParams {
-  double control_period = 1.0;  ///< the controller is queried every period; its control is held
-  double max_duration = 10.0;   ///< T_max, s
-  double goal_radius = 0.5;     ///< eps: the rollout stops on entering B(q, eps)
-};
-
-/// What a controller rollout produced: the held controls (one segment per controller query) and
-/// where they led.
-template <class State, class Control>
-struct RolloutResult {
-  State end;
-  SmallVector<std::pair<Control, int>, 12> segments;  ///< (control, steps)
-  int steps = 0;
-  double duration = 0.0;
-  bool valid = true;     ///< no invalid state was reached (the rollout stops at the first one)
-  bool reached = false;  ///< ended inside B(goal, goal_radius)
-  int controller_calls = 0;
-};
-
-template <System S, ValidityChecker<typename S::State> V>
+/// With CheckMotion, every step is also checked with `validity.is_valid_motion(previous, next)`
+/// (SweptPropagator).
+template <System S, ValidityChecker<typename S::State> V, bool CheckMotion = false>
 class StepPropagator {
+  static_assert(!CheckMotion || MotionValidityChecker<V, typename S::State>,
+                "rogue: SweptPropagator needs a validity checker with is_valid_motion(a, b) "
+                "(rogue::MotionValidityChecker), as PlanarValidity has");
+
  public:
   using SystemType = S;
   using State = typename S::State;
@@ -70,7 +56,9 @@ class StepPropagator {
     for (int i = 0; i < steps; ++i) {
       State next = system_.step(r.end, u, dt);
       ++dynamics_steps_;
-      if (!validity_.is_valid(next)) {
+      bool ok = validity_.is_valid(next);
+      if constexpr (CheckMotion) ok = ok && validity_.is_valid_motion(r.end, next);
+      if (!ok) {
         r.valid = false;
         break;
       }
@@ -143,6 +131,21 @@ class StepPropagator {
   S system_;
   V validity_;
   std::uint64_t dynamics_steps_ = 0;
+};
+
+/// A StepPropagator that also checks the motion between consecutive integration states.
+template <System S, ValidityChecker<typename S::State> V>
+using SweptPropagator = StepPropagator<S, V, true>;
+
+/// Propagation strategies, for the `propagator<...>` planner option and the `Propagation`
+/// parameter of the roadmap builder and plan re-validation.
+struct state_check {  ///< check every integration state (the default)
+  template <class S, class V>
+  using type = StepPropagator<S, V>;
+};
+struct swept_check {  ///< also check the motion between consecutive states, conservatively
+  template <class S, class V>
+  using type = SweptPropagator<S, V>;
 };
 
 }  // namespace rogue

@@ -10,6 +10,10 @@ struct EmptyWorld {
   bool is_valid(const State&) const {
     return true;
   }
+  template <class State>
+  bool is_valid_motion(const State&, const State&) const {
+    return true;
+  }
 };
 
 }  // namespace rogue

@@ -69,6 +69,13 @@ class Footprint {
   double width() const { return 2.0 * half_width_; }
   double half_length() const { return half_length_; }
   double half_width() const { return half_width_; }
+  /// A footprint that contains this one grown by `margin` in every direction: the disc's radius
+  /// grows by margin, the rectangle's sides by 2 margin (a superset of the rounded rectangle).
+  Footprint inflated(double margin) const {
+    if (!(margin >= 0.0) || !std::isfinite(margin))
+      throw std::invalid_argument("Footprint: margin must be finite and >= 0");
+    return Footprint(shape_, half_length_ + margin, half_width_ + margin);
+  }
   /// Radius of the smallest disc centred at the pose that contains the footprint at any heading.
   double bounding_radius() const {
     return is_disc() ? half_length_ : std::hypot(half_length_, half_width_);

@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -179,6 +180,15 @@ class PlanarWorld {
 /// coordinates are finite and its footprint, placed at `system.to_config(x)` = (x, y, heading), is
 /// free. Copies share the (immutable) world, so copying is cheap and each thread may use its own
 /// copy without locks.
+///
+/// It is also a MotionValidityChecker (for SweptPropagator): `is_valid_motion(a, b)` checks the
+/// footprint swept while the pose moves linearly from a's to b's (heading the short way round).
+/// Why it is conservative: a footprint point at most R = bounding_radius() from the centre moves
+/// at most d = |p_b - p_a| + R |theta_b - theta_a| along that motion, so cutting it into k pieces
+/// and checking the k + 1 poses with the footprint inflated by d / (2k) covers every point of
+/// every piece (each lies within d / (2k) of one of its piece's ends). k is the smallest that
+/// keeps the inflation at most `sweep_resolution` (2 cm unless set): smaller is tighter and
+/// slower.
 template <class S>
 requires requires(const S& s, const typename S::State& x) {
   { s.to_config(x) } -> std::convertible_to<Eigen::Vector3d>;
@@ -204,6 +214,34 @@ class PlanarValidity {
     return world_->is_free(footprint_, Pose2{q[0], q[1], q[2]});
   }
 
+  /// The motion from a to b, poses interpolated linearly, stays free (see the class comment).
+  bool is_valid_motion(const State& a, const State& b) const {
+    if (!all_finite(a) || !all_finite(b)) return false;
+    const Eigen::Vector3d qa = system_.to_config(a), qb = system_.to_config(b);
+    const double turn = std::remainder(qb[2] - qa[2], 2.0 * std::numbers::pi);
+    const double d =
+        std::hypot(qb[0] - qa[0], qb[1] - qa[1]) + footprint_.bounding_radius() * std::abs(turn);
+    if (d == 0.0) return world_->is_free(footprint_, Pose2{qb[0], qb[1], qb[2]});
+    const double pieces = std::ceil(d / (2.0 * sweep_resolution_));
+    if (!(pieces < 1e6)) return false;  // a jump this long is not a motion between two steps
+    const int k = std::max(1, static_cast<int>(pieces));
+    const Footprint grown = footprint_.inflated(d / (2.0 * k));
+    for (int i = 0; i <= k; ++i) {
+      const double t = static_cast<double>(i) / k;
+      const Pose2 p{qa[0] + t * (qb[0] - qa[0]), qa[1] + t * (qb[1] - qa[1]), qa[2] + t * turn};
+      if (!world_->is_free(grown, p)) return false;
+    }
+    return true;
+  }
+
+  /// The largest inflation is_valid_motion uses, m (> 0).
+  void set_sweep_resolution(double metres) {
+    if (!(metres > 0) || !std::isfinite(metres))
+      throw std::invalid_argument("PlanarValidity: sweep resolution must be finite and > 0");
+    sweep_resolution_ = metres;
+  }
+  double sweep_resolution() const { return sweep_resolution_; }
+
   const PlanarWorld& world() const { return *world_; }
   const std::shared_ptr<const PlanarWorld>& shared_world() const { return world_; }
   const Footprint& footprint() const { return footprint_; }
@@ -213,6 +251,7 @@ class PlanarValidity {
   std::shared_ptr<const PlanarWorld> world_;
   Footprint footprint_;
   S system_;
+  double sweep_resolution_ = 0.02;
 };
 
 }  // namespace rogue

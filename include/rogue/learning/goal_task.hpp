@@ -101,11 +101,12 @@ struct ControllerEvaluation {
 /// Runs `controller` from `episodes` sampled starts toward their goals through StepPropagator's
 /// rollout (exactly how the roadmap builder and the RoGuE expansion run it), in an empty world.
 /// Seeded: the same seed draws the same goals, whatever the controller.
-template <System S, class C, class Metric, class Sampler = PlanarGoalSampler>
+template <class Propagation = state_check, System S, class C, class Metric,
+          class Sampler = PlanarGoalSampler>
 requires Controller<C, S> && Distance<Metric, typename S::Config> ControllerEvaluation
 evaluate_controller(const S& system, C controller, const Metric& metric, const GoalTaskParams& task,
                     int episodes, std::uint64_t seed, const Sampler& sampler = {}) {
-  StepPropagator<S, EmptyWorld> prop(system, EmptyWorld{});
+  typename Propagation::template type<S, EmptyWorld> prop(system, EmptyWorld{});
   Rng rng(seed);
   ControllerEvaluation e;
   std::vector<double> times;

@@ -6,11 +6,14 @@
 ///   rogue::nearest<rogue::linear_scan>>
 ///
 /// - `expansion<E>`: how nodes grow (default RandomExpansion);
-/// - `nearest<Strategy>`: nearest-neighbour structure for the tree (default kd_tree).
+/// - `nearest<Strategy>`: nearest-neighbour structure for the tree (default kd_tree);
+/// - `propagator<Strategy>`: how propagations are checked, for the tree and the re-validation of
+///   its plans (default state_check; swept_check also checks the motion between states).
 /// An unknown tag, or the same option twice, is rejected by a static_assert that says so.
 
 #include <type_traits>
 
+#include "rogue/core/propagator.hpp"
 #include "rogue/expansions/random.hpp"
 #include "rogue/nn/kd_tree.hpp"
 #include "rogue/nn/linear_scan.hpp"
@@ -23,6 +26,10 @@ struct expansion {
 };
 template <class Strategy>
 struct nearest {
+  using type = Strategy;
+};
+template <class Strategy>
+struct propagator {
   using type = Strategy;
 };
 
@@ -64,12 +71,14 @@ struct select_option {
 
 template <class O>
 inline constexpr bool is_known_option =
-    is_option<expansion, O>::value || is_option<nearest, O>::value;
+    is_option<expansion, O>::value || is_option<nearest, O>::value ||
+    is_option<propagator, O>::value;
 
 template <class... Options>
 struct check_options {
   static_assert((... && is_known_option<Options>),
-                "rogue: unknown planner option; expected rogue::expansion<E> or rogue::nearest<S>");
+                "rogue: unknown planner option; expected rogue::expansion<E>, rogue::nearest<S> or "
+                "rogue::propagator<P>");
   static constexpr bool value = true;
 };
 
@@ -81,6 +90,7 @@ struct PlannerOptions {
   static_assert(detail::check_options<Options...>::value);
   using Expansion = typename detail::select_option<expansion, RandomExpansion, Options...>::type;
   using NearestStrategy = typename detail::select_option<nearest, kd_tree, Options...>::type;
+  using Propagation = typename detail::select_option<propagator, state_check, Options...>::type;
 };
 
 }  // namespace rogue

@@ -2,8 +2,12 @@
 /// \file
 /// A planning problem: system, validity, start state and goal region, plus what planners sample.
 ///
-/// The goal region is { x : goal_metric.distance(M(x), goal) < goal_radius }. Which metric and
-/// radius were used is part of every reported result (see describe_goal_test()).
+/// The goal region is, by default, the ball { x : goal_metric.distance(M(x), goal) < goal_radius }
+/// around the goal configuration. A problem whose fourth template argument is a GoalRegion
+/// (concepts/goal.hpp: StateGoal, GoalSet or your own) tests `goal_region` instead, e.g. a goal
+/// over the full state; `goal` is then still the configuration that RRT's goal bias samples (at
+/// rest) and that RoGuE connects to the roadmap, so make it one inside the region. Which goal
+/// test was used is part of every reported result (describe_goal()).
 
 #include <cmath>
 #include <limits>
@@ -12,19 +16,28 @@
 #include <string>
 
 #include "rogue/concepts/distance.hpp"
+#include "rogue/concepts/goal.hpp"
 #include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
+#include "rogue/core/fingerprint.hpp"
 #include "rogue/core/random.hpp"
 
 namespace rogue {
 
+/// The default goal region of a Problem: the ball around its goal configuration.
+struct ConfigBall {};
+
 template <System S, ValidityChecker<typename S::State> V,
           Distance<typename S::Config> GoalMetric =
-              decltype(std::declval<const S&>().config_metric())>
+              decltype(std::declval<const S&>().config_metric()),
+          class Region = ConfigBall>
+requires std::same_as<Region, ConfigBall> || GoalRegion<Region, typename S::State>
 struct Problem {
   using SystemType = S;
   using ValidityType = V;
   using GoalMetricType = GoalMetric;
+  using RegionType = Region;
+  static constexpr bool has_goal_region = !std::same_as<Region, ConfigBall>;
   using State = typename S::State;
   using Control = typename S::Control;
   using Config = typename S::Config;
@@ -42,14 +55,37 @@ struct Problem {
   /// heuristic max(0, d - goal_radius) / heuristic_speed is admissible when this holds.
   double heuristic_speed = 1.0;
 
-  bool in_goal(const State& x) const { return goal_distance(x) < goal_radius; }
+  /// A goal region that replaces the ball (when Region is not ConfigBall).
+  [[no_unique_address]] Region goal_region{};
+
+  bool in_goal(const State& x) const {
+    if constexpr (has_goal_region)
+      return goal_region.contains(x);
+    else
+      return goal_distance(x) < goal_radius;
+  }
+  /// Distance to the goal: of M(x) to the goal configuration, or the region's own.
   double goal_distance(const State& x) const {
-    return goal_metric.distance(system.to_config(x), goal);
+    if constexpr (has_goal_region)
+      return goal_region.distance(x);
+    else
+      return goal_metric.distance(system.to_config(x), goal);
   }
   /// Lower bound on the time to reach the goal region, seconds.
   double heuristic(const State& x) const {
-    const double d = goal_distance(x) - goal_radius;
-    return d > 0 ? d / heuristic_speed : 0.0;
+    if constexpr (has_goal_region) {
+      return goal_region.heuristic(x);
+    } else {
+      const double d = goal_distance(x) - goal_radius;
+      return d > 0 ? d / heuristic_speed : 0.0;
+    }
+  }
+  /// The goal test in words.
+  std::string describe_goal() const {
+    if constexpr (has_goal_region)
+      return goal_region.describe();
+    else
+      return "d(M(x), " + detail::format_values(goal) + ") < " + detail::format_double(goal_radius);
   }
   Config sample_config(Rng& rng) const {
     Config q = sample_lower;
@@ -67,9 +103,9 @@ struct Problem {
     };
     if (!finite(start)) throw std::invalid_argument("problem.start contains NaN or infinity");
     if (!finite(goal)) throw std::invalid_argument("problem.goal contains NaN or infinity");
-    if (!(goal_radius > 0) || !std::isfinite(goal_radius))
+    if (!has_goal_region && (!(goal_radius > 0) || !std::isfinite(goal_radius)))
       throw std::invalid_argument("problem.goal_radius must be finite and > 0");
-    if (!(heuristic_speed > 0) || !std::isfinite(heuristic_speed))
+    if (!has_goal_region && (!(heuristic_speed > 0) || !std::isfinite(heuristic_speed)))
       throw std::invalid_argument("problem.heuristic_speed must be finite and > 0");
     if (!finite(sample_lower) || !finite(sample_upper))
       throw std::invalid_argument("problem.sample_lower/upper must be finite");

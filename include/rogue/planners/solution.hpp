@@ -48,13 +48,16 @@ struct Solution {
 /// How far (state metric) a re-propagated plan may end from the tree's end state: rounding only.
 inline constexpr double kReplayTolerance = 1e-6;
 
-/// Re-propagates `plan` from the problem's start with a fresh propagator (so the planner's step
-/// count is not disturbed) and fills solution.valid, .validation_message, .trajectory,
-/// .goal_distance. `expected_end` is the state the planner's tree holds for the plan's end.
-template <class ProblemT, class State, class Control>
+/// Re-propagates `plan` from the problem's start with a fresh propagator of the planner's
+/// propagation strategy (so the planner's step count is not disturbed) and fills solution.valid,
+/// .validation_message, .trajectory, .goal_distance. `expected_end` is the state the planner's tree
+/// holds for the plan's end.
+template <class Propagation = state_check, class ProblemT, class State, class Control>
 void validate_solution(const ProblemT& problem, const State& expected_end,
                        Solution<State, Control>& solution) {
-  StepPropagator propagator(problem.system, problem.validity);
+  typename Propagation::template type<typename ProblemT::SystemType,
+                                      typename ProblemT::ValidityType>
+      propagator(problem.system, problem.validity);
   solution.trajectory.clear();
   solution.trajectory.push_back(problem.start);
   solution.time_step = problem.system.time_step();

@@ -53,12 +53,15 @@ class TreePlannerBase {
   using StateMetric = decltype(std::declval<const S&>().state_metric());
   using Nn = typename Opts::NearestStrategy::template type<State, StateMetric>;
   using ExpansionType = typename Opts::Expansion;
-  using PropagatorType = StepPropagator<S, typename ProblemT::ValidityType>;
+  using Propagation = typename Opts::Propagation;
+  using PropagatorType = typename Propagation::template type<S, typename ProblemT::ValidityType>;
   using Node = TreeNode<State, Control>;
   using CandidateType = Candidate<State, Control>;
   using SolutionType = Solution<State, Control>;
   static_assert(Expansion<ExpansionType, ProblemT, PropagatorType>,
                 "rogue: the expansion option does not model rogue::Expansion for this problem");
+  static_assert(Propagator<PropagatorType>,
+                "rogue: the propagator option does not give a rogue::Propagator for this problem");
   static_assert(NearestNeighbors<Nn, State>,
                 "rogue: the nearest strategy does not model rogue::NearestNeighbors");
 
@@ -185,7 +188,7 @@ class TreePlannerBase {
     for (const std::int32_t j : chain)
       for (const auto& seg : nodes_[j].edge) s.plan.push_back(seg);
     s.cost = nodes_[end].cost;
-    validate_solution(problem_, nodes_[end].state, s);
+    validate_solution<Propagation>(problem_, nodes_[end].state, s);
     return s;
   }
 

@@ -3,17 +3,17 @@
 /// Building a Roadmap with Gaps from a controller, and connecting a query's start and goal to it.
 ///
 /// build_roadmap (RoGuE, step 2 of DESIGN.md section 1):
-/// - Milestones: a grid over a configuration box (spacing in x and y, `headings` headings evenly
-///   spaced in [-pi, pi)), each kept only when `validity.is_valid(system.from_config(q))`, then the
-///   caller's extra milestones (query starts and goals, say) in the order given. The grid is for
-///   SE(2)-like configurations (x, y, heading, ...): axis 0 and 1 are positions, axis 2 a heading,
-///   further axes (if any) take their value from the box's lower corner.
-/// - Edges: q_i -> q_j exists when StepPropagator::rollout from `system.from_config(q_i)` toward
+/// - Milestones: a MilestoneGrid (milestone_grid.hpp, any number of axes), each configuration
+///   kept only when `validity.is_valid(system.from_config(q))`, then the caller's extra milestones
+///   (query starts and goals, say) in the order given; or an explicit list. Axes 0 and 1 are
+///   positions: the reach radius that prunes pairs is measured in them.
+/// - Edges: q_i -> q_j exists when the propagator's rollout (of the Propagation strategy, default
+///   state_check: StepPropagator) from `system.from_config(q_i)` toward
 ///   q_j with the controller, RolloutParams{control_period, max_duration = T_max, goal_radius =
 ///   eps} and the metric reaches B(q_j, eps) without collision; its duration is the rollout's.
 ///   Only pairs whose positions are within the reach radius are tried (see reach_radius()).
-/// - Threads: sources are shared out dynamically between std::threads, each with its own
-///   StepPropagator and its own copy of the controller. Results are gathered per source and
+/// - Threads: sources are shared out dynamically by parallel_for, each worker with its own
+///   propagator and its own copy of the controller. Results are gathered per source and
 ///   inserted source by source, targets ascending, so the roadmap is identical for any thread
 ///   count, provided the controller's output depends only on (x, q) and its construction (true of
 ///   every controller in rogue: gains and weights, no memory between calls).
@@ -36,21 +36,16 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
-#include <exception>
 #include <functional>
 #include <limits>
-#include <mutex>
-#include <numbers>
 #include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -58,25 +53,14 @@
 #include "rogue/concepts/distance.hpp"
 #include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
+#include "rogue/core/parallel_for.hpp"
 #include "rogue/core/propagator.hpp"
 #include "rogue/nn/kd_tree.hpp"
+#include "rogue/roadmap/milestone_grid.hpp"
 #include "rogue/roadmap/roadmap.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 
 namespace rogue {
-
-/// The milestone grid over the box [lower, upper] of an SE(2)-like configuration space. Along x
-/// (and likewise y) the grid has n = max(1, floor((upper - lower) / spacing)) points: the centres
-/// of n cells of width `spacing`, centred in the box (so a 20 m box at 1 m spacing gives
-/// -9.5, ..., 9.5, no point on the border). Headings are -pi + k 2pi / headings, k = 0..headings-1.
-template <class Config>
-struct MilestoneGrid {
-  Config lower;            ///< box corner; axis 2 is ignored (headings cover the circle)
-  Config upper;            ///< box corner
-  double spacing_x = 1.0;  ///< m
-  double spacing_y = 1.0;  ///< m
-  int headings = 4;
-};
 
 /// A snapshot of a running build, for progress reports.
 struct BuildProgress {
@@ -214,64 +198,16 @@ Fingerprint roadmap_fingerprint(const S& system, const Metric& metric,
 }
 
 /// The fingerprint build_roadmap records for a grid build: as above but, instead of
-/// `milestones`, grid_lower, grid_upper, grid_spacing, headings and extra_milestones ("count
-/// hash").
+/// `milestones`, grid (MilestoneGrid::describe) and extra_milestones ("count hash").
 template <System S, class Metric>
 Fingerprint roadmap_fingerprint(const S& system, const Metric& metric,
                                 const MilestoneGrid<ConfigOf<S>>& grid,
                                 const RoadmapBuildParams& params,
                                 const std::vector<ConfigOf<S>>& extra_milestones = {}) {
   Fingerprint fp = detail::base_fingerprint(system, metric, params);
-  fp.set_values("grid_lower", grid.lower);
-  fp.set_values("grid_upper", grid.upper);
-  fp.set_values("grid_spacing", std::vector<double>{grid.spacing_x, grid.spacing_y});
-  fp.set("headings", grid.headings);
+  fp.set("grid", grid.describe());
   fp.set("extra_milestones", detail::describe_milestones(extra_milestones));
   return fp;
-}
-
-/// Every configuration of the grid, valid or not, y slowest, then x, heading fastest. Throws
-/// std::invalid_argument for a non-positive or non-finite spacing, headings < 1 or an empty box.
-template <class Config>
-std::vector<Config> grid_configurations(const MilestoneGrid<Config>& grid) {
-  static_assert(Config::RowsAtCompileTime >= 3,
-                "rogue: the milestone grid is for SE(2)-like configurations (x, y, heading, ...)");
-  auto positive = [](double v, const char* what) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw std::invalid_argument(std::string("MilestoneGrid: ") + what +
-                                  " must be finite and > 0, got " + detail::format_double(v));
-  };
-  positive(grid.spacing_x, "spacing_x");
-  positive(grid.spacing_y, "spacing_y");
-  if (grid.headings < 1) throw std::invalid_argument("MilestoneGrid: headings must be >= 1");
-  for (int a = 0; a < 2; ++a)
-    if (!(grid.lower[a] <= grid.upper[a]) || !std::isfinite(grid.lower[a]) ||
-        !std::isfinite(grid.upper[a]))
-      throw std::invalid_argument("MilestoneGrid: lower[" + std::to_string(a) +
-                                  "] must be finite and <= upper");
-  auto axis = [](double lo, double hi, double spacing) {
-    // The tolerance keeps an exact multiple (20 m at 1 m) from losing a point to rounding.
-    const auto n = std::max<long>(1, static_cast<long>(std::floor((hi - lo) / spacing + 1e-9)));
-    std::vector<double> v;
-    const double mid = 0.5 * (lo + hi);
-    for (long i = 0; i < n; ++i)
-      v.push_back(mid + (static_cast<double>(i) - 0.5 * static_cast<double>(n - 1)) * spacing);
-    return v;
-  };
-  const std::vector<double> xs = axis(grid.lower[0], grid.upper[0], grid.spacing_x);
-  const std::vector<double> ys = axis(grid.lower[1], grid.upper[1], grid.spacing_y);
-  std::vector<Config> out;
-  out.reserve(xs.size() * ys.size() * static_cast<std::size_t>(grid.headings));
-  for (const double y : ys)
-    for (const double x : xs)
-      for (int k = 0; k < grid.headings; ++k) {
-        Config q = grid.lower;
-        q[0] = x;
-        q[1] = y;
-        q[2] = -std::numbers::pi + 2.0 * std::numbers::pi * k / grid.headings;
-        out.push_back(q);
-      }
-  return out;
 }
 
 namespace detail {
@@ -292,10 +228,9 @@ std::optional<double> try_edge(Prop& propagator, C& controller, const State& x, 
 
 /// Edges of every source milestone to the targets within the reach radius, in parallel; the
 /// roadmap's milestones are already in place.
-template <class S, class V, class C, class Metric>
+template <class Propagation, class S, class V, class C, class Metric>
 void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, const V& validity,
                         const C& controller, const RoadmapBuildParams& params) {
-  using Config = ConfigOf<S>;
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const std::size_t n = roadmap.num_milestones();
@@ -312,112 +247,54 @@ void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, 
     double duration;
   };
   std::vector<std::vector<Found>> found(n);
-  std::atomic<std::size_t> next{0}, done{0};
   std::atomic<std::uint64_t> edges{0}, rollouts{0};
-  std::atomic<bool> stop{false};
-  std::mutex mutex;
-  std::condition_variable finished;
-  std::size_t workers_left = 0;
-  std::exception_ptr error;
-  QueryConnection total;  // summed under the mutex as workers finish
-
-  unsigned threads = params.threads ? params.threads : std::thread::hardware_concurrency();
-  threads = static_cast<unsigned>(std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(n, 1)));
-  auto cancelled = [&] { return stop.load() || (params.cancel && params.cancel->load()); };
-
-  auto work = [&] {
+  // Each worker: its own propagator and controller copy, and what its rollouts cost.
+  struct Worker {
+    typename Propagation::template type<S, V> propagator;
+    C controller;
     QueryConnection cost;
-    try {
-      StepPropagator<S, V> propagator(system, validity);
-      C local = controller;
-      std::vector<Neighbor> near;
-      for (std::size_t i = next++; i < n && !cancelled(); i = next++) {
-        const Config& qi = roadmap.milestone(i);
+    std::vector<Neighbor> near;
+  };
+  const bool reporting = params.progress || params.on_progress;
+  auto report = [&](std::size_t done, double elapsed) {
+    BuildProgress p{done, n, edges.load(), rollouts.load(), elapsed};
+    if (done > 0) p.eta = elapsed * static_cast<double>(n - done) / static_cast<double>(done);
+    if (params.progress) *params.progress << detail::describe_progress(p) << '\n' << std::flush;
+    if (params.on_progress) params.on_progress(p);
+  };
+  ParallelOptions options{.threads = params.threads,
+                          .cancel = params.cancel,
+                          .progress_interval = std::max(0.1, params.progress_interval)};
+  if (reporting)
+    options.on_progress = [&](std::size_t done, std::size_t total, double elapsed) {
+      if (done < total) report(done, elapsed);  // the final report follows the edges below
+    };
+  auto result = parallel_for(
+      n, options,
+      [&] {
+        return Worker{{system, validity}, controller, {}, {}};
+      },
+      [&](Worker& w, std::size_t i, const ParallelStop& stop) {
+        const auto& qi = roadmap.milestone(i);
         const auto x = system.from_config(qi);
-        positions.within(Eigen::Vector2d(qi[0], qi[1]), radius, near);
-        std::sort(near.begin(), near.end(),
+        positions.within(Eigen::Vector2d(qi[0], qi[1]), radius, w.near);
+        std::sort(w.near.begin(), w.near.end(),
                   [](const Neighbor& a, const Neighbor& b) { return a.id < b.id; });
-        bool complete = true;
-        const std::uint64_t rollouts_before = cost.rollouts;
-        for (const Neighbor& nb : near) {
+        const std::uint64_t rollouts_before = w.cost.rollouts;
+        for (const Neighbor& nb : w.near) {
           if (nb.id == i) continue;
-          if (cancelled()) {
-            complete = false;
-            break;
-          }
-          if (const auto d = try_edge(propagator, local, x, roadmap.milestone(nb.id),
-                                      roadmap.metric(), params.rollout, cost))
+          if (stop.requested()) return;
+          if (const auto d = try_edge(w.propagator, w.controller, x, roadmap.milestone(nb.id),
+                                      roadmap.metric(), params.rollout, w.cost))
             found[i].push_back(Found{nb.id, *d});
         }
         // The shared progress counters move once per source, not per rollout, so that the
         // workers do not fight over their cache line.
-        rollouts += cost.rollouts - rollouts_before;
+        rollouts += w.cost.rollouts - rollouts_before;
         edges += found[i].size();
-        if (complete) ++done;
-      }
-    } catch (...) {
-      const std::lock_guard lock(mutex);
-      if (!error) error = std::current_exception();
-      stop = true;
-    }
-    const std::lock_guard lock(mutex);
-    total.rollouts += cost.rollouts;
-    total.dynamics_steps += cost.dynamics_steps;
-    total.controller_calls += cost.controller_calls;
-    --workers_left;
-    finished.notify_all();
-  };
-
-  auto snapshot = [&] {
-    BuildProgress p;
-    p.done = done.load();
-    p.total = n;
-    p.edges = edges.load();
-    p.rollouts = rollouts.load();
-    p.elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (p.done > 0)
-      p.eta = p.elapsed * static_cast<double>(n - p.done) / static_cast<double>(p.done);
-    return p;
-  };
-  auto report = [&](const BuildProgress& p) {
-    if (params.progress) *params.progress << detail::describe_progress(p) << '\n' << std::flush;
-    if (params.on_progress) params.on_progress(p);
-  };
-
-  std::vector<std::thread> pool;
-  workers_left = threads;
-  try {
-    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
-  } catch (...) {  // could not start a thread: stop the ones that run, then report
-    stop = true;
-    {
-      const std::lock_guard lock(mutex);
-      workers_left -= threads - pool.size();
-    }
-    for (std::thread& t : pool) t.join();
-    throw;
-  }
-  {
-    const bool reporting = params.progress || params.on_progress;
-    const auto interval = std::chrono::duration<double>(std::max(0.1, params.progress_interval));
-    std::unique_lock lock(mutex);
-    while (!finished.wait_for(lock, interval, [&] { return workers_left == 0; }))
-      if (reporting) {
-        lock.unlock();
-        try {
-          report(snapshot());
-        } catch (...) {  // a throwing progress callback stops the build like a worker's error
-          const std::lock_guard relock(mutex);
-          if (!error) error = std::current_exception();
-          stop = true;
-        }
-        lock.lock();
-      }
-  }
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-  if (done.load() < n)  // workers stop early only when cancelled
-    throw BuildCancelled("build_roadmap: cancelled after " + std::to_string(done.load()) + " of " +
+      });
+  if (result.cancelled || (params.cancel && params.cancel->load()))
+    throw BuildCancelled("build_roadmap: cancelled after " + std::to_string(result.done) + " of " +
                          std::to_string(n) + " milestones");
 
   for (std::size_t i = 0; i < n; ++i)
@@ -426,15 +303,14 @@ void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, 
   RoadmapStats& st = roadmap.stats();
   st.milestones = n;
   st.edges = roadmap.num_edges();
-  st.rollouts = total.rollouts;
-  st.dynamics_steps = total.dynamics_steps;
-  st.controller_calls = total.controller_calls;
-  st.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (params.progress || params.on_progress) {
-    BuildProgress p = snapshot();
-    p.elapsed = st.seconds;
-    report(p);
+  st.rollouts = st.dynamics_steps = st.controller_calls = 0;
+  for (const Worker& w : result.locals) {
+    st.rollouts += w.cost.rollouts;
+    st.dynamics_steps += w.cost.dynamics_steps;
+    st.controller_calls += w.cost.controller_calls;
   }
+  st.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (reporting) report(n, st.seconds);
 }
 
 template <class S, class V, class Config>
@@ -456,7 +332,7 @@ void require_valid_milestones(const S& system, const V& validity,
 /// milestone must be valid at rest; throws std::invalid_argument naming the first that is not.
 /// Throws BuildCancelled when cancelled. The fingerprint is roadmap_fingerprint(system, metric,
 /// milestones, params).
-template <System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
+template <class Propagation = state_check, System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
           AxisDecomposableDistance<ConfigOf<S>> Metric>
 Roadmap<ConfigOf<S>, Metric> build_roadmap(const S& system, const V& validity, const C& controller,
                                            const Metric& metric,
@@ -466,7 +342,7 @@ Roadmap<ConfigOf<S>, Metric> build_roadmap(const S& system, const V& validity, c
   detail::require_valid_milestones(system, validity, milestones, "milestone");
   Roadmap<ConfigOf<S>, Metric> roadmap(metric);
   for (const auto& q : milestones) roadmap.add_milestone(q);
-  detail::connect_milestones(roadmap, system, validity, controller, params);
+  detail::connect_milestones<Propagation>(roadmap, system, validity, controller, params);
   roadmap.fingerprint() = roadmap_fingerprint(system, metric, milestones, params);
   return roadmap;
 }
@@ -476,7 +352,7 @@ Roadmap<ConfigOf<S>, Metric> build_roadmap(const S& system, const V& validity, c
 /// so extra milestone k is vertex num_milestones() - extra_milestones.size() + k. Throws
 /// BuildCancelled when cancelled. The fingerprint is roadmap_fingerprint(system, metric, grid,
 /// params, extra_milestones); stats().rejected_milestones counts the grid points in collision.
-template <System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
+template <class Propagation = state_check, System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
           AxisDecomposableDistance<ConfigOf<S>> Metric>
 Roadmap<ConfigOf<S>, Metric> build_roadmap(const S& system, const V& validity, const C& controller,
                                            const Metric& metric,
@@ -493,7 +369,7 @@ Roadmap<ConfigOf<S>, Metric> build_roadmap(const S& system, const V& validity, c
       ++rejected;
   }
   for (const auto& q : extra_milestones) roadmap.add_milestone(q);
-  detail::connect_milestones(roadmap, system, validity, controller, params);
+  detail::connect_milestones<Propagation>(roadmap, system, validity, controller, params);
   roadmap.stats().rejected_milestones = rejected;
   roadmap.fingerprint() = roadmap_fingerprint(system, metric, grid, params, extra_milestones);
   return roadmap;
@@ -503,7 +379,8 @@ Roadmap<ConfigOf<S>, Metric> build_roadmap(const S& system, const V& validity, c
 /// milestone, same controller, rollout parameters and metric as the build) reaches B(qG, eps)
 /// without collision; the roadmap is not modified. Only milestones within the reach radius of qG
 /// are tried. Returns the new vertex and the cost.
-template <System S, ValidityChecker<StateOf<S>> V, Controller<S> C, class Metric>
+template <class Propagation = state_check, System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
+          class Metric>
 QueryConnection connect_goal(const Roadmap<ConfigOf<S>, Metric>& roadmap,
                              QueryGraph<ConfigOf<S>>& overlay, const S& system, const V& validity,
                              C& controller, const ConfigOf<S>& goal,
@@ -514,7 +391,7 @@ QueryConnection connect_goal(const Roadmap<ConfigOf<S>, Metric>& roadmap,
   c.vertex = overlay.add_milestone(goal);
   const double radius = reach_radius(system, roadmap.metric(), params);
   const double radius2 = radius * radius;
-  StepPropagator<S, V> propagator(system, validity);
+  typename Propagation::template type<S, V> propagator(system, validity);
   for (std::size_t i = 0; i < roadmap.num_milestones(); ++i) {
     const auto& qi = roadmap.milestone(i);
     if (!(detail::squared_position_distance(qi, goal) <= radius2)) continue;
@@ -531,7 +408,8 @@ QueryConnection connect_goal(const Roadmap<ConfigOf<S>, Metric>& roadmap,
 /// own, e.g. a goal added before) whose ball B(q, eps) a rollout from the real start state x0
 /// reaches without collision; the roadmap is not modified. x0 need not be at rest: the reach
 /// radius bounds any motion. Returns the new vertex and the cost.
-template <System S, ValidityChecker<StateOf<S>> V, Controller<S> C, class Metric>
+template <class Propagation = state_check, System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
+          class Metric>
 QueryConnection connect_start(const Roadmap<ConfigOf<S>, Metric>& roadmap,
                               QueryGraph<ConfigOf<S>>& overlay, const S& system, const V& validity,
                               C& controller, const StateOf<S>& x0,
@@ -543,7 +421,7 @@ QueryConnection connect_start(const Roadmap<ConfigOf<S>, Metric>& roadmap,
   c.vertex = overlay.add_milestone(q0);
   const double radius = reach_radius(system, roadmap.metric(), params);
   const double radius2 = radius * radius;
-  StepPropagator<S, V> propagator(system, validity);
+  typename Propagation::template type<S, V> propagator(system, validity);
   for (std::size_t j = 0; j < c.vertex; ++j) {
     const auto& qj = milestone(roadmap, overlay, j);
     if (!(detail::squared_position_distance(q0, qj) <= radius2)) continue;

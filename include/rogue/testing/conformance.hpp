@@ -113,7 +113,7 @@ struct ControllerConformanceParams {
 /// a copy answers as the original (copies are what threads use); rollouts from rest toward nearby
 /// goals (run through StepPropagator, which also refuses out-of-bounds controls) close the
 /// distance in the config metric on average.
-template <System S, class C>
+template <class Propagation = state_check, System S, class C>
 requires Controller<C, S> ConformanceReport check_controller(const S& s, const C& controller,
                                                              ControllerConformanceParams p = {}) {
   ConformanceReport r;
@@ -139,7 +139,7 @@ requires Controller<C, S> ConformanceReport check_controller(const S& s, const C
     const typename S::Control from_copy = copy.control(x, q);
     if (!(from_copy == u)) fail(t, "a copy of the controller answers differently");
   }
-  StepPropagator<S, EmptyWorld> prop(s, EmptyWorld{});
+  typename Propagation::template type<S, EmptyWorld> prop(s, EmptyWorld{});
   const auto metric = s.config_metric();
   double before = 0.0, after = 0.0;
   if (!p.config_centre.empty() && p.config_centre.size() != static_cast<std::size_t>(like.size()))

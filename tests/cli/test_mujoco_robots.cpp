@@ -15,6 +15,7 @@
 #include "planning/roadmap_setup.hpp"
 #include "rogue/expansions/controller_expansions.hpp"
 #include "rogue/planners/dirt.hpp"
+#include "rogue/planners/rogue_tree.hpp"
 #include "rogue/testing/conformance.hpp"
 
 using namespace rogue;
@@ -213,18 +214,14 @@ TEST_CASE(
     "mushr maze and x2 pillars: DIRT-RoGuE solves within an iteration cap, plans re-propagate") {
   auto solve = [](const Scenario& sc, const auto& s, const auto& controller, RoadmapOptions o,
                   std::size_t query, std::uint64_t iterations) {
-    using S = std::decay_t<decltype(s)>;
     using C = std::decay_t<decltype(controller)>;
     o = for_scenario(o, sc, std::string(s.name()));
     o.progress = false;
-    const auto roadmap = build_planar_roadmap(sc, s, controller, o);
+    const auto roadmap =
+        std::make_shared<const PlanarRoadmap>(build_planar_roadmap(sc, s, controller, o));
     const auto problem = make_problem(sc, query, s, {.radius = sc.eps});
-    const auto data = prepare_query(roadmap, problem, controller, o);
-    const WavefrontGuide<S, WeightedMetric<3>> guide(s, roadmap, data->overlay, data->wavefront);
-    using Rogue = RogueExpansion<C, WavefrontGuide<S, WeightedMetric<3>>>;
-    Dirt<std::decay_t<decltype(problem)>, expansion<Rogue>> planner(
-        problem, {.blossom = 1, .pruning = false},
-        Rogue(controller, guide, {.control_period = o.control_period}), 1);
+    RogueTree<std::decay_t<decltype(problem)>, C> planner(problem, controller, roadmap,
+                                                          {.connection = build_params(o)}, 1);
     const auto sol = planner.solve({.iterations = iterations, .stop_at_first_solution = true});
     REQUIRE(sol.solved);
     CHECK(sol.valid);

@@ -9,6 +9,7 @@
 #include "planning/roadmap_setup.hpp"
 #include "rogue/expansions/controller_expansions.hpp"
 #include "rogue/planners/dirt.hpp"
+#include "rogue/planners/rogue_tree.hpp"
 #include "rogue/testing/conformance.hpp"
 
 using namespace rogue;
@@ -69,19 +70,15 @@ TEST_CASE("learned controllers: DIRT-RoGuE with the learned treaded policy solve
   const C controller = load_learned_controller(shipped("treaded"), treaded);
   RoadmapOptions o;
   o.progress = false;
-  const PlanarRoadmap roadmap = build_planar_roadmap(sc, treaded, controller, o);
-  CHECK(roadmap.fingerprint().find("controller") != nullptr);
-  CHECK(*roadmap.fingerprint().find("controller") == controller.describe());
+  const auto roadmap =
+      std::make_shared<const PlanarRoadmap>(build_planar_roadmap(sc, treaded, controller, o));
+  CHECK(roadmap->fingerprint().find("controller") != nullptr);
+  CHECK(*roadmap->fingerprint().find("controller") == controller.describe());
   using P = PlanarProblem<Unicycle>;
-  using Guide = WavefrontGuide<Unicycle, WeightedMetric<3>>;
-  using Rogue = RogueExpansion<C, Guide>;
   for (std::size_t q : {std::size_t{0}, sc.queries.size() - 1}) {
     const auto problem = make_problem(sc, q, treaded, {.radius = 0.5});
-    const auto data = prepare_query(roadmap, problem, controller, o);
-    const Guide guide(treaded, roadmap, data->overlay, data->wavefront);
     CAPTURE(q);
-    Dirt<P, expansion<Rogue>> planner(problem, {.blossom = 1, .pruning = false},
-                                      Rogue(controller, guide), 1);
+    RogueTree<P, C> planner(problem, controller, roadmap, {.connection = build_params(o)}, 1);
     const auto s = planner.solve({.iterations = 30000, .stop_at_first_solution = true});
     REQUIRE(s.solved);
     CHECK(s.valid);

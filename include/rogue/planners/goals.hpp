@@ -1,0 +1,92 @@
+#pragma once
+/// \file
+/// Goal regions beyond the default configuration ball (see concepts/goal.hpp): a goal over the
+/// full state, and a set of goals.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rogue/concepts/distance.hpp"
+#include "rogue/concepts/goal.hpp"
+#include "rogue/core/fingerprint.hpp"
+#include "rogue/core/finite.hpp"
+
+namespace rogue {
+
+/// The states within `tolerance` of a goal state under a state metric: Dynobench's goal test
+/// (position, heading and velocities weighted, e.g. arriving at rest).
+/// `rate` bounds how fast metric.distance(x, state) can shrink per second, which makes
+/// max(0, d - tolerance) / rate an admissible heuristic; for a weighted Euclidean metric it is
+/// at most the weighted norm of the largest state derivative (speeds for positions,
+/// accelerations for velocities).
+template <class State, class Metric>
+requires Distance<Metric, State>
+class StateGoal {
+ public:
+  /// Throws std::invalid_argument for a non-finite state, tolerance <= 0 or rate <= 0.
+  StateGoal(State state, Metric metric, double tolerance, double rate)
+      : state_(std::move(state)), metric_(std::move(metric)), tolerance_(tolerance), rate_(rate) {
+    if (!all_finite(state_)) throw std::invalid_argument("StateGoal: state is not finite");
+    if (!(tolerance_ > 0) || !std::isfinite(tolerance_))
+      throw std::invalid_argument("StateGoal: tolerance must be finite and > 0");
+    if (!(rate_ > 0) || !std::isfinite(rate_))
+      throw std::invalid_argument("StateGoal: rate must be finite and > 0");
+  }
+  bool contains(const State& x) const { return distance(x) < tolerance_; }
+  double distance(const State& x) const { return metric_.distance(x, state_); }
+  double heuristic(const State& x) const { return std::max(0.0, distance(x) - tolerance_) / rate_; }
+  std::string describe() const {
+    return "d(x, " + detail::format_values(state_) + ") < " + detail::format_double(tolerance_) +
+           " (full state)";
+  }
+  const State& state() const { return state_; }
+
+ private:
+  State state_;
+  Metric metric_;
+  double tolerance_;
+  double rate_;
+};
+
+/// Any of several goal regions (all of one type): inside when inside one; the distance and the
+/// heuristic are the smallest over the members (a minimum of admissible bounds is admissible).
+template <class Region>
+class GoalSet {
+ public:
+  explicit GoalSet(std::vector<Region> members) : members_(std::move(members)) {
+    if (members_.empty()) throw std::invalid_argument("GoalSet: no goals");
+  }
+  template <class State>
+  bool contains(const State& x) const {
+    return std::any_of(members_.begin(), members_.end(),
+                       [&](const Region& r) { return r.contains(x); });
+  }
+  template <class State>
+  double distance(const State& x) const {
+    double d = std::numeric_limits<double>::infinity();
+    for (const Region& r : members_) d = std::min(d, static_cast<double>(r.distance(x)));
+    return d;
+  }
+  template <class State>
+  double heuristic(const State& x) const {
+    double h = std::numeric_limits<double>::infinity();
+    for (const Region& r : members_) h = std::min(h, static_cast<double>(r.heuristic(x)));
+    return h;
+  }
+  std::string describe() const {
+    std::string s = "any of:";
+    for (const Region& r : members_) s += " [" + std::string(r.describe()) + "]";
+    return s;
+  }
+  const std::vector<Region>& members() const { return members_; }
+
+ private:
+  std::vector<Region> members_;
+};
+
+}  // namespace rogue

@@ -1,0 +1,187 @@
+#pragma once
+/// \file
+/// RogueTree: the whole RoGuE-Tree planner as one type.
+/// "Roadmaps with Gaps over Controllers: Achieving Efficiency in Planning under Dynamics",
+/// A. Sivaramakrishnan, S. Tangirala, E. Granados, N. R. Carver, K. E. Bekris, IROS 2024.
+///
+/// Given a shared, read-only Roadmap with Gaps (built once with build_roadmap, or loaded), a
+/// problem and the goal-reaching controller the roadmap was built with, a RogueTree
+/// 1. connects the query's goal and start to the roadmap (or lets their nearest milestones stand
+///    in) and computes the wavefront toward the goal (prepare_query, roadmap/query.hpp), owning
+///    the result;
+/// 2. grows a tree with DIRT (default) or RRT whose nodes are expanded by RogueExpansion: the
+///    first expansion of a node hands the controller the successor of its nearest milestone as a
+///    local goal, later ones apply random controls;
+/// 3. solves anytime, like every planner: call solve() again to keep improving.
+/// The paper's settings are the defaults: DIRT with blossom 1 and no pruning (as the authors'
+/// implementation runs it), rollouts of eps 0.5 and T_max 10 s with each decision held 1 s.
+///
+/// Compile-time options, tags in any order (an unknown or repeated one is a static_assert):
+/// - `tree<dirt>` (default) or `tree<rrt>`: the tree algorithm;
+/// - `nearest<kd_tree>` (default) or `nearest<linear_scan>`: the tree's nearest-neighbour
+/// structure;
+/// - `propagator<state_check>` (default) or `propagator<swept_check>`: used for the tree, the
+///   query's connection and the re-validation of plans;
+/// - `roadmap_metric<M>`: the roadmap's configuration metric type (default WeightedMetric<N>).
+///
+/// Threads: one RogueTree per query and thread; many may share one roadmap.
+///
+/// Usage:
+///   auto roadmap = std::make_shared<const rogue::Roadmap<Config>>(rogue::build_roadmap(...));
+///   rogue::RogueTree<MyProblem, MyController> planner(problem, controller, roadmap);
+///   auto solution = planner.solve({.seconds = 1});
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+#include "rogue/expansions/controller_expansions.hpp"
+#include "rogue/planners/dirt.hpp"
+#include "rogue/planners/rrt.hpp"
+#include "rogue/roadmap/query.hpp"
+
+namespace rogue {
+
+/// Tree algorithms for `tree<...>`.
+struct dirt {};
+struct rrt {};
+
+template <class Algorithm>
+struct tree {
+  using type = Algorithm;
+};
+template <class Metric>
+struct roadmap_metric {
+  using type = Metric;
+};
+
+namespace detail {
+
+template <class O>
+inline constexpr bool is_rogue_tree_option =
+    is_option<tree, O>::value || is_option<roadmap_metric, O>::value ||
+    is_option<nearest, O>::value || is_option<propagator, O>::value;
+
+template <int N, class... Options>
+struct RogueTreeOptions {
+  static_assert((... && !is_option<expansion, Options>::value),
+                "rogue: RogueTree always expands with RoGuE; use Dirt or Rrt for other expansions");
+  static_assert((... && is_rogue_tree_option<Options>),
+                "rogue: unknown RogueTree option; expected rogue::tree<A>, rogue::nearest<S>, "
+                "rogue::propagator<P> or rogue::roadmap_metric<M>");
+  using Algorithm = typename select_option<tree, dirt, Options...>::type;
+  static_assert(std::is_same_v<Algorithm, dirt> || std::is_same_v<Algorithm, rrt>,
+                "rogue: tree<A> takes rogue::dirt or rogue::rrt");
+  using Nearest = typename select_option<nearest, kd_tree, Options...>::type;
+  using Propagation = typename select_option<propagator, state_check, Options...>::type;
+  using Metric = typename select_option<roadmap_metric, WeightedMetric<N>, Options...>::type;
+};
+
+}  // namespace detail
+
+/// Runtime knobs of RogueTree; the defaults are the paper's.
+struct RogueTreeParams {
+  /// How start and goal are connected: the rollout (control period, T_max, eps) and reach must
+  /// be the roadmap's; RogueTree refuses a rollout that its roadmap's fingerprint contradicts.
+  /// The control period is also how long each RoGuE expansion holds a controller decision.
+  RoadmapBuildParams connection{};
+  QueryConnect connect = QueryConnect::rollouts;
+  RandomExpansionParams random{};  ///< the random controls of a node's later expansions
+  DirtParams dirt{.blossom = 1, .pruning = false};
+  RrtParams rrt{};
+};
+
+template <class ProblemT, class ControllerT, class... Options>
+class RogueTree {
+  using Config = typename ProblemT::Config;
+  using Opts = detail::RogueTreeOptions<Config::RowsAtCompileTime, Options...>;
+
+ public:
+  using S = typename ProblemT::SystemType;
+  using Metric = typename Opts::Metric;
+  using RoadmapType = Roadmap<Config, Metric>;
+  using Query = RoadmapQuery<Config, Metric>;
+  using Guide = WavefrontGuide<S, Metric>;
+  using ExpansionType = RogueExpansion<ControllerT, Guide>;
+  using Propagation = typename Opts::Propagation;
+  template <template <class, class...> class Planner>
+  using PlannerOver = Planner<ProblemT, expansion<ExpansionType>, nearest<typename Opts::Nearest>,
+                              propagator<Propagation>>;
+  using TreePlanner = std::conditional_t<std::is_same_v<typename Opts::Algorithm, dirt>,
+                                         PlannerOver<Dirt>, PlannerOver<Rrt>>;
+  using SolutionType = typename TreePlanner::SolutionType;
+  static_assert(Controller<ControllerT, S>,
+                "rogue: RogueTree's controller does not model rogue::Controller for the system");
+
+  /// Prepares the query (connection and wavefront) and the tree. Throws std::invalid_argument
+  /// for a bad problem (see Problem::check), a null or empty roadmap, or connection parameters
+  /// that contradict the roadmap's fingerprint.
+  RogueTree(ProblemT problem, ControllerT controller, std::shared_ptr<const RoadmapType> roadmap,
+            RogueTreeParams params = {}, std::uint64_t seed = 1)
+      : query_(prepare(problem, controller, std::move(roadmap), params)),
+        planner_(make_planner(std::move(problem), std::move(controller), query_, params, seed)) {}
+
+  /// Grows the tree until the budget is spent; returns the best plan so far, re-propagated.
+  SolutionType solve(const Budget& budget) { return planner_.solve(budget); }
+
+  /// The prepared query: overlay, wavefront, connection costs, preparation time.
+  const Query& query() const { return *query_; }
+  const std::shared_ptr<const Query>& shared_query() const { return query_; }
+  const TreePlanner& planner() const { return planner_; }
+  const ProblemT& problem() const { return planner_.problem(); }
+  const auto& nodes() const { return planner_.nodes(); }
+  const PlannerStats& stats() const { return planner_.stats(); }
+  const ExpansionType& expansion_strategy() const { return planner_.expansion_strategy(); }
+
+ private:
+  /// The fingerprint records how the roadmap's edges were made; a query connected differently
+  /// would join it with edges of another kind.
+  static void check_connection(const RoadmapType& roadmap, const RolloutParams& r) {
+    const Fingerprint& fp = roadmap.fingerprint();
+    auto same = [&](const char* key, double value) {
+      const std::string* recorded = fp.find(key);
+      if (recorded && *recorded != detail::format_double(value))
+        throw std::invalid_argument(std::string("RogueTree: connection ") + key + " is " +
+                                    detail::format_double(value) +
+                                    " but the roadmap was built "
+                                    "with " +
+                                    *recorded);
+    };
+    same("eps", r.goal_radius);
+    same("T_max", r.max_duration);
+    same("control_period", r.control_period);
+  }
+
+  static std::shared_ptr<const Query> prepare(const ProblemT& problem,
+                                              const ControllerT& controller,
+                                              std::shared_ptr<const RoadmapType> roadmap,
+                                              const RogueTreeParams& params) {
+    problem.check();
+    if (!roadmap || roadmap->empty())
+      throw std::invalid_argument("RogueTree: the roadmap has no milestones");
+    check_connection(*roadmap, params.connection.rollout);
+    return prepare_query<Propagation>(std::move(roadmap), problem.system, problem.validity,
+                                      controller, problem.start, problem.goal, params.connection,
+                                      params.connect);
+  }
+
+  static TreePlanner make_planner(ProblemT problem, ControllerT controller,
+                                  const std::shared_ptr<const Query>& query,
+                                  const RogueTreeParams& params, std::uint64_t seed) {
+    Guide guide(problem.system, query);
+    ExpansionType e(std::move(controller), std::move(guide),
+                    {.control_period = params.connection.rollout.control_period}, params.random);
+    if constexpr (std::is_same_v<typename Opts::Algorithm, dirt>)
+      return TreePlanner(std::move(problem), params.dirt, std::move(e), seed);
+    else
+      return TreePlanner(std::move(problem), params.rrt, std::move(e), seed);
+  }
+
+  std::shared_ptr<const Query> query_;
+  TreePlanner planner_;
+};
+
+}  // namespace rogue
