@@ -51,11 +51,16 @@ add_dependencies(rogue_tests rogue_header_check)
 
 add_subdirectory(consumer)
 
+# README's C++ snippets are lines of test files that CI compiles.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME readme_snippets
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_readme_snippets.py
+          ${PROJECT_SOURCE_DIR})
+
 # The benchmark-suite pipeline: `rogue bench --quick`, resume, figures (checks form, not speed).
 if(TARGET rogue_cli)
   # The CLI's records are those it gave before the library took over its parts (iteration-capped
   # runs: exact apart from wall-clock fields).
-  find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_test(NAME cli_records
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_cli_records.py
             $<TARGET_FILE:rogue_cli>)

@@ -4,7 +4,10 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <utility>
 
@@ -72,6 +75,20 @@ struct Controller {
   Control control(const State& x, const Config& q) { return Control(q[0] > x[0] ? 1.0 : -1.0); }
 };
 
+/// Only the MotionValidityChecker members.
+struct MotionValidity {
+  bool is_valid(const State& x) const { return std::abs(x[0]) < 10; }
+  bool is_valid_motion(const State&, const State& b) const { return is_valid(b); }
+};
+
+/// Only the GoalRegion members: near x = 5 and slow.
+struct Region {
+  bool contains(const State& x) const { return distance(x) < 0.5; }
+  double distance(const State& x) const { return std::hypot(x[0] - 5, x[1]); }
+  double heuristic(const State& x) const { return std::max(0.0, distance(x) - 0.5) / 2.0; }
+  std::string describe() const { return "near 5, slow"; }
+};
+
 // Broken variants: each lacks exactly one member.
 struct NoStep : System {
   State step(const State&, const Control&, double) const = delete;
@@ -109,6 +126,12 @@ static_assert(rogue::AxisDecomposableDistance<archetype::StateMetric, archetype:
 static_assert(rogue::ValidityChecker<archetype::Validity, archetype::State>);
 static_assert(rogue::Controller<archetype::Controller, archetype::System>);
 static_assert(rogue::Propagator<Prop>);
+static_assert(rogue::MotionValidityChecker<archetype::MotionValidity, archetype::State>);
+static_assert(!rogue::MotionValidityChecker<archetype::Validity, archetype::State>);
+static_assert(
+    rogue::Propagator<rogue::SweptPropagator<archetype::System, archetype::MotionValidity>>);
+static_assert(rogue::GoalRegion<archetype::Region, archetype::State>);
+static_assert(!rogue::GoalRegion<archetype::Validity, archetype::State>);
 static_assert(rogue::Expansion<rogue::RandomExpansion, P, Prop>);
 static_assert(rogue::NearestNeighbors<rogue::KdTree<archetype::State, archetype::StateMetric>,
                                       archetype::State>);
@@ -160,6 +183,27 @@ TEST_CASE("every planner runs on the archetypes, with every nearest-neighbour st
   CHECK(b.solve({.iterations = 3000}).solved);
   CHECK(c.solve({.iterations = 3000}).solved);
   CHECK(d.solve({.iterations = 3000}).solved);
+}
+
+TEST_CASE("planners run on a goal-region archetype and with the swept propagator archetype") {
+  using R = rogue::Problem<archetype::System, archetype::MotionValidity, archetype::ConfigMetric,
+                           archetype::Region>;
+  const R problem{.system = {},
+                  .validity = {},
+                  .goal_metric = {},
+                  .start = archetype::State(-5, 0),
+                  .goal = archetype::Config(5.0),
+                  .sample_lower = archetype::Config(-10.0),
+                  .sample_upper = archetype::Config(10.0),
+                  .goal_region = {}};
+  rogue::Dirt<R, rogue::propagator<rogue::swept_check>> a(problem);
+  rogue::Rrt<R, rogue::propagator<rogue::swept_check>> b(problem);
+  const auto sa = a.solve({.iterations = 5000});
+  const auto sb = b.solve({.iterations = 20000});
+  REQUIRE(sa.solved);
+  CHECK(sa.valid);
+  CHECK(problem.goal_region.contains(sa.trajectory.back()));
+  CHECK(sb.valid);
 }
 
 TEST_CASE("SmallVector keeps Eigen's alignment after it outgrows its inline storage") {

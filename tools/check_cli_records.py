@@ -15,11 +15,28 @@ RECORDS = pathlib.Path(__file__).resolve().parent.parent / "tests" / "cli" / "re
 TIMES = {"seconds", "time_to_first"}
 
 
-def comparable(record):
-    out = {k: v for k, v in record.items() if k not in TIMES}
-    if "anytime" in out:
-        out["anytime"] = [{k: v for k, v in a.items() if k != "seconds"} for a in out["anytime"]]
-    return out
+def comparable(value):
+    """The record without its wall-clock fields, at any depth."""
+    if isinstance(value, dict):
+        return {k: comparable(v) for k, v in value.items() if k not in TIMES}
+    if isinstance(value, list):
+        return [comparable(v) for v in value]
+    return value
+
+
+def differences(want, got, path=""):
+    """Where got differs from want; fields got has and want lacks (added since) are fine."""
+    if isinstance(want, dict) and isinstance(got, dict):
+        out = []
+        for k in want:
+            out += differences(want[k], got.get(k), f"{path}.{k}" if path else k)
+        return out
+    if isinstance(want, list) and isinstance(got, list) and len(want) == len(got):
+        out = []
+        for i, (w, g) in enumerate(zip(want, got)):
+            out += differences(w, g, f"{path}[{i}]")
+        return out
+    return [] if want == got else [(path, want, got)]
 
 
 def main():
@@ -41,14 +58,11 @@ def main():
             path.write_text(json.dumps(got, sort_keys=True) + "\n")
             print(f"{name}: stored")
             continue
-        want = comparable(json.loads(path.read_text()))
-        got = comparable(got)
-        # Fields added since the record was stored are allowed; every stored one must match.
-        diff = sorted(k for k in want if want[k] != got.get(k))
+        diff = differences(comparable(json.loads(path.read_text())), comparable(got))
         if diff:
             failures += 1
-            for k in diff:
-                print(f"{name}: {k}: stored {want.get(k)!r}, now {got.get(k)!r}")
+            for where, want, now in diff:
+                print(f"{name}: {where}: stored {want!r}, now {now!r}")
         else:
             print(f"{name}: same record")
     sys.exit(1 if failures else 0)

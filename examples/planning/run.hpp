@@ -184,7 +184,7 @@ inline nlohmann::json run_query(const Scenario& sc, const RunConfig& cfg,
           canvas.save(cfg.svg);
         }
         if (!cfg.plan_out.empty()) write_plan(cfg.plan_out, system, s, goal_test);
-      });
+      }
     });
     return out;
   });

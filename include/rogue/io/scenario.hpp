@@ -53,6 +53,7 @@
 #include <vector>
 
 #include "rogue/concepts/validity.hpp"
+#include "rogue/core/fingerprint.hpp"
 #include "rogue/environment/geometry.hpp"
 #include "rogue/environment/planar_world.hpp"
 
@@ -110,20 +111,6 @@ inline std::string query_key(const Scenario& scenario, std::size_t i) {
 }
 
 namespace detail {
-
-/// Compact number formatting for messages: "-9", "0.5", "1e+300".
-inline std::string format_number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-template <class V>
-std::string format_vector(const V& v) {
-  std::string out = "(";
-  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + format_number(v[i]);
-  return out + ")";
-}
 
 /// Reads YAML nodes and turns every problem into a ScenarioError naming the key path.
 class ScenarioReader {
@@ -225,7 +212,7 @@ class ScenarioReader {
     const Eigen::Vector2d hi = point(max_node, key + ".max");
     if (!(lo.x() < hi.x()) || !(lo.y() < hi.y()))
       fail(max_node, key + ".max",
-           "each coordinate greater than environment.min " + format_vector(lo), format_vector(hi));
+           "each coordinate greater than environment.min " + format_values(lo), format_values(hi));
 
     std::vector<Box> boxes;
     const YAML::Node obstacles = child(env, "obstacles");
@@ -247,7 +234,7 @@ class ScenarioReader {
         b.size = point(size_node, k + ".size");
         if (!(b.size.x() > 0.0) || !(b.size.y() > 0.0))
           fail(size_node, k + ".size", "2 positive numbers (full width and height)",
-               format_vector(b.size));
+               format_values(b.size));
         boxes.push_back(b);
       }
     }
@@ -271,7 +258,7 @@ class ScenarioReader {
 
     if (const YAML::Node n = child(root, "eps"); n.IsDefined()) {
       sc.eps = number(n, "eps");
-      if (!(sc.eps > 0.0)) fail(n, "eps", "a goal radius > 0", format_number(sc.eps));
+      if (!(sc.eps > 0.0)) fail(n, "eps", "a goal radius > 0", format_double(sc.eps));
     }
 
     sc.world = environment(child(root, "environment"));
@@ -285,7 +272,7 @@ class ScenarioReader {
     }
     if (const YAML::Node n = child(root, "z_range"); n.IsDefined()) {
       const Eigen::Vector2d z = point(n, "z_range");
-      if (!(z[0] < z[1])) fail(n, "z_range", "[lo, hi] with lo < hi", format_vector(z));
+      if (!(z[0] < z[1])) fail(n, "z_range", "[lo, hi] with lo < hi", format_values(z));
       sc.z_range = std::array<double, 2>{z[0], z[1]};
     }
 
@@ -419,7 +406,7 @@ void check_vector(const Scenario& sc, const std::string& key, const Eigen::Vecto
                             std::to_string(nx) + " (a full state), got " +
                             std::to_string(v.size()));
   if (!v.allFinite())
-    throw ScenarioError(sc.file, key, "expected finite numbers, got " + format_vector(v));
+    throw ScenarioError(sc.file, key, "expected finite numbers, got " + format_values(v));
 }
 
 /// Why `x` is not valid, in words, as precisely as the checker allows.
@@ -434,12 +421,12 @@ std::string invalid_reason(const Validity& validity, const S& system, const type
     const Pose2 pose{q[0], q[1], q[2]};
     const PlanarWorld& world = validity.world();
     if (!world.in_bounds(validity.footprint(), pose))
-      return "is outside the world bounds " + format_vector(world.min()) + " to " +
-             format_vector(world.max());
+      return "is outside the world bounds " + format_values(world.min()) + " to " +
+             format_values(world.max());
     if (const auto k = world.first_collision(validity.footprint(), pose)) {
       const Box& b = world.boxes()[*k];
       return "is in collision with obstacle " + std::to_string(*k) + " (centre " +
-             format_vector(b.center) + ", size " + format_vector(b.size) + ")";
+             format_values(b.center) + ", size " + format_values(b.size) + ")";
     }
   }
   if constexpr (requires {
@@ -483,12 +470,12 @@ void check_query(const Scenario& scenario, std::size_t i, const Validity& validi
   const typename S::State x0 = start_state(scenario, i, system);
   if (!validity.is_valid(x0))
     throw ScenarioError(scenario.file, query_key(scenario, i) + ".start",
-                        detail::format_vector(detail::query_at(scenario, i).start) + " " +
+                        detail::format_values(detail::query_at(scenario, i).start) + " " +
                             detail::invalid_reason(validity, system, x0));
   const typename S::State xg = system.from_config(goal_config(scenario, i, system));
   if (!validity.is_valid(xg))
     throw ScenarioError(scenario.file, query_key(scenario, i) + ".goal",
-                        detail::format_vector(detail::query_at(scenario, i).goal) + " " +
+                        detail::format_values(detail::query_at(scenario, i).goal) + " " +
                             detail::invalid_reason(validity, system, xg));
 }
 
