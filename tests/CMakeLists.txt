@@ -64,6 +64,9 @@ if(TARGET rogue_cli)
   add_test(NAME cli_records
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_cli_records.py
             $<TARGET_FILE:rogue_cli>)
+  add_test(NAME run_record_schema
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_run_record_schema.sh $<TARGET_FILE:rogue_cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/run_record_schema)
   add_test(NAME suite_quick
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_suite_quick.sh $<TARGET_FILE:rogue_cli>
             ${CMAKE_CURRENT_BINARY_DIR}/suite_quick)

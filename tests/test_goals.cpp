@@ -2,6 +2,7 @@
 // through the planners and the re-validation of their plans.
 #include <doctest/doctest.h>
 
+#include "narrow_fixture.hpp"
 #include "plan_check.hpp"
 
 #include <memory>
@@ -21,14 +22,8 @@ namespace {
 using State = Unicycle::State;
 using AtRest = StateGoal<State, WeightedMetric<5>>;
 
-const Scenario& narrow() {
-  static const Scenario sc = load_scenario(std::string(ROGUE_SCENARIO_DIR) + "/narrow.yaml");
-  return sc;
-}
-const Unicycle& treaded() {
-  static const Unicycle s(UnicycleParams::treaded());
-  return s;
-}
+using fixture::narrow;
+using fixture::treaded;
 /// Query q of Narrow with the goal region `region`; `goal` stays the query's configuration.
 template <class Region>
 Problem<Unicycle, PlanarValidity<Unicycle>, WeightedMetric<3>, Region> with_region(std::size_t q,
@@ -46,10 +41,7 @@ AtRest at_rest(std::size_t q) {
 }
 
 const std::shared_ptr<const Roadmap<Eigen::Vector3d>>& roadmap() {
-  static const auto r = std::make_shared<const Roadmap<Eigen::Vector3d>>(build_roadmap(
-      treaded(), planar_validity(narrow(), treaded()), PoseReaching<Unicycle>(treaded()),
-      se2_metric(1.0, 0.5), se2_grid(narrow().world.min(), narrow().world.max(), 1.0)));
-  return r;
+  return fixture::narrow_roadmap();
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "rogue/core/propagator.hpp"
 #include "rogue/environment/empty_world.hpp"
 #include "rogue/mujoco/system.hpp"
+#include "rogue/mujoco/validity.hpp"
 #include "rogue/testing/conformance.hpp"
 
 using namespace rogue;

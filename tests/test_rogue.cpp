@@ -2,6 +2,7 @@
 // (query connection, wavefront guide, DIRT and RRT), many queries on one shared roadmap.
 #include <doctest/doctest.h>
 
+#include "narrow_fixture.hpp"
 #include "plan_check.hpp"
 
 #include <memory>
@@ -23,20 +24,10 @@ using P = PlanarProblem<Unicycle>;
 using Pose = PoseReaching<Unicycle>;
 using NarrowRoadmap = Roadmap<Eigen::Vector3d>;
 
-const Scenario& narrow() {
-  static const Scenario sc = load_scenario(std::string(ROGUE_SCENARIO_DIR) + "/narrow.yaml");
-  return sc;
-}
-const Unicycle& treaded() {
-  static const Unicycle s(UnicycleParams::treaded());
-  return s;
-}
-/// The paper's roadmap: 1 m grid, 4 headings, T_max 10 s, eps 0.5, decisions held 1 s.
+using fixture::narrow;
+using fixture::treaded;
 const std::shared_ptr<const NarrowRoadmap>& roadmap() {
-  static const auto r = std::make_shared<const NarrowRoadmap>(build_roadmap(
-      treaded(), planar_validity(narrow(), treaded()), Pose(treaded()), se2_metric(1.0, 0.5),
-      se2_grid(narrow().world.min(), narrow().world.max(), 1.0)));
-  return r;
+  return fixture::narrow_roadmap();
 }
 P problem(std::size_t q) {
   return planar_problem(narrow(), q, treaded(), {.radius = 0.5});

@@ -15,9 +15,9 @@ runs=$(wc -l < "$out/suite.jsonl")
 "$bin" bench --quick --jobs 2 --out "$out/suite.jsonl" --roadmap-dir "$out/roadmaps" 2> "$out/resume.log"
 grep -q "24 already in" "$out/resume.log" || { cat "$out/resume.log"; echo "check_suite_quick: resume did not skip the finished runs" >&2; exit 1; }
 [ "$(wc -l < "$out/suite.jsonl")" -eq 24 ] || { echo "check_suite_quick: resume ran finished runs again" >&2; exit 1; }
-/usr/bin/python3 "$here/plot_suite.py" --out "$out/figures" "$out/suite.jsonl"
+"$here/python.sh" "$here/plot_suite.py" --out "$out/figures" "$out/suite.jsonl"
 for f in narrow_treaded_success.png narrow_treaded_cost.png indoor_car_success.png summary.md; do
   [ -s "$out/figures/$f" ] || { echo "check_suite_quick: $out/figures/$f missing" >&2; exit 1; }
 done
-/usr/bin/python3 "$here/test_plot_suite.py"
+"$here/python.sh" "$here/test_plot_suite.py"
 echo "check_suite_quick: ok ($runs runs, resume, figures)"

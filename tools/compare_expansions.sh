@@ -51,4 +51,4 @@ run_one() {  # one run; its line is appended under a lock so parallel runs never
 export -f run_one; export bin scenario system roadmap controller budget out
 printf '%s\n' "${jobs[@]}" | xargs -P 2 -I{} bash -c 'run_one "{}"'
 echo >&2
-/usr/bin/python3 tools/summarize_runs.py "$out" "$budget"
+tools/python.sh tools/summarize_runs.py "$out" "$budget"

@@ -1,7 +1,7 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """The RoGuE paper's table for the physically simulated benchmarks, from `rogue bench` output.
 
-    /usr/bin/python3 tools/engine_calls_table.py --log BENCH.err [--log ...] \
+    tools/python.sh tools/engine_calls_table.py --log BENCH.err [--log ...] \
         [--training mushr=STEPS] RUNS.jsonl [RUNS2.jsonl ...]
 
 Per (scenario, system) and planner-expansion[-controller] label, one row:
@@ -16,11 +16,14 @@ A dynamics step of a MuJoCo system is one mj_step. Prints a Markdown table to st
 """
 import argparse
 import collections
-import json
 import os
 import re
 import statistics
 import sys
+
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import run_record  # noqa: E402  (the records, read through their schema)
 
 
 def label(run):
@@ -53,16 +56,12 @@ def main():
         training[system] = int(float(steps))
 
     groups = collections.defaultdict(list)
-    for path in a.runs:
-        with open(path) as f:
-            for n, line in enumerate(f, 1):
-                if not line.strip():
-                    continue
-                try:
-                    run = json.loads(line)
-                except json.JSONDecodeError as e:
-                    sys.exit(f"{path}:{n}: malformed line: {e}")
-                groups[(run["scenario"], run["system"], label(run))].append(run)
+    try:
+        records = run_record.load_jsonl(a.runs)
+    except run_record.RecordError as e:
+        sys.exit(f"engine_calls_table: {e}")
+    for run in records:
+        groups[(run["scenario"], run["system"], label(run))].append(run)
 
     print("| scenario | system | planner | runs | success | offline engine calls | "
           "online engine calls to first solution: median (range) |")

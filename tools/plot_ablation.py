@@ -1,8 +1,8 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Figure and table of a roadmap ablation (tools/run_ablations.sh): one configuration per results
 file, DIRT-RoGuE runs only.
 
-    /usr/bin/python3 tools/plot_ablation.py --out PREFIX [--roadmaps DIR] NAME=RUNS.jsonl ...
+    tools/python.sh tools/plot_ablation.py --out PREFIX [--roadmaps DIR] NAME=RUNS.jsonl ...
 
 Writes PREFIX.png (success rate and mean normalised cost over time, sampled every 0.5 s; a cost is
 normalised by the best cost any configuration found for the query) and PREFIX.md (per

@@ -1,7 +1,7 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Draws learning curves written by `rogue train` (<out>.curve.csv) as one PNG.
 
-    /usr/bin/python3 tools/plot_learning_curve.py OUT.png CURVE.csv[=label] [CURVE.csv[=label] ...]
+    tools/python.sh tools/plot_learning_curve.py OUT.png CURVE.csv[=label] [CURVE.csv[=label] ...]
 
 Top: success rate of the deterministic policy on the fixed evaluation goals (solid) and of the
 last 100 training episodes (dotted) against environment decisions. Bottom: critic loss and the

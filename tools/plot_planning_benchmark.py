@@ -1,8 +1,8 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Bar chart of dynamics steps per second from bench_planning's JSON output.
 
     build/bin/bench_planning --benchmark_out=docs/figures/bench_planning.json --benchmark_out_format=json
-    /usr/bin/python3 tools/plot_planning_benchmark.py docs/figures/bench_planning.json docs/figures/bench_planning.png
+    tools/python.sh tools/plot_planning_benchmark.py docs/figures/bench_planning.json docs/figures/bench_planning.png
 """
 import json
 import sys

@@ -1,7 +1,7 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Picture of a scenario file: the world, its boxes, and each query as an arrow start -> goal.
 
-    /usr/bin/python3 tools/plot_scenario.py examples/scenarios/indoor.yaml docs/figures/scenario_indoor.png
+    tools/python.sh tools/plot_scenario.py examples/scenarios/indoor.yaml docs/figures/scenario_indoor.png
 
 Starts and goals are drawn as the treaded vehicle's 0.9 x 0.6 m body at the query heading (start
 filled, goal outlined), with the query number next to the start. Obstacles no larger than 1 m

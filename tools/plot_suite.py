@@ -1,8 +1,8 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Figures and tables of the planning benchmark suite, from `rogue plan --json` / `rogue bench` runs.
 
-    /usr/bin/python3 tools/plot_suite.py [--out DIR] [--budget S] RUNS.jsonl [RUNS2.jsonl ...]
-    /usr/bin/python3 tools/plot_suite.py --out out/suite out/narrow_treaded_10s10.jsonl
+    tools/python.sh tools/plot_suite.py [--out DIR] [--budget S] RUNS.jsonl [RUNS2.jsonl ...]
+    tools/python.sh tools/plot_suite.py --out out/suite out/narrow_treaded_10s10.jsonl
 
 Input: JSONL files, one planning run per line (blank lines are skipped). A run belongs to the
 label planner-expansion[-controller], e.g. "DIRT-RoGuE", "RRT-Random", "DIRT-RoGuE (learned)"
@@ -55,6 +55,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.dont_write_bytecode = True  # no tools/__pycache__ from importing run_record
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import run_record  # noqa: E402
+
 SAMPLE_PERIOD = 0.5  # s, as in the paper
 BUDGET_SLACK = 0.5   # s a run may overshoot its budget when the budget is inferred
 
@@ -74,74 +78,13 @@ class InputError(Exception):
     """A missing file or a malformed line; the message names the file (and line)."""
 
 
-def _is_int(x):
-    return isinstance(x, int) and not isinstance(x, bool)
-
-
-def _is_num(x):
-    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
-
-
-def _check_run(r, where):
-    """Raises InputError when `r` lacks a field this script relies on or has the wrong type."""
-    if not isinstance(r, dict):
-        raise InputError(f"{where}: expected a JSON object, got {type(r).__name__}")
-    for key in ("scenario", "system", "planner", "expansion"):
-        if not isinstance(r.get(key), str) or not r[key]:
-            raise InputError(f"{where}: field '{key}' missing or not a non-empty string")
-    for key in ("query", "seed"):
-        if not _is_int(r.get(key)):
-            raise InputError(f"{where}: field '{key}' missing or not an integer")
-    for key in ("solved", "valid"):
-        if not isinstance(r.get(key), bool):
-            raise InputError(f"{where}: field '{key}' missing or not true/false")
-    for key in ("dynamics_steps", "controller_calls", "iterations", "seconds"):
-        if not _is_num(r.get(key)):
-            raise InputError(f"{where}: field '{key}' missing or not a number")
-    if "controller" in r and not isinstance(r["controller"], str):
-        raise InputError(f"{where}: field 'controller' is not a string")
-    if "budget" in r and r["budget"] is not None and not (_is_num(r["budget"]) and r["budget"] > 0):
-        raise InputError(f"{where}: field 'budget' is not a positive number")
-    # The CLI leaves "anytime" out when a run found nothing; it is [] in newer files.
-    anytime = r.get("anytime", [])
-    if anytime is None:
-        anytime = []
-    if not isinstance(anytime, list):
-        raise InputError(f"{where}: field 'anytime' is not a list")
-    for i, a in enumerate(anytime):
-        if not (isinstance(a, dict) and _is_num(a.get("seconds")) and _is_num(a.get("cost"))):
-            raise InputError(f"{where}: anytime[{i}] lacks a numeric 'seconds' or 'cost'")
-    if r["solved"]:
-        for key in ("cost", "time_to_first"):
-            if not _is_num(r.get(key)):
-                raise InputError(f"{where}: solved run with '{key}' missing or not a number")
-    elif anytime:
-        raise InputError(f"{where}: unsolved run with a non-empty 'anytime' record")
-
-
 def load_runs(paths):
-    """All runs of `paths`, each a dict with extra keys _file, _line. Raises InputError."""
-    runs = []
-    for path in paths:
-        if not os.path.isfile(path):
-            raise InputError(f"{path}: no such file")
-        try:
-            f = open(path, encoding="utf-8")
-        except OSError as e:
-            raise InputError(f"{path}: cannot open: {e.strerror}") from None
-        with f:
-            for n, line in enumerate(f, 1):
-                if not line.strip():
-                    continue
-                where = f"{path}:{n}"
-                try:
-                    r = json.loads(line)
-                except json.JSONDecodeError as e:
-                    raise InputError(f"{where}: malformed JSON: {e.msg} (column {e.colno})") from None
-                _check_run(r, where)
-                r["_file"], r["_line"] = path, n
-                runs.append(r)
-    return runs
+    """All runs of `paths` (read through the run-record schema, tools/run_record.py), each a dict
+    with extra keys _file, _line. Raises InputError."""
+    try:
+        return run_record.load_jsonl(paths)
+    except run_record.RecordError as e:
+        raise InputError(str(e)) from None
 
 
 def infer_budget(max_seconds):

@@ -25,5 +25,5 @@ run spacing_0.75 --spacing 0.75
 run tmax_5 --tmax 5
 run tmax_20 --tmax 20
 run tmax_30 --tmax 30
-/usr/bin/python3 tools/plot_ablation.py --out docs/figures/ablation_${scenario}_${system} \
+tools/python.sh tools/plot_ablation.py --out docs/figures/ablation_${scenario}_${system} \
   --roadmaps "$out" "${specs[@]}"

@@ -3,7 +3,7 @@
 # with sudo available). Safe to run again.
 set -euo pipefail
 packages=(g++ cmake make libeigen3-dev libboost-graph-dev doctest-dev libbenchmark-dev
-          libnanoflann-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev python3-matplotlib python3-yaml clang-format
+          libnanoflann-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev python3-matplotlib python3-yaml python3-jsonschema clang-format
           libmujoco-dev libqhull-dev)  # MuJoCo 2.2.2 for the optional adapter; its CMake config needs qhull
 missing=()
 for p in "${packages[@]}"; do

@@ -1,25 +1,29 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Summary of `rogue plan --json` runs (one JSON object per line), per planner-expansion pair:
 success rate, median time to first solution (a failed run counts as the whole budget), median
 final cost of the solved runs, median dynamics steps to the first solution.
 
-    /usr/bin/python3 tools/summarize_runs.py out/narrow_treaded.jsonl 10
+    tools/python.sh tools/summarize_runs.py out/narrow_treaded.jsonl 10
 """
 import collections
-import json
+import os
 import statistics
 import sys
+
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import run_record  # noqa: E402  (the records, read through their schema)
 
 
 def main(path, budget):
     runs = collections.defaultdict(list)
-    with open(path) as f:
-        for line in f:
-            line = line.strip()
-            if line:
-                r = json.loads(line)
-                runs[(r["planner"], r["expansion"] + (
-                    f" ({r['controller']})" if r.get("controller", "none") not in ("none", "pose") else ""))].append(r)
+    try:
+        records = run_record.load_jsonl([path])
+    except run_record.RecordError as e:
+        sys.exit(f"summarize_runs: {e}")
+    for r in records:
+        runs[(r["planner"], r["expansion"] + (
+            f" ({r['controller']})" if r["controller"] not in ("none", "pose") else ""))].append(r)
     print(f"| planner | runs | solved | valid | median first [s] | median cost [s] | "
           f"median steps to first |")
     print("|---|---|---|---|---|---|---|")

@@ -1,7 +1,7 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Self-check of tools/plot_suite.py on small hand-written JSONL files; exit 0 when all pass.
 
-    /usr/bin/python3 tools/test_plot_suite.py
+    tools/python.sh tools/test_plot_suite.py
 """
 import importlib.util
 import json
@@ -33,7 +33,9 @@ def run_line(planner="dirt", expansion="rogue", controller="pose", query=0, seed
          "cost": anytime[-1]["cost"] if solved else None,
          "time_to_first": anytime[0]["seconds"] if solved else None,
          "seconds": seconds, "iterations": 1000, "dynamics_steps": 5000 + seed,
-         "controller_calls": 0 if expansion == "random" else 70 + seed}
+         "controller_calls": 0 if expansion == "random" else 70 + seed,
+         "goal_test": "||p - p_goal|| < 0.5 m (heading ignored)", "goal_distance": 0.1,
+         "nodes": 100, "nodes_alive": 90}
     if anytime:
         r["anytime"] = anytime  # the CLI leaves the field out of a run that found nothing
     r.update(extra)

@@ -135,30 +135,28 @@ int plan_command(const std::string& scenario, ex::RunConfig cfg, bool json,
   const auto sc = load(scenario);
   cfg.roadmap = ex::for_scenario(cfg.roadmap, sc, cfg.system);
   const auto roadmap = roadmap_for(sc, cfg, roadmap_path);
-  const auto out = ex::run_query(sc, cfg, roadmap);
+  const rogue::RunRecord out = ex::run_query(sc, cfg, roadmap);
   if (json) {
-    std::cout << out.dump() << '\n';
+    std::cout << rogue::to_json(out).dump() << '\n';
   } else {
     std::printf("%s query %zu, %s %s-%s seed %llu (goal test: %s)\n", sc.name.c_str(), cfg.query,
                 cfg.system.c_str(), cfg.planner.c_str(), cfg.expansion.c_str(),
-                static_cast<unsigned long long>(cfg.seed),
-                out["goal_test"].get<std::string>().c_str());
-    if (out["solved"].get<bool>())
-      std::printf("solved: cost %.2f s, first solution after %.3f s\n", out["cost"].get<double>(),
-                  out["time_to_first"].get<double>());
+                static_cast<unsigned long long>(cfg.seed), out.goal_test.c_str());
+    if (out.solved)
+      std::printf("solved: cost %.2f s, first solution after %.3f s\n", *out.cost,
+                  *out.time_to_first);
     else
-      std::printf("not solved: closest approach %.2f m from the goal\n",
-                  out["goal_distance"].get<double>());
+      std::printf("not solved: closest approach %.2f m from the goal\n", out.goal_distance);
     std::printf("%llu iterations, %llu dynamics steps, %.2f s, plan re-propagation: %s\n",
-                static_cast<unsigned long long>(out["iterations"].get<std::uint64_t>()),
-                static_cast<unsigned long long>(out["dynamics_steps"].get<std::uint64_t>()),
-                out["seconds"].get<double>(), out["validation"].get<std::string>().c_str());
+                static_cast<unsigned long long>(out.iterations),
+                static_cast<unsigned long long>(out.dynamics_steps), out.seconds,
+                out.validation.c_str());
     if (!cfg.svg.empty()) std::printf("wrote %s\n", cfg.svg.c_str());
     if (!cfg.plan_out.empty()) std::printf("wrote %s\n", cfg.plan_out.c_str());
   }
-  if (out["solved"].get<bool>() && !out["valid"].get<bool>()) {
-    std::cerr << "BUG: the planner returned a plan that fails re-propagation: "
-              << out["validation"].get<std::string>() << '\n';
+  if (out.solved && !out.valid) {
+    std::cerr << "BUG: the planner returned a plan that fails re-propagation: " << out.validation
+              << '\n';
     return 3;
   }
   return 0;
@@ -184,7 +182,7 @@ int demo_command(const std::string& scenario, ex::RunConfig base, int seeds,
         if (s == 1) c.svg = out_dir + "/" + sc.name + "_" + planner + "_" + c.expansion + ".svg";
         runs.push_back(c);
       }
-  std::vector<nlohmann::json> results(runs.size());
+  std::vector<rogue::RunRecord> results(runs.size());
   std::mutex io;
   std::fprintf(stderr, "demo: %zu runs of %.0f s on %s query %zu, %u threads\n", runs.size(),
                base.budget.seconds, sc.name.c_str(), base.query,
@@ -197,23 +195,23 @@ int demo_command(const std::string& scenario, ex::RunConfig base, int seeds,
   });
 
   std::printf("\n%s, query %zu, %s, goal test: %s, budget %.1f s per run\n\n", sc.name.c_str(),
-              base.query, base.system.c_str(), results[0]["goal_test"].get<std::string>().c_str(),
-              base.budget.seconds);
+              base.query, base.system.c_str(), results[0].goal_test.c_str(), base.budget.seconds);
   std::printf("%-14s %4s %6s %6s %9s %8s %10s %12s\n", "planner", "seed", "solved", "valid",
               "first [s]", "cost [s]", "iterations", "dyn. steps");
   bool bug = false;
+  auto fixed = [](double v, int digits) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.*f", digits, v);
+    return std::string(b);
+  };
   for (const auto& r : results) {
-    const bool solved = r["solved"].get<bool>();
-    bug |= solved && !r["valid"].get<bool>();
+    bug |= r.solved && !r.valid;
     std::printf(
-        "%-14s %4llu %6s %6s %9s %8s %10llu %12llu\n",
-        (r["planner"].get<std::string>() + "-" + r["expansion"].get<std::string>()).c_str(),
-        static_cast<unsigned long long>(r["seed"].get<std::uint64_t>()), solved ? "yes" : "no",
-        r["valid"].get<bool>() ? "yes" : "NO",
-        solved ? std::to_string(r["time_to_first"].get<double>()).substr(0, 6).c_str() : "-",
-        solved ? std::to_string(r["cost"].get<double>()).substr(0, 6).c_str() : "-",
-        static_cast<unsigned long long>(r["iterations"].get<std::uint64_t>()),
-        static_cast<unsigned long long>(r["dynamics_steps"].get<std::uint64_t>()));
+        "%-14s %4llu %6s %6s %9s %8s %10llu %12llu\n", (r.planner + "-" + r.expansion).c_str(),
+        static_cast<unsigned long long>(r.seed), r.solved ? "yes" : "no", r.valid ? "yes" : "NO",
+        r.solved ? fixed(*r.time_to_first, 3).c_str() : "-",
+        r.solved ? fixed(*r.cost, 2).c_str() : "-", static_cast<unsigned long long>(r.iterations),
+        static_cast<unsigned long long>(r.dynamics_steps));
   }
   std::printf("\npictures:");
   for (const auto& r : runs)
@@ -244,18 +242,19 @@ struct TrainOptions {
   int batch = 256;
 };
 
-/// Draws <curve>.png from the CSV with tools/plot_learning_curve.py (matplotlib) when Python is
-/// there; the CSV is the record, the picture a convenience.
+/// Draws <curve>.png from the CSV with tools/plot_learning_curve.py (matplotlib), run by
+/// tools/python.sh (which finds a python3 that has it); the CSV is the record, the picture a
+/// convenience.
 void draw_learning_curve(const std::string& csv) {
-  const std::string script = std::string(ROGUE_TOOLS_DIR) + "/plot_learning_curve.py";
-  if (!std::filesystem::exists("/usr/bin/python3") || !std::filesystem::exists(script)) {
-    std::fprintf(stderr, "train: no /usr/bin/python3 or %s: learning curve left as CSV\n",
-                 script.c_str());
+  const std::string tools = ROGUE_TOOLS_DIR;
+  const std::string script = tools + "/plot_learning_curve.py";
+  if (!std::filesystem::exists(script)) {
+    std::fprintf(stderr, "train: no %s: learning curve left as CSV\n", script.c_str());
     return;
   }
   const std::string png = std::filesystem::path(csv).replace_extension(".png").string();
   const std::string cmd =
-      "/usr/bin/python3 '" + script + "' '" + png + "' '" + csv + "' >/dev/null";
+      "bash '" + tools + "/python.sh' '" + script + "' '" + png + "' '" + csv + "' >/dev/null";
   if (std::system(cmd.c_str()) != 0)
     std::fprintf(stderr, "train: drawing %s failed (the CSV is complete)\n", png.c_str());
   else
@@ -406,7 +405,7 @@ int bench_command(ex::SuiteOptions o, bool quick) {
       "%zu errors)%s; results in %s\n",
       rep.total, rep.skipped, rep.ran, rep.solved, rep.invalid, rep.failed,
       rep.interrupted ? ", INTERRUPTED: run the same command to resume" : "", o.out.c_str());
-  std::fprintf(stderr, "bench: figures: /usr/bin/python3 tools/plot_suite.py --out %s %s\n",
+  std::fprintf(stderr, "bench: figures: tools/python.sh tools/plot_suite.py --out %s %s\n",
                (std::filesystem::path(o.out).parent_path() / "suite").string().c_str(),
                o.out.c_str());
   if (rep.invalid) return 3;

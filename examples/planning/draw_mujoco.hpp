@@ -80,7 +80,7 @@ inline SvgCanvas mujoco_scene_canvas(const Scenario& sc, const mujoco::Model& mo
         for (int k = 0; k + step <= nc; k += step) {
           const double v = data[r * nc + k];  // in [0, 1]
           const int shade = static_cast<int>(245 - 120 * v);
-          char style[64];
+          char style[96];
           std::snprintf(style, sizeof style, "fill:rgb(%d,%d,%d);stroke:none", shade, shade,
                         shade - 10);
           const double cx = p[0] - sx + 2 * sx * (k + 0.5 * step) / (nc - 1);
@@ -94,7 +94,7 @@ inline SvgCanvas mujoco_scene_canvas(const Scenario& sc, const mujoco::Model& mo
       // Patches: darker means more slippery (lower sliding friction).
       const double mu = m->geom_friction[3 * g];
       const int shade = static_cast<int>(std::clamp(150 + 100 * mu, 150.0, 250.0));
-      char style[64];
+      char style[96];
       std::snprintf(style, sizeof style, "fill:rgb(%d,%d,255);stroke:#fff;stroke-width:1",
                     shade - 40, shade - 20);
       c.polygon(corners(g), style);

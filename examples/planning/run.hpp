@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -18,6 +17,7 @@
 #include "rogue/expansions/controller_expansions.hpp"
 #include "rogue/expansions/random.hpp"
 #include "rogue/io/plan_writer.hpp"
+#include "rogue/io/run_record.hpp"
 #include "rogue/planners/dirt.hpp"
 #include "rogue/planners/rogue_tree.hpp"
 #include "rogue/planners/rrt.hpp"
@@ -111,10 +111,10 @@ SvgCanvas scene_canvas(const Scenario& sc, const S& s) {
   return world_canvas(sc.world);
 }
 
-/// Runs one configured planning query; returns the JSON summary. `roadmap` is needed by the
-/// rogue expansion only. Throws ScenarioError or std::invalid_argument for bad input.
-inline nlohmann::json run_query(const Scenario& sc, const RunConfig& cfg,
-                                const std::shared_ptr<const PlanarRoadmap>& roadmap = nullptr) {
+/// Runs one configured planning query; returns its record. `roadmap` is needed by the rogue
+/// expansion only. Throws ScenarioError or std::invalid_argument for bad input.
+inline RunRecord run_query(const Scenario& sc, const RunConfig& cfg,
+                           const std::shared_ptr<const PlanarRoadmap>& roadmap = nullptr) {
   return with_system(cfg.system, sc, [&](const auto& system) {
     GoalTest goal = cfg.goal;
     if (goal.radius <= 0) goal.radius = sc.eps;
@@ -122,44 +122,24 @@ inline nlohmann::json run_query(const Scenario& sc, const RunConfig& cfg,
     const std::string goal_test =
         is_spatial(system) ? "||p - p_goal|| < " + detail::format_double(goal.radius) + " m (3-D)"
                            : goal.describe();
-    nlohmann::json out;
+    RunRecord out;
     with_configured_planner(cfg, problem, roadmap, [&](auto& planner, const PlanarQuery* guide) {
       {
         const auto s = planner.solve(cfg.budget);
-        out = {{"scenario", sc.name},
-               {"query", cfg.query},
-               {"system", cfg.system},
-               {"planner", cfg.planner},
-               {"expansion", cfg.expansion},
-               {"controller", cfg.expansion == "random" ? std::string("none") : cfg.controller},
-               {"seed", cfg.seed},
-               {"goal_test", goal_test},
-               {"solved", s.solved},
-               {"approximate", s.approximate},
-               {"valid", s.valid},
-               {"validation", s.validation_message},
-               {"cost", s.solved ? nlohmann::json(s.cost) : nlohmann::json(nullptr)},
-               {"goal_distance", s.goal_distance},
-               {"time_to_first",
-                s.solved ? nlohmann::json(s.time_to_first_solution()) : nlohmann::json(nullptr)},
-               {"seconds", s.stats.seconds},
-               {"iterations", s.stats.iterations},
-               {"dynamics_steps", s.stats.dynamics_steps},
-               {"controller_calls", s.stats.controller_calls},
-               {"nodes", s.stats.nodes_added},
-               {"nodes_alive", s.stats.nodes_alive}};
-        if (guide) {
-          out["query_connection"] = {
-              {"start_edges", guide->start.edges},
-              {"goal_edges", guide->goal.edges},
-              {"dynamics_steps", guide->start.dynamics_steps + guide->goal.dynamics_steps},
-              {"start_cost_to_go", guide->start_cost_to_go()}};
-        }
-        for (const auto& imp : s.improvements)
-          out["anytime"].push_back({{"seconds", imp.seconds},
-                                    {"iterations", imp.iterations},
-                                    {"dynamics_steps", imp.dynamics_steps},
-                                    {"cost", imp.cost}});
+        out.scenario = sc.name;
+        out.query = cfg.query;
+        out.system = cfg.system;
+        out.planner = cfg.planner;
+        out.expansion = cfg.expansion;
+        out.controller = cfg.expansion == "random" ? std::string("none") : cfg.controller;
+        out.seed = cfg.seed;
+        out.goal_test = goal_test;
+        out.set_outcome(s);
+        if (guide)
+          out.query_connection =
+              QueryConnectionRecord{guide->start.edges, guide->goal.edges,
+                                    guide->start.dynamics_steps + guide->goal.dynamics_steps,
+                                    guide->start_cost_to_go(), guide->seconds};
         if (!cfg.svg.empty()) {
           auto canvas = scene_canvas(sc, system);
           if (roadmap && cfg.expansion == "rogue")

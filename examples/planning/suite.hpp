@@ -77,11 +77,11 @@ inline std::set<std::string> finished_runs(const std::string& path) {
     if (bad)
       throw std::runtime_error(path + ":" + std::to_string(*bad) + ": not a JSON result line");
     try {
-      const auto j = nlohmann::json::parse(line);
-      done.insert(SuiteRun::run_key(j.at("scenario"), j.at("system"), j.at("planner"),
-                                    j.at("expansion"), j.value("controller", std::string("pose")),
-                                    j.at("query"), j.at("seed"), j.at("budget")));
-    } catch (const nlohmann::json::exception&) {
+      const RunRecord r = run_record_from_json(nlohmann::json::parse(line));
+      if (!r.budget) throw std::runtime_error("no budget");
+      done.insert(SuiteRun::run_key(r.scenario, r.system, r.planner, r.expansion, r.controller,
+                                    r.query, r.seed, *r.budget));
+    } catch (const std::exception&) {
       bad = number;
     }
   }
@@ -207,14 +207,14 @@ inline SuiteReport run_suite(const SuiteOptions& o,
   parallel_for(todo.size(), parallel, [&](std::size_t i) {
     const SuiteRun& r = *todo[i];
     const Scenario& sc = scenarios.at(r.scenario);
-    nlohmann::json j;
+    RunRecord j;
     std::string error;
     try {
       std::shared_ptr<const PlanarRoadmap> rm;
       if (r.cfg.expansion == "rogue")
         rm = roadmaps.at(suite_roadmap_path(o, r.scenario, r.cfg.system));
       j = run_query(sc, r.cfg, rm);
-      j["budget"] = r.cfg.budget.seconds;
+      j.budget = r.cfg.budget.seconds;
     } catch (const std::exception& e) {
       error = e.what();
     }
@@ -225,22 +225,21 @@ inline SuiteReport run_suite(const SuiteOptions& o,
       return;
     }
     ++rep.ran;
-    out << j.dump() << '\n';
+    out << to_json(j).dump() << '\n';
     out.flush();  // each finished run is on disk before the next starts: resume loses nothing
-    const bool solved = j["solved"].get<bool>(), valid = j["valid"].get<bool>();
+    const bool solved = j.solved, valid = j.valid;
     if (solved) ++rep.solved;
     if (solved && !valid) {
       ++rep.invalid;
       std::fprintf(stderr, "BUG: %s returned a plan that fails re-propagation: %s\n",
-                   r.key().c_str(), j["validation"].get<std::string>().c_str());
+                   r.key().c_str(), j.validation.c_str());
     }
-    std::fprintf(
-        stderr, "bench: [%zu/%zu] %s %s\n", rep.skipped + rep.ran, rep.total, r.key().c_str(),
-        solved
-            ? ("solved, cost " + detail::format_double(j["cost"].get<double>()) +
-               " s, first after " + detail::format_double(j["time_to_first"].get<double>()) + " s")
-                  .c_str()
-            : "not solved");
+    std::fprintf(stderr, "bench: [%zu/%zu] %s %s\n", rep.skipped + rep.ran, rep.total,
+                 r.key().c_str(),
+                 solved ? ("solved, cost " + detail::format_double(*j.cost) + " s, first after " +
+                           detail::format_double(*j.time_to_first) + " s")
+                              .c_str()
+                        : "not solved");
   });
   rep.interrupted = stop && stop->load() && rep.skipped + rep.ran + rep.failed < rep.total;
   return rep;

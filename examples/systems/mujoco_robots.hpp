@@ -17,6 +17,7 @@
 
 #include "rogue/environment/geometry.hpp"
 #include "rogue/mujoco/system.hpp"
+#include "rogue/mujoco/validity.hpp"
 
 namespace rogue::examples {
 

@@ -7,8 +7,14 @@
 
 namespace rogue {
 
-/// Wraps an angle to [-pi, pi).
-inline double wrap_angle(double a) {
+/// Wraps an angle to [-pi, pi). Forced inline where the compiler allows: every integration step
+/// of the planar vehicles calls it, and GCC stops inlining it into the roadmap builder's large
+/// worker body otherwise (measured: 5x the instructions in calls, 6-12% slower builds).
+#if defined(__GNUC__)
+[[gnu::always_inline]]
+#endif
+inline double
+wrap_angle(double a) {
   constexpr double two_pi = 2.0 * std::numbers::pi;
   if (a >= -std::numbers::pi && a < std::numbers::pi) return a;  // the common case, exact
   // One turn off: the difference of two wrapped angles always is. Avoids fmod on the hot path.

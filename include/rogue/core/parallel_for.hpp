@@ -95,11 +95,15 @@ auto parallel_for(std::size_t n, const ParallelOptions& options, MakeLocal&& mak
   std::vector<std::optional<Local>> locals(threads);
   auto work = [&](unsigned w) {
     try {
-      locals[w].emplace(make_local());
+      // The local lives on the worker's own stack while it runs: locals side by side in one
+      // vector would share cache lines, and a propagator's step counter is written every step
+      // (measured: 10-20% slower roadmap builds on 2 threads).
+      Local local = make_local();
       for (std::size_t i = next++; i < n && !stop_view.requested(); i = next++) {
-        body(*locals[w], i, stop_view);
+        body(local, i, stop_view);
         ++done;
       }
+      locals[w].emplace(std::move(local));
     } catch (...) {
       fail(std::current_exception());
     }

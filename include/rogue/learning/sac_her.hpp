@@ -43,6 +43,7 @@
 #include "rogue/io/binary_file.hpp"
 #include "rogue/learning/goal_task.hpp"
 #include "rogue/learning/sac.hpp"
+#include "rogue/learning/training_record.hpp"
 
 namespace rogue {
 
@@ -60,42 +61,6 @@ struct HerTrainParams {
   std::uint64_t checkpoint_every = 25'000;    ///< decisions between checkpoints
   bool progress = false;                      ///< a line on stderr every few seconds
   const std::atomic<bool>* cancel = nullptr;  ///< stops between episodes, after a checkpoint
-};
-
-/// One row of the learning curve: figures since the previous row.
-struct LearningCurvePoint {
-  std::uint64_t decisions = 0, episodes = 0, updates = 0;
-  double train_success = 0.0;  ///< of the last 100 training episodes
-  double eval_success = std::numeric_limits<double>::quiet_NaN();  ///< deterministic policy
-  double eval_median_time = std::numeric_limits<double>::quiet_NaN();
-  double critic_loss = 0.0, actor_loss = 0.0, alpha = 0.0, entropy = 0.0;
-  double seconds = 0.0;  ///< wall-clock since the start of training (this process and before)
-  double decisions_per_second = 0.0;
-};
-
-/// Writes the curve as CSV (atomic).
-inline void write_learning_curve_csv(const std::filesystem::path& path,
-                                     const std::vector<LearningCurvePoint>& curve) {
-  std::string s =
-      "decisions,episodes,updates,train_success,eval_success,eval_median_time,critic_loss,"
-      "actor_loss,alpha,entropy,seconds,decisions_per_second\n";
-  char buf[512];
-  for (const auto& c : curve) {
-    std::snprintf(buf, sizeof buf, "%llu,%llu,%llu,%.4f,%.4f,%.3f,%.6g,%.6g,%.6g,%.6g,%.2f,%.1f\n",
-                  static_cast<unsigned long long>(c.decisions),
-                  static_cast<unsigned long long>(c.episodes),
-                  static_cast<unsigned long long>(c.updates), c.train_success, c.eval_success,
-                  c.eval_median_time, c.critic_loss, c.actor_loss, c.alpha, c.entropy, c.seconds,
-                  c.decisions_per_second);
-    s += buf;
-  }
-  detail::write_file_atomically(path, s);
-}
-
-/// A checkpoint that cannot be used. what() reads "<path>: <problem>".
-class CheckpointError : public FileError {
- public:
-  using FileError::FileError;
 };
 
 template <System S, GoalObservation<S> O, class Metric, class Sampler = PlanarGoalSampler>
@@ -369,32 +334,10 @@ class HerTrainer {
     w.u64(episodes_);
     w.u64(agent_.updates());
     w.text(rng_.save_state());
-    SacAgent& a = agent_;
-    auto put_vec = [&](const Eigen::VectorXf& v) {
-      w.u64(static_cast<std::uint64_t>(v.size()));
-      for (Eigen::Index i = 0; i < v.size(); ++i) w.u32(std::bit_cast<std::uint32_t>(v[i]));
-    };
-    for (Mlp<float>* net :
-         {&a.actor_net(), &a.critic(0), &a.critic(1), &a.target_critic(0), &a.target_critic(1)})
-      put_vec(net->parameters());
-    for (int i = 0; i < 4; ++i) {
-      Adam<float>& o = a.optimiser(i);
-      w.u64(o.steps());
-      put_vec(o.first_moment());
-      put_vec(o.second_moment());
-    }
-    w.f64(a.log_alpha());
+    detail::write_agent(w, agent_);
     w.u64(recent_.size());
     for (int r : recent_) w.u32(static_cast<std::uint32_t>(r));
-    w.u64(curve_.size());
-    for (const auto& c : curve_) {
-      w.u64(c.decisions);
-      w.u64(c.episodes);
-      w.u64(c.updates);
-      for (double v : {c.train_success, c.eval_success, c.eval_median_time, c.critic_loss,
-                       c.actor_loss, c.alpha, c.entropy, c.seconds, c.decisions_per_second})
-        w.f64(v);
-    }
+    detail::write_curve(w, curve_);
     w.u64(buffer_.size());
     for (const Transition& t : buffer_) {
       for (Eigen::Index i = 0; i < t.from.size(); ++i) w.f64(t.from[i]);
@@ -445,47 +388,16 @@ class HerTrainer {
       episodes_ = r.u64();
       const std::uint64_t updates = r.u64();
       rng_.restore_state(r.text("the generator state"));
-      SacAgent& a = agent_;
-      auto get_vec = [&](Eigen::VectorXf& v) {
-        const std::uint64_t n = r.u64();
-        if (n != static_cast<std::uint64_t>(v.size()))
-          throw std::runtime_error("a parameter vector has " + std::to_string(n) +
-                                   " entries, expected " + std::to_string(v.size()));
-        for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = std::bit_cast<float>(r.u32());
-      };
-      for (Mlp<float>* net :
-           {&a.actor_net(), &a.critic(0), &a.critic(1), &a.target_critic(0), &a.target_critic(1)})
-        get_vec(net->parameters());
-      for (int i = 0; i < 4; ++i) {
-        Adam<float>& o = a.optimiser(i);
-        const std::uint64_t t = r.u64();
-        Eigen::VectorXf m1 = o.first_moment(), m2 = o.second_moment();
-        get_vec(m1);
-        get_vec(m2);
-        o.restore(t, std::move(m1), std::move(m2));
-      }
-      a.log_alpha() = r.f64();
-      a.update_count() = updates;
+      detail::read_agent(r, agent_);
+      agent_.update_count() = updates;
       recent_.clear();
       const std::uint64_t nr = r.u64();
       r.need_items(nr, 4, "recent episode");
       for (std::uint64_t i = 0; i < nr; ++i) recent_.push_back(static_cast<int>(r.u32()));
-      curve_.clear();
-      const std::uint64_t nc = r.u64();
-      r.need_items(nc, 96, "curve point");
-      for (std::uint64_t i = 0; i < nc; ++i) {
-        LearningCurvePoint c;
-        c.decisions = r.u64();
-        c.episodes = r.u64();
-        c.updates = r.u64();
-        for (double* v : {&c.train_success, &c.eval_success, &c.eval_median_time, &c.critic_loss,
-                          &c.actor_loss, &c.alpha, &c.entropy, &c.seconds, &c.decisions_per_second})
-          *v = r.f64();
-        curve_.push_back(c);
-      }
+      curve_ = detail::read_curve(r);
       buffer_.clear();
       const std::uint64_t nb = r.u64();
-      const int m = a.action_size();
+      const int m = agent_.action_size();
       const std::size_t item = 8 * static_cast<std::size_t>(2 * State().size() + Config().size()) +
                                4 * static_cast<std::size_t>(m) + 8;
       r.need_items(nb, item, "transition");

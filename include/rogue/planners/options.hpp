@@ -20,18 +20,17 @@
 
 namespace rogue {
 
+/// What every option tag holds: its argument.
+template <class T>
+struct option_tag {
+  using type = T;
+};
 template <class E>
-struct expansion {
-  using type = E;
-};
+struct expansion : option_tag<E> {};
 template <class Strategy>
-struct nearest {
-  using type = Strategy;
-};
+struct nearest : option_tag<Strategy> {};
 template <class Strategy>
-struct propagator {
-  using type = Strategy;
-};
+struct propagator : option_tag<Strategy> {};
 
 /// Nearest-neighbour strategies (nigh-style tags).
 struct kd_tree {

@@ -50,13 +50,9 @@ struct dirt {};
 struct rrt {};
 
 template <class Algorithm>
-struct tree {
-  using type = Algorithm;
-};
+struct tree : option_tag<Algorithm> {};
 template <class Metric>
-struct roadmap_metric {
-  using type = Metric;
-};
+struct roadmap_metric : option_tag<Metric> {};
 
 namespace detail {
 

@@ -20,8 +20,8 @@
 #include "rogue/concepts/system.hpp"
 #include "rogue/core/angles.hpp"
 #include "rogue/core/random.hpp"
-#include "rogue/environment/geometry.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
+#include "rogue/systems/body.hpp"
 
 namespace rogue {
 
@@ -137,10 +137,5 @@ class Car {
 };
 
 static_assert(System<Car>);
-
-/// The car's body seen from above: a body_length x body_width rectangle centred on (x, y).
-inline Footprint footprint_of(const Car& s) {
-  return Footprint::rectangle(s.params().body_length, s.params().body_width);
-}
 
 }  // namespace rogue

@@ -28,8 +28,8 @@
 #include "rogue/concepts/system.hpp"
 #include "rogue/core/angles.hpp"
 #include "rogue/core/random.hpp"
-#include "rogue/environment/geometry.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
+#include "rogue/systems/body.hpp"
 
 namespace rogue {
 
@@ -220,10 +220,5 @@ class Unicycle {
 };
 
 static_assert(System<Unicycle>);
-
-/// The vehicle's body seen from above: a body_length x body_width rectangle centred on (x, y).
-inline Footprint footprint_of(const Unicycle& s) {
-  return Footprint::rectangle(s.params().body_length, s.params().body_width);
-}
 
 }  // namespace rogue

@@ -1,0 +1,135 @@
+#pragma once
+/// \file
+/// What a SAC + HER training run records besides the policy: its learning curve (CSV for people,
+/// binary in checkpoints), and the binary form of a SAC agent's state (networks, optimisers,
+/// temperature) that checkpoints hold, so a resumed run continues exactly.
+
+#include <Eigen/Core>
+#include <bit>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rogue/io/binary_file.hpp"
+#include "rogue/learning/sac.hpp"
+
+namespace rogue {
+
+/// One row of the learning curve: figures since the previous row.
+struct LearningCurvePoint {
+  std::uint64_t decisions = 0, episodes = 0, updates = 0;
+  double train_success = 0.0;  ///< of the last 100 training episodes
+  double eval_success = std::numeric_limits<double>::quiet_NaN();  ///< deterministic policy
+  double eval_median_time = std::numeric_limits<double>::quiet_NaN();
+  double critic_loss = 0.0, actor_loss = 0.0, alpha = 0.0, entropy = 0.0;
+  double seconds = 0.0;  ///< wall-clock since the start of training (this process and before)
+  double decisions_per_second = 0.0;
+};
+
+/// Writes the curve as CSV (atomic).
+inline void write_learning_curve_csv(const std::filesystem::path& path,
+                                     const std::vector<LearningCurvePoint>& curve) {
+  std::string s =
+      "decisions,episodes,updates,train_success,eval_success,eval_median_time,critic_loss,"
+      "actor_loss,alpha,entropy,seconds,decisions_per_second\n";
+  char buf[512];
+  for (const auto& c : curve) {
+    std::snprintf(buf, sizeof buf, "%llu,%llu,%llu,%.4f,%.4f,%.3f,%.6g,%.6g,%.6g,%.6g,%.2f,%.1f\n",
+                  static_cast<unsigned long long>(c.decisions),
+                  static_cast<unsigned long long>(c.episodes),
+                  static_cast<unsigned long long>(c.updates), c.train_success, c.eval_success,
+                  c.eval_median_time, c.critic_loss, c.actor_loss, c.alpha, c.entropy, c.seconds,
+                  c.decisions_per_second);
+    s += buf;
+  }
+  detail::write_file_atomically(path, s);
+}
+
+/// A checkpoint that cannot be used. what() reads "<path>: <problem>".
+class CheckpointError : public FileError {
+ public:
+  using FileError::FileError;
+};
+
+namespace detail {
+
+inline void write_floats(ByteWriter& w, const Eigen::VectorXf& v) {
+  w.u64(static_cast<std::uint64_t>(v.size()));
+  for (Eigen::Index i = 0; i < v.size(); ++i) w.u32(std::bit_cast<std::uint32_t>(v[i]));
+}
+/// Reads into v, which must already have the stored size.
+inline void read_floats(ByteReader& r, Eigen::VectorXf& v) {
+  const std::uint64_t n = r.u64();
+  if (n != static_cast<std::uint64_t>(v.size()))
+    throw std::runtime_error("a parameter vector has " + std::to_string(n) + " entries, expected " +
+                             std::to_string(v.size()));
+  for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = std::bit_cast<float>(r.u32());
+}
+
+/// The agent's five networks, four optimisers and temperature (not its update count).
+inline void write_agent(ByteWriter& w, SacAgent& a) {
+  for (Mlp<float>* net :
+       {&a.actor_net(), &a.critic(0), &a.critic(1), &a.target_critic(0), &a.target_critic(1)})
+    write_floats(w, net->parameters());
+  for (int i = 0; i < 4; ++i) {
+    Adam<float>& o = a.optimiser(i);
+    w.u64(o.steps());
+    write_floats(w, o.first_moment());
+    write_floats(w, o.second_moment());
+  }
+  w.f64(a.log_alpha());
+}
+/// Restores what write_agent wrote into an agent of the same shape; throws std::runtime_error
+/// when the shapes differ.
+inline void read_agent(ByteReader& r, SacAgent& a) {
+  for (Mlp<float>* net :
+       {&a.actor_net(), &a.critic(0), &a.critic(1), &a.target_critic(0), &a.target_critic(1)})
+    read_floats(r, net->parameters());
+  for (int i = 0; i < 4; ++i) {
+    Adam<float>& o = a.optimiser(i);
+    const std::uint64_t t = r.u64();
+    Eigen::VectorXf m1 = o.first_moment(), m2 = o.second_moment();
+    read_floats(r, m1);
+    read_floats(r, m2);
+    o.restore(t, std::move(m1), std::move(m2));
+  }
+  a.log_alpha() = r.f64();
+}
+
+/// Bytes of one curve point in a checkpoint.
+inline constexpr std::size_t kCurvePointBytes = 3 * 8 + 9 * 8;
+
+inline void write_curve(ByteWriter& w, const std::vector<LearningCurvePoint>& curve) {
+  w.u64(curve.size());
+  for (const auto& c : curve) {
+    w.u64(c.decisions);
+    w.u64(c.episodes);
+    w.u64(c.updates);
+    for (double v : {c.train_success, c.eval_success, c.eval_median_time, c.critic_loss,
+                     c.actor_loss, c.alpha, c.entropy, c.seconds, c.decisions_per_second})
+      w.f64(v);
+  }
+}
+inline std::vector<LearningCurvePoint> read_curve(ByteReader& r) {
+  std::vector<LearningCurvePoint> curve;
+  const std::uint64_t n = r.u64();
+  r.need_items(n, kCurvePointBytes, "curve point");
+  for (std::uint64_t i = 0; i < n; ++i) {
+    LearningCurvePoint c;
+    c.decisions = r.u64();
+    c.episodes = r.u64();
+    c.updates = r.u64();
+    for (double* v : {&c.train_success, &c.eval_success, &c.eval_median_time, &c.critic_loss,
+                      &c.actor_loss, &c.alpha, &c.entropy, &c.seconds, &c.decisions_per_second})
+      *v = r.f64();
+    curve.push_back(c);
+  }
+  return curve;
+}
+
+}  // namespace detail
+}  // namespace rogue

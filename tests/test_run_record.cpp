@@ -1,0 +1,94 @@
+// RunRecord: one typed record with one JSON form, read back exactly; bad records named.
+#include <doctest/doctest.h>
+
+#include <limits>
+#include <stdexcept>
+
+#include "rogue/io/run_record.hpp"
+
+using namespace rogue;
+
+namespace {
+RunRecord sample() {
+  RunRecord r;
+  r.scenario = "narrow";
+  r.query = 3;
+  r.system = "treaded";
+  r.planner = "dirt";
+  r.expansion = "rogue";
+  r.controller = "pose";
+  r.seed = 7;
+  r.goal_test = "||p - p_goal|| < 0.5 m (heading ignored)";
+  r.budget = 10.0;
+  r.solved = r.valid = true;
+  r.validation = "ok";
+  r.cost = 45.300000000000004;
+  r.goal_distance = 0.25;
+  r.time_to_first = 0.0123;
+  r.seconds = 10.002;
+  r.iterations = 12345;
+  r.dynamics_steps = 99999;
+  r.controller_calls = 321;
+  r.nodes = 400;
+  r.nodes_alive = 380;
+  r.query_connection = QueryConnectionRecord{52, 95, 32169, 50.7, 0.08};
+  r.anytime = {{0.0123, 200, 5000, 60.0}, {1.5, 9000, 80000, 45.300000000000004}};
+  return r;
+}
+}  // namespace
+
+TEST_CASE("run record: JSON and back gives the same record, every field") {
+  const RunRecord a = sample();
+  const nlohmann::json j = to_json(a);
+  CHECK(j["record_version"] == 1);
+  const RunRecord b = run_record_from_json(nlohmann::json::parse(j.dump()));
+  CHECK(b.scenario == a.scenario);
+  CHECK(b.query == a.query);
+  CHECK(b.controller == a.controller);
+  CHECK(b.seed == a.seed);
+  CHECK(b.budget == a.budget);
+  CHECK(b.cost == a.cost);  // full precision
+  CHECK(b.time_to_first == a.time_to_first);
+  CHECK(b.goal_distance == a.goal_distance);
+  CHECK(b.nodes_alive == a.nodes_alive);
+  CHECK(b.query_connection == a.query_connection);
+  REQUIRE(b.anytime.size() == 2);
+  CHECK(b.anytime[1].cost == a.anytime[1].cost);
+  CHECK(b.anytime[1].dynamics_steps == 80000);
+}
+
+TEST_CASE("run record: unsolved runs and an unreachable start survive JSON's lack of infinity") {
+  RunRecord a = sample();
+  a.solved = false;
+  a.cost.reset();
+  a.time_to_first.reset();
+  a.anytime.clear();
+  a.query_connection->start_cost_to_go = std::numeric_limits<double>::infinity();
+  const nlohmann::json j = to_json(a);
+  CHECK(j["cost"].is_null());
+  CHECK(j["query_connection"]["start_cost_to_go"].is_null());
+  const RunRecord b = run_record_from_json(j);
+  CHECK_FALSE(b.cost);
+  CHECK_FALSE(b.time_to_first);
+  CHECK(b.query_connection->start_cost_to_go == std::numeric_limits<double>::infinity());
+}
+
+TEST_CASE("run record: a missing or mistyped field, or an unknown version, is refused by name") {
+  nlohmann::json j = to_json(sample());
+  j.erase("seed");
+  CHECK_THROWS_WITH_AS(run_record_from_json(j), "run record: missing field 'seed'",
+                       std::runtime_error);
+  j = to_json(sample());
+  j["solved"] = "yes";
+  CHECK_THROWS_WITH_AS(run_record_from_json(j), "run record: field 'solved' has the wrong type",
+                       std::runtime_error);
+  j = to_json(sample());
+  j["record_version"] = 2;
+  CHECK_THROWS_WITH_AS(run_record_from_json(j), doctest::Contains("record_version 2"),
+                       std::runtime_error);
+  // Records from before versioning (no record_version, no controller) still read.
+  j = to_json(sample());
+  j.erase("record_version");
+  j.erase("controller");
+  CHECK(run_record_from_json(j).controller == "pose");
+}
