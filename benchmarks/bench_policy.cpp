@@ -9,8 +9,8 @@
 #include <Eigen/Core>
 
 #include "controllers/learned.hpp"
-#include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/controllers/mlp.hpp"
+#include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/learning/sac.hpp"
 
 namespace ex = rogue::examples;

@@ -24,8 +24,8 @@
 #include "rogue/learning/sac.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 #include "rogue/systems/car.hpp"
-#include "systems/mujoco_robots.hpp"
 #include "rogue/systems/unicycle.hpp"
+#include "systems/mujoco_robots.hpp"
 
 namespace rogue::examples {
 
