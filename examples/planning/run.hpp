@@ -124,47 +124,45 @@ inline RunRecord run_query(const Scenario& sc, const RunConfig& cfg,
                            : goal.describe();
     RunRecord out;
     with_configured_planner(cfg, problem, roadmap, [&](auto& planner, const PlanarQuery* guide) {
-      {
-        const auto s = planner.solve(cfg.budget);
-        out.scenario = sc.name;
-        out.query = cfg.query;
-        out.system = cfg.system;
-        out.planner = cfg.planner;
-        out.expansion = cfg.expansion;
-        out.controller = cfg.expansion == "random" ? std::string("none") : cfg.controller;
-        out.seed = cfg.seed;
-        out.goal_test = goal_test;
-        out.set_outcome(s);
-        if (guide)
-          out.query_connection =
-              QueryConnectionRecord{guide->start.edges, guide->goal.edges,
-                                    guide->start.dynamics_steps + guide->goal.dynamics_steps,
-                                    guide->start_cost_to_go(), guide->seconds};
-        if (!cfg.svg.empty()) {
-          auto canvas = scene_canvas(sc, system);
-          if (roadmap && cfg.expansion == "rogue")
-            draw_roadmap(canvas, *roadmap, guide, !is_spatial(system));
-          draw_tree(canvas, system, planner.nodes(),
-                    "stroke:#4a90d9;stroke-width:0.7;stroke-opacity:0.6");
-          draw_query(canvas, problem.start[0], problem.start[1], problem.goal[0], problem.goal[1],
-                     problem.goal_radius);
-          draw_trajectory(
-              canvas, system, s.trajectory, footprint_of(system),
-              s.solved ? "stroke:#d62728;stroke-width:3" : "stroke:#ff7f0e;stroke-width:3",
-              "fill:none;stroke:#d62728;stroke-width:1");
-          char title[200];
-          std::snprintf(title, sizeof title, "%s-%s seed %llu: %s", cfg.planner.c_str(),
-                        cfg.expansion.c_str(), static_cast<unsigned long long>(cfg.seed),
-                        s.solved
-                            ? ("cost " + std::to_string(s.cost).substr(0, 5) + " s, first after " +
-                               std::to_string(s.time_to_first_solution()).substr(0, 5) + " s")
-                                  .c_str()
-                            : "not solved");
-          canvas.text(problem.sample_lower[0] + 0.2, problem.sample_upper[1] - 0.5, title);
-          canvas.save(cfg.svg);
-        }
-        if (!cfg.plan_out.empty()) write_plan(cfg.plan_out, system, s, goal_test);
+      const auto s = planner.solve(cfg.budget);
+      out.scenario = sc.name;
+      out.query = cfg.query;
+      out.system = cfg.system;
+      out.planner = cfg.planner;
+      out.expansion = cfg.expansion;
+      out.controller = cfg.expansion == "random" ? std::string("none") : cfg.controller;
+      out.seed = cfg.seed;
+      out.goal_test = goal_test;
+      out.set_outcome(s);
+      if (guide)
+        out.query_connection =
+            QueryConnectionRecord{guide->start.edges, guide->goal.edges,
+                                  guide->start.dynamics_steps + guide->goal.dynamics_steps,
+                                  guide->start_cost_to_go(), guide->seconds};
+      if (!cfg.svg.empty()) {
+        auto canvas = scene_canvas(sc, system);
+        if (roadmap && cfg.expansion == "rogue")
+          draw_roadmap(canvas, *roadmap, guide, !is_spatial(system));
+        draw_tree(canvas, system, planner.nodes(),
+                  "stroke:#4a90d9;stroke-width:0.7;stroke-opacity:0.6");
+        draw_query(canvas, problem.start[0], problem.start[1], problem.goal[0], problem.goal[1],
+                   problem.goal_radius);
+        draw_trajectory(
+            canvas, system, s.trajectory, footprint_of(system),
+            s.solved ? "stroke:#d62728;stroke-width:3" : "stroke:#ff7f0e;stroke-width:3",
+            "fill:none;stroke:#d62728;stroke-width:1");
+        char title[200];
+        std::snprintf(title, sizeof title, "%s-%s seed %llu: %s", cfg.planner.c_str(),
+                      cfg.expansion.c_str(), static_cast<unsigned long long>(cfg.seed),
+                      s.solved
+                          ? ("cost " + std::to_string(s.cost).substr(0, 5) + " s, first after " +
+                             std::to_string(s.time_to_first_solution()).substr(0, 5) + " s")
+                                .c_str()
+                          : "not solved");
+        canvas.text(problem.sample_lower[0] + 0.2, problem.sample_upper[1] - 0.5, title);
+        canvas.save(cfg.svg);
       }
+      if (!cfg.plan_out.empty()) write_plan(cfg.plan_out, system, s, goal_test);
     });
     return out;
   });
