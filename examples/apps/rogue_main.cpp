@@ -246,7 +246,7 @@ struct TrainOptions {
 /// tools/python.sh (which finds a python3 that has it); the CSV is the record, the picture a
 /// convenience.
 void draw_learning_curve(const std::string& csv) {
-  const std::string tools = ROGUE_TOOLS_DIR;
+  const std::string tools = ex::tools_dir();
   const std::string script = tools + "/plot_learning_curve.py";
   if (!std::filesystem::exists(script)) {
     std::fprintf(stderr, "train: no %s: learning curve left as CSV\n", script.c_str());

@@ -109,12 +109,6 @@ inline const char* controller_names() {
   return "pose, learned (the shipped policy for the system), learned:FILE";
 }
 
-/// The directory of the shipped policies (ROGUE_CONTROLLER_DIR in the environment overrides it).
-inline std::string controller_dir() {
-  if (const char* env = std::getenv("ROGUE_CONTROLLER_DIR")) return env;
-  return ROGUE_CONTROLLER_DIR;
-}
-
 /// Calls f with the controller called `name` for system s: "pose" (the analytic law), "learned"
 /// (examples/controllers/<system>.weights) or "learned:FILE" (a weights file of `rogue train`).
 template <class S, class F>

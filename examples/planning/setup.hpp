@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "planning/data_dirs.hpp"
 #include "rogue/environment/planar_world.hpp"
 #include "rogue/io/scenario.hpp"
 #include "rogue/io/scenario_problem.hpp"
@@ -33,12 +34,6 @@ inline const char* system_names() {
 
 inline bool is_mujoco_system(const std::string& name) {
   return name == "mushr" || name == "x2";
-}
-
-/// The directory of the built-in scenarios (ROGUE_SCENARIO_DIR in the environment overrides it).
-inline std::string scenario_dir() {
-  if (const char* env = std::getenv("ROGUE_SCENARIO_DIR")) return env;
-  return ROGUE_SCENARIO_DIR;
 }
 
 /// Calls f with the system called `name` for scenario sc: a planar system for a planar world, a
