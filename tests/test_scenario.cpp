@@ -201,8 +201,7 @@ void check_built_in_queries(const Scenario& sc) {
 TEST_CASE("narrow.yaml: four walls of two boxes, one gap each, eight queries") {
   const Scenario sc = load_scenario(scenario_dir + "/narrow.yaml");
   CHECK(sc.name == "narrow");
-  CHECK(sc.robot_type == "unicycle2_v0");
-  CHECK(sc.default_system == "treaded");
+  CHECK(sc.robot_type == "treaded");
   CHECK(sc.eps == 0.5);
   CHECK(sc.world.min() == Eigen::Vector2d(-10, -10));
   CHECK(sc.world.max() == Eigen::Vector2d(10, 10));
@@ -278,8 +277,7 @@ TEST_CASE("narrow.yaml: every query is collision free for both rectangles, 1 m f
 TEST_CASE("indoor.yaml: an office floor of 14 thin walls, doors of 1.5 m, six queries") {
   const Scenario sc = load_scenario(scenario_dir + "/indoor.yaml");
   CHECK(sc.name == "indoor");
-  CHECK(sc.robot_type == "unicycle2_v0");
-  CHECK(sc.default_system == "treaded");
+  CHECK(sc.robot_type == "treaded");
   CHECK(sc.eps == 0.5);
   CHECK(sc.world.min() == Eigen::Vector2d(-10, -6.75));
   CHECK(sc.world.max() == Eigen::Vector2d(10, 6.75));
@@ -323,8 +321,7 @@ TEST_CASE("indoor.yaml: an office floor of 14 thin walls, doors of 1.5 m, six qu
 TEST_CASE("warehouse.yaml: shelves with 2 m aisles, crates that leave 1.4 m, eight queries") {
   const Scenario sc = load_scenario(scenario_dir + "/warehouse.yaml");
   CHECK(sc.name == "warehouse");
-  CHECK(sc.robot_type == "unicycle2_v0");
-  CHECK(sc.default_system == "treaded");
+  CHECK(sc.robot_type == "treaded");
   CHECK(sc.eps == 0.5);
   CHECK(sc.world.min() == Eigen::Vector2d(-12, -8));
   CHECK(sc.world.max() == Eigen::Vector2d(12, 8));
@@ -372,7 +369,7 @@ TEST_CASE("queries come from robots[0] when the file has no queries list") {
   const Scenario sc = load_scenario(data_dir + "/dynobench_like.yaml");
   CHECK(sc.name == "bugtrap_like");
   CHECK(sc.eps == 0.5);  // the default
-  CHECK(sc.default_system.empty());
+  CHECK(sc.robot_type == "unicycle2_v0");
   CHECK(sc.world.boxes().size() == 2);
   CHECK(sc.world.boxes()[1].size == Eigen::Vector2d(0.5, 4));
   REQUIRE(sc.queries.size() == 1);
@@ -427,6 +424,12 @@ TEST_CASE("a MuJoCo scene is named relative to the scenario file; z_range bounds
                        "bad_z.yaml");
                  }),
                  {"bad_z.yaml", "z_range", "lo < hi", "(2, 1)"});
+}
+
+TEST_CASE("an older file's default_system is accepted when it names robots[0].type") {
+  const Scenario sc =
+      parse_scenario(with(plain_env, "default_system: unicycle2_v0\n"), "inline.yaml");
+  CHECK(sc.robot_type == "unicycle2_v0");
 }
 
 TEST_CASE("file-level errors name the file and say what is wrong") {
@@ -538,6 +541,8 @@ TEST_CASE("inline errors: missing keys, wrong types, non-finite and out-of-range
       {with(plain_env, "eps: [1]\n"), {"eps:", "expected a finite number", "a list"}},
       {with(plain_env, "name: [x]\n"), {"name:", "expected a string"}},
       {with(plain_env, "default_system: {a: 1}\n"), {"default_system:", "expected a string"}},
+      {with(plain_env, "default_system: treaded\n"),
+       {"default_system:", "expected the robot of robots[0].type ('unicycle2_v0')", "'treaded'"}},
       {with(plain_env, "queries: 3\n"), {"queries:", "expected a non-empty list", "got '3'"}},
       {with(plain_env, "queries: [{start: [0, 0, 0]}]\n"),
        {"queries[0].goal:", "expected a list of at least 3 numbers", "missing"}},

@@ -577,16 +577,20 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
-    // Without --system, plan, demo and roadmap build use the scenario's default_system.
-    auto default_system = [](CLI::App* sub, const std::string& scenario, std::string& system) {
-      if (sub->count("--system") == 0) {
-        const auto sc = load(scenario);
-        if (!sc.default_system.empty()) system = sc.default_system;
-      }
+    // Plan, demo and roadmap build use the scenario file's robot (robots[0].type); --system
+    // replaces it, and says so.
+    auto file_robot = [](CLI::App* sub, const std::string& scenario, std::string& system) {
+      const auto sc = load(scenario);
+      if (sub->count("--system") == 0)
+        system = ex::scenario_robot(sc);
+      else if (!ex::is_known_robot(sc.robot_type) ||
+               ex::robot_name(system) != ex::robot_name(sc.robot_type))
+        std::fprintf(stderr, "%s: planning with --system %s instead of the file's robot %s\n",
+                     sub->get_name().c_str(), system.c_str(), sc.robot_type.c_str());
     };
-    if (*plan) default_system(plan, plan_scenario, plan_cfg.system);
-    if (*demo) default_system(demo, demo_scenario, demo_cfg.system);
-    if (*build) default_system(build, build_scenario, build_cfg.system);
+    if (*plan) file_robot(plan, plan_scenario, plan_cfg.system);
+    if (*demo) file_robot(demo, demo_scenario, demo_cfg.system);
+    if (*build) file_robot(build, build_scenario, build_cfg.system);
     // Without --tmax / --control-period / --eps, train and eval use the system's goal task.
     auto task_defaults = [](CLI::App* sub, const std::string& system, rogue::GoalTaskParams& t) {
       const rogue::GoalTaskParams d = ex::goal_task_for(system);

@@ -177,14 +177,6 @@ class X2PositionControl {
   Eigen::Matrix4d unmix_;
 };
 
-/// The analytic controller of each MuJoCo robot.
-inline MushrPoseReaching analytic_controller(const Mushr& s) {
-  return MushrPoseReaching(s);
-}
-inline X2PositionControl analytic_controller(const X2& s) {
-  return X2PositionControl(s);
-}
-
 }  // namespace rogue::examples
 
 #endif  // ROGUE_HAS_MUJOCO

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "controllers/learned.hpp"
-#include "controllers/mujoco_controllers.hpp"
+#include "planning/roadmap_options.hpp"
 #include "planning/setup.hpp"
 #include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/roadmap/builder.hpp"
@@ -25,52 +25,13 @@ namespace rogue::examples {
 
 using PlanarRoadmap = Roadmap<Eigen::Vector3d, WeightedMetric<3>>;
 
-/// How a roadmap is built (the paper's defaults: 1 m grid, 4 headings, T_max 10 s, eps 0.5, each
-/// controller decision held 1 s).
-struct RoadmapOptions {
-  double spacing = 1.0;  ///< m, in x and y
-  int headings = 4;
-  double t_max = 10.0;          ///< s
-  double eps = 0.5;             ///< edge goal radius in the roadmap metric
-  double control_period = 1.0;  ///< s
-  double heading_weight = 0.5;  ///< roadmap metric: metres per radian
-  double z_spacing = 2.0;       ///< m, between the height levels of a flying robot's grid
-  /// Pairs further apart than this (position, m) are not tried; <= 0: the exact bound from the
-  /// system's max speed and T_max (every pair that could connect).
-  double reach_radius = 0.0;
-  unsigned threads = 0;  ///< 0: all cores
-  bool progress = true;  ///< progress lines on stderr
-
-  /// Which fields the user set (command-line flags): for_scenario leaves those alone.
-  enum Field : unsigned {
-    kSpacing = 1,
-    kHeadings = 2,
-    kTmax = 4,
-    kEps = 8,
-    kControlPeriod = 16,
-    kReach = 32,
-    kZSpacing = 64
-  };
-  unsigned given = 0;
-};
-
-/// The options a system and scenario call for: the system's defaults (the paper's for the planar
-/// vehicles; shorter decisions and T_max for the physically simulated robots, which are faster
-/// and, for the quadrotor, unstable between decisions), then the scenario file's `roadmap:` map
+/// The options a system and scenario call for: the robot's defaults (its description's
+/// roadmap_defaults in systems/robots.hpp), then the scenario file's `roadmap:` map
 /// (e.g. `roadmap: {spacing: 2}` for a large scene), then whatever the user set, which wins.
 inline RoadmapOptions for_scenario(RoadmapOptions o, const Scenario& sc,
                                    const std::string& system) {
   RoadmapOptions d;
-  if (system == "mushr") {
-    d.control_period = 0.2;
-    d.t_max = 5.0;
-    d.reach_radius = 3.0;
-  } else if (system == "x2") {
-    d.control_period = 0.05;
-    d.t_max = 5.0;
-    d.spacing = 2.0;
-    d.z_spacing = 2.0;
-  }
+  with_robot(system, [&](auto robot) { decltype(robot)::roadmap_defaults(d); });
   if (!sc.file.empty() && std::filesystem::is_regular_file(sc.file)) {
     const YAML::Node root = YAML::LoadFile(sc.file);
     if (const YAML::Node r = root["roadmap"]; r && r.IsMap()) {
@@ -113,12 +74,7 @@ inline const char* controller_names() {
 /// (examples/controllers/<system>.weights) or "learned:FILE" (a weights file of `rogue train`).
 template <class S, class F>
 decltype(auto) with_controller(const std::string& name, const S& s, F&& f) {
-  if (name == "pose" || name == "pose_reaching") {
-    if constexpr (requires { analytic_controller(s); })
-      return f(analytic_controller(s));
-    else
-      return f(PoseReaching<S>(s));
-  }
+  if (name == "pose" || name == "pose_reaching") return f(RobotOf<S>::pose_controller(s));
   if constexpr (requires { policy_template(s); }) {
     if (name == "learned")
       return f(

@@ -21,7 +21,6 @@ robots:
     start: [-4, 4, 0]
     goal: [4, -4, 0]
 eps: 0.5
-default_system: mushr
 # Headings: 1.5707963267948966 = pi/2, 3.141592653589793 = pi.
 queries:
   - {start: [-4, 4, 0], goal: [4, -4, 0]}                                          # 1.0 -> 0.05

@@ -44,11 +44,10 @@ environment:
     - {type: box, center: [3, -4.125], size: [0.15, 5.25]}      # S lab | SE: y in [-6.75, -1.5]
     - {type: box, center: [-8.5, -3.75], size: [3, 0.15]}       # SW partition: x in [-10, -7]
 robots:
-  - type: unicycle2_v0
+  - type: treaded
     start: [-9, -5, 1.5707963267948966]
     goal: [9, 5, 1.5707963267948966]
 eps: 0.5
-default_system: treaded
 # Headings: 1.5707963267948966 = pi/2, 3.141592653589793 = pi.
 queries:
   # SW -> NE, corner to corner: SW door, the corridor, NE door

@@ -25,11 +25,10 @@ environment:
     - {type: box, center: [6, -6.0], size: [2, 4]}     # wall x = 6, below its gap: y in [-8, -4]
     - {type: box, center: [6, 3.0], size: [2, 10]}     # wall x = 6, above its gap: y in [-2, 8]
 robots:
-  - type: unicycle2_v0
+  - type: treaded
     start: [-8.5, 0, 0]
     goal: [8.5, 0, 0]
 eps: 0.5
-default_system: treaded
 # Headings: 1.5707963267948966 = pi/2, 3.141592653589793 = pi.
 queries:
   - {start: [-8.5, 0, 0], goal: [8.5, 0, 0]}                                       # 4 walls

@@ -19,7 +19,6 @@ robots:
     start: [-4, -4, 1]
     goal: [4, 4, 6]
 eps: 0.5
-default_system: x2
 queries:
   - {start: [-4, -4, 1], goal: [4, 4, 6]}
   - {start: [-4, 0, 2], goal: [4, 0, 2]}

@@ -22,7 +22,6 @@ robots:
 eps: 0.5
 # A 2 m roadmap grid: the scene is 18 x 18 m, and a 1 m grid (1296 milestones) takes minutes.
 roadmap: {spacing: 2}
-default_system: mushr
 # Headings: 1.5707963267948966 = pi/2, 3.141592653589793 = pi.
 queries:
   - {start: [-8.5, -8.5, 0], goal: [-4.8, 7.2, 1.5707963267948966]}

@@ -49,11 +49,10 @@ environment:
     - {type: box, center: [-8.5, -5.5], size: [0.5, 0.5]}    # loading area
     - {type: box, center: [11.75, -1], size: [0.5, 0.5]}     # east aisle, against the wall
 robots:
-  - type: unicycle2_v0
+  - type: treaded
     start: [-10, 0.5, 0]
     goal: [10.5, 5, 1.5707963267948966]
 eps: 0.5
-default_system: treaded
 # Headings: 1.5707963267948966 = pi/2, 3.141592653589793 = pi.
 queries:
   # loading area -> east aisle: across the hall, main aisle then north

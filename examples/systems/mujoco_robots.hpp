@@ -12,7 +12,6 @@
 
 #if ROGUE_HAS_MUJOCO
 
-#include <numbers>
 #include <string>
 
 #include "rogue/environment/geometry.hpp"
@@ -46,29 +45,12 @@ inline X2 make_x2(const mujoco::Model& model) {
                     .sample_upper = U::Constant(kX2Hover + 1.75)});
 }
 
-/// Largest tilt a robot may have and still count as valid: a car beyond 1 rad (57 deg) is
-/// rolling over; a quadrotor beyond pi/2 is upside down.
-inline double max_tilt_of(const Mushr&) {
-  return 1.0;
-}
-inline double max_tilt_of(const X2&) {
-  return std::numbers::pi / 2;
-}
-
 /// Top-view outlines for pictures: the car's chassis, the quadrotor's span.
 inline Footprint footprint_of(const Mushr&) {
   return Footprint::rectangle(0.44, 0.27);
 }
 inline Footprint footprint_of(const X2&) {
   return Footprint::disc(0.3);
-}
-
-/// The empty world each robot's controller is trained in (flat floor, uniform friction).
-inline std::string empty_world_file(const std::string& scenario_dir, const Mushr*) {
-  return scenario_dir + "/mujoco/empty_car.xml";
-}
-inline std::string empty_world_file(const std::string& scenario_dir, const X2*) {
-  return scenario_dir + "/mujoco/empty_quadrotor.xml";
 }
 
 }  // namespace rogue::examples

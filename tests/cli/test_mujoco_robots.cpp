@@ -120,7 +120,7 @@ TEST_CASE("mujoco scenes: layouts as specified, every query free at rest") {
   for (const char* name : {"maze", "terrain", "friction", "pillars"}) {
     CAPTURE(name);
     const Scenario& sc = scene(name);
-    with_system(sc.default_system, sc,
+    with_system(sc.robot_type, sc,
                 [&](const auto& s) { CHECK_NOTHROW(check_queries(sc, validity_for(sc, s), s)); });
   }
 }

@@ -11,11 +11,11 @@
 ///   obstacles:                     # optional; only `type: box` (axis aligned, full size)
 ///     - {type: box, center: [x, y], size: [w, h]}
 /// robots:                          # exactly one robot
-///   - type: unicycle2_v0           # robot model name
+///   - type: unicycle2_v0           # the robot the file is for (the CLI plans with it)
 ///     start: [x, y, theta, ...]    # 3 numbers (a configuration, at rest) or a full state
 ///     goal: [x, y, theta, ...]     # 3 numbers (a configuration) or a full state
 /// eps: 0.5                         # optional goal radius, > 0; default 0.5
-/// default_system: unicycle         # optional name of the system to plan with
+/// default_system: unicycle2_v0    # optional, older files: must equal robots[0].type
 /// queries:                         # optional, non-empty
 ///   - {start: [x, y, theta], goal: [x, y, theta]}
 /// mujoco_model: maze.xml            # optional: the world is this MuJoCo scene (relative paths are

@@ -172,9 +172,6 @@ class ScenarioReader {
     else
       sc.name = std::filesystem::path(file_).stem().string();
 
-    if (const YAML::Node n = child(root, "default_system"); n.IsDefined())
-      sc.default_system = string(n, "default_system");
-
     if (const YAML::Node n = child(root, "eps"); n.IsDefined()) {
       sc.eps = number(n, "eps");
       if (!(sc.eps > 0.0)) fail(n, "eps", "a goal radius > 0", format_double(sc.eps));
@@ -207,6 +204,14 @@ class ScenarioReader {
     const YAML::Node robot = robots[0];
     expect_map(robot, "robots[0]", "a map {type, start, goal}");
     sc.robot_type = string(child(robot, "type"), "robots[0].type");
+    // Older files named the robot twice; two names for one robot must agree.
+    if (const YAML::Node n = child(root, "default_system"); n.IsDefined()) {
+      if (const std::string d = string(n, "default_system"); d != sc.robot_type)
+        fail(n, "default_system",
+             "the robot of robots[0].type ('" + sc.robot_type +
+                 "'), or no default_system at all (the file's robot is robots[0].type)",
+             "'" + d + "'");
+    }
     // With a `queries` list the robot's own start and goal are optional, but never silently wrong.
     const bool robot_has_query =
         child(robot, "start").IsDefined() || child(robot, "goal").IsDefined();

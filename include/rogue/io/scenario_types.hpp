@@ -45,10 +45,9 @@ struct Query {
 
 /// A loaded scenario: the world, the goal radius and the queries.
 struct Scenario {
-  std::string name;            ///< `name`, or the file name without extension
-  std::string file;            ///< the path (or label) it was read from, for messages
-  std::string robot_type;      ///< `robots[0].type`, e.g. "unicycle2_v0"
-  std::string default_system;  ///< `default_system`, empty when absent
+  std::string name;        ///< `name`, or the file name without extension
+  std::string file;        ///< the path (or label) it was read from, for messages
+  std::string robot_type;  ///< `robots[0].type`: the robot the file is for, e.g. "unicycle2_v0"
   PlanarWorld world;
   double eps = 0.5;            ///< goal radius
   std::vector<Query> queries;  ///< never empty in a loaded scenario
