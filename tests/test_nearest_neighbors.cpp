@@ -172,6 +172,26 @@ P5 car_sample(Rng& rng) {
 
 }  // namespace
 
+TEST_CASE("KdTree: set_reach on points removed before a rebuild changes nothing else") {
+  // After removing over half the points the tree rebuilds without them; their leaf bookkeeping
+  // is then stale, and following it would rewrite other leaves' region bounds.
+  Rng rng(11);
+  for (int n : {150, 700, 2900}) {
+    INFO("n = " << n);
+    Pair<P2, EuclideanMetric<2>> pair{EuclideanMetric<2>()};
+    for (int i = 0; i < n; ++i) {
+      pair.insert(P2(rng.uniform(-5, 5), rng.uniform(-5, 5)));
+      pair.set_reach(static_cast<std::size_t>(i), rng.uniform(0.0, 0.8));
+    }
+    for (int i = 0; i < n / 2 + 30; ++i) pair.remove(static_cast<std::size_t>(i));
+    for (int i = 0; i < n / 2 + 30; i += 3) {
+      pair.set_reach(static_cast<std::size_t>(i), 3.0);
+      pair.set_reach(static_cast<std::size_t>(i), 0.0);
+    }
+    for (int q = 0; q < 200; ++q) pair.containing(P2(rng.uniform(-5, 5), rng.uniform(-5, 5)));
+  }
+}
+
 TEST_CASE("KdTree matches the linear scan on random 2-D Euclidean points, interleaved") {
   Rng rng(11);
   interleaved<P2>(M2(), rng, 3000, 5, 0.3,

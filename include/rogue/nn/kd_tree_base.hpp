@@ -152,6 +152,8 @@ class KdTreeBase {
     assert(id < reach_.size() && r >= 0.0);
     const double old = reach_[id];
     reach_[id] = r;
+    // A removed point may have left the tree in a rebuild, and then its leaf_of_ is stale.
+    if (removed_[id] != 0) return;
     std::uint32_t u = leaf_of_[id];
     if (r >= old) {
       for (; u != none && nodes_[u].max_reach < r; u = nodes_[u].parent) nodes_[u].max_reach = r;
