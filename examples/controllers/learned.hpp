@@ -71,7 +71,7 @@ template <class S>
 requires requires(const S& s, const GoalTaskParams& t) {
   RobotOf<S>::policy_template(s, t);
 }
-Policy policy_template(const S& s, const GoalTaskParams& task = RobotOf<S>::goal_task()) {
+Policy policy_template(const S& s, const GoalTaskParams& task = goal_task(RobotOf<S>::defaults)) {
   Policy pol = RobotOf<S>::policy_template(s, task);
   pol.fingerprint = policy_fingerprint(s);
   return pol;

@@ -26,12 +26,12 @@ namespace rogue::examples {
 using PlanarRoadmap = Roadmap<Eigen::Vector3d, WeightedMetric<3>>;
 
 /// The options a system and scenario call for: the robot's defaults (its description's
-/// roadmap_defaults in systems/robots.hpp), then the scenario file's `roadmap:` map
+/// `defaults` in systems/robots.hpp), then the scenario file's `roadmap:` map
 /// (e.g. `roadmap: {spacing: 2}` for a large scene), then whatever the user set, which wins.
 inline RoadmapOptions for_scenario(RoadmapOptions o, const Scenario& sc,
                                    const std::string& system) {
-  RoadmapOptions d;
-  with_robot(system, [&](auto robot) { decltype(robot)::roadmap_defaults(d); });
+  RoadmapOptions d =
+      with_robot(system, [](auto robot) { return roadmap_options(decltype(robot)::defaults); });
   if (!sc.file.empty() && std::filesystem::is_regular_file(sc.file)) {
     const YAML::Node root = YAML::LoadFile(sc.file);
     if (const YAML::Node r = root["roadmap"]; r && r.IsMap()) {

@@ -7,7 +7,7 @@
 /// here by name (`with_robot`, `with_system`) or by system type (`RobotOf<S>`).
 ///
 /// Adding a robot: write its description below (the members every description has are those of
-/// `Treaded`) and add it to `Robots`. Its shipped policy, if any, is
+/// `Treaded` with its bases) and add it to `Robots`. Its shipped policy, if any, is
 /// examples/controllers/<name>.weights.
 
 #include <Eigen/Core>
@@ -48,6 +48,18 @@ inline Policy scaled_policy(const Eigen::VectorXd& obs_scale, const Eigen::Vecto
   return pol;
 }
 
+/// What a robot's roadmaps are built with and its policy is trained on, unless a scenario file or
+/// the user says otherwise. The decisions (how long each is held, T_max) are the same for both.
+struct RobotDefaults {
+  double control_period = 1.0;     ///< s: each controller decision is held this long
+  double t_max = 10.0;             ///< s: the longest roadmap edge and training episode
+  double spacing = 1.0;            ///< m: milestone grid, in x and y
+  double z_spacing = 2.0;          ///< m: between a flying robot's grid levels
+  double reach_radius = 0.0;       ///< m: roadmap pairs tried; 0: the exact bound
+  double min_goal_distance = 1.0;  ///< m: training goals this far away at least
+  double max_goal_distance = 5.0;  ///< m: ... and at most
+};
+
 /// What the planar vehicles share: a planar world, (x, y, heading) configurations, the paper's
 /// roadmap and goal task, the pose-reaching law, a PlanarObservation policy.
 template <class S>
@@ -55,8 +67,7 @@ struct PlanarRobot {
   using System = S;
   static constexpr bool mujoco_scene = false;  ///< needs a MuJoCo scene (else a planar world)
   static constexpr std::string_view empty_world = "";  ///< MuJoCo robots: their training scene
-  static void roadmap_defaults(RoadmapOptions&) {}     ///< the paper's: RoadmapOptions as it is
-  static GoalTaskParams goal_task() { return {}; }     ///< decisions 1 s, T_max 10 s, goals 1-5 m
+  static constexpr RobotDefaults defaults{};  ///< the paper's: decisions 1 s, T_max 10 s, 1 m grid
   static PoseReaching<S> pose_controller(const S& s) { return PoseReaching<S>(s); }
 
   using Observation = PlanarObservation<S>;
@@ -135,18 +146,11 @@ struct MushrRobot : MujocoRobot<Mushr> {
   static constexpr std::string_view empty_world = "mujoco/empty_car.xml";
   static constexpr double max_tilt = 1.0;  ///< rad: beyond 57 deg the car is rolling over
   static Mushr make(const Scenario& sc) { return make_mushr(mujoco::Model::load(sc.mujoco_model)); }
-  static void roadmap_defaults(RoadmapOptions& o) {
-    o.control_period = 0.2;
-    o.t_max = 5.0;
-    o.reach_radius = 3.0;
-  }
-  static GoalTaskParams goal_task() {
-    return {.control_period = 0.2,
-            .max_duration = 5.0,
-            .goal_radius = 0.5,
-            .min_distance = 0.5,
-            .max_distance = 3.0};
-  }
+  static constexpr RobotDefaults defaults{.control_period = 0.2,
+                                          .t_max = 5.0,
+                                          .reach_radius = 3.0,
+                                          .min_goal_distance = 0.5,
+                                          .max_goal_distance = 3.0};
   static MushrPoseReaching pose_controller(const Mushr& s) { return MushrPoseReaching(s); }
 
   using Observation = MushrObservation;
@@ -170,19 +174,11 @@ struct X2Robot : MujocoRobot<X2> {
   static constexpr std::string_view empty_world = "mujoco/empty_quadrotor.xml";
   static constexpr double max_tilt = std::numbers::pi / 2;  ///< beyond it, upside down
   static X2 make(const Scenario& sc) { return make_x2(mujoco::Model::load(sc.mujoco_model)); }
-  static void roadmap_defaults(RoadmapOptions& o) {
-    o.control_period = 0.05;
-    o.t_max = 5.0;
-    o.spacing = 2.0;
-    o.z_spacing = 2.0;
-  }
-  static GoalTaskParams goal_task() {
-    return {.control_period = 0.05,
-            .max_duration = 5.0,
-            .goal_radius = 0.5,
-            .min_distance = 1.0,
-            .max_distance = 4.0};
-  }
+  static constexpr RobotDefaults defaults{.control_period = 0.05,
+                                          .t_max = 5.0,
+                                          .spacing = 2.0,
+                                          .z_spacing = 2.0,
+                                          .max_goal_distance = 4.0};
   static X2PositionControl pose_controller(const X2& s) { return X2PositionControl(s); }
 
   using Observation = X2Observation;
@@ -297,9 +293,29 @@ inline std::string scenario_robot(const Scenario& sc) {
   return robot_name(sc.robot_type);
 }
 
-/// The goal task of the robot called `name` (training and evaluation defaults).
+/// The goal task a robot's policy is trained and evaluated on (eps 0.5, as the roadmap's).
+inline GoalTaskParams goal_task(const RobotDefaults& d) {
+  return {.control_period = d.control_period,
+          .max_duration = d.t_max,
+          .goal_radius = 0.5,
+          .min_distance = d.min_goal_distance,
+          .max_distance = d.max_goal_distance};
+}
+
+/// The goal task of the robot called `name`.
 inline GoalTaskParams goal_task_for(std::string_view name) {
-  return with_robot(name, [](auto r) { return decltype(r)::goal_task(); });
+  return with_robot(name, [](auto r) { return goal_task(decltype(r)::defaults); });
+}
+
+/// The roadmap options of a robot's defaults (the rest as RoadmapOptions has them).
+inline RoadmapOptions roadmap_options(const RobotDefaults& d) {
+  RoadmapOptions o;
+  o.control_period = d.control_period;
+  o.t_max = d.t_max;
+  o.spacing = d.spacing;
+  o.z_spacing = d.z_spacing;
+  o.reach_radius = d.reach_radius;
+  return o;
 }
 
 /// Calls f with the system called `name` for scenario sc: a planar system for a planar world, a
