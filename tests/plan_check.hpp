@@ -1,8 +1,9 @@
 #pragma once
 // Independent check of a returned plan, shared by the planner tests: replay it step by step with
 // the system and the validity checker directly (not through the planner's code) and require every
-// control in bounds, every state valid, the end in the goal region, the cost equal to the plan's
-// duration and the reported trajectory ending where the replay ends (up to rounding).
+// control in bounds, every state valid and within the system's own state bounds, the end in the
+// goal region, the cost equal to the plan's duration and the reported trajectory ending where the
+// replay ends (up to rounding).
 #include <doctest/doctest.h>
 
 #include "rogue/planners/solution.hpp"
@@ -17,6 +18,7 @@ void check_plan_independently(const P& problem, const Sol& s) {
     for (int k = 0; k < seg.steps; ++k) {
       x = problem.system.step(x, seg.control, problem.system.time_step());
       REQUIRE(problem.validity.is_valid(x));
+      REQUIRE(rogue::state_admissible(problem.system, x));  // velocity bounds as constraints
     }
     t += seg.steps * problem.system.time_step();
   }

@@ -31,8 +31,12 @@ TEST_CASE("unicycle2 is Dynobench's explicit Euler model") {
   CHECK(n[4] == doctest::Approx(-0.12));
 }
 
-TEST_CASE("unicycle2 saturates speed and turn rate at 0.5") {
-  const Unicycle s(UnicycleParams::unicycle2());
+// unicycle2 used to saturate v and omega at 0.5; it now follows Dynobench (velocity bounds as
+// constraints, tests/test_dynobench.cpp). The saturating variant is still one parameter away.
+TEST_CASE("unicycle2 with velocity_bounds = saturate saturates speed and turn rate at 0.5") {
+  auto p = UnicycleParams::unicycle2();
+  p.velocity_bounds = UnicycleParams::VelocityBounds::saturate;
+  const Unicycle s(p);
   Unicycle::State x = s.from_config({0, 0, 0});
   for (int i = 0; i < 100; ++i) x = s.step(x, {0.25, 0.25}, 0.1);
   CHECK(x[3] == doctest::Approx(0.5));

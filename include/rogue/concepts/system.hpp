@@ -24,6 +24,10 @@
 /// Optional capabilities, detected where used:
 /// - `s.state_components()`, `s.control_components()` -> a range of Component (name and unit of
 ///   each entry): plan writers label their columns with them (x0, x1, ... and u0, ... otherwise).
+/// - `s.state_in_bounds(x)` -> bool: false for a state outside the system's own state bounds
+///   (velocity bounds as constraints, e.g. Dynobench's unicycle2). StepPropagator refuses such a
+///   state like a collision, and Problem::check refuses such a start; state_admissible(s, x) is
+///   true for systems without it.
 
 #include <concepts>
 #include <string_view>
@@ -79,6 +83,17 @@ concept MeasuredSystem = HasSystemTypes<S> && requires(const S& s) {
 template <class S>
 concept System = std::copy_constructible<S> && SteppableSystem<S> && ConfigMappedSystem<S> &&
     SamplingSystem<S> && MeasuredSystem<S>;
+
+/// The system's own state bounds hold for x (always, for a system without `state_in_bounds`).
+template <class S>
+bool state_admissible(const S& s, const typename S::State& x) {
+  if constexpr (requires {
+                  { s.state_in_bounds(x) } -> std::convertible_to<bool>;
+                })
+    return s.state_in_bounds(x);
+  else
+    return true;
+}
 
 template <System S>
 using StateOf = typename S::State;

@@ -3,7 +3,9 @@
 /// StepPropagator: integrates a System inside an environment and checks validity at every step.
 ///
 /// It is the single place where the dynamics are called during planning, so its step counter is
-/// the planner's cost in "dynamics steps" (the cost unit the paper reports for MuJoCo). One
+/// the planner's cost in "dynamics steps" (the cost unit the paper reports for MuJoCo). A state
+/// is valid when the system's own bounds hold (state_admissible: velocity bounds as constraints)
+/// and the validity checker accepts it; either failing stops a propagation like a collision. One
 /// Propagator per thread: it is cheap to copy and holds no shared mutable state.
 
 #include <cmath>
@@ -56,7 +58,7 @@ class StepPropagator {
     for (int i = 0; i < steps; ++i) {
       State next = system_.step(r.end, u, dt);
       ++dynamics_steps_;
-      bool ok = validity_.is_valid(next);
+      bool ok = state_admissible(system_, next) && validity_.is_valid(next);
       if constexpr (CheckMotion) ok = ok && validity_.is_valid_motion(r.end, next);
       if (!ok) {
         r.valid = false;
@@ -121,7 +123,10 @@ class StepPropagator {
         x, controller, q, metric, p, [](const State&) { return false; }, trajectory);
   }
 
-  bool is_valid(const State& x) const { return validity_.is_valid(x); }
+  /// The system's own state bounds (state_admissible) and the environment's validity.
+  bool is_valid(const State& x) const {
+    return state_admissible(system_, x) && validity_.is_valid(x);
+  }
   std::uint64_t dynamics_steps() const { return dynamics_steps_; }
   void reset_counter() { dynamics_steps_ = 0; }
   const S& system() const { return system_; }

@@ -38,6 +38,7 @@
 #include <cstddef>
 #include <string>
 
+#include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
 #include "rogue/core/fingerprint.hpp"
 #include "rogue/io/scenario_reader.hpp"
@@ -81,6 +82,7 @@ void check_vector(const Scenario& sc, const std::string& key, const Eigen::Vecto
 template <class Validity, class S>
 std::string invalid_reason(const Validity& validity, const S& system, const typename S::State& x) {
   if (!x.allFinite()) return "is not finite";
+  if (!state_admissible(system, x)) return "is outside the system's velocity bounds";
   if constexpr (requires {
                   { validity.world() } -> std::convertible_to<const PlanarWorld&>;
                   { validity.footprint() } -> std::convertible_to<const Footprint&>;
@@ -136,7 +138,7 @@ requires ValidityChecker<Validity, typename S::State>
 void check_query(const Scenario& scenario, std::size_t i, const Validity& validity,
                  const S& system) {
   const typename S::State x0 = start_state(scenario, i, system);
-  if (!validity.is_valid(x0))
+  if (!state_admissible(system, x0) || !validity.is_valid(x0))
     throw ScenarioError(scenario.file, query_key(scenario, i) + ".start",
                         detail::format_values(detail::query_at(scenario, i).start) + " " +
                             detail::invalid_reason(validity, system, x0));

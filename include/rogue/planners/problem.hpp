@@ -113,6 +113,8 @@ struct Problem {
       if (!(sample_lower[i] <= sample_upper[i]))
         throw std::invalid_argument("problem.sample_lower[" + std::to_string(i) +
                                     "] must be <= sample_upper");
+    if (!state_admissible(system, start))
+      throw std::invalid_argument("problem.start is outside the system's state (velocity) bounds");
     if (!validity.is_valid(start))
       throw std::invalid_argument("problem.start is in collision or outside the world bounds");
   }

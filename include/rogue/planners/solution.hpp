@@ -63,7 +63,7 @@ void validate_solution(const ProblemT& problem, const State& expected_end,
   solution.time_step = problem.system.time_step();
   State x = problem.start;
   std::ostringstream why;
-  bool ok = problem.validity.is_valid(x);
+  bool ok = propagator.is_valid(x);
   if (!ok) why << "start state is invalid";
   for (std::size_t i = 0; ok && i < solution.plan.size(); ++i) {
     const auto& seg = solution.plan[i];

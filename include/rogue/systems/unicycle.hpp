@@ -12,9 +12,14 @@
 ///   the admissible (a, alpha) and (v, omega) sets are diamonds, not boxes. The `treaded` preset
 ///   (the RoGuE paper's vehicle) is this model.
 ///
-/// Velocities that would leave their bounds saturate at the bound (the wheel speeds saturate in
-/// the wheel model), so every control in bounds is admissible from every state. Note that this
-/// differs from Dynobench, which treats leaving the velocity bounds as infeasible.
+/// Two ways to treat the velocity bounds, per system (`VelocityBounds`):
+/// - `saturate`: velocities that would leave their bounds saturate at the bound (the wheel speeds
+///   saturate in the wheel model), so every control in bounds is admissible from every state. The
+///   `treaded` preset keeps this.
+/// - `constrain` (Dynobench's semantics, the `unicycle2` preset): the integrator never clamps; a
+///   state outside the velocity bounds is invalid. `state_in_bounds(x)` says so, and
+///   StepPropagator refuses such a state like a collision, so a plan that would need saturation
+///   is never produced and Dynobench's dynamics check (step(x_k, u_k) against x_{k+1}) holds.
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -35,8 +40,10 @@ namespace rogue {
 
 struct UnicycleParams {
   enum class LimitModel { body, wheels };
+  enum class VelocityBounds { saturate, constrain };
   std::string name = "unicycle2";
   LimitModel limits = LimitModel::body;
+  VelocityBounds velocity_bounds = VelocityBounds::constrain;
   double max_speed = 0.5;        ///< |v| bound, m/s (body model)
   double max_turn_rate = 0.5;    ///< |omega| bound, rad/s (body model)
   double max_accel = 0.25;       ///< |a| bound, m/s^2 (body model)
@@ -54,6 +61,7 @@ struct UnicycleParams {
     UnicycleParams p;
     p.name = "treaded";
     p.limits = LimitModel::wheels;
+    p.velocity_bounds = VelocityBounds::saturate;
     p.track_width = 0.6;
     p.max_wheel_speed = 0.7;
     p.max_wheel_accel = 0.2;
@@ -61,7 +69,8 @@ struct UnicycleParams {
     p.body_width = 0.6;
     return p;
   }
-  /// Dynobench's unicycle2_v0: |v|, |omega| <= 0.5, |a|, |alpha| <= 0.25, box 0.5 x 0.25 m.
+  /// Dynobench's unicycle2_v0: |v|, |omega| <= 0.5, |a|, |alpha| <= 0.25, box 0.5 x 0.25 m,
+  /// velocity bounds as constraints.
   static UnicycleParams unicycle2() { return UnicycleParams{}; }
 
   void validate() const {
@@ -100,17 +109,34 @@ class Unicycle {
   std::string_view name() const { return p_.name; }
   /// Every parameter, for roadmap fingerprints and reports.
   std::string describe() const {
-    char b[320];
+    char b[352];
     std::snprintf(
         b, sizeof b,
-        "%s limits=%s v=%g w=%g a=%g alpha=%g track=%g wheel_v=%g wheel_a=%g body=%gx%g "
-        "dt=%g",
+        "%s limits=%s velocity_bounds=%s v=%g w=%g a=%g alpha=%g track=%g wheel_v=%g wheel_a=%g "
+        "body=%gx%g dt=%g",
         p_.name.c_str(), p_.limits == UnicycleParams::LimitModel::body ? "body" : "wheels",
-        p_.max_speed, p_.max_turn_rate, p_.max_accel, p_.max_turn_accel, p_.track_width,
-        p_.max_wheel_speed, p_.max_wheel_accel, p_.body_length, p_.body_width, p_.time_step);
+        constrained() ? "constrain" : "saturate", p_.max_speed, p_.max_turn_rate, p_.max_accel,
+        p_.max_turn_accel, p_.track_width, p_.max_wheel_speed, p_.max_wheel_accel, p_.body_length,
+        p_.body_width, p_.time_step);
     return b;
   }
   double time_step() const { return p_.time_step; }
+  /// Velocity bounds as constraints (not saturation).
+  bool constrained() const {
+    return p_.velocity_bounds == UnicycleParams::VelocityBounds::constrain;
+  }
+
+  /// Under `constrain`: the velocities are within their bounds (up to 1e-9, rounding only), else
+  /// the state is invalid. Always true under `saturate`, where step() keeps them in.
+  bool state_in_bounds(const State& x) const {
+    if (!constrained()) return true;
+    constexpr double tol = 1e-9;
+    if (p_.limits == UnicycleParams::LimitModel::body)
+      return std::abs(x[3]) <= p_.max_speed + tol && std::abs(x[4]) <= p_.max_turn_rate + tol;
+    const double half = 0.5 * p_.track_width * x[4];
+    return std::abs(x[3] - half) <= p_.max_wheel_speed + tol &&
+           std::abs(x[3] + half) <= p_.max_wheel_speed + tol;
+  }
 
   State step(const State& x, const Control& u, double dt) const {
     State n;
@@ -120,7 +146,7 @@ class Unicycle {
     n[2] = wrap_angle(x[2] + dt * w);
     n[3] = v + dt * u[0];
     n[4] = w + dt * u[1];
-    saturate_velocity(n);
+    if (!constrained()) saturate_velocity(n);
     return n;
   }
 

@@ -1,0 +1,167 @@
+#pragma once
+/// \file
+/// Trajectories in the layout Dynobench's tools read and write (its Trajectory::to_yaml_format):
+/// ```yaml
+/// cost: 5.8              # duration, s (actions * dt)
+/// num_states: 59
+/// states:                # x_0 ... x_N, one per integration step dt
+///   - [0.7, 0.7, 0, 0, 0]
+/// num_actions: 58
+/// actions:               # u_0 ... u_{N-1}; u_k is held from x_k to x_{k+1}
+///   - [0.197, -0.25]
+/// ```
+/// Dynobench's reader takes `states` and `actions` at the top level, under `result`, or under
+/// the first item of a `result` list, and an optional `times` list; so does ours (`times` is
+/// refused: our plans use the fixed step). Dynobench also writes feasibility flags and distances
+/// (`feasible`, `goal_distance`, ...); write_dynobench_trajectory adds them from a check report
+/// when given one (io/dynobench_check.hpp), and the reader ignores them.
+///
+/// Our plans hold each control for a number of integration steps; to_dynobench_trajectory
+/// expands them into one action per step, beside the re-propagated states.
+///
+/// Numbers are written in the shortest form that reads back as the same double, so a written
+/// plan replays exactly.
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "rogue/io/binary_file.hpp"
+#include "rogue/io/plan_writer.hpp"
+#include "rogue/io/scenario_reader.hpp"
+#include "rogue/planners/solution.hpp"
+
+namespace rogue {
+
+/// States x_0 ... x_N and actions u_0 ... u_{N-1} at a fixed step (a well-formed one has one
+/// state more than actions; the checker says when not).
+struct DynobenchTrajectory {
+  std::vector<Eigen::VectorXd> states;
+  std::vector<Eigen::VectorXd> actions;
+  std::optional<double> cost;  ///< as read (Dynobench: the duration, s); written as actions * dt
+  std::string info;            ///< free text, written as `info:` when not empty
+};
+
+/// The plan of a solution as one action per integration step, with the solution's states (the
+/// start and one per step, as validate_solution fills them). Throws std::invalid_argument when
+/// the trajectory does not have one state per step of the plan plus the start.
+template <class State, class Control>
+DynobenchTrajectory to_dynobench_trajectory(const Solution<State, Control>& solution) {
+  DynobenchTrajectory t;
+  for (const auto& seg : solution.plan)
+    for (int k = 0; k < seg.steps; ++k) t.actions.emplace_back(seg.control);
+  if (solution.trajectory.size() != t.actions.size() + 1)
+    throw std::invalid_argument("to_dynobench_trajectory: the solution has " +
+                                std::to_string(solution.trajectory.size()) + " states for " +
+                                std::to_string(t.actions.size()) +
+                                " integration steps (expected one more; validate it first)");
+  for (const auto& x : solution.trajectory) t.states.emplace_back(x);
+  t.cost = static_cast<double>(t.actions.size()) * solution.time_step;
+  return t;
+}
+
+namespace detail {
+
+inline void append_row(std::string& out, const Eigen::VectorXd& v) {
+  out += "  - [";
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (i) out += ", ";
+    append_double(out, v[i]);
+  }
+  out += "]\n";
+}
+
+inline std::vector<Eigen::VectorXd> read_rows(const ScenarioReader& r, const YAML::Node& n,
+                                              const std::string& key) {
+  if (!n.IsSequence()) r.fail(n, key, "a list of number lists", ScenarioReader::describe(n));
+  std::vector<Eigen::VectorXd> rows;
+  rows.reserve(n.size());
+  for (std::size_t i = 0; i < n.size(); ++i)
+    rows.push_back(r.numbers(n[i], ScenarioReader::index(key, i), 0, 1, "a list of numbers"));
+  return rows;
+}
+
+}  // namespace detail
+
+/// The trajectory as Dynobench YAML text. `extra` lines (e.g. a check report's flags, each
+/// "key: value") go before the states, as Dynobench orders them.
+inline std::string dynobench_trajectory_yaml(const DynobenchTrajectory& t, double time_step,
+                                             const std::string& extra = "") {
+  std::string out = "cost: ";
+  detail::append_double(out, static_cast<double>(t.actions.size()) * time_step);
+  out += '\n';
+  out += extra;
+  out += "num_states: " + std::to_string(t.states.size()) + "\nstates:\n";
+  for (const auto& x : t.states) detail::append_row(out, x);
+  out += "num_actions: " + std::to_string(t.actions.size()) + "\nactions:\n";
+  for (const auto& u : t.actions) detail::append_row(out, u);
+  if (!t.info.empty()) {
+    std::string quoted;
+    for (char c : t.info)
+      quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    out += "info: \"" + quoted + "\"\n";
+  }
+  return out;
+}
+
+/// Parses Dynobench trajectory text; `file_label` names it in messages. Throws ScenarioError
+/// naming the file and key (e.g. `states[3][1]`).
+inline DynobenchTrajectory parse_dynobench_trajectory(const std::string& yaml_text,
+                                                      const std::string& file_label) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(file_label, "", std::string("malformed YAML: ") + e.what());
+  }
+  const detail::ScenarioReader r(file_label);
+  using R = detail::ScenarioReader;
+  if (!root.IsMap()) r.fail(root, "", "a YAML map with states and actions", R::describe(root));
+  YAML::Node node = root;
+  std::string prefix;
+  if (!R::child(root, "states").IsDefined()) {
+    const YAML::Node result = R::child(root, "result");
+    if (result.IsMap()) {
+      node = result;
+      prefix = "result.";
+    } else if (result.IsSequence() && result.size() > 0 && result[0].IsMap()) {
+      node = result[0];
+      prefix = "result[0].";
+    }
+  }
+  DynobenchTrajectory t;
+  t.states = detail::read_rows(r, R::child(node, "states"), prefix + "states");
+  t.actions = detail::read_rows(r, R::child(node, "actions"), prefix + "actions");
+  if (R::child(node, "times").IsDefined())
+    r.fail(R::child(node, "times"), prefix + "times",
+           "no `times` (rogue reads fixed-step trajectories only)", "a times list");
+  if (const YAML::Node c = R::child(node, "cost"); c.IsDefined())
+    t.cost = r.number(c, prefix + "cost");
+  if (const YAML::Node i = R::child(node, "info"); i.IsScalar()) t.info = i.Scalar();
+  return t;
+}
+
+/// Reads a Dynobench trajectory file. Throws ScenarioError.
+inline DynobenchTrajectory load_dynobench_trajectory(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path))
+    throw ScenarioError(path, "", "cannot read the trajectory file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_dynobench_trajectory(text.str(), path);
+}
+
+/// Writes the trajectory atomically (see dynobench_trajectory_yaml). Throws std::runtime_error
+/// naming the path when it cannot be written.
+inline void write_dynobench_trajectory(const std::filesystem::path& path,
+                                       const DynobenchTrajectory& t, double time_step,
+                                       const std::string& extra = "") {
+  detail::write_file_atomically(path, dynobench_trajectory_yaml(t, time_step, extra));
+}
+
+}  // namespace rogue
