@@ -143,7 +143,11 @@ TEST_CASE("velocity bounds: unicycle2 constrains them, treaded saturates, descri
   const Unicycle u2(UnicycleParams::unicycle2());
   const Unicycle tr(UnicycleParams::treaded());
   CHECK(u2.describe().find("velocity_bounds=constrain") != std::string::npos);
-  CHECK(tr.describe().find("velocity_bounds=saturate") != std::string::npos);
+  // Saturation, the original behaviour, adds nothing: older fingerprints (the shipped
+  // treaded.weights policy file holds one) stay valid.
+  CHECK(tr.describe() ==
+        "treaded limits=wheels v=0.5 w=0.5 a=0.25 alpha=0.25 track=0.6 wheel_v=0.7 wheel_a=0.2 "
+        "body=0.9x0.6 dt=0.1");
   UnicycleParams saturating = UnicycleParams::unicycle2();
   saturating.velocity_bounds = UnicycleParams::VelocityBounds::saturate;
   CHECK(Unicycle(saturating).describe() != u2.describe());  // roadmap fingerprints differ

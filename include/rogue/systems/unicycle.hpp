@@ -107,18 +107,20 @@ class Unicycle {
 
   const UnicycleParams& params() const { return p_; }
   std::string_view name() const { return p_.name; }
-  /// Every parameter, for roadmap fingerprints and reports.
+  /// Every parameter, for roadmap fingerprints and reports. `constrain` appends
+  /// " velocity_bounds=constrain"; `saturate` (the original behaviour) appends nothing, so the
+  /// descriptions, hence the fingerprints of roadmaps and policy files made before the choice
+  /// existed (examples/controllers/treaded.weights), stay valid for the saturating vehicles.
   std::string describe() const {
-    char b[352];
+    char b[320];
     std::snprintf(
         b, sizeof b,
-        "%s limits=%s velocity_bounds=%s v=%g w=%g a=%g alpha=%g track=%g wheel_v=%g wheel_a=%g "
-        "body=%gx%g dt=%g",
+        "%s limits=%s v=%g w=%g a=%g alpha=%g track=%g wheel_v=%g wheel_a=%g body=%gx%g "
+        "dt=%g",
         p_.name.c_str(), p_.limits == UnicycleParams::LimitModel::body ? "body" : "wheels",
-        constrained() ? "constrain" : "saturate", p_.max_speed, p_.max_turn_rate, p_.max_accel,
-        p_.max_turn_accel, p_.track_width, p_.max_wheel_speed, p_.max_wheel_accel, p_.body_length,
-        p_.body_width, p_.time_step);
-    return b;
+        p_.max_speed, p_.max_turn_rate, p_.max_accel, p_.max_turn_accel, p_.track_width,
+        p_.max_wheel_speed, p_.max_wheel_accel, p_.body_length, p_.body_width, p_.time_step);
+    return std::string(b) + (constrained() ? " velocity_bounds=constrain" : "");
   }
   double time_step() const { return p_.time_step; }
   /// Velocity bounds as constraints (not saturation).
