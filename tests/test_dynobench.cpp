@@ -221,6 +221,15 @@ TEST_CASE("dynobench problems load as they are, with their robot type and full-s
   CHECK(park.world.boxes().size() == 3);
   CHECK(problem_file("bugtrap_0").world.boxes().size() == 5);
   CHECK(problem_file("kink_0").world.boxes().size() == 4);
+  const Unicycle s = model().system();
+  CHECK(goal_state(park, 0, s) == State(1.9, 0.2, 0, 0, 0));
+  CHECK(start_state(problem_file("kink_0"), 0, s) == State(0.5, 4.0, 1.55, 0, 0));
+  // Three numbers are a configuration at rest.
+  const Scenario three = parse_scenario(
+      "environment: {min: [0, 0], max: [6, 6]}\n"
+      "robots: [{type: unicycle2_v0, start: [1, 1, 0], goal: [2, 1, 0.5]}]\n",
+      "three.yaml");
+  CHECK(goal_state(three, 0, s) == State(2, 1, 0.5, 0, 0));
 }
 
 TEST_CASE("dynobench reference solutions: our unicycle2 replays their actions to their states") {

@@ -81,18 +81,18 @@ struct DynobenchModel {
 /// DynobenchDistance>.
 using DynobenchGoal = StateGoal<Unicycle::State, DynobenchDistance>;
 
-/// Dynobench's goal test: the states within `tolerance` (Dynobench: 0.03) of `goal_state` in the
+/// Dynobench's goal test: the states within `tolerance` (Dynobench: 0.03) of `goal` in the
 /// model's distance. The heuristic's rate is w0 max_speed + w1 max_turn_rate + w2 max_accel +
 /// w3 max_turn_accel, an upper bound on how fast the distance can shrink while the velocity
 /// bounds hold (admissible under `constrain`).
-inline DynobenchGoal dynobench_goal(const DynobenchModel& model, const Unicycle::State& goal_state,
+inline DynobenchGoal dynobench_goal(const DynobenchModel& model, const Unicycle::State& goal,
                                     double tolerance = 0.03) {
   const auto& w = model.distance_weights;
   const auto& p = model.params;
   double rate =
       w[0] * p.max_speed + w[1] * p.max_turn_rate + w[2] * p.max_accel + w[3] * p.max_turn_accel;
   if (!(rate > 0)) rate = 1.0;  // all weights zero: any positive rate is admissible
-  return DynobenchGoal(goal_state, model.distance(), tolerance, rate);
+  return DynobenchGoal(goal, model.distance(), tolerance, rate);
 }
 
 namespace detail {

@@ -15,16 +15,6 @@ namespace rogue {
 using DynobenchProblem =
     Problem<Unicycle, PlanarValidity<Unicycle>, WeightedMetric<3>, DynobenchGoal>;
 
-/// The goal of query i as a full state: the file's 5 numbers, or 3 numbers at rest.
-inline Unicycle::State goal_state(const Scenario& scenario, std::size_t i, const Unicycle& s) {
-  const Eigen::VectorXd& v = detail::query_at(scenario, i).goal;
-  if (v.size() == Unicycle::State::SizeAtCompileTime) {
-    detail::check_vector<Unicycle>(scenario, query_key(scenario, i) + ".goal", v);
-    return Unicycle::State(v);
-  }
-  return s.from_config(goal_config(scenario, i, s));
-}
-
 /// Query i of the scenario for the model's system with Dynobench's goal: inside when the
 /// model's distance to the goal state is below `tolerance` (0.03 in Dynobench). `goal` (the
 /// configuration RRT's goal bias samples and RoGuE connects to the roadmap) is the goal state's

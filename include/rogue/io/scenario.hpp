@@ -130,6 +130,17 @@ typename S::Config goal_config(const Scenario& scenario, std::size_t i, const S&
   return system.to_config(typename S::State(v));
 }
 
+/// The goal of query i as a full State: a State-sized vector (the Dynobench form: a goal state,
+/// e.g. at rest) is copied, 3 numbers (Config size) become `system.from_config(q)` (at rest).
+/// Throws ScenarioError like start_state.
+template <detail::QuerySystem S>
+typename S::State goal_state(const Scenario& scenario, std::size_t i, const S& system) {
+  const Eigen::VectorXd& v = detail::query_at(scenario, i).goal;
+  detail::check_vector<S>(scenario, query_key(scenario, i) + ".goal", v);
+  if (v.size() == S::Config::SizeAtCompileTime) return system.from_config(typename S::Config(v));
+  return typename S::State(v);
+}
+
 /// Throws ScenarioError unless query i has a well-formed start and goal that are both valid: the
 /// start state, and the goal configuration at rest (`system.from_config(goal)`). With a
 /// PlanarValidity the message says which obstacle is hit or that the footprint leaves the world.
