@@ -347,7 +347,7 @@ TEST_CASE("dynobench checker: each rule broken on purpose, and only that one") {
 TEST_CASE("dynobench trajectory YAML: round trip at full precision, Dynobench's nestings read") {
   const DynobenchTrajectory t = reference("kink_0");
   const std::string text = dynobench_trajectory_yaml(t, 0.1, "feasible: 1\n");
-  CHECK(text.rfind("cost: 17.7", 0) == 0);
+  CHECK(text.rfind("cost: 17.7\nfeasible: 1\n", 0) == 0);
   CHECK(text.find("num_states: 178\nstates:\n  - [0.5, 4, 1.55, 0, 0]\n") != std::string::npos);
   const DynobenchTrajectory back = parse_dynobench_trajectory(text, "rt.yaml");
   REQUIRE(back.states.size() == t.states.size());

@@ -23,6 +23,7 @@
 /// plan replays exactly.
 
 #include <Eigen/Core>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -92,9 +93,11 @@ inline std::vector<Eigen::VectorXd> read_rows(const ScenarioReader& r, const YAM
 /// "key: value") go before the states, as Dynobench orders them.
 inline std::string dynobench_trajectory_yaml(const DynobenchTrajectory& t, double time_step,
                                              const std::string& extra = "") {
-  std::string out = "cost: ";
-  detail::append_double(out, static_cast<double>(t.actions.size()) * time_step);
-  out += '\n';
+  // The duration to 12 digits: 132 * 0.1 reads 13.2, not 13.200000000000001.
+  char cost[40];
+  std::snprintf(cost, sizeof cost, "cost: %.12g\n",
+                static_cast<double>(t.actions.size()) * time_step);
+  std::string out = cost;
   out += extra;
   out += "num_states: " + std::to_string(t.states.size()) + "\nstates:\n";
   for (const auto& x : t.states) detail::append_row(out, x);
