@@ -38,6 +38,7 @@
 #include <cstddef>
 #include <string>
 
+#include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
 #include "rogue/core/fingerprint.hpp"
 #include "rogue/io/scenario_reader.hpp"
@@ -81,6 +82,7 @@ void check_vector(const Scenario& sc, const std::string& key, const Eigen::Vecto
 template <class Validity, class S>
 std::string invalid_reason(const Validity& validity, const S& system, const typename S::State& x) {
   if (!x.allFinite()) return "is not finite";
+  if (!state_admissible(system, x)) return "is outside the system's velocity bounds";
   if constexpr (requires {
                   { validity.world() } -> std::convertible_to<const PlanarWorld&>;
                   { validity.footprint() } -> std::convertible_to<const Footprint&>;
@@ -128,6 +130,17 @@ typename S::Config goal_config(const Scenario& scenario, std::size_t i, const S&
   return system.to_config(typename S::State(v));
 }
 
+/// The goal of query i as a full State: a State-sized vector (the Dynobench form: a goal state,
+/// e.g. at rest) is copied, 3 numbers (Config size) become `system.from_config(q)` (at rest).
+/// Throws ScenarioError like start_state.
+template <detail::QuerySystem S>
+typename S::State goal_state(const Scenario& scenario, std::size_t i, const S& system) {
+  const Eigen::VectorXd& v = detail::query_at(scenario, i).goal;
+  detail::check_vector<S>(scenario, query_key(scenario, i) + ".goal", v);
+  if (v.size() == S::Config::SizeAtCompileTime) return system.from_config(typename S::Config(v));
+  return typename S::State(v);
+}
+
 /// Throws ScenarioError unless query i has a well-formed start and goal that are both valid: the
 /// start state, and the goal configuration at rest (`system.from_config(goal)`). With a
 /// PlanarValidity the message says which obstacle is hit or that the footprint leaves the world.
@@ -136,7 +149,7 @@ requires ValidityChecker<Validity, typename S::State>
 void check_query(const Scenario& scenario, std::size_t i, const Validity& validity,
                  const S& system) {
   const typename S::State x0 = start_state(scenario, i, system);
-  if (!validity.is_valid(x0))
+  if (!state_admissible(system, x0) || !validity.is_valid(x0))
     throw ScenarioError(scenario.file, query_key(scenario, i) + ".start",
                         detail::format_values(detail::query_at(scenario, i).start) + " " +
                             detail::invalid_reason(validity, system, x0));
