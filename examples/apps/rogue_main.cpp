@@ -162,6 +162,23 @@ int plan_command(const std::string& scenario, ex::RunConfig cfg, bool json,
   return 0;
 }
 
+/// `rogue check`: Dynobench's feasibility rules on a trajectory file, each broken rule on a line.
+int check_command(const std::string& scenario, const std::string& plan, std::size_t query,
+                  std::string system, const std::string& model_path) {
+  const auto sc = load(scenario);
+  if (system.empty()) system = ex::scenario_robot(sc);
+  if (query >= sc.queries.size())
+    throw std::invalid_argument("--query " + std::to_string(query) + ": " + sc.file + " has " +
+                                std::to_string(sc.queries.size()) + " queries");
+  const auto model = rogue::load_dynobench_model(ex::dynobench_model_path(sc, system, model_path));
+  const auto t = rogue::load_dynobench_trajectory(plan);
+  const auto report = rogue::check_dynobench_trajectory(model, sc, query, t);
+  std::printf("%s on %s query %zu (model %s): %s%s", plan.c_str(), sc.name.c_str(), query,
+              model.file.c_str(), report.feasible() ? "" : "infeasible\n", report.str().c_str());
+  if (report.feasible()) std::printf("\n");
+  return report.feasible() ? 0 : 1;
+}
+
 int demo_command(const std::string& scenario, ex::RunConfig base, int seeds,
                  const std::string& out_dir) {
   const auto sc = load(scenario);
@@ -462,13 +479,32 @@ int main(int argc, char** argv) {
   add_common_options(*plan, plan_cfg);
   add_budget_options(*plan, plan_cfg);
   plan->add_option("--svg", plan_cfg.svg, "write a picture of the tree and the plan");
-  plan->add_option("--plan-out", plan_cfg.plan_out, "write the plan (.json or .csv)");
+  plan->add_option("--plan-out", plan_cfg.plan_out,
+                   "write the plan (.json, .csv, or .yaml: Dynobench's trajectory layout)");
+  plan->add_option("--goal-state-tolerance", plan_cfg.goal_state_tolerance,
+                   "Dynobench's goal: the full goal state (at rest) within this weighted state "
+                   "distance (the model's distance_weights; Dynobench: 0.03)")
+      ->check(CLI::PositiveNumber);
+  plan->add_option("--model", plan_cfg.model,
+                   "Dynobench model file (default: models/<robot>.yaml beside the scenario, "
+                   "Dynobench's tree, or the shipped one)");
   plan->add_flag("--json", json, "print one JSON object instead of text");
   std::string plan_roadmap;
   plan->add_option("--roadmap", plan_roadmap,
                    "roadmap file for --expansion rogue (built and saved there if missing; "
                    "without it, built in memory)");
   add_roadmap_options(*plan, plan_cfg.roadmap);
+
+  std::string check_scenario, check_plan, check_model, check_system;
+  std::size_t check_query = 0;
+  auto* check = app.add_subcommand(
+      "check", "apply Dynobench's feasibility rules to a trajectory (exit 0: feasible, 1: not)");
+  check->add_option("--scenario", check_scenario, "scenario file or built-in name")->required();
+  check->add_option("--plan", check_plan, "Dynobench trajectory (YAML states:, actions:)")
+      ->required();
+  check->add_option("--query", check_query, "query index in the scenario");
+  check->add_option("--system", check_system, "robot (default: the file's robot)");
+  check->add_option("--model", check_model, "Dynobench model file (default: found as for plan)");
 
   ex::RunConfig demo_cfg;
   demo_cfg.budget.seconds = 3.0;
@@ -603,6 +639,8 @@ int main(int argc, char** argv) {
     if (*train) task_defaults(train, train_opt.system, train_opt.task);
     if (*eval) task_defaults(eval, eval_opt.system, eval_opt.task);
     if (*plan) return plan_command(plan_scenario, plan_cfg, json, plan_roadmap);
+    if (*check)
+      return check_command(check_scenario, check_plan, check_query, check_system, check_model);
     if (*build) return roadmap_build_command(build_scenario, build_cfg, build_out);
     if (*demo) return demo_command(demo_scenario, demo_cfg, demo_seeds, demo_out);
     if (*train) return train_command(train_opt);

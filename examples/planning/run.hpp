@@ -10,6 +10,7 @@
 #include <string>
 
 #include "planning/draw_mujoco.hpp"
+#include "planning/dynobench.hpp"
 #include "planning/roadmap_setup.hpp"
 #include "planning/setup.hpp"
 #include "rogue/draw/planar.hpp"
@@ -36,7 +37,11 @@ struct RunConfig {
   GoalTest goal{.radius = 0.0};  ///< radius 0: the scenario's eps
   int blossom = 0;               ///< 0: the planner's default (DIRT 5, RRT 1)
   std::string svg;               ///< picture of tree and plan, when not empty
-  std::string plan_out;          ///< time-stamped controls and states (.json or .csv)
+  std::string plan_out;  ///< time-stamped controls and states (.json, .csv, or .yaml: Dynobench's)
+  /// > 0: Dynobench's goal, the full state (at rest) within this distance in the model's weighted
+  /// state distance, instead of `goal`.
+  double goal_state_tolerance = 0.0;
+  std::string model;  ///< Dynobench model file (default: found by dynobench_model_path)
 };
 
 inline const char* planner_names() {
@@ -111,59 +116,96 @@ SvgCanvas scene_canvas(const Scenario& sc, const S& s) {
   return world_canvas(sc.world);
 }
 
+/// Writes plan `s` to cfg.plan_out: JSON or CSV by the library's writer, or (.yaml) Dynobench's
+/// trajectory layout with the outcome of Dynobench's feasibility rules in it, printed on stderr.
+template <class S, class Sol>
+void write_plan_out(const Scenario& sc, const RunConfig& cfg, const S& system, const Sol& s,
+                    const std::string& goal_test) {
+  if (!is_dynobench_trajectory_path(cfg.plan_out)) {
+    write_plan(cfg.plan_out, system, s, goal_test);
+    return;
+  }
+  if constexpr (std::is_same_v<S, Unicycle>) {
+    const auto model = load_dynobench_model(dynobench_model_path(sc, cfg.system, cfg.model));
+    const auto t = to_dynobench_trajectory(s);
+    const auto report = check_dynobench_trajectory(model, sc, cfg.query, t);
+    write_dynobench_trajectory(cfg.plan_out, t, system.time_step(), report.yaml_flags());
+    std::fprintf(stderr, "%s: Dynobench's rules: %s%s", cfg.plan_out.c_str(), report.str().c_str(),
+                 report.feasible() ? "\n" : "");
+  } else {
+    throw std::invalid_argument("--plan-out " + cfg.plan_out +
+                                ": the Dynobench trajectory layout is for Dynobench's robots "
+                                "(unicycle2), not '" +
+                                cfg.system + "' (write .json or .csv)");
+  }
+}
+
 /// Runs one configured planning query; returns its record. `roadmap` is needed by the rogue
 /// expansion only. Throws ScenarioError or std::invalid_argument for bad input.
 inline RunRecord run_query(const Scenario& sc, const RunConfig& cfg,
                            const std::shared_ptr<const PlanarRoadmap>& roadmap = nullptr) {
+  if (is_dynobench_trajectory_path(cfg.plan_out) || cfg.goal_state_tolerance > 0)
+    (void)dynobench_model_path(sc, cfg.system, cfg.model);  // refuse before planning, not after
   return with_system(cfg.system, sc, [&](const auto& system) {
-    GoalTest goal = cfg.goal;
-    if (goal.radius <= 0) goal.radius = sc.eps;
-    const auto problem = make_problem(sc, cfg.query, system, goal);
-    const std::string goal_test =
-        is_spatial(system) ? "||p - p_goal|| < " + detail::format_double(goal.radius) + " m (3-D)"
-                           : goal.describe();
     RunRecord out;
-    with_configured_planner(cfg, problem, roadmap, [&](auto& planner, const PlanarQuery* guide) {
-      const auto s = planner.solve(cfg.budget);
-      out.scenario = sc.name;
-      out.query = cfg.query;
-      out.system = cfg.system;
-      out.planner = cfg.planner;
-      out.expansion = cfg.expansion;
-      out.controller = cfg.expansion == "random" ? std::string("none") : cfg.controller;
-      out.seed = cfg.seed;
-      out.goal_test = goal_test;
-      out.set_outcome(s);
-      if (guide)
-        out.query_connection =
-            QueryConnectionRecord{guide->start.edges, guide->goal.edges,
-                                  guide->start.dynamics_steps + guide->goal.dynamics_steps,
-                                  guide->start_cost_to_go(), guide->seconds};
-      if (!cfg.svg.empty()) {
-        auto canvas = scene_canvas(sc, system);
-        if (roadmap && cfg.expansion == "rogue")
-          draw_roadmap(canvas, *roadmap, guide, !is_spatial(system));
-        draw_tree(canvas, system, planner.nodes(),
-                  "stroke:#4a90d9;stroke-width:0.7;stroke-opacity:0.6");
-        draw_query(canvas, problem.start[0], problem.start[1], problem.goal[0], problem.goal[1],
-                   problem.goal_radius);
-        draw_trajectory(
-            canvas, system, s.trajectory, footprint_of(system),
-            s.solved ? "stroke:#d62728;stroke-width:3" : "stroke:#ff7f0e;stroke-width:3",
-            "fill:none;stroke:#d62728;stroke-width:1");
-        char title[200];
-        std::snprintf(title, sizeof title, "%s-%s seed %llu: %s", cfg.planner.c_str(),
-                      cfg.expansion.c_str(), static_cast<unsigned long long>(cfg.seed),
-                      s.solved
-                          ? ("cost " + std::to_string(s.cost).substr(0, 5) + " s, first after " +
-                             std::to_string(s.time_to_first_solution()).substr(0, 5) + " s")
-                                .c_str()
-                          : "not solved");
-        canvas.text(problem.sample_lower[0] + 0.2, problem.sample_upper[1] - 0.5, title);
-        canvas.save(cfg.svg);
+    auto run = [&](const auto& problem, const std::string& goal_test) {
+      with_configured_planner(cfg, problem, roadmap, [&](auto& planner, const PlanarQuery* guide) {
+        const auto s = planner.solve(cfg.budget);
+        out.scenario = sc.name;
+        out.query = cfg.query;
+        out.system = cfg.system;
+        out.planner = cfg.planner;
+        out.expansion = cfg.expansion;
+        out.controller = cfg.expansion == "random" ? std::string("none") : cfg.controller;
+        out.seed = cfg.seed;
+        out.goal_test = goal_test;
+        out.set_outcome(s);
+        if (guide)
+          out.query_connection =
+              QueryConnectionRecord{guide->start.edges, guide->goal.edges,
+                                    guide->start.dynamics_steps + guide->goal.dynamics_steps,
+                                    guide->start_cost_to_go(), guide->seconds};
+        if (!cfg.svg.empty()) {
+          auto canvas = scene_canvas(sc, system);
+          if (roadmap && cfg.expansion == "rogue")
+            draw_roadmap(canvas, *roadmap, guide, !is_spatial(system));
+          draw_tree(canvas, system, planner.nodes(),
+                    "stroke:#4a90d9;stroke-width:0.7;stroke-opacity:0.6");
+          draw_query(canvas, problem.start[0], problem.start[1], problem.goal[0], problem.goal[1],
+                     std::max(problem.goal_radius, 0.1));
+          draw_trajectory(
+              canvas, system, s.trajectory, footprint_of(system),
+              s.solved ? "stroke:#d62728;stroke-width:3" : "stroke:#ff7f0e;stroke-width:3",
+              "fill:none;stroke:#d62728;stroke-width:1");
+          char title[200];
+          std::snprintf(title, sizeof title, "%s-%s seed %llu: %s", cfg.planner.c_str(),
+                        cfg.expansion.c_str(), static_cast<unsigned long long>(cfg.seed),
+                        s.solved
+                            ? ("cost " + std::to_string(s.cost).substr(0, 5) + " s, first after " +
+                               std::to_string(s.time_to_first_solution()).substr(0, 5) + " s")
+                                  .c_str()
+                            : "not solved");
+          canvas.text(problem.sample_lower[0] + 0.2, problem.sample_upper[1] - 0.5, title);
+          canvas.save(cfg.svg);
+        }
+        if (!cfg.plan_out.empty()) write_plan_out(sc, cfg, system, s, goal_test);
+      });
+    };
+    using S = std::decay_t<decltype(system)>;
+    if (cfg.goal_state_tolerance > 0) {
+      if constexpr (std::is_same_v<S, Unicycle>) {
+        const auto model = load_dynobench_model(dynobench_model_path(sc, cfg.system, cfg.model));
+        const auto problem = dynobench_problem(sc, cfg.query, model, cfg.goal_state_tolerance);
+        run(problem, problem.describe_goal());
       }
-      if (!cfg.plan_out.empty()) write_plan(cfg.plan_out, system, s, goal_test);
-    });
+    } else {
+      GoalTest goal = cfg.goal;
+      if (goal.radius <= 0) goal.radius = sc.eps;
+      const std::string goal_test =
+          is_spatial(system) ? "||p - p_goal|| < " + detail::format_double(goal.radius) + " m (3-D)"
+                             : goal.describe();
+      run(make_problem(sc, cfg.query, system, goal), goal_test);
+    }
     return out;
   });
 }

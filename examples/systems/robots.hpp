@@ -68,6 +68,9 @@ struct PlanarRobot {
   static constexpr bool mujoco_scene = false;  ///< needs a MuJoCo scene (else a planar world)
   static constexpr std::string_view empty_world = "";  ///< MuJoCo robots: their training scene
   static constexpr RobotDefaults defaults{};  ///< the paper's: decisions 1 s, T_max 10 s, 1 m grid
+  /// Dynobench's name for the robot, whose model file (models/<name>.yaml) describes it; empty
+  /// for robots Dynobench does not have.
+  static constexpr std::string_view dynobench_model = "";
   static PoseReaching<S> pose_controller(const S& s) { return PoseReaching<S>(s); }
 
   using Observation = PlanarObservation<S>;
@@ -111,6 +114,7 @@ struct Treaded : UnicycleRobot {
 struct Unicycle2 : UnicycleRobot {
   static constexpr std::string_view name = "unicycle2";
   static constexpr std::array<std::string_view, 1> aliases{"unicycle2_v0"};
+  static constexpr std::string_view dynobench_model = "unicycle2_v0";
   static Unicycle make(const Scenario&) { return Unicycle(UnicycleParams::unicycle2()); }
 };
 
@@ -133,6 +137,7 @@ template <class S>
 struct MujocoRobot {
   using System = S;
   static constexpr bool mujoco_scene = true;
+  static constexpr std::string_view dynobench_model = "";
   static std::string policy_system_params(const S& s) {
     return std::string(s.name()) + " robot=" + s.robot_hash();
   }
