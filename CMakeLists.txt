@@ -1,5 +1,15 @@
 cmake_minimum_required(VERSION 3.20)
-project(rogue VERSION 0.1.0 LANGUAGES CXX
+# The version is written once, in include/rogue/version.hpp; the CMake package, rogue.pc and the
+# .deb take it from there.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/include/rogue/version.hpp rogue_version_header)
+foreach(part MAJOR MINOR PATCH)
+  if(NOT rogue_version_header MATCHES "#define ROGUE_VERSION_${part} ([0-9]+)")
+    message(FATAL_ERROR "include/rogue/version.hpp: no '#define ROGUE_VERSION_${part} N' line")
+  endif()
+  set(rogue_version_${part} ${CMAKE_MATCH_1})
+endforeach()
+project(rogue VERSION ${rogue_version_MAJOR}.${rogue_version_MINOR}.${rogue_version_PATCH}
+        LANGUAGES CXX
         DESCRIPTION "Roadmaps with Gaps over Controllers: kinodynamic motion planning")
 
 # Tests, examples and benchmarks are ours to build only when rogue is the top-level project;
@@ -41,7 +51,11 @@ if(TARGET mujoco::mujoco)
   target_link_libraries(rogue_mujoco INTERFACE rogue mujoco::mujoco)
   target_compile_definitions(rogue_mujoco INTERFACE ROGUE_HAS_MUJOCO=1)
   set(ROGUE_HAS_MUJOCO ON)
-  message(STATUS "rogue: MuJoCo ${mujoco_VERSION} found, building the MuJoCo adapter's tests and examples")
+  if(ROGUE_BUILD_TESTS OR ROGUE_BUILD_EXAMPLES)
+    message(STATUS "rogue: MuJoCo ${mujoco_VERSION} found, building the MuJoCo adapter's tests and examples")
+  else()
+    message(STATUS "rogue: MuJoCo ${mujoco_VERSION} found, the rogue::mujoco target is available")
+  endif()
 else()
   set(ROGUE_HAS_MUJOCO OFF)
   message(STATUS "rogue: MuJoCo not found, the MuJoCo adapter is skipped")
@@ -57,12 +71,41 @@ if(ROGUE_HAS_MUJOCO)
   install(TARGETS rogue_mujoco EXPORT rogueMujocoTargets)
   install(EXPORT rogueMujocoTargets NAMESPACE rogue:: DESTINATION ${ROGUE_CMAKE_DIR})
 endif()
+# pkg-config: relocatable (the prefix is found from the file's own place, ${pcfiledir}), in
+# share/ because the library is header-only; eigen3, yaml-cpp and nlohmann_json bring their flags.
+configure_file(cmake/rogue.pc.in ${PROJECT_BINARY_DIR}/rogue.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/rogue.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
+install(FILES LICENSE NOTICE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/rogue)
 configure_package_config_file(cmake/rogueConfig.cmake.in
   ${PROJECT_BINARY_DIR}/rogueConfig.cmake INSTALL_DESTINATION ${ROGUE_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/rogueConfigVersion.cmake
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${PROJECT_BINARY_DIR}/rogueConfig.cmake ${PROJECT_BINARY_DIR}/rogueConfigVersion.cmake
   DESTINATION ${ROGUE_CMAKE_DIR})
+
+# ---- the Debian package: `cpack -G DEB` in the build directory --------------------------------
+# Installs under /usr what `cmake --install` installs (headers, CMake package, rogue.pc, and with
+# the examples the rogue program and share/rogue/). Depends on the -dev packages the headers
+# include; the program's shared libraries are found by dpkg-shlibdeps.
+if(ROGUE_IS_TOP_LEVEL)
+  set(CPACK_PACKAGE_NAME rogue)
+  set(CPACK_PACKAGE_VENDOR "the rogue authors")
+  set(CPACK_PACKAGE_CONTACT "the rogue authors")
+  set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+  set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+  set(CPACK_GENERATOR DEB)
+  set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+  set(CPACK_DEBIAN_PACKAGE_SECTION devel)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS
+      "libeigen3-dev (>= 3.3), libboost-dev (>= 1.74), libyaml-cpp-dev, nlohmann-json3-dev (>= 3)")
+  set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libmujoco-dev, pkg-config")
+  if(ROGUE_BUILD_EXAMPLES)
+    set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+    set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-matplotlib, python3-yaml, python3-jsonschema")
+  endif()
+  include(CPack)
+endif()
 
 # ---- our own targets ---------------------------------------------------------------------------
 if(ROGUE_IS_TOP_LEVEL)
@@ -86,14 +129,44 @@ if(ROGUE_SANITIZE)
   target_link_options(rogue_project_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# The python3 the plotting tools run with: ROGUE_PYTHON if given, else the first candidate that
+# imports what tools/ needs (the order of tools/python.sh: Debian's interpreter first). Empty when
+# none does; the program then leaves the search to tools/python.sh at run time.
+set(ROGUE_PYTHON "" CACHE FILEPATH "python3 for the plotting tools (default: the first with matplotlib)")
+if(ROGUE_IS_TOP_LEVEL AND NOT ROGUE_PYTHON)
+  find_program(rogue_path_python3 NAMES python3 NO_CACHE)
+  foreach(py /usr/bin/python3 ${rogue_path_python3} /usr/local/bin/python3)
+    if(EXISTS ${py})
+      execute_process(COMMAND ${py} -c "import matplotlib, yaml, jsonschema"
+                      RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+      if(rc EQUAL 0)
+        set(ROGUE_PYTHON ${py} CACHE FILEPATH "python3 for the plotting tools" FORCE)
+        break()
+      endif()
+    endif()
+  endforeach()
+endif()
+if(ROGUE_IS_TOP_LEVEL)
+  if(ROGUE_PYTHON)
+    message(STATUS "rogue: plots drawn with ${ROGUE_PYTHON} (-DROGUE_PYTHON=... to choose)")
+  else()
+    message(STATUS "rogue: no python3 with matplotlib, yaml and jsonschema found; the program "
+                   "leaves the search to tools/python.sh at run time (apt-get install "
+                   "python3-matplotlib python3-yaml python3-jsonschema)")
+  endif()
+endif()
+
 if(ROGUE_BUILD_TESTS OR ROGUE_BUILD_EXAMPLES OR ROGUE_BUILD_BENCHMARKS)
   # Example systems and scenarios are headers and data used by tests, apps and benchmarks alike.
   add_library(rogue_examples INTERFACE)
   target_include_directories(rogue_examples INTERFACE ${PROJECT_SOURCE_DIR}/examples)
+  # The source tree's data, for programs run from the build tree; an installed program finds its
+  # own copy first (examples/planning/data_dirs.hpp).
   target_compile_definitions(rogue_examples INTERFACE
     ROGUE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/examples/scenarios"
     ROGUE_CONTROLLER_DIR="${PROJECT_SOURCE_DIR}/examples/controllers"
-    ROGUE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+    ROGUE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools"
+    $<$<BOOL:${ROGUE_PYTHON}>:ROGUE_PYTHON_DEFAULT="${ROGUE_PYTHON}">)
   target_link_libraries(rogue_examples INTERFACE rogue::rogue rogue_project_options)
   if(ROGUE_HAS_MUJOCO)
     target_link_libraries(rogue_examples INTERFACE rogue::mujoco)

@@ -67,6 +67,13 @@ if(TARGET rogue_cli)
   add_test(NAME run_record_schema
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_run_record_schema.sh $<TARGET_FILE:rogue_cli>
             ${CMAKE_CURRENT_BINARY_DIR}/run_record_schema)
+  # The installed program from a moved prefix, the source tree out of its reach (needs the whole
+  # build installed: it runs after the build, as ctest does).
+  add_test(NAME install_prefix
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_install_prefix.sh ${PROJECT_BINARY_DIR}
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_prefix
+            $<$<BOOL:${ROGUE_HAS_MUJOCO}>:mujoco>)
+  set_tests_properties(install_prefix PROPERTIES TIMEOUT 300)
   add_test(NAME suite_quick
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_suite_quick.sh $<TARGET_FILE:rogue_cli>
             ${CMAKE_CURRENT_BINARY_DIR}/suite_quick)

@@ -89,7 +89,10 @@ std::shared_ptr<const ex::PlanarRoadmap> roadmap_for(const rogue::Scenario& sc,
         std::fprintf(stderr, "building the %s roadmap for %s (%s)%s\n", sc.name.c_str(),
                      cfg.system.c_str(), cfg.controller.c_str(),
                      path.empty() ? "" : (", saving to " + path).c_str());
-      return ex::load_or_build_roadmap(path, sc, s, c, cfg.roadmap);
+      const bool existed = !path.empty() && std::filesystem::exists(path);
+      auto roadmap = ex::load_or_build_roadmap(path, sc, s, c, cfg.roadmap);
+      if (!path.empty() && !existed) ex::report_written(path);
+      return roadmap;
     });
   });
 }
@@ -103,15 +106,16 @@ int roadmap_build_command(const std::string& scenario, ex::RunConfig cfg, const 
       if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty())
         std::filesystem::create_directories(dir);
       rogue::save_roadmap(out, roadmap);
+      ex::report_written(out);
       const auto& st = roadmap.stats();
       std::printf(
           "%s: %llu milestones (%llu in collision), %llu edges, %llu rollouts, %llu "
-          "dynamics steps, %.2f s (%.2f M steps/s)\nwrote %s\n",
+          "dynamics steps, %.2f s (%.2f M steps/s)\n",
           sc.name.c_str(), static_cast<unsigned long long>(st.milestones),
           static_cast<unsigned long long>(st.rejected_milestones),
           static_cast<unsigned long long>(st.edges), static_cast<unsigned long long>(st.rollouts),
           static_cast<unsigned long long>(st.dynamics_steps), st.seconds,
-          static_cast<double>(st.dynamics_steps) / st.seconds / 1e6, out.c_str());
+          static_cast<double>(st.dynamics_steps) / st.seconds / 1e6);
     });
   });
   return 0;
@@ -151,8 +155,6 @@ int plan_command(const std::string& scenario, ex::RunConfig cfg, bool json,
                 static_cast<unsigned long long>(out.iterations),
                 static_cast<unsigned long long>(out.dynamics_steps), out.seconds,
                 out.validation.c_str());
-    if (!cfg.svg.empty()) std::printf("wrote %s\n", cfg.svg.c_str());
-    if (!cfg.plan_out.empty()) std::printf("wrote %s\n", cfg.plan_out.c_str());
   }
   if (out.solved && !out.valid) {
     std::cerr << "BUG: the planner returned a plan that fails re-propagation: " << out.validation
@@ -253,12 +255,15 @@ void draw_learning_curve(const std::string& csv) {
     return;
   }
   const std::string png = std::filesystem::path(csv).replace_extension(".png").string();
-  const std::string cmd =
-      "bash '" + tools + "/python.sh' '" + script + "' '" + png + "' '" + csv + "' >/dev/null";
+  // The configured interpreter goes first; python.sh falls back to its own search without it.
+  const std::string python = ex::python_interpreter();
+  const std::string cmd = (python.empty() ? "" : "ROGUE_PYTHON='" + python + "' ") + "bash '" +
+                          tools + "/python.sh' '" + script + "' '" + png + "' '" + csv +
+                          "' >/dev/null";
   if (std::system(cmd.c_str()) != 0)
     std::fprintf(stderr, "train: drawing %s failed (the CSV is complete)\n", png.c_str());
   else
-    std::fprintf(stderr, "train: learning curve %s\n", png.c_str());
+    ex::report_written(png);
 }
 
 int train_command(const TrainOptions& o) {
@@ -295,8 +300,10 @@ int train_command(const TrainOptions& o) {
           sac, o.task, hp);
       const bool done = trainer.train();
       rogue::write_learning_curve_csv(curve, trainer.curve());
+      ex::report_written(curve);
       draw_learning_curve(curve);
       if (!done) {
+        if (std::filesystem::exists(ckpt)) ex::report_written(ckpt);
         std::fprintf(stderr,
                      "train: interrupted after %llu decisions; checkpoint %s (run the same "
                      "command to resume); curve %s\n",
@@ -311,14 +318,15 @@ int train_command(const TrainOptions& o) {
                                                  std::to_string(o.decisions) + " --hidden " +
                                                  hidden + " --seed " + std::to_string(o.seed));
       rogue::save_policy(o.out, policy);
+      ex::report_written(o.out);
       const auto e = trainer.evaluate(1000, 1);
       std::printf(
           "trained %s for %llu decisions (%llu episodes) in %.0f s; deterministic policy "
-          "reaches %.1f%% of 1000 random goals (median %.2f s)\nwrote %s and %s\n",
+          "reaches %.1f%% of 1000 random goals (median %.2f s)\n",
           o.system.c_str(), static_cast<unsigned long long>(trainer.decisions()),
           static_cast<unsigned long long>(trainer.episodes()),
           trainer.curve().empty() ? 0.0 : trainer.curve().back().seconds, 100 * e.success_rate(),
-          e.median_time_to_reach, o.out.c_str(), curve.c_str());
+          e.median_time_to_reach);
       std::filesystem::remove(ckpt);
       return 0;
     }
@@ -405,7 +413,10 @@ int bench_command(ex::SuiteOptions o, bool quick) {
       "%zu errors)%s; results in %s\n",
       rep.total, rep.skipped, rep.ran, rep.solved, rep.invalid, rep.failed,
       rep.interrupted ? ", INTERRUPTED: run the same command to resume" : "", o.out.c_str());
-  std::fprintf(stderr, "bench: figures: tools/python.sh tools/plot_suite.py --out %s %s\n",
+  if (rep.ran > 0) ex::report_written(o.out);
+  const std::string tools = ex::tools_dir();
+  std::fprintf(stderr, "bench: figures: %s/python.sh %s/plot_suite.py --out %s %s\n", tools.c_str(),
+               tools.c_str(),
                (std::filesystem::path(o.out).parent_path() / "suite").string().c_str(),
                o.out.c_str());
   if (rep.invalid) return 3;

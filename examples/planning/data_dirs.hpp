@@ -2,27 +2,74 @@
 /// \file
 /// Where the example program finds its data: the built-in scenarios, the shipped policies and the
 /// plotting tools. One place, so that how the program locates them is decided here only.
+///
+/// Each directory is looked up in this order (the first that applies wins):
+///  1. `$ROGUE_SCENARIO_DIR` or `$ROGUE_CONTROLLER_DIR`: that one directory (kept for older
+///     scripts);
+///  2. `$ROGUE_DATA_DIR/scenarios`, `/controllers`, `/tools`: the one documented variable, for a
+///     data directory moved away from the program;
+///  3. `<dir of the executable>/../share/rogue/...`: the installed layout (`cmake --install`, the
+///     .deb), found through /proc/self/exe, so a copied or moved prefix still works;
+///  4. the source tree's directories compiled in (ROGUE_SCENARIO_DIR, ... definitions): running
+///     the program from its build tree.
+/// The plotting interpreter: `$ROGUE_PYTHON`, else the one CMake found when it configured the
+/// build (ROGUE_PYTHON_DEFAULT, a python3 that imports matplotlib), else tools/python.sh searches.
 
 #include <cstdlib>
+#include <filesystem>
 #include <string>
+#include <system_error>
 
 namespace rogue::examples {
 
-/// The directory of the built-in scenarios (ROGUE_SCENARIO_DIR in the environment overrides it).
+// (No namespace `detail` here: inside rogue::examples it would hide rogue::detail.)
+
+/// `$name` when it is set and not empty, else null.
+inline const char* env_or_null(const char* name) {
+  const char* v = std::getenv(name);
+  return v && *v ? v : nullptr;
+}
+
+/// The directory `sub` of the program's data (scenarios, controllers, tools), by the order above;
+/// `own_variable` may be null (no variable of its own).
+inline std::string find_data_dir(const char* own_variable, const char* sub,
+                                 const char* build_tree) {
+  if (const char* dir = own_variable ? env_or_null(own_variable) : nullptr) return dir;
+  if (const char* root = env_or_null("ROGUE_DATA_DIR"))
+    return (std::filesystem::path(root) / sub).string();
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto installed = exe.parent_path().parent_path() / "share" / "rogue" / sub;
+    if (std::filesystem::is_directory(installed, ec)) return installed.string();
+  }
+  return build_tree;
+}
+
+/// The directory of the built-in scenarios (see the lookup order above).
 inline std::string scenario_dir() {
-  if (const char* env = std::getenv("ROGUE_SCENARIO_DIR")) return env;
-  return ROGUE_SCENARIO_DIR;
+  return find_data_dir("ROGUE_SCENARIO_DIR", "scenarios", ROGUE_SCENARIO_DIR);
 }
 
-/// The directory of the shipped policies (ROGUE_CONTROLLER_DIR in the environment overrides it).
+/// The directory of the shipped policies (see the lookup order above).
 inline std::string controller_dir() {
-  if (const char* env = std::getenv("ROGUE_CONTROLLER_DIR")) return env;
-  return ROGUE_CONTROLLER_DIR;
+  return find_data_dir("ROGUE_CONTROLLER_DIR", "controllers", ROGUE_CONTROLLER_DIR);
 }
 
-/// The directory of the plotting tools (plot_*.py, python.sh).
+/// The directory of the plotting tools (plot_*.py, python.sh; see the lookup order above).
 inline std::string tools_dir() {
-  return ROGUE_TOOLS_DIR;
+  return find_data_dir(nullptr, "tools", ROGUE_TOOLS_DIR);
+}
+
+/// The python3 the plotting tools run with: `$ROGUE_PYTHON`, else the configured one; empty when
+/// neither is known (tools/python.sh then searches at run time).
+inline std::string python_interpreter() {
+  if (const char* py = env_or_null("ROGUE_PYTHON")) return py;
+#ifdef ROGUE_PYTHON_DEFAULT
+  return ROGUE_PYTHON_DEFAULT;
+#else
+  return {};
+#endif
 }
 
 }  // namespace rogue::examples

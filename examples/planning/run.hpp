@@ -4,6 +4,7 @@
 /// the chosen planner and expansion, and report a result (JSON-ready) with an optional picture.
 
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -44,6 +45,12 @@ inline const char* planner_names() {
 }
 inline const char* expansion_names() {
   return "random, rlg, rogue";
+}
+
+/// Says on stderr that the program wrote `path` ("wrote PATH"): every file the program writes is
+/// announced once, after it is complete. One fprintf, so lines from parallel runs do not mix.
+inline void report_written(const std::string& path) {
+  std::fprintf(stderr, "wrote %s\n", path.c_str());
 }
 
 /// Calls f(planner) with a planner of the configured kind over `problem`, growing by `e`.
@@ -161,8 +168,12 @@ inline RunRecord run_query(const Scenario& sc, const RunConfig& cfg,
                           : "not solved");
         canvas.text(problem.sample_lower[0] + 0.2, problem.sample_upper[1] - 0.5, title);
         canvas.save(cfg.svg);
+        report_written(cfg.svg);
       }
-      if (!cfg.plan_out.empty()) write_plan(cfg.plan_out, system, s, goal_test);
+      if (!cfg.plan_out.empty()) {
+        write_plan(cfg.plan_out, system, s, goal_test);
+        report_written(cfg.plan_out);
+      }
     });
     return out;
   });

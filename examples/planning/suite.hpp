@@ -180,6 +180,7 @@ inline SuiteReport run_suite(const SuiteOptions& o,
     RoadmapOptions ro = for_scenario(o.roadmap, sc, r->cfg.system);
     ro.progress = true;
     std::fprintf(stderr, "bench: roadmap %s\n", path.c_str());
+    const bool existed = std::filesystem::exists(path);
     with_system(r->cfg.system, sc, [&](const auto& s) {
       with_controller(o.controller, s, [&](const auto& c) {
         const auto& rm =
@@ -195,6 +196,7 @@ inline SuiteReport run_suite(const SuiteOptions& o,
                      static_cast<unsigned long long>(st.dynamics_steps), st.seconds);
       });
     });
+    if (!existed) report_written(path);
   }
   std::fprintf(stderr, "bench: %zu runs of %.1f s, %zu already in %s, %zu to go\n", rep.total,
                o.budget, rep.skipped, o.out.c_str(), todo.size());

@@ -16,3 +16,18 @@ add_test(NAME consumer_add_subdirectory
     -DMODE=subdirectory
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(consumer_find_package consumer_add_subdirectory PROPERTIES TIMEOUT 600)
+
+# The Debian package (cpack -G DEB), unpacked with dpkg-deb -x: the find_package consumer and a
+# pkg-config one-file program build against it. Needs cpack, dpkg-deb, dpkg-shlibdeps (dpkg-dev)
+# and pkg-config (tools/setup.sh installs them). About a minute, most of it the consumer's build.
+find_program(ROGUE_DPKG_DEB dpkg-deb)
+find_program(ROGUE_PKG_CONFIG pkg-config)
+if(ROGUE_DPKG_DEB AND ROGUE_PKG_CONFIG)
+  add_test(NAME consumer_deb
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_deb.sh ${PROJECT_BINARY_DIR} ${consumer_work}/deb
+            ${PROJECT_VERSION})
+  set_tests_properties(consumer_deb PROPERTIES TIMEOUT 600)
+else()
+  message(STATUS "rogue: no dpkg-deb or pkg-config, the consumer_deb test is skipped "
+                 "(tools/setup.sh installs them)")
+endif()
