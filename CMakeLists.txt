@@ -129,11 +129,11 @@ if(ROGUE_SANITIZE)
   target_link_options(rogue_project_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# The python3 the plotting tools run with: ROGUE_PYTHON if given, else the first candidate that
-# imports what tools/ needs (the order of tools/python.sh: Debian's interpreter first). Empty when
-# none does; the program then leaves the search to tools/python.sh at run time.
+# The python3 the rogue program's plotting tools run with: ROGUE_PYTHON if given, else the first
+# candidate that imports what tools/ needs (the order of tools/python.sh: Debian's interpreter
+# first). Empty when none does; the program then leaves the search to tools/python.sh at run time.
 set(ROGUE_PYTHON "" CACHE FILEPATH "python3 for the plotting tools (default: the first with matplotlib)")
-if(ROGUE_IS_TOP_LEVEL AND NOT ROGUE_PYTHON)
+if(ROGUE_BUILD_EXAMPLES AND NOT ROGUE_PYTHON)
   find_program(rogue_path_python3 NAMES python3 NO_CACHE)
   foreach(py /usr/bin/python3 ${rogue_path_python3} /usr/local/bin/python3)
     if(EXISTS ${py})
@@ -146,7 +146,7 @@ if(ROGUE_IS_TOP_LEVEL AND NOT ROGUE_PYTHON)
     endif()
   endforeach()
 endif()
-if(ROGUE_IS_TOP_LEVEL)
+if(ROGUE_BUILD_EXAMPLES)
   if(ROGUE_PYTHON)
     message(STATUS "rogue: plots drawn with ${ROGUE_PYTHON} (-DROGUE_PYTHON=... to choose)")
   else()

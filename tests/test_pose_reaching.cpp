@@ -238,6 +238,7 @@ TEST_CASE("check_controller: passes the pose-reaching law, flags broken controll
   const auto wild = check_controller(s, Wild{}, {.trials = 20, .rollouts = 5});
   CHECK_FALSE(wild.ok());
   CHECK(wild.str().find("out of bounds") != std::string::npos);
+  CHECK(wild.str().find(", u = [10, 0]") != std::string::npos);  // the values that break it
 }
 
 // The numbers in the header comment of include/rogue/controllers/pose_reaching.hpp come from here:

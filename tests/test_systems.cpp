@@ -18,6 +18,36 @@ TEST_CASE("example systems pass the conformance kit") {
   CHECK_MESSAGE(report.ok(), report.str());
 }
 
+// A system that breaks one law: a step of zero duration moves the robot 0.3 m along x.
+struct DriftingCar : Unicycle {
+  DriftingCar() : Unicycle(UnicycleParams::unicycle2()) {}
+  std::string_view name() const { return "my_car"; }
+  State step(const State& x, const Control& u, double dt) const {
+    State n = Unicycle::step(x, u, dt);
+    if (dt == 0) n[0] += 0.3;
+    return n;
+  }
+};
+
+TEST_CASE("conformance kit: a failure carries the state, control, expected and got, distance") {
+  const DriftingCar s;
+  const auto report = check_system(s, {.trials = 3});
+  REQUIRE(report.failures.size() == 3);  // one per trial: only that law is broken
+  // Trial 0's values, drawn as the kit draws them: q, then x at q, then u.
+  Rng rng(1);
+  const auto q = detail::random_vector(Unicycle::Config{}, rng, 5.0);
+  const auto x = s.sample_state(q, rng);
+  const auto u = s.sample_control(rng);
+  Unicycle::State got = x;
+  got[0] += 0.3;
+  const std::string want = "my_car trial 0: step(x, u, 0) is not x: x = " + detail::law_values(x) +
+                           ", u = " + detail::law_values(u) + ", got " + detail::law_values(got) +
+                           ", distance 0.3";
+  CHECK(report.failures[0] == want);
+  CHECK(detail::law_values(Unicycle::Control(0.25, -0.2000001)) == "[0.25, -0.2000001]");
+  MESSAGE(report.failures[0]);
+}
+
 TEST_CASE("unicycle2 is Dynobench's explicit Euler model") {
   const Unicycle s(UnicycleParams::unicycle2());
   Unicycle::State x;

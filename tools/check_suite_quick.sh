@@ -10,6 +10,11 @@ here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$out"; mkdir -p "$out"
 "$bin" bench --quick --jobs 2 --out "$out/suite.jsonl" --roadmap-dir "$out/roadmaps" 2> "$out/bench.log" \
   || { tail -20 "$out/bench.log"; echo "check_suite_quick: rogue bench --quick failed" >&2; exit 1; }
+# Every file written is announced: the results file and each roadmap built.
+grep -qx "wrote $out/suite.jsonl" "$out/bench.log" ||
+  { echo "check_suite_quick: no 'wrote $out/suite.jsonl' on stderr" >&2; exit 1; }
+[ "$(grep -c "^wrote $out/roadmaps/.*" "$out/bench.log")" -eq "$(ls "$out/roadmaps" | wc -l)" ] ||
+  { echo "check_suite_quick: not one 'wrote' line per roadmap built" >&2; exit 1; }
 runs=$(wc -l < "$out/suite.jsonl")
 [ "$runs" -eq 24 ] || { echo "check_suite_quick: expected 24 result lines, got $runs" >&2; exit 1; }
 "$bin" bench --quick --jobs 2 --out "$out/suite.jsonl" --roadmap-dir "$out/roadmaps" 2> "$out/resume.log"

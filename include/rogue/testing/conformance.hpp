@@ -2,6 +2,13 @@
 /// \file
 /// Conformance kit: run it on your own System (and Controller) to check the laws the planners rely
 /// on. Framework-free: it returns a report you can assert on in doctest, GoogleTest or a script.
+/// Each failure names the law and the values that break it, e.g.
+///
+///   my_car trial 5: step(x, u, 0) is not x: x = [1, 2, 0.3, 0, 0], u = [0.1, -0.2],
+///   got [1.3, 2, 0.3, 0, 0], distance 0.3
+///
+/// (vectors at full precision, so two values that differ in the last digit print differently;
+/// distances in the system's own metric, to 6 significant digits).
 ///
 ///   auto report = rogue::check_system(MySystem{}, {.trials = 200});
 ///   REQUIRE_MESSAGE(report.ok(), report.str());
@@ -9,6 +16,7 @@
 ///   REQUIRE_MESSAGE(creport.ok(), creport.str());
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -16,6 +24,7 @@
 
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/system.hpp"
+#include "rogue/core/fingerprint.hpp"
 #include "rogue/core/finite.hpp"
 #include "rogue/core/propagator.hpp"
 #include "rogue/core/random.hpp"
@@ -46,6 +55,22 @@ V random_vector(const V& like, Rng& rng, double extent) {
   for (int i = 0; i < v.size(); ++i) v[i] = rng.uniform(-extent, extent);
   return v;
 }
+
+/// "[a, b, c]", each value the shortest text that reads back as the same double.
+template <class V>
+std::string law_values(const V& v) {
+  std::string s = "[";
+  for (int i = 0; i < static_cast<int>(v.size()); ++i)
+    s += (i ? ", " : "") + format_double(static_cast<double>(v[i]));
+  return s + "]";
+}
+
+/// A distance or metric value as a failure reports it: 6 significant digits.
+inline std::string law_number(double d) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", d);
+  return b;
+}
 }  // namespace detail
 
 /// Checks: step with zero duration is the identity; step is deterministic; sampled controls are in
@@ -61,34 +86,61 @@ ConformanceReport check_system(const S& s, ConformanceParams p = {}) {
   };
   const auto cm = s.config_metric();
   const auto sm = s.state_metric();
+  using detail::law_number, detail::law_values;
   typename S::Config like{};
   for (int t = 0; t < p.trials; ++t) {
     const auto q = detail::random_vector(like, rng, p.config_extent);
     const auto x = s.sample_state(q, rng);
     const auto u = s.sample_control(rng);
-    if (!s.control_in_bounds(u)) fail(t, "sample_control returned a control out of bounds");
-    if (!(cm.distance(s.to_config(x), q) < 1e-9)) fail(t, "to_config(sample_state(q)) != q");
-    if (!(cm.distance(s.to_config(s.from_config(q)), q) < 1e-9))
-      fail(t, "to_config(from_config(q)) != q");
-    if (!(s.step(x, u, 0.0) == x)) fail(t, "step(x, u, 0) is not x");
+    if (!s.control_in_bounds(u))
+      fail(t, "sample_control returned a control out of bounds: u = " + law_values(u));
+    if (const auto got = s.to_config(x); !(cm.distance(got, q) < 1e-9))
+      fail(t, "to_config(sample_state(q)) != q: q = " + law_values(q) + ", x = " + law_values(x) +
+                  ", got " + law_values(got) + ", distance " + law_number(cm.distance(got, q)));
+    if (const auto rest = s.from_config(q); !(cm.distance(s.to_config(rest), q) < 1e-9))
+      fail(t, "to_config(from_config(q)) != q: q = " + law_values(q) + ", from_config(q) = " +
+                  law_values(rest) + ", got " + law_values(s.to_config(rest)) + ", distance " +
+                  law_number(cm.distance(s.to_config(rest), q)));
+    if (const auto got = s.step(x, u, 0.0); !(got == x))
+      fail(t, "step(x, u, 0) is not x: x = " + law_values(x) + ", u = " + law_values(u) + ", got " +
+                  law_values(got) + ", distance " + law_number(sm.distance(x, got)));
     const auto a = s.step(x, u, s.time_step());
     const auto b = s.step(x, u, s.time_step());
-    if (!(a == b)) fail(t, "step is not deterministic");
-    if (!all_finite(a)) fail(t, "step produced a non-finite state");
+    if (!(a == b))
+      fail(t, "step is not deterministic: x = " + law_values(x) + ", u = " + law_values(u) +
+                  ", dt = " + detail::format_double(s.time_step()) + ", first " + law_values(a) +
+                  ", then " + law_values(b) + ", distance " + law_number(sm.distance(a, b)));
+    if (!all_finite(a))
+      fail(t, "step produced a non-finite state: x = " + law_values(x) + ", u = " + law_values(u) +
+                  ", dt = " + detail::format_double(s.time_step()) + ", got " + law_values(a));
     const auto q2 = detail::random_vector(like, rng, p.config_extent);
     const double d12 = cm.distance(q, q2), d21 = cm.distance(q2, q);
     if (!(d12 >= 0) || std::abs(d12 - d21) > 1e-9 * (1 + d12))
-      fail(t, "config metric not symmetric");
-    if (!(cm.distance(q, q) == 0)) fail(t, "config metric: d(q, q) != 0");
+      fail(t, "config metric not symmetric (or negative): q1 = " + law_values(q) +
+                  ", q2 = " + law_values(q2) + ", d(q1, q2) = " + law_number(d12) +
+                  ", d(q2, q1) = " + law_number(d21));
+    if (const double d = cm.distance(q, q); !(d == 0))
+      fail(t, "config metric: d(q, q) != 0: q = " + law_values(q) + ", d(q, q) = " + law_number(d));
     const double s12 = sm.distance(x, a), s21 = sm.distance(a, x);
     if (!(s12 >= 0) || std::abs(s12 - s21) > 1e-9 * (1 + s12))
-      fail(t, "state metric not symmetric");
+      fail(t, "state metric not symmetric (or negative): x1 = " + law_values(x) +
+                  ", x2 = " + law_values(a) + ", d(x1, x2) = " + law_number(s12) +
+                  ", d(x2, x1) = " + law_number(s21));
     auto y = x;
-    for (int k = 0; k < 50; ++k) y = s.step(y, s.sample_control(rng), s.time_step());
-    if (!all_finite(y)) fail(t, "state became non-finite after 50 random steps");
+    int finite_steps = 0;
+    for (int k = 0; k < 50; ++k) {
+      y = s.step(y, s.sample_control(rng), s.time_step());
+      if (all_finite(y)) ++finite_steps;
+    }
+    if (!all_finite(y))
+      fail(t, "state became non-finite after 50 random steps: from x = " + law_values(x) +
+                  ", got " + law_values(y) + " (" + std::to_string(finite_steps) +
+                  " steps stayed finite)");
   }
-  if (!(s.time_step() > 0)) r.failures.push_back("time_step() must be > 0");
-  if (!(s.max_speed() > 0)) r.failures.push_back("max_speed() must be > 0");
+  if (!(s.time_step() > 0))
+    r.failures.push_back("time_step() must be > 0, got " + detail::format_double(s.time_step()));
+  if (!(s.max_speed() > 0))
+    r.failures.push_back("max_speed() must be > 0, got " + detail::format_double(s.max_speed()));
   return r;
 }
 
@@ -132,12 +184,18 @@ requires Controller<C, S> ConformanceReport check_controller(const S& s, const C
     const auto x = s.sample_state(q0, rng);
     const auto q = detail::random_vector(like, rng, p.config_extent);
     const typename S::Control u = c.control(x, q);
-    if (!all_finite(u)) fail(t, "control is not finite");
-    if (!s.control_in_bounds(u)) fail(t, "control out of bounds");
+    const std::string at = ": x = " + detail::law_values(x) + ", q = " + detail::law_values(q);
+    if (!all_finite(u)) fail(t, "control is not finite" + at + ", u = " + detail::law_values(u));
+    if (!s.control_in_bounds(u))
+      fail(t, "control out of bounds" + at + ", u = " + detail::law_values(u));
     const typename S::Control again = c.control(x, q);
-    if (!(again == u)) fail(t, "control(x, q) is not deterministic");
+    if (!(again == u))
+      fail(t, "control(x, q) is not deterministic" + at + ", first " + detail::law_values(u) +
+                  ", then " + detail::law_values(again));
     const typename S::Control from_copy = copy.control(x, q);
-    if (!(from_copy == u)) fail(t, "a copy of the controller answers differently");
+    if (!(from_copy == u))
+      fail(t, "a copy of the controller answers differently" + at + ", original " +
+                  detail::law_values(u) + ", copy " + detail::law_values(from_copy));
   }
   typename Propagation::template type<S, EmptyWorld> prop(s, EmptyWorld{});
   const auto metric = s.config_metric();
@@ -153,11 +211,15 @@ requires Controller<C, S> ConformanceReport check_controller(const S& s, const C
     const auto x0 = s.from_config(q0);
     try {
       const auto res = prop.rollout(x0, c, q, metric, p.rollout);
-      if (!all_finite(res.end)) fail(t, "rollout ended in a non-finite state");
+      if (!all_finite(res.end))
+        fail(t, "rollout ended in a non-finite state: from x = " + detail::law_values(x0) +
+                    " toward q = " + detail::law_values(q) + ", got " +
+                    detail::law_values(res.end));
       before += metric.distance(s.to_config(x0), q);
       after += metric.distance(s.to_config(res.end), q);
     } catch (const std::logic_error& e) {
-      fail(t, std::string("rollout refused the controller: ") + e.what());
+      fail(t, std::string("rollout refused the controller: ") + e.what() + " (from x = " +
+                  detail::law_values(x0) + " toward q = " + detail::law_values(q) + ")");
     }
   }
   if (p.rollouts > 0 && !(after <= p.max_remaining_fraction * before)) {
