@@ -56,6 +56,8 @@ mkdir -p "$run_dir"
 cd "$run_dir"
 unset ROGUE_DATA_DIR ROGUE_SCENARIO_DIR ROGUE_CONTROLLER_DIR ROGUE_PYTHON
 
+"$rogue" --version | grep -qx "rogue [0-9]*\.[0-9]*\.[0-9]*" || fail "rogue --version"
+
 # 1. The demo: a built-in scenario, a roadmap built and saved, six runs, their pictures.
 "$rogue" demo --time 0.3 --seeds 1 --out demo >demo.out 2>demo.err || {
   cat demo.err >&2

@@ -26,6 +26,7 @@
 #include "planning/suite.hpp"
 #include "rogue/core/parallel_for.hpp"
 #include "rogue/learning/sac_her.hpp"
+#include "rogue/version.hpp"
 
 namespace ex = rogue::examples;
 
@@ -462,6 +463,7 @@ int naive_command(const ex::SuiteOptions& o) {
 int main(int argc, char** argv) {
   CLI::App app{"rogue: kinodynamic planning with Roadmaps with Gaps over Controllers"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "rogue " ROGUE_VERSION);
 
   ex::RunConfig plan_cfg;
   std::string plan_scenario = "narrow";
