@@ -74,6 +74,9 @@ if(TARGET rogue_cli)
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_prefix
             $<$<BOOL:${ROGUE_HAS_MUJOCO}>:mujoco>)
   set_tests_properties(install_prefix PROPERTIES TIMEOUT 300)
+  add_test(NAME cli_dynobench
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_cli_dynobench.sh $<TARGET_FILE:rogue_cli>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_dynobench)
   add_test(NAME suite_quick
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_suite_quick.sh $<TARGET_FILE:rogue_cli>
             ${CMAKE_CURRENT_BINARY_DIR}/suite_quick)
