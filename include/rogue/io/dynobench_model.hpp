@@ -167,23 +167,12 @@ inline DynobenchModel read_dynobench_model(const YAML::Node& root, const std::st
 /// the key, what was expected and what was found.
 inline DynobenchModel parse_dynobench_model(const std::string& yaml_text,
                                             const std::string& file_label) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(file_label, "", std::string("malformed YAML: ") + e.what());
-  }
-  return detail::read_dynobench_model(root, file_label);
+  return detail::read_dynobench_model(detail::parse_yaml(yaml_text, file_label), file_label);
 }
 
 /// Reads a Dynobench model file (e.g. models/unicycle2_v0.yaml). Throws ScenarioError.
 inline DynobenchModel load_dynobench_model(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path))
-    throw ScenarioError(path, "", "cannot read the model file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_dynobench_model(text.str(), path);
+  return parse_dynobench_model(detail::read_text_file(path, "model file"), path);
 }
 
 }  // namespace rogue

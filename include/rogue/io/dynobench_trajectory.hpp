@@ -116,12 +116,7 @@ inline std::string dynobench_trajectory_yaml(const DynobenchTrajectory& t, doubl
 /// naming the file and key (e.g. `states[3][1]`).
 inline DynobenchTrajectory parse_dynobench_trajectory(const std::string& yaml_text,
                                                       const std::string& file_label) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(file_label, "", std::string("malformed YAML: ") + e.what());
-  }
+  const YAML::Node root = detail::parse_yaml(yaml_text, file_label);
   const detail::ScenarioReader r(file_label);
   using R = detail::ScenarioReader;
   if (!root.IsMap()) r.fail(root, "", "a YAML map with states and actions", R::describe(root));
@@ -151,12 +146,7 @@ inline DynobenchTrajectory parse_dynobench_trajectory(const std::string& yaml_te
 
 /// Reads a Dynobench trajectory file. Throws ScenarioError.
 inline DynobenchTrajectory load_dynobench_trajectory(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path))
-    throw ScenarioError(path, "", "cannot read the trajectory file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_dynobench_trajectory(text.str(), path);
+  return parse_dynobench_trajectory(detail::read_text_file(path, "trajectory file"), path);
 }
 
 /// Writes the trajectory atomically (see dynobench_trajectory_yaml). Throws std::runtime_error

@@ -78,6 +78,16 @@ void check_vector(const Scenario& sc, const std::string& key, const Eigen::Vecto
     throw ScenarioError(sc.file, key, "expected finite numbers, got " + format_values(v));
 }
 
+/// A query's start or goal `v` (at `key`) as a State: Config-sized vectors become
+/// `system.from_config(q)` (at rest), State-sized ones are copied.
+template <class S>
+typename S::State state_of(const Scenario& sc, const std::string& key, const Eigen::VectorXd& v,
+                           const S& system) {
+  check_vector<S>(sc, key, v);
+  if (v.size() == S::Config::SizeAtCompileTime) return system.from_config(typename S::Config(v));
+  return typename S::State(v);
+}
+
 /// Why `x` is not valid, in words, as precisely as the checker allows.
 template <class Validity, class S>
 std::string invalid_reason(const Validity& validity, const S& system, const typename S::State& x) {
@@ -113,10 +123,8 @@ std::string invalid_reason(const Validity& validity, const S& system, const type
 /// State-sized vector is copied. Throws ScenarioError for a bad index, size or non-finite value.
 template <detail::QuerySystem S>
 typename S::State start_state(const Scenario& scenario, std::size_t i, const S& system) {
-  const Eigen::VectorXd& v = detail::query_at(scenario, i).start;
-  detail::check_vector<S>(scenario, query_key(scenario, i) + ".start", v);
-  if (v.size() == S::Config::SizeAtCompileTime) return system.from_config(typename S::Config(v));
-  return typename S::State(v);
+  return detail::state_of(scenario, query_key(scenario, i) + ".start",
+                          detail::query_at(scenario, i).start, system);
 }
 
 /// The goal of query i as a Config: 3 numbers (Config size) are taken as they are; a State-sized
@@ -135,10 +143,8 @@ typename S::Config goal_config(const Scenario& scenario, std::size_t i, const S&
 /// Throws ScenarioError like start_state.
 template <detail::QuerySystem S>
 typename S::State goal_state(const Scenario& scenario, std::size_t i, const S& system) {
-  const Eigen::VectorXd& v = detail::query_at(scenario, i).goal;
-  detail::check_vector<S>(scenario, query_key(scenario, i) + ".goal", v);
-  if (v.size() == S::Config::SizeAtCompileTime) return system.from_config(typename S::Config(v));
-  return typename S::State(v);
+  return detail::state_of(scenario, query_key(scenario, i) + ".goal",
+                          detail::query_at(scenario, i).goal, system);
 }
 
 /// Throws ScenarioError unless query i has a well-formed start and goal that are both valid: the

@@ -234,14 +234,12 @@ class ScenarioReader {
   std::string file_;
 };
 
-}  // namespace detail
-
-/// Parses scenario text; `file_label` names it in messages and in Scenario::file (and gives the
-/// default name). Throws ScenarioError.
-inline Scenario parse_scenario(const std::string& yaml_text, const std::string& file_label) {
-  YAML::Node root;
+/// Parses YAML text of the file called `file_label`; malformed YAML is a ScenarioError naming the
+/// file, line and column. Used by every reader of our YAML files (scenarios, Dynobench models
+/// and trajectories).
+inline YAML::Node parse_yaml(const std::string& yaml_text, const std::string& file_label) {
   try {
-    root = YAML::Load(yaml_text);
+    return YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(file_label, "",
                         "malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
@@ -249,6 +247,31 @@ inline Scenario parse_scenario(const std::string& yaml_text, const std::string& 
   } catch (const YAML::Exception& e) {
     throw ScenarioError(file_label, "", std::string("malformed YAML: ") + e.what());
   }
+}
+
+/// The whole of a text file; `what` names it in the ScenarioError for a missing, unreadable or
+/// directory path ("scenario", "model file", ...).
+inline std::string read_text_file(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw ScenarioError(path, "", "cannot read the " + what + ": no such file");
+  if (std::filesystem::is_directory(path, ec))
+    throw ScenarioError(path, "",
+                        "cannot read the " + what + ": expected a YAML file, got a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path, "", "cannot read the " + what + ": the file cannot be opened");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError(path, "", "cannot read the " + what + ": read error");
+  return text.str();
+}
+
+}  // namespace detail
+
+/// Parses scenario text; `file_label` names it in messages and in Scenario::file (and gives the
+/// default name). Throws ScenarioError.
+inline Scenario parse_scenario(const std::string& yaml_text, const std::string& file_label) {
+  const YAML::Node root = detail::parse_yaml(yaml_text, file_label);
   try {
     return detail::ScenarioReader(file_label).scenario(root);
   } catch (const YAML::Exception& e) {
@@ -261,18 +284,7 @@ inline Scenario parse_scenario(const std::string& yaml_text, const std::string& 
 
 /// Reads and parses a scenario file. Throws ScenarioError (missing, unreadable, malformed, ...).
 inline Scenario load_scenario(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    throw ScenarioError(path, "", "cannot read the scenario: no such file");
-  if (std::filesystem::is_directory(path, ec))
-    throw ScenarioError(path, "",
-                        "cannot read the scenario: expected a YAML file, got a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path, "", "cannot read the scenario: the file cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ScenarioError(path, "", "cannot read the scenario: read error");
-  return parse_scenario(text.str(), path);
+  return parse_scenario(detail::read_text_file(path, "scenario"), path);
 }
 
 /// Maps a built-in scenario name to a file: returns `name_or_path` itself when it is an existing
