@@ -77,6 +77,9 @@ if(TARGET rogue_cli)
   add_test(NAME cli_dynobench
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_cli_dynobench.sh $<TARGET_FILE:rogue_cli>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_dynobench)
+  add_test(NAME demo_pictures
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_demo_pictures.sh $<TARGET_FILE:rogue_cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/demo_pictures)
   add_test(NAME suite_quick
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_suite_quick.sh $<TARGET_FILE:rogue_cli>
             ${CMAKE_CURRENT_BINARY_DIR}/suite_quick)

@@ -89,6 +89,19 @@ TEST_CASE("plan CSV: header with names and units, one row per step, values read 
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("plan JSON and CSV name the scenario and query when the origin is given, else neither") {
+  const Unicycle sys(UnicycleParams::treaded());
+  const auto s = two_segments(sys);
+  const auto j = plan_to_json(sys, s, "g", PlanOrigin{"narrow", 2});
+  CHECK(j["scenario"] == "narrow");
+  CHECK(j["query"] == 2);
+  const auto bare = plan_to_json(sys, s, "g");
+  CHECK_FALSE(bare.contains("scenario"));
+  CHECK_FALSE(bare.contains("query"));
+  const std::string csv = plan_to_csv(sys, s, "g", PlanOrigin{"narrow", 2});
+  CHECK(csv.rfind("# rogue-plan v1 system=treaded scenario=narrow query=2 solved=1", 0) == 0);
+}
+
 TEST_CASE("plan writer labels the components of a system that names none x0.. and u0..") {
   struct Bare {
     std::string_view name() const { return "bare"; }

@@ -55,6 +55,20 @@ TEST_CASE("run record: JSON and back gives the same record, every field") {
   REQUIRE(b.anytime.size() == 2);
   CHECK(b.anytime[1].cost == a.anytime[1].cost);
   CHECK(b.anytime[1].dynamics_steps == 80000);
+  CHECK_FALSE(b.plan);
+  CHECK_FALSE(j.contains("plan"));  // only when asked for
+}
+
+TEST_CASE(
+    "run record: a plan it carries comes back as written; a plan that is no object is refused") {
+  RunRecord a = sample();
+  a.plan = nlohmann::json{{"format", "rogue-plan"}, {"duration", 45.300000000000004}};
+  const RunRecord b = run_record_from_json(nlohmann::json::parse(to_json(a).dump()));
+  REQUIRE(b.plan);
+  CHECK(*b.plan == *a.plan);
+  auto j = to_json(a);
+  j["plan"] = 3;
+  CHECK_THROWS_WITH_AS(run_record_from_json(j), doctest::Contains("'plan'"), std::runtime_error);
 }
 
 TEST_CASE("run record: unsolved runs and an unreachable start survive JSON's lack of infinity") {

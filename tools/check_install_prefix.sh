@@ -31,7 +31,8 @@ rogue=$prefix/bin/rogue
 for f in bin/rogue share/rogue/scenarios/narrow.yaml share/rogue/controllers/treaded.weights \
          share/rogue/controllers/README.md share/rogue/tools/python.sh \
          share/rogue/tools/plot_learning_curve.py share/rogue/tools/run_record.py \
-         share/rogue/docs/run_record.schema.json share/rogue/systems/mujoco/mushr.xml \
+         share/rogue/docs/run_record.schema.json share/rogue/docs/plan.schema.json \
+         share/rogue/systems/mujoco/mushr.xml \
          share/pkgconfig/rogue.pc share/doc/rogue/LICENSE share/doc/rogue/NOTICE \
          include/rogue/version.hpp lib/cmake/rogue/rogueConfig.cmake; do
   [ -e "$prefix/$f" ] || fail "the install has no $f"

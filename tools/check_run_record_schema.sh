@@ -1,19 +1,37 @@
 #!/usr/bin/env bash
 # The records `rogue plan --json` prints follow docs/run_record.schema.json: a RoGuE run (with
-# its query connection) and a Random run, one solved and one not.
+# its query connection and, --with-plan, its plan) and a Random run, one solved and one not; the
+# plan files --plan-out writes follow docs/plan.schema.json, and the record's plan is that file.
 #
 #   tools/check_run_record_schema.sh build/bin/rogue OUT_DIR
 set -euo pipefail
 bin=$1; out=$2
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$out"; mkdir -p "$out"
-"$bin" plan --scenario narrow --expansion rogue --iterations 3000 --json > "$out/runs.jsonl" 2> "$out/log"
+"$bin" plan --scenario narrow --expansion rogue --iterations 3000 --json --with-plan \
+  --plan-out "$out/plan.json" > "$out/runs.jsonl" 2> "$out/log"
 "$bin" plan --scenario narrow --expansion random --iterations 50 --json >> "$out/runs.jsonl" 2>> "$out/log"
 "$here/python.sh" "$here/run_record.py" "$out/runs.jsonl"
+"$here/python.sh" "$here/run_record.py" --plan "$out/plan.json"
+"$here/python.sh" - "$out" <<'EOF'
+import json, sys
+out = sys.argv[1]
+lines = open(f"{out}/runs.jsonl").readlines()
+record, plan = json.loads(lines[0]), json.load(open(f"{out}/plan.json"))
+assert record["plan"] == plan, "the record's plan is not the plan file"
+assert record["solved"] and plan["scenario"] == "narrow" and plan["query"] == 0, plan.get("scenario")
+assert "plan" not in json.loads(lines[1]), "a plan in the record without --with-plan"
+EOF
 # And the schema is not vacuous: a record without its seed is refused, by name.
 sed '1s/"seed":[0-9]*,//' "$out/runs.jsonl" > "$out/broken.jsonl"
 if msg=$("$here/python.sh" "$here/run_record.py" "$out/broken.jsonl" 2>&1); then
   echo "check_run_record_schema: a record without 'seed' was accepted" >&2; exit 1
 fi
 grep -q "field 'seed' missing" <<< "$msg" || { echo "unexpected: $msg" >&2; exit 1; }
+# Nor is the plan's: a control without its duration is refused, by name.
+sed '0,/"duration": [0-9.e-]*,/{s/"duration": [0-9.e-]*,//}' "$out/plan.json" > "$out/broken_plan.json"
+if msg=$("$here/python.sh" "$here/run_record.py" --plan "$out/broken_plan.json" 2>&1); then
+  echo "check_run_record_schema: a plan without 'duration' was accepted" >&2; exit 1
+fi
+grep -q "duration' missing" <<< "$msg" || { echo "unexpected: $msg" >&2; exit 1; }
 echo "check_run_record_schema: ok"

@@ -4,8 +4,9 @@ file, DIRT-RoGuE runs only.
 
     tools/python.sh tools/plot_ablation.py --out PREFIX [--roadmaps DIR] NAME=RUNS.jsonl ...
 
-Writes PREFIX.png (success rate and mean normalised cost over time, sampled every 0.5 s; a cost is
-normalised by the best cost any configuration found for the query) and PREFIX.md (per
+Writes PREFIX.png (success rate and mean normalised cost over time on a log axis from 1 ms, the
+cost's interquartile range shaded; a cost is normalised by the best cost any configuration found
+for the query) and PREFIX.md (per
 configuration: success, time to first solution, costs, and the roadmap's build statistics read
 from DIR/roadmaps_NAME/*.roadmap, the ROGUERMP v1 header of include/rogue/roadmap/roadmap_io.hpp).
 """
@@ -72,19 +73,29 @@ def main():
                 k = (r["scenario"], r["system"], r["query"])
                 best[k] = min(best.get(k, float("inf")), r["cost"])
     budget = max(r.get("budget", 0) for _, runs in configs for r in runs)
-    times = [0.5 * i for i in range(1, int(round(budget / 0.5)) + 1)]
-    fig, (top, bottom) = plt.subplots(1, 2, figsize=(11, 4.2))
+    # From 1 ms on a log axis: first plans come in milliseconds, which a 0.5 s grid would hide.
+    times = sorted({1e-3 * (budget / 1e-3) ** (k / 47) for k in range(48)} |
+                   {0.5 * i for i in range(1, int(round(budget / 0.5)) + 1)})
+    fig, (top, bottom) = plt.subplots(1, 2, figsize=(12, 4.6))
+    markers = "osD^vP*X"
     rows = []
-    for name, runs in configs:
+    for i, (name, runs) in enumerate(configs):
         ok = [r for r in runs if r["solved"] and r["valid"]]
-        succ, cost = [], []
+        succ, cost, low, high = [], [], [], []
         for t in times:
             solved = [(r, best_by(r, t)) for r in ok if best_by(r, t) is not None]
             succ.append(100.0 * len(solved) / len(runs))
-            cost.append(statistics.mean(c / best[(r["scenario"], r["system"], r["query"])]
-                                        for r, c in solved) if solved else float("nan"))
-        top.plot(times, succ, marker="o", label=name)
-        bottom.plot(times, cost, marker="o", label=name)
+            norm = [c / best[(r["scenario"], r["system"], r["query"])] for r, c in solved]
+            cost.append(statistics.mean(norm) if norm else float("nan"))
+            q = statistics.quantiles(norm, n=4, method="inclusive") if len(norm) > 1 else None
+            low.append(q[0] if q else float("nan"))
+            high.append(q[2] if q else float("nan"))
+        # Thicker first, so curves on top of each other (all at 100%) stay visible.
+        width = 1.0 + 2.0 * (len(configs) - 1 - i) / max(1, len(configs) - 1)
+        style = dict(marker=markers[i % len(markers)], markevery=6, markersize=4, linewidth=width)
+        line, = top.plot(times, succ, label=name, **style)
+        bottom.fill_between(times, low, high, color=line.get_color(), alpha=0.15, linewidth=0)
+        bottom.plot(times, cost, label=name, color=line.get_color(), **style)
         first = [r["time_to_first"] if (r["solved"] and r["valid"]) else r.get("budget", budget) for r in runs]
         st = None
         if a.roadmaps:
@@ -93,17 +104,22 @@ def main():
                 st = roadmap_stats(files[0])
         rows.append((name, len(runs), 100.0 * len(ok) / len(runs), statistics.median(first),
                      statistics.median(r["cost"] for r in ok) if ok else float("nan"), cost[-1], st))
-    top.set_ylabel("success [%]")
-    top.set_ylim(0, 105)
-    bottom.set_ylabel("mean cost / best known cost")
+    top.set_ylabel("runs solved [%]")
+    top.set_ylim(-3, 103)
+    bottom.set_ylabel("mean cost / best known cost\n(band: interquartile range of the runs)")
     for ax in (top, bottom):
-        ax.set_xlabel("time since the start of the run [s]")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        ax.set_xscale("log")
+        ax.set_xlim(times[0], times[-1] * 1.05)
+        ax.set_xlabel("time since the start of the run [s] (log scale)")
+        ax.grid(True, which="both", alpha=0.25)
+    # One legend, outside both panels, so it never hides a curve.
+    handles, labels = top.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=min(4, len(labels)), fontsize=8,
+               frameon=False)
     n = len(configs[0][1])
     fig.suptitle(f"DIRT-RoGuE roadmap ablation: {configs[0][1][0]['scenario']}, "
                  f"{configs[0][1][0]['system']}, {n} runs per configuration, budget {budget:g} s")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.08 + 0.04 * ((len(configs) - 1) // 4), 1, 1))
     tmp = a.out + ".tmp.png"
     fig.savefig(tmp, dpi=110)
     os.replace(tmp, a.out + ".png")

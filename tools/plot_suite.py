@@ -11,7 +11,8 @@ label planner-expansion[-controller], e.g. "DIRT-RoGuE", "RRT-Random", "DIRT-RoG
 and RoGuE (the CLI default then) and "none" for Random.
 
 Metrics (the RoGuE paper's), per (scenario, system) and label, sampled at t = 0.5, 1.0, ...,
-budget (the budget itself is the last sample when it is not a multiple of 0.5 s):
+budget (the budget itself is the last sample when it is not a multiple of 0.5 s); the figures
+add samples from 1 ms on, on a log time axis, and shade the interquartile range of the cost:
   * success rate: fraction of runs whose first solution came at <= t s;
   * mean normalised cost: over the runs solved by t, the best cost found by t (the last anytime
     entry at <= t s) divided by the best cost any run of any label in the input found for that
@@ -162,6 +163,16 @@ def sample_times(budget):
     return ts
 
 
+def plot_times(budget, first=1e-3, points=48):
+    """The figures' time grid: geometric from 1 ms (most first plans come in milliseconds, which
+    a 0.5 s grid would hide) to the budget, with the 0.5 s grid of the table merged in."""
+    if budget <= first:
+        return sample_times(budget)
+    ratio = (budget / first) ** (1.0 / (points - 1))
+    ts = {first * ratio ** k for k in range(points - 1)} | set(sample_times(budget))
+    return sorted(t for t in ts if t < budget - 1e-9) + [budget]
+
+
 def label_key(r):
     return (r["planner"], r["expansion"], controller_of(r))
 
@@ -214,7 +225,7 @@ def median(xs):
 
 def group_stats(runs, best_known, times):
     """Curves and summary numbers of one label's runs."""
-    success, cost = [], []
+    success, cost, cost_low, cost_high = [], [], [], []
     for t in times:
         solved = []
         for r in runs:
@@ -223,11 +234,16 @@ def group_stats(runs, best_known, times):
                 solved.append(c / best_known[r["query"]])
         success.append(100.0 * len(solved) / len(runs))
         cost.append(sum(solved) / len(solved) if solved else math.nan)
+        q = statistics.quantiles(solved, n=4, method="inclusive") if len(solved) > 1 else None
+        cost_low.append(q[0] if q else math.nan)
+        cost_high.append(q[2] if q else math.nan)
     ok = [r for r in runs if is_success(r)]
     return {
         "runs": len(runs),
         "success": success,
         "cost": cost,
+        "cost_low": cost_low,    # the interquartile range of the solved runs' normalised costs
+        "cost_high": cost_high,
         "solved": sum(r["solved"] for r in runs),
         "valid": len(ok),
         "ttf": median([min(r["time_to_first"], r["_budget"]) if is_success(r) else r["_budget"]
@@ -268,22 +284,28 @@ def fmt_budget(b):
     return f"{b:g} s"
 
 
-def plot(path, title, times, series, ylabel, ylim=None, reference=None):
+def plot(path, title, times, series, ylabel, ylim=None, reference=None, bands=None):
+    """One figure: a curve per series (label, style, ys) on a log time axis; `bands`, when given,
+    holds a (low, high) pair per series drawn as a shaded band behind its curve."""
     fig, ax = plt.subplots(figsize=(9, 4.5))
     # Thicker first, so curves lying on top of each other (e.g. all at 100%) stay visible.
     n = len(series)
     for i, (label, style, ys) in enumerate(series):
+        if bands is not None:
+            low, high = bands[i]
+            ax.fill_between(times, low, high, color=style["color"], alpha=0.15, linewidth=0)
         ax.plot(times, ys, label=label, linewidth=1.2 + 1.6 * (n - 1 - i) / max(1, n - 1),
-                markersize=4, alpha=0.9, **style)
+                markersize=3, markevery=4, alpha=0.9, **style)
     if reference is not None:
         ax.axhline(reference, color="#999999", linewidth=0.8, linestyle=":", zorder=0)
-    ax.set_xlim(0, times[-1] * 1.02)
+    ax.set_xscale("log")
+    ax.set_xlim(times[0], times[-1] * 1.05)
     if ylim:
         ax.set_ylim(*ylim)
-    ax.set_xlabel("time since the start of the run [s]")
+    ax.set_xlabel("time since the start of the run [s] (log scale)")
     ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=10)
-    ax.grid(True, alpha=0.3)
+    ax.grid(True, which="both", alpha=0.25)
     # Outside the axes, so it never hides a curve.
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     fig.tight_layout()
@@ -369,7 +391,7 @@ def _run(argv, out, err):
         all_runs = [r for k in keys for r in by_label[k]]
         budgets = sorted({r["_budget"] for r in all_runs})
         budget = budgets[-1]
-        times = sample_times(budget)
+        times = plot_times(budget)
         bk = {q: c for (s, y, q), c in best_known.items() if (s, y) == (scenario, system)}
         for r in all_runs:
             bk.setdefault(r["query"], math.inf)
@@ -389,7 +411,8 @@ def _run(argv, out, err):
              "runs solved [%]", ylim=(-3, 103))
         plot(stem + "_cost.png", "Normalised cost — " + title, times,
              [(name(k), styles[k], stats[k]["cost"]) for k in keys],
-             "mean cost / best known cost of the query", reference=1.0)
+             "mean cost / best known cost of the query\n(band: interquartile range of the runs)",
+             reference=1.0, bands=[(stats[k]["cost_low"], stats[k]["cost_high"]) for k in keys])
         written += [stem + "_success.png", stem + "_cost.png"]
 
         md += [f"## {scenario}, {system}", "",

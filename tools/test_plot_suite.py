@@ -105,6 +105,8 @@ def test_metrics(tmp):
     expect = [(1 + 2.5 + 2) / 3, (1 + 2 + 2) / 3, (1 + 2 + 2) / 3, (1 + 1.5 + 1) / 3]
     assert all(close(a, b) for a, b in zip(s["cost"], expect)), (s["cost"], expect)
     assert s["success"] == [100.0] * 4, s["success"]
+    # The band: the interquartile range of the normalised costs; at t=2 they are 1, 1.5, 1.
+    assert close(s["cost_low"][3], 1.0) and close(s["cost_high"][3], 1.25), s["cost_high"]
     assert close(s["ttf"], 0.2) and close(s["final_cost"], 10.0)
     # The brief's example: two runs of one query, costs 10 and 20 at t = 1, best 10 -> 1.5.
     s0 = ps.group_stats([r for r in dirt if r["query"] == 0], best, [1.0])
@@ -189,6 +191,10 @@ def test_learned_labels_and_budget_inference(tmp):
     assert ps.infer_budget(10.0000001) == 10 and ps.infer_budget(10.417) == 10
     assert ps.infer_budget(5.7) == 6 and ps.infer_budget(0.2) == 1
     assert ps.sample_times(1.25) == [0.5, 1.0, 1.25]
+    # The figures' grid: from 1 ms, the table's samples included, ending on the budget.
+    grid = ps.plot_times(2.0)
+    assert grid[0] == 1e-3 and grid[-1] == 2.0 and grid == sorted(grid), grid
+    assert {0.5, 1.0, 1.5} <= set(grid) and len(grid) == len(set(grid)), grid
     labels = ps.make_labels([("dirt", "rogue", "learned:a/x.policy"),
                              ("dirt", "rogue", "learned:b/y.policy"), ("rrt", "rlg", "learned")])
     assert labels[("rrt", "rlg", "learned")] == "RRT-RLG (learned)", labels

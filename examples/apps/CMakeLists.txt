@@ -26,4 +26,5 @@ install(FILES ${rogue_tools_py} ${PROJECT_SOURCE_DIR}/tools/run_record.py
               ${PROJECT_SOURCE_DIR}/tools/engine_calls_table.py
         DESTINATION ${rogue_data}/tools)
 # run_record.py reads the schema at tools/../docs/, so the same layout holds under share/rogue.
-install(FILES ${PROJECT_SOURCE_DIR}/docs/run_record.schema.json DESTINATION ${rogue_data}/docs)
+install(FILES ${PROJECT_SOURCE_DIR}/docs/run_record.schema.json ${PROJECT_SOURCE_DIR}/docs/plan.schema.json
+        DESTINATION ${rogue_data}/docs)

@@ -25,6 +25,7 @@
 #include "planning/run.hpp"
 #include "planning/suite.hpp"
 #include "rogue/core/parallel_for.hpp"
+#include "rogue/core/progress.hpp"
 #include "rogue/learning/sac_her.hpp"
 #include "rogue/version.hpp"
 
@@ -204,14 +205,20 @@ int demo_command(const std::string& scenario, ex::RunConfig base, int seeds,
       }
   std::vector<rogue::RunRecord> results(runs.size());
   std::mutex io;
-  std::fprintf(stderr, "demo: %zu runs of %.0f s on %s query %zu, %u threads\n", runs.size(),
-               base.budget.seconds, sc.name.c_str(), base.query,
+  std::fprintf(stderr, "demo: %zu runs of %s on %s query %zu, %u threads\n", runs.size(),
+               rogue::format_duration(base.budget.seconds).c_str(), sc.name.c_str(), base.query,
                std::max(1u, std::thread::hardware_concurrency()));
+  const auto started = std::chrono::steady_clock::now();
+  std::size_t finished = 0;
   rogue::parallel_for(runs.size(), {}, [&](std::size_t i) {
     results[i] = ex::run_query(sc, runs[i], roadmap);
     const std::lock_guard lock(io);
-    std::fprintf(stderr, "  done %s-%s seed %llu\n", runs[i].planner.c_str(),
-                 runs[i].expansion.c_str(), static_cast<unsigned long long>(runs[i].seed));
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::fprintf(stderr, "demo: [%s] %s-%s seed %llu\n",
+                 rogue::progress_text(++finished, runs.size(), elapsed, "runs").c_str(),
+                 runs[i].planner.c_str(), runs[i].expansion.c_str(),
+                 static_cast<unsigned long long>(runs[i].seed));
   });
 
   std::printf("\n%s, query %zu, %s, goal test: %s, budget %.1f s per run\n\n", sc.name.c_str(),
@@ -501,7 +508,11 @@ int main(int argc, char** argv) {
   plan->add_option("--model", plan_cfg.model,
                    "Dynobench model file (default: models/<robot>.yaml beside the scenario, "
                    "Dynobench's tree, or the shipped one)");
-  plan->add_flag("--json", json, "print one JSON object instead of text");
+  auto* json_flag =
+      plan->add_flag("--json", json, "print one JSON object instead of text (docs/run_record.md)");
+  plan->add_flag("--with-plan", plan_cfg.record_plan,
+                 "with --json: the record carries the plan (docs/plan.schema.json)")
+      ->needs(json_flag);
   std::string plan_roadmap;
   plan->add_option("--roadmap", plan_roadmap,
                    "roadmap file for --expansion rogue (built and saved there if missing; "

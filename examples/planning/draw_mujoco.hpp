@@ -76,6 +76,7 @@ inline SvgCanvas mujoco_scene_canvas(const Scenario& sc, const mujoco::Model& mo
       const double sx = m->hfield_size[4 * h], sy = m->hfield_size[4 * h + 1];
       const float* data = m->hfield_data + m->hfield_adr[h];
       const int step = std::max(1, std::max(nr, nc) / 50);
+      c.legend(LegendGlyph::area, "fill:rgb(185,185,175)", "height field (darker: higher)");
       for (int r = 0; r + step <= nr; r += step)
         for (int k = 0; k + step <= nc; k += step) {
           const double v = data[r * nc + k];  // in [0, 1]
@@ -98,6 +99,7 @@ inline SvgCanvas mujoco_scene_canvas(const Scenario& sc, const mujoco::Model& mo
       std::snprintf(style, sizeof style, "fill:rgb(%d,%d,255);stroke:#fff;stroke-width:1",
                     shade - 40, shade - 20);
       c.polygon(corners(g), style);
+      c.legend(LegendGlyph::area, "fill:rgb(160,180,255)", "ground patch (darker: slipperier)");
       char label[32];
       std::snprintf(label, sizeof label, "mu %.2g", mu);
       c.text(p[0] - 0.35, p[1] - 0.1, label, "font-size:11px;fill:#335");
@@ -109,6 +111,7 @@ inline SvgCanvas mujoco_scene_canvas(const Scenario& sc, const mujoco::Model& mo
     if (type == mjGEOM_CYLINDER || type == mjGEOM_CAPSULE) bottom = p[2] - sz[1];
     if (bottom >= z_top) continue;
     const std::string style = "fill:#8c8c8c;stroke:none";
+    c.legend(LegendGlyph::area, "fill:#8c8c8c", "obstacle");
     if (type == mjGEOM_BOX)
       c.polygon(corners(g), style);
     else if (type == mjGEOM_SPHERE || type == mjGEOM_CYLINDER || type == mjGEOM_CAPSULE)
@@ -120,6 +123,7 @@ inline SvgCanvas mujoco_scene_canvas(const Scenario& sc, const mujoco::Model& mo
   const auto size = sc.world.max() - sc.world.min();
   c.box(mid.x(), mid.y(), size.x(), size.y(),
         "fill:none;stroke:#333;stroke-width:1;stroke-dasharray:4,3");
+  c.legend(LegendGlyph::line, "stroke:#333;stroke-dasharray:4,3", "bounds of the robot's position");
   mj_deleteData(d);
   return c;
 }

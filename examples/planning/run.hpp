@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -39,6 +40,7 @@ struct RunConfig {
   int blossom = 0;               ///< 0: the planner's default (DIRT 5, RRT 1)
   std::string svg;               ///< picture of tree and plan, when not empty
   std::string plan_out;  ///< time-stamped controls and states (.json, .csv, or .yaml: Dynobench's)
+  bool record_plan = false;  ///< put the plan (rogue::plan_to_json) into the run record
   /// > 0: Dynobench's goal, the full state (at rest) within this distance in the model's weighted
   /// state distance, instead of `goal`.
   double goal_state_tolerance = 0.0;
@@ -123,19 +125,19 @@ SvgCanvas scene_canvas(const Scenario& sc, const S& s) {
   return world_canvas(sc.world);
 }
 
-/// Writes plan `s` to cfg.plan_out: JSON or CSV by the library's writer, or (.yaml) Dynobench's
-/// trajectory layout with the outcome of Dynobench's feasibility rules in it, printed on stderr.
+/// Writes plan `s` to cfg.plan_out: JSON or CSV by the library's writer, or (.yaml, `model` given)
+/// Dynobench's trajectory layout with the outcome of Dynobench's feasibility rules in it, printed
+/// on stderr.
 template <class S, class Sol>
 void write_plan_out(const Scenario& sc, const RunConfig& cfg, const S& system, const Sol& s,
-                    const std::string& goal_test) {
+                    const std::string& goal_test, const DynobenchModel* model) {
   if (!is_dynobench_trajectory_path(cfg.plan_out)) {
-    write_plan(cfg.plan_out, system, s, goal_test);
+    write_plan(cfg.plan_out, system, s, goal_test, PlanOrigin{sc.name, cfg.query});
     return;
   }
   if constexpr (std::is_same_v<S, Unicycle>) {
-    const auto model = load_dynobench_model(dynobench_model_path(sc, cfg.system, cfg.model));
     const auto t = to_dynobench_trajectory(s);
-    const auto report = check_dynobench_trajectory(model, sc, cfg.query, t);
+    const auto report = check_dynobench_trajectory(*model, sc, cfg.query, t);
     write_dynobench_trajectory(cfg.plan_out, t, system.time_step(), report.yaml_flags());
     std::fprintf(stderr, "%s: Dynobench's rules: %s%s", cfg.plan_out.c_str(), report.str().c_str(),
                  report.feasible() ? "\n" : "");
@@ -151,8 +153,10 @@ void write_plan_out(const Scenario& sc, const RunConfig& cfg, const S& system, c
 /// expansion only. Throws ScenarioError or std::invalid_argument for bad input.
 inline RunRecord run_query(const Scenario& sc, const RunConfig& cfg,
                            const std::shared_ptr<const PlanarRoadmap>& roadmap = nullptr) {
+  // Loaded once, before planning: a missing or bad model file is refused before any work.
+  std::optional<DynobenchModel> model;
   if (is_dynobench_trajectory_path(cfg.plan_out) || cfg.goal_state_tolerance > 0)
-    (void)dynobench_model_path(sc, cfg.system, cfg.model);  // refuse before planning, not after
+    model = load_dynobench_model(dynobench_model_path(sc, cfg.system, cfg.model));
   return with_system(cfg.system, sc, [&](const auto& system) {
     RunRecord out;
     auto run = [&](const auto& problem, const std::string& goal_test) {
@@ -167,6 +171,7 @@ inline RunRecord run_query(const Scenario& sc, const RunConfig& cfg,
         out.seed = cfg.seed;
         out.goal_test = goal_test;
         out.set_outcome(s);
+        if (cfg.record_plan) out.plan = plan_to_json(system, s, goal_test, {sc.name, cfg.query});
         if (guide)
           out.query_connection =
               QueryConnectionRecord{guide->start.edges, guide->goal.edges,
@@ -185,19 +190,19 @@ inline RunRecord run_query(const Scenario& sc, const RunConfig& cfg,
               s.solved ? "stroke:#d62728;stroke-width:3" : "stroke:#ff7f0e;stroke-width:3",
               "fill:none;stroke:#d62728;stroke-width:1");
           char title[200];
-          std::snprintf(title, sizeof title, "%s-%s seed %llu: %s", cfg.planner.c_str(),
-                        cfg.expansion.c_str(), static_cast<unsigned long long>(cfg.seed),
-                        s.solved
-                            ? ("cost " + std::to_string(s.cost).substr(0, 5) + " s, first after " +
-                               std::to_string(s.time_to_first_solution()).substr(0, 5) + " s")
-                                  .c_str()
-                            : "not solved");
-          canvas.text(problem.sample_lower[0] + 0.2, problem.sample_upper[1] - 0.5, title);
+          std::snprintf(title, sizeof title, "%s, query %zu: %s-%s, seed %llu: ", sc.name.c_str(),
+                        cfg.query, cfg.planner.c_str(), cfg.expansion.c_str(),
+                        static_cast<unsigned long long>(cfg.seed));
+          char outcome[120] = "not solved";
+          if (s.solved)
+            std::snprintf(outcome, sizeof outcome, "cost %.2f s, first plan after %.3g s", s.cost,
+                          s.time_to_first_solution());
+          canvas.title(std::string(title) + outcome);
           canvas.save(cfg.svg);
           report_written(cfg.svg);
         }
         if (!cfg.plan_out.empty()) {
-          write_plan_out(sc, cfg, system, s, goal_test);
+          write_plan_out(sc, cfg, system, s, goal_test, model ? &*model : nullptr);
           report_written(cfg.plan_out);
         }
       });
@@ -205,8 +210,7 @@ inline RunRecord run_query(const Scenario& sc, const RunConfig& cfg,
     using S = std::decay_t<decltype(system)>;
     if (cfg.goal_state_tolerance > 0) {
       if constexpr (std::is_same_v<S, Unicycle>) {
-        const auto model = load_dynobench_model(dynobench_model_path(sc, cfg.system, cfg.model));
-        const auto problem = dynobench_problem(sc, cfg.query, model, cfg.goal_state_tolerance);
+        const auto problem = dynobench_problem(sc, cfg.query, *model, cfg.goal_state_tolerance);
         run(problem, problem.describe_goal());
       }
     } else {

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +24,7 @@
 
 #include "planning/run.hpp"
 #include "rogue/core/parallel_for.hpp"
+#include "rogue/core/progress.hpp"
 
 namespace rogue::examples {
 
@@ -198,13 +200,15 @@ inline SuiteReport run_suite(const SuiteOptions& o,
     });
     if (!existed) report_written(path);
   }
-  std::fprintf(stderr, "bench: %zu runs of %.1f s, %zu already in %s, %zu to go\n", rep.total,
-               o.budget, rep.skipped, o.out.c_str(), todo.size());
+  std::fprintf(stderr, "bench: %zu runs of %s, %zu already in %s, %zu to go\n", rep.total,
+               format_duration(o.budget).c_str(), rep.skipped, o.out.c_str(), todo.size());
   if (const auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty())
     std::filesystem::create_directories(dir);
   std::ofstream out(o.out, std::ios::app);
   if (!out) throw std::runtime_error("bench: cannot append to " + o.out);
   std::mutex io;
+  using Clock = std::chrono::steady_clock;
+  const auto started = Clock::now();
   ParallelOptions parallel{.threads = o.jobs, .cancel = stop};
   parallel_for(todo.size(), parallel, [&](std::size_t i) {
     const SuiteRun& r = *todo[i];
@@ -236,12 +240,15 @@ inline SuiteReport run_suite(const SuiteOptions& o,
       std::fprintf(stderr, "BUG: %s returned a plan that fails re-propagation: %s\n",
                    r.key().c_str(), j.validation.c_str());
     }
-    std::fprintf(stderr, "bench: [%zu/%zu] %s %s\n", rep.skipped + rep.ran, rep.total,
-                 r.key().c_str(),
-                 solved ? ("solved, cost " + detail::format_double(*j.cost) + " s, first after " +
-                           detail::format_double(*j.time_to_first) + " s")
-                              .c_str()
-                        : "not solved");
+    char outcome[96] = "not solved";
+    if (solved)
+      std::snprintf(outcome, sizeof outcome, "solved, cost %.2f s, first after %.3g s", *j.cost,
+                    *j.time_to_first);
+    const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
+    std::fprintf(
+        stderr, "bench: [%s] %s %s\n",
+        progress_text(rep.skipped + rep.ran, rep.total, elapsed, "runs", rep.skipped).c_str(),
+        r.key().c_str(), outcome);
   });
   rep.interrupted = stop && stop->load() && rep.skipped + rep.ran + rep.failed < rep.total;
   return rep;

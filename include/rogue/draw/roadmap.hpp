@@ -7,7 +7,10 @@
 #include <array>
 #include <boost/graph/adjacency_list.hpp>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <string>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -16,51 +19,85 @@
 
 namespace rogue {
 
-/// Draws the roadmap's edges (axes 0 and 1 of its configurations) and, when `query` is given,
-/// the milestones coloured by its wavefront (blue near the goal, red far, grey where the goal is
-/// unreachable) and the successor path from the start. `headings`: axis 2 is a heading, shown
-/// as an offset of each milestone's dot.
+/// Draws the roadmap's edges (axes 0 and 1 of its configurations; a pair connected both ways
+/// once; at most `max_edges` of them (0: all), evenly thinned, the legend saying how many are
+/// shown) and, when `query` is given, the milestones coloured by its wavefront (blue near the goal,
+/// red far, grey where the goal is unreachable) and the successor path from the start. `headings`:
+/// axis 2 is a heading, shown as an offset of each milestone's dot.
 template <class Config, class Metric>
 void draw_roadmap(SvgCanvas& canvas, const Roadmap<Config, Metric>& roadmap,
-                  const RoadmapQuery<Config, Metric>* query, bool headings = true) {
+                  const RoadmapQuery<Config, Metric>* query, bool headings = true,
+                  std::size_t max_edges = 3000) {
   std::vector<std::array<double, 4>> segs;
+  std::unordered_set<std::uint64_t> pairs;
   const auto& g = roadmap.graph();
   for (auto [e, end] = boost::edges(g); e != end; ++e) {
-    const auto& a = roadmap.milestone(boost::source(*e, g));
-    const auto& b = roadmap.milestone(boost::target(*e, g));
+    const std::uint64_t u = boost::source(*e, g), v = boost::target(*e, g);
+    if (!pairs.insert(std::min(u, v) << 32 | std::max(u, v)).second) continue;
+    const auto& a = roadmap.milestone(u);
+    const auto& b = roadmap.milestone(v);
     segs.push_back({a[0], a[1], b[0], b[1]});
   }
-  canvas.segments(segs, "stroke:#999;stroke-width:0.3;stroke-opacity:0.25");
+  const std::size_t all = segs.size();
+  if (max_edges > 0 && all > max_edges) {
+    std::vector<std::array<double, 4>> kept;
+    kept.reserve(max_edges);
+    for (std::size_t k = 0; k < max_edges; ++k) kept.push_back(segs[k * all / max_edges]);
+    segs.swap(kept);
+  }
+  const std::string edge_style = "stroke:#999;stroke-width:0.3;stroke-opacity:0.35";
+  canvas.segments(segs, edge_style);
+  if (!segs.empty())
+    canvas.legend(LegendGlyph::line, edge_style,
+                  segs.size() == all ? "roadmap edge (" + std::to_string(all) + ")"
+                                     : "roadmap edge (" + std::to_string(segs.size()) + " of " +
+                                           std::to_string(all) + " shown)");
   if (!query) return;
   const Wavefront& w = query->wavefront;
   double worst = 0;
   for (double c : w.cost_to_go)
     if (std::isfinite(c)) worst = std::max(worst, c);
+  // Milestones in kBins colours (and grey), each colour one path: small files, fast to render.
+  constexpr int kBins = 12;
+  auto colour = [](double t) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "rgb(%d,%d,%d)", static_cast<int>(40 + 200 * t),
+                  static_cast<int>(90 + 40 * (1 - t)), static_cast<int>(230 - 200 * t));
+    return std::string(buf);
+  };
+  std::array<std::vector<std::pair<double, double>>, kBins + 1> bins;  // the last: unreachable
   for (std::size_t v = 0; v < roadmap.num_milestones(); ++v) {
     const auto& q = roadmap.milestone(v);
     const double c = w.cost_to_go[v];
-    char style[96];
-    if (!std::isfinite(c)) {
-      std::snprintf(style, sizeof style, "fill:#bbbbbb");
-    } else {
-      const double t = worst > 0 ? c / worst : 0;
-      std::snprintf(style, sizeof style, "fill:rgb(%d,%d,%d)", static_cast<int>(40 + 200 * t),
-                    static_cast<int>(90 + 40 * (1 - t)), static_cast<int>(230 - 200 * t));
-    }
     double dx = 0.0, dy = 0.0;
     if constexpr (Config::RowsAtCompileTime >= 3)
       if (headings) {
         dx = 0.12 * std::cos(q[2]);
         dy = 0.12 * std::sin(q[2]);
       }
-    canvas.circle(q[0] + dx, q[1] + dy, 0.06, style);
+    const int bin =
+        !std::isfinite(c)
+            ? kBins
+            : std::min(kBins - 1, static_cast<int>(kBins * (worst > 0 ? c / worst : 0)));
+    bins[static_cast<std::size_t>(bin)].emplace_back(q[0] + dx, q[1] + dy);
   }
+  for (int b = 0; b < kBins; ++b)
+    canvas.dots(bins[static_cast<std::size_t>(b)], 0.06, colour((b + 0.5) / kBins));
+  canvas.dots(bins[kBins], 0.06, "#bbbbbb");
+  char far[64];
+  std::snprintf(far, sizeof far, "milestone, %.0f s to the goal", worst);
+  canvas.legend(LegendGlyph::dot, "fill:" + colour(0), "milestone near the goal (wavefront)");
+  canvas.legend(LegendGlyph::dot, "fill:" + colour(1), far);
+  if (!bins[kBins].empty())
+    canvas.legend(LegendGlyph::dot, "fill:#bbbbbb", "milestone, goal unreachable");
   std::vector<std::pair<double, double>> path;
   for (const std::size_t v : wavefront_path(w, query->start.vertex)) {
     const auto& q = query->milestone(v);
     path.emplace_back(q[0], q[1]);
   }
-  canvas.polyline(path, "stroke:#9467bd;stroke-width:2;stroke-dasharray:6,4");
+  const std::string path_style = "stroke:#9467bd;stroke-width:2;stroke-dasharray:6,4";
+  canvas.polyline(path, path_style);
+  if (path.size() > 1) canvas.legend(LegendGlyph::line, path_style, "successor path (wavefront)");
 }
 
 }  // namespace rogue

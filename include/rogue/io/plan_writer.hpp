@@ -5,10 +5,12 @@
 /// double precision (shortest round-trip form, so a control on its bound prints as its bound).
 ///
 /// Formats, chosen by the file's extension:
-/// - `.json`: {"format": "rogue-plan", "version": 1, "system", "time_step" (s), "goal_test",
+/// - `.json`: {"format": "rogue-plan", "version": 1, "system", "scenario" and "query" (when the
+///   plan's origin is given), "time_step" (s), "goal_test",
 ///   "solved", "approximate", "valid", "validation", "duration" (s), "state_components" and
 ///   "control_components" ([{"name", "unit"}]), "controls" ([{"t", "duration", "u"}], one per held
-///   control), "states" ([{"t", "x"}], the start and then one per integration step)};
+///   control), "states" ([{"t", "x"}], the start and then one per integration step)}; the schema is
+///   docs/plan.schema.json;
 /// - `.csv`: two comment lines (what the plan is; the unit of every column), a header
 ///   `t,<state names>,<control names>`, then one row per integration step with the state at t and
 ///   the control applied from t; the last row holds the final state and empty controls.
@@ -19,6 +21,7 @@
 /// plan.
 
 #include <charconv>
+#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -30,6 +33,12 @@
 #include "rogue/planners/solution.hpp"
 
 namespace rogue {
+
+/// Where a plan comes from: written into the plan when `scenario` is not empty.
+struct PlanOrigin {
+  std::string scenario;  ///< the scenario's name (or file)
+  std::uint64_t query = 0;
+};
 
 namespace detail {
 
@@ -100,12 +109,16 @@ int control_entries(const Solution<State, Control>& s) {
 /// The plan of `solution` for `system` as the JSON object described in the file comment.
 template <System S, class State, class Control>
 nlohmann::json plan_to_json(const S& system, const Solution<State, Control>& solution,
-                            std::string_view goal_test) {
+                            std::string_view goal_test, const PlanOrigin& origin = {}) {
   const double dt = solution.time_step;
   nlohmann::json j;
   j["format"] = "rogue-plan";
   j["version"] = 1;
   j["system"] = std::string(std::string_view(system.name()));
+  if (!origin.scenario.empty()) {
+    j["scenario"] = origin.scenario;
+    j["query"] = origin.query;
+  }
   j["time_step"] = dt;
   j["goal_test"] = goal_test;
   j["solved"] = solution.solved;
@@ -135,14 +148,16 @@ nlohmann::json plan_to_json(const S& system, const Solution<State, Control>& sol
 /// The plan of `solution` for `system` as the CSV text described in the file comment.
 template <System S, class State, class Control>
 std::string plan_to_csv(const S& system, const Solution<State, Control>& solution,
-                        std::string_view goal_test) {
+                        std::string_view goal_test, const PlanOrigin& origin = {}) {
   const auto xs = detail::labels(system, false, detail::state_entries(solution));
   const auto us = detail::labels(system, true, detail::control_entries(solution));
-  std::string out = "# rogue-plan v1 system=" + std::string(std::string_view(system.name())) +
-                    " solved=" + (solution.solved ? "1" : "0") +
-                    " approximate=" + (solution.approximate ? "1" : "0") +
-                    " valid=" + (solution.valid ? "1" : "0") +
-                    " goal_test=" + std::string(goal_test) + "\n# units: s";
+  std::string out = "# rogue-plan v1 system=" + std::string(std::string_view(system.name()));
+  if (!origin.scenario.empty())
+    out += " scenario=" + origin.scenario + " query=" + std::to_string(origin.query);
+  out += std::string(" solved=") + (solution.solved ? "1" : "0") +
+         " approximate=" + (solution.approximate ? "1" : "0") +
+         " valid=" + (solution.valid ? "1" : "0") + " goal_test=" + std::string(goal_test) +
+         "\n# units: s";
   for (const auto& c : xs) out += "," + c.unit;
   for (const auto& c : us) out += "," + c.unit;
   out += "\nt";
@@ -176,10 +191,11 @@ std::string plan_to_csv(const S& system, const Solution<State, Control>& solutio
 /// std::runtime_error naming the path when it cannot be written.
 template <System S, class State, class Control>
 void write_plan(const std::filesystem::path& path, const S& system,
-                const Solution<State, Control>& solution, std::string_view goal_test) {
+                const Solution<State, Control>& solution, std::string_view goal_test,
+                const PlanOrigin& origin = {}) {
   const std::string text = path.extension() == ".csv"
-                               ? plan_to_csv(system, solution, goal_test)
-                               : plan_to_json(system, solution, goal_test).dump(1) + "\n";
+                               ? plan_to_csv(system, solution, goal_test, origin)
+                               : plan_to_json(system, solution, goal_test, origin).dump(1) + "\n";
   detail::write_file_atomically(path, text);
 }
 

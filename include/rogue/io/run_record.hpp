@@ -65,6 +65,8 @@ struct RunRecord {
   std::uint64_t nodes_alive = 0;
   std::optional<QueryConnectionRecord> query_connection;
   std::vector<Improvement> anytime;
+  /// The plan itself (rogue::plan_to_json, docs/plan.schema.json), when it was asked for.
+  std::optional<nlohmann::json> plan;
 
   /// Copies the outcome and the costs of a planner's solution.
   template <class State, class Control>
@@ -130,6 +132,7 @@ inline nlohmann::json to_json(const RunRecord& r) {
                             {"iterations", a.iterations},
                             {"dynamics_steps", a.dynamics_steps},
                             {"cost", a.cost}});
+  if (r.plan) j["plan"] = *r.plan;
   return j;
 }
 
@@ -184,6 +187,11 @@ inline RunRecord run_record_from_json(const nlohmann::json& j) {
       r.anytime.push_back({a.at("seconds").get<double>(), a.at("iterations").get<std::uint64_t>(),
                            a.at("dynamics_steps").get<std::uint64_t>(),
                            a.at("cost").get<double>()});
+    if (j.contains("plan")) {
+      if (!j["plan"].is_object())
+        throw std::runtime_error("run record: field 'plan' is not an object");
+      r.plan = j["plan"];
+    }
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("run record: ") + e.what());
   }

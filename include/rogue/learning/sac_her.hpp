@@ -113,14 +113,24 @@ class HerTrainer {
     double last_print = -1e9;
     std::uint64_t next_eval = next_multiple(decisions_, p_.eval_every);
     std::uint64_t next_ckpt = next_multiple(decisions_, p_.checkpoint_every);
+    // Rates count training decisions only: the random warm-up (no gradient updates) runs orders
+    // of magnitude faster and evaluations are no decisions, so both are left out of the window.
     std::uint64_t window_decisions = decisions_;
     double window_start = elapsed();
+    bool warmed_up = decisions_ >= p_.random_decisions;
+    rate_from_ = {decisions_, elapsed()};
     while (decisions_ < p_.decisions) {
       if (p_.cancel && p_.cancel->load()) {
         save_checkpoint_if_asked();
         return false;
       }
       run_episode();
+      if (!warmed_up && decisions_ >= p_.random_decisions) {
+        warmed_up = true;
+        window_decisions = decisions_;
+        window_start = elapsed();
+        rate_from_ = {decisions_, window_start};
+      }
       if (p_.eval_every && decisions_ >= next_eval) {
         LearningCurvePoint c = point(elapsed(), window_decisions, window_start);
         const ControllerEvaluation e = evaluate(p_.eval_episodes, p_.eval_seed);
@@ -128,9 +138,9 @@ class HerTrainer {
         c.eval_median_time = e.median_time_to_reach;
         curve_.push_back(c);
         window_decisions = decisions_;
-        window_start = c.seconds;
+        window_start = elapsed();
         next_eval = next_multiple(decisions_, p_.eval_every);
-        if (p_.progress) print(c, true);
+        if (p_.progress) print(c, true, elapsed());
       }
       if (p_.checkpoint_every && decisions_ >= next_ckpt) {
         save_checkpoint_if_asked();
@@ -138,7 +148,7 @@ class HerTrainer {
       }
       if (p_.progress && elapsed() - last_print > 5.0) {
         last_print = elapsed();
-        print(point(elapsed(), window_decisions, window_start), false);
+        print(point(elapsed(), window_decisions, window_start), false, elapsed());
       }
     }
     save_checkpoint_if_asked();
@@ -283,20 +293,14 @@ class HerTrainer {
     return c;
   }
 
-  void print(const LearningCurvePoint& c, bool eval) const {
-    if (eval)
-      std::fprintf(
-          stderr,
-          "train: %llu/%llu decisions, %llu episodes, eval success %.1f%% (median %.1f s), "
-          "train success %.1f%%, Q loss %.4f, alpha %.4f, %.0f decisions/s\n",
-          static_cast<unsigned long long>(c.decisions),
-          static_cast<unsigned long long>(p_.decisions),
-          static_cast<unsigned long long>(c.episodes), 100 * c.eval_success, c.eval_median_time,
-          100 * c.train_success, c.critic_loss, c.alpha, c.decisions_per_second);
-    else
-      std::fprintf(stderr, "train: %llu/%llu decisions, train success %.1f%%, %.0f s\n",
-                   static_cast<unsigned long long>(c.decisions),
-                   static_cast<unsigned long long>(p_.decisions), 100 * c.train_success, c.seconds);
+  /// The progress line, with the rate and ETA (evaluations included) since the warm-up ended.
+  void print(const LearningCurvePoint& c, bool eval, double now) const {
+    const auto [d0, t0] = rate_from_;
+    const double rate = decisions_ >= p_.random_decisions && decisions_ > d0 && now > t0
+                            ? static_cast<double>(decisions_ - d0) / (now - t0)
+                            : std::numeric_limits<double>::quiet_NaN();
+    std::fprintf(stderr, "%s\n",
+                 describe_training_progress(c, p_.decisions, rate, now, eval).c_str());
   }
 
   // ---- checkpoints ------------------------------------------------------------------------
@@ -434,6 +438,7 @@ class HerTrainer {
   std::deque<int> recent_;
   std::vector<LearningCurvePoint> curve_;
   std::uint64_t decisions_ = 0, episodes_ = 0;
+  std::pair<std::uint64_t, double> rate_from_{};  ///< (decisions, s) the training rate counts from
   SacLosses loss_sum_;
   std::uint64_t loss_count_ = 0;
 };

@@ -5,7 +5,9 @@
 /// temperature) that checkpoints hold, so a resumed run continues exactly.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "rogue/core/progress.hpp"
 #include "rogue/io/binary_file.hpp"
 #include "rogue/learning/sac.hpp"
 
@@ -47,6 +50,30 @@ inline void write_learning_curve_csv(const std::filesystem::path& path,
     s += buf;
   }
   detail::write_file_atomically(path, s);
+}
+
+/// "train: 12000/200000 decisions, 1650 decision/s, 7.3 s elapsed, ETA 1 min 54 s, ...":
+/// `rate` in training decisions per second (NaN during the random warm-up, which says so),
+/// `elapsed` since training began; `with_eval` adds the evaluation's figures.
+inline std::string describe_training_progress(const LearningCurvePoint& c,
+                                              std::uint64_t total_decisions, double rate,
+                                              double elapsed, bool with_eval) {
+  const double left = static_cast<double>(total_decisions - std::min(c.decisions, total_decisions));
+  std::string line =
+      "train: " + std::to_string(c.decisions) + "/" + std::to_string(total_decisions) +
+      " decisions, " +
+      (std::isnan(rate) ? std::string("random warm-up") : format_rate(rate, "decision")) + ", " +
+      format_duration(elapsed) + " elapsed, ETA " + format_duration(left / rate);
+  char tail[200];
+  if (with_eval)
+    std::snprintf(tail, sizeof tail,
+                  ", %llu episodes, eval success %.1f%% (median %.1f s), train success %.1f%%, "
+                  "Q loss %.4f, alpha %.4f",
+                  static_cast<unsigned long long>(c.episodes), 100 * c.eval_success,
+                  c.eval_median_time, 100 * c.train_success, c.critic_loss, c.alpha);
+  else
+    std::snprintf(tail, sizeof tail, ", train success %.1f%%", 100 * c.train_success);
+  return line + tail;
 }
 
 /// A checkpoint that cannot be used. what() reads "<path>: <problem>".

@@ -54,6 +54,7 @@
 #include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
 #include "rogue/core/parallel_for.hpp"
+#include "rogue/core/progress.hpp"
 #include "rogue/core/propagator.hpp"
 #include "rogue/nn/kd_tree.hpp"
 #include "rogue/roadmap/milestone_grid.hpp"
@@ -129,18 +130,9 @@ std::string describe_milestones(const std::vector<Config>& milestones) {
   return std::to_string(milestones.size()) + " " + h.hex();
 }
 
-inline std::string format_seconds(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f s", s);
-  return buf;
-}
-
 inline std::string describe_progress(const BuildProgress& p) {
-  std::string s = "roadmap: " + std::to_string(p.done) + "/" + std::to_string(p.total) +
-                  " milestones, " + std::to_string(p.edges) + " edges, " +
-                  format_seconds(p.elapsed) + " elapsed";
-  if (p.done == p.total) return s + ", done";
-  return s + ", ETA " + (std::isnan(p.eta) ? std::string("?") : format_seconds(p.eta));
+  return "roadmap: " + progress_text(p.done, p.total, p.elapsed, "milestones") + ", " +
+         std::to_string(p.edges) + " edges";
 }
 
 }  // namespace detail
