@@ -5,21 +5,25 @@
 # docs/dynobench.md (tools/dynobench_table.py).
 #
 # Usage: tools/run_dynobench.sh ROGUE_BINARY OUT_DIR [SEEDS (10)] [BUDGET_S (120)] [EXPANSION (rogue)]
+#                              [IMPROVE (the program's default; shortcut or none)]
 # e.g.   tools/run_dynobench.sh build/bin/rogue out/dynobench 10 120
+# With IMPROVE given, runs are named ..._<expansion>_<improve>_seed<s> and the table is that arm's.
 # Runs are resumable: a run whose record exists is not redone.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-rogue=$1 out=$2 seeds=${3:-10} budget=${4:-120} expansion=${5:-rogue}
+rogue=$1 out=$2 seeds=${3:-10} budget=${4:-120} expansion=${5:-rogue} improve=${6:-}
+arm=$expansion improve_flag=()
+if [ -n "$improve" ]; then arm=${expansion}_$improve improve_flag=(--improve "$improve"); fi
 envs=$here/../examples/scenarios/dynobench
 mkdir -p "$out"
 problems=(bugtrap_0 kink_0 parallelpark_0)
 total=$((${#problems[@]} * seeds)) done=0 start=$(date +%s)
 for p in "${problems[@]}"; do
   for s in $(seq 1 "$seeds"); do
-    base=$out/${p}_${expansion}_seed$s
+    base=$out/${p}_${arm}_seed$s
     if [ ! -s "$base.json" ]; then
       "$rogue" plan --scenario "$envs/$p.yaml" --expansion "$expansion" --goal-state-tolerance 0.03 \
-        --time "$budget" --seed "$s" --threads 1 --json --plan-out "$base.yaml" \
+        --time "$budget" --seed "$s" --threads 1 "${improve_flag[@]}" --json --plan-out "$base.yaml" \
         >"$base.json.tmp" 2>"$base.err"
       mv "$base.json.tmp" "$base.json"
     fi
@@ -31,4 +35,4 @@ for p in "${problems[@]}"; do
     echo "run_dynobench: $done/$total ($p seed $s), ${elapsed} s elapsed, ETA $((elapsed * (total - done) / done)) s" >&2
   done
 done
-bash "$here/python.sh" "$here/dynobench_table.py" "$out" "$expansion" "$budget"
+bash "$here/python.sh" "$here/dynobench_table.py" "$out" "$arm" "$budget"

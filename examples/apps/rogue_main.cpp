@@ -129,6 +129,9 @@ void add_common_options(CLI::App& app, ex::RunConfig& cfg) {
   app.add_option("--planner", cfg.planner, std::string("planner: ") + ex::planner_names());
   app.add_option("--expansion", cfg.expansion, std::string("expansion: ") + ex::expansion_names());
   app.add_option("--blossom", cfg.blossom, "candidates at a node's first expansion (0: default)");
+  app.add_option("--improve", cfg.improve,
+                 std::string("plan improvement between growth phases: ") + ex::improve_names())
+      ->check(CLI::IsMember({"shortcut", "none"}));
   app.add_option("--goal-radius", cfg.goal.radius, "goal radius (default: the scenario's eps)");
   app.add_option("--goal-heading-weight", cfg.goal.heading_weight,
                  "metres per radian of heading error in the goal test (0: position only)")
@@ -590,6 +593,10 @@ int main(int argc, char** argv) {
   bench->add_option("--systems", bench_opt.systems, "vehicles")->delimiter(',');
   bench->add_option("--planners", bench_opt.planners, "planners")->delimiter(',');
   bench->add_option("--expansions", bench_opt.expansions, "expansions")->delimiter(',');
+  bench->add_option("--improve", bench_opt.improve,
+                    std::string("plan improvements, run side by side: ") + ex::improve_names())
+      ->delimiter(',')
+      ->check(CLI::IsMember({"shortcut", "none"}));
   auto* bench_queries =
       bench->add_option("--queries", bench_opt.queries, "query indices (default: all)")
           ->delimiter(',');

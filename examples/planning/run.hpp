@@ -23,6 +23,7 @@
 #include "rogue/planners/dirt.hpp"
 #include "rogue/planners/rogue_tree.hpp"
 #include "rogue/planners/rrt.hpp"
+#include "rogue/planners/shortcut.hpp"
 
 namespace rogue::examples {
 
@@ -31,7 +32,9 @@ struct RunConfig {
   std::string planner = "dirt";      ///< dirt | rrt
   std::string expansion = "random";  ///< random | rlg | rogue
   std::string controller = "pose";   ///< the controller RLG and RoGuE hand local goals to
-  RoadmapOptions roadmap;            ///< how the roadmap is (or was) built
+  /// Plan improvement between growth phases: shortcut (with the system's pose controller) | none.
+  std::string improve = "shortcut";
+  RoadmapOptions roadmap;  ///< how the roadmap is (or was) built
   std::uint64_t seed = 1;
   std::size_t query = 0;
   Budget budget{.seconds = 10.0};
@@ -51,6 +54,25 @@ inline const char* planner_names() {
 inline const char* expansion_names() {
   return "random, rlg, rogue";
 }
+inline const char* improve_names() {
+  return "shortcut, none";
+}
+
+/// The plan improver of every planner the program runs: shortcutting with the system's pose
+/// controller, with no attempts for `--improve none` (exactly the planner without the option, see
+/// tests/test_shortcut.cpp), so both choices share one instantiation of each planner.
+template <class S>
+auto make_improver(const std::string& improve, const S& s) {
+  using C = decltype(RobotOf<S>::pose_controller(s));
+  if (improve == "shortcut") return ControllerShortcut<C>(RobotOf<S>::pose_controller(s));
+  if (improve == "none")
+    return ControllerShortcut<C>(RobotOf<S>::pose_controller(s),
+                                 {.attempts_on_solution = 0, .attempts_periodic = 0});
+  throw std::invalid_argument("--improve: unknown plan improvement '" + improve +
+                              "' (expected one of: " + improve_names() + ")");
+}
+template <class S>
+using ImproverOf = decltype(make_improver(std::string(), std::declval<const S&>()));
 
 /// Says on stderr that the program wrote `path` ("wrote PATH"): every file the program writes is
 /// announced once, after it is complete. One fprintf, so lines from parallel runs do not mix.
@@ -62,13 +84,16 @@ inline void report_written(const std::string& path) {
 /// Blossom defaults follow the paper: 5 for DIRT with Random and RLG, 1 for RRT.
 template <class E, class P, class F>
 void with_planner(const RunConfig& cfg, const P& problem, E e, F&& f) {
+  using I = ImproverOf<typename P::SystemType>;
   if (cfg.planner == "dirt") {
-    Dirt<P, expansion<E>> planner(problem, {.blossom = cfg.blossom > 0 ? cfg.blossom : 5},
-                                  std::move(e), cfg.seed);
+    Dirt<P, expansion<E>, improve<I>> planner(
+        problem, {.blossom = cfg.blossom > 0 ? cfg.blossom : 5}, std::move(e), cfg.seed,
+        make_improver(cfg.improve, problem.system));
     f(planner, static_cast<const PlanarQuery*>(nullptr));
   } else if (cfg.planner == "rrt") {
-    Rrt<P, expansion<E>> planner(problem, {.blossom = cfg.blossom > 0 ? cfg.blossom : 1},
-                                 std::move(e), cfg.seed);
+    Rrt<P, expansion<E>, improve<I>> planner(
+        problem, {.blossom = cfg.blossom > 0 ? cfg.blossom : 1}, std::move(e), cfg.seed,
+        make_improver(cfg.improve, problem.system));
     f(planner, static_cast<const PlanarQuery*>(nullptr));
   } else {
     throw std::invalid_argument("unknown planner '" + cfg.planner +
@@ -93,14 +118,17 @@ void with_configured_planner(const RunConfig& cfg, const P& problem,
     if (!roadmap) throw std::invalid_argument("the rogue expansion needs a roadmap");
     with_controller(cfg.controller, problem.system, [&](const auto& c) {
       using C = std::decay_t<decltype(c)>;
+      using I = ImproverOf<typename P::SystemType>;
       RogueTreeParams params{.connection = build_params(cfg.roadmap)};
       if (cfg.blossom > 0) params.dirt.blossom = params.rrt.blossom = cfg.blossom;
       auto run = [&](auto& planner) { f(planner, &planner.query()); };
       if (cfg.planner == "dirt") {
-        RogueTree<P, C, tree<dirt>> planner(problem, c, roadmap, params, cfg.seed);
+        RogueTree<P, C, tree<dirt>, improve<I>> planner(problem, c, roadmap, params, cfg.seed,
+                                                        make_improver(cfg.improve, problem.system));
         run(planner);
       } else if (cfg.planner == "rrt") {
-        RogueTree<P, C, tree<rrt>> planner(problem, c, roadmap, params, cfg.seed);
+        RogueTree<P, C, tree<rrt>, improve<I>> planner(problem, c, roadmap, params, cfg.seed,
+                                                       make_improver(cfg.improve, problem.system));
         run(planner);
       } else {
         throw std::invalid_argument("unknown planner '" + cfg.planner +
@@ -164,6 +192,7 @@ inline RunRecord run_query(const Scenario& sc, const RunConfig& cfg,
         out.planner = cfg.planner;
         out.expansion = cfg.expansion;
         out.controller = cfg.expansion == "random" ? std::string("none") : cfg.controller;
+        out.improve = cfg.improve;
         out.seed = cfg.seed;
         out.goal_test = goal_test;
         out.set_outcome(s);

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// The planning benchmark suite behind `rogue bench`: the matrix of runs
-/// {planners} x {expansions} x {systems} x {scenarios} x every query x seeds, run in parallel
+/// {planners} x {expansions} x {improvements} x {systems} x {scenarios} x every query x seeds,
+/// run in parallel
 /// with one roadmap per (scenario, system, controller), each result appended to a JSONL file as
 /// the run ends, and a stopped suite resumed where it stopped (runs already in the file are
 /// skipped). tools/plot_suite.py turns the file into figures and tables.
@@ -31,7 +32,8 @@ struct SuiteOptions {
   std::vector<std::string> systems{"treaded", "car"};
   std::vector<std::string> planners{"dirt", "rrt"};
   std::vector<std::string> expansions{"rogue", "rlg", "random"};
-  std::string controller = "pose";  ///< of RLG and RoGuE
+  std::string controller = "pose";                        ///< of RLG and RoGuE
+  std::vector<std::string> improve{RunConfig{}.improve};  ///< plan improvements, side by side
   int seeds = 10;
   double budget = 10.0;              ///< seconds per run
   std::vector<std::size_t> queries;  ///< empty: every query of each scenario
@@ -49,14 +51,16 @@ struct SuiteRun {
   /// What identifies a run in the results file (resume skips a run whose key is there).
   std::string key() const {
     return run_key(scenario, cfg.system, cfg.planner, cfg.expansion,
-                   cfg.expansion == "random" ? "none" : cfg.controller, cfg.query, cfg.seed,
-                   cfg.budget.seconds);
+                   cfg.expansion == "random" ? "none" : cfg.controller, cfg.improve, cfg.query,
+                   cfg.seed, cfg.budget.seconds);
   }
+  /// A run without improvement keeps the key it had before the option existed.
   static std::string run_key(const std::string& scenario, const std::string& system,
                              const std::string& planner, const std::string& expansion,
-                             const std::string& controller, std::size_t query, std::uint64_t seed,
-                             double budget) {
-    return scenario + "/" + system + "/" + planner + "-" + expansion + "/" + controller + "/q" +
+                             const std::string& controller, const std::string& improve,
+                             std::size_t query, std::uint64_t seed, double budget) {
+    return scenario + "/" + system + "/" + planner + "-" + expansion +
+           (improve == "none" ? "" : "+" + improve) + "/" + controller + "/q" +
            std::to_string(query) + "/s" + std::to_string(seed) + "/" +
            detail::format_double(budget) + "s";
   }
@@ -80,7 +84,7 @@ inline std::set<std::string> finished_runs(const std::string& path) {
       const RunRecord r = run_record_from_json(nlohmann::json::parse(line));
       if (!r.budget) throw std::runtime_error("no budget");
       done.insert(SuiteRun::run_key(r.scenario, r.system, r.planner, r.expansion, r.controller,
-                                    r.query, r.seed, *r.budget));
+                                    r.improve, r.query, r.seed, *r.budget));
     } catch (const std::exception&) {
       bad = number;
     }
@@ -120,19 +124,21 @@ inline std::vector<SuiteRun> suite_runs(const SuiteOptions& o,
                                       " queries, asked for query " + std::to_string(q));
         for (const auto& planner : o.planners)
           for (const auto& expansion : o.expansions)
-            for (int s = 1; s <= o.seeds; ++s) {
-              SuiteRun r{name, {}};
-              r.cfg.system = system;
-              r.cfg.planner = planner;
-              r.cfg.expansion = expansion;
-              r.cfg.controller = o.controller;
-              r.cfg.roadmap = roadmap;
-              r.cfg.blossom = o.blossom;
-              r.cfg.query = q;
-              r.cfg.seed = static_cast<std::uint64_t>(s);
-              r.cfg.budget = Budget{.seconds = o.budget};
-              runs.push_back(std::move(r));
-            }
+            for (int s = 1; s <= o.seeds; ++s)
+              for (const auto& improve : o.improve) {
+                SuiteRun r{name, {}};
+                r.cfg.improve = improve;
+                r.cfg.system = system;
+                r.cfg.planner = planner;
+                r.cfg.expansion = expansion;
+                r.cfg.controller = o.controller;
+                r.cfg.roadmap = roadmap;
+                r.cfg.blossom = o.blossom;
+                r.cfg.query = q;
+                r.cfg.seed = static_cast<std::uint64_t>(s);
+                r.cfg.budget = Budget{.seconds = o.budget};
+                runs.push_back(std::move(r));
+              }
       }
     }
   }

@@ -42,7 +42,8 @@ struct RunRecord {
   std::string system;
   std::string planner;
   std::string expansion;
-  std::string controller;  ///< "none" for the random expansion
+  std::string controller;        ///< "none" for the random expansion
+  std::string improve = "none";  ///< plan improvement: none | shortcut
   std::uint64_t seed = 0;
   std::string goal_test;
   std::optional<double> budget;  ///< s; the suite records it
@@ -63,6 +64,8 @@ struct RunRecord {
   std::uint64_t controller_calls = 0;
   std::uint64_t nodes = 0;
   std::uint64_t nodes_alive = 0;
+  std::uint64_t shortcut_attempts = 0;
+  std::uint64_t shortcuts_accepted = 0;
   std::optional<QueryConnectionRecord> query_connection;
   std::vector<Improvement> anytime;
 
@@ -82,6 +85,8 @@ struct RunRecord {
     controller_calls = s.stats.controller_calls;
     nodes = s.stats.nodes_added;
     nodes_alive = s.stats.nodes_alive;
+    shortcut_attempts = s.stats.shortcut_attempts;
+    shortcuts_accepted = s.stats.shortcuts_accepted;
     anytime = s.improvements;
   }
 };
@@ -102,6 +107,7 @@ inline nlohmann::json to_json(const RunRecord& r) {
                       {"planner", r.planner},
                       {"expansion", r.expansion},
                       {"controller", r.controller},
+                      {"improve", r.improve},
                       {"seed", r.seed},
                       {"goal_test", r.goal_test},
                       {"solved", r.solved},
@@ -116,7 +122,9 @@ inline nlohmann::json to_json(const RunRecord& r) {
                       {"dynamics_steps", r.dynamics_steps},
                       {"controller_calls", r.controller_calls},
                       {"nodes", r.nodes},
-                      {"nodes_alive", r.nodes_alive}};
+                      {"nodes_alive", r.nodes_alive},
+                      {"shortcut_attempts", r.shortcut_attempts},
+                      {"shortcuts_accepted", r.shortcuts_accepted}};
   if (r.budget) j["budget"] = *r.budget;
   if (const auto& c = r.query_connection)
     j["query_connection"] = {{"start_edges", c->start_edges},
@@ -162,6 +170,7 @@ inline RunRecord run_record_from_json(const nlohmann::json& j) {
   get("planner", r.planner);
   get("expansion", r.expansion);
   r.controller = j.value("controller", std::string(r.expansion == "random" ? "none" : "pose"));
+  r.improve = j.value("improve", std::string("none"));  // records from before the option
   get("seed", r.seed);
   get("goal_test", r.goal_test);
   get("solved", r.solved);
@@ -180,6 +189,8 @@ inline RunRecord run_record_from_json(const nlohmann::json& j) {
           c.at("dynamics_steps").get<std::uint64_t>(), number_or_inf(c.at("start_cost_to_go")),
           c.value("seconds", 0.0)};
     }
+    r.shortcut_attempts = j.value("shortcut_attempts", std::uint64_t{0});
+    r.shortcuts_accepted = j.value("shortcuts_accepted", std::uint64_t{0});
     for (const auto& a : j.value("anytime", nlohmann::json::array()))
       r.anytime.push_back({a.at("seconds").get<double>(), a.at("iterations").get<std::uint64_t>(),
                            a.at("dynamics_steps").get<std::uint64_t>(),

@@ -29,6 +29,10 @@ struct PlannerStats {
   std::uint64_t candidates_invalid = 0;  ///< expansions that collided
   std::uint64_t candidates_bounded = 0;  ///< dropped by branch and bound
   std::uint64_t candidates_pruned = 0;   ///< dropped as dominated (DIRT pruning)
+  std::uint64_t shortcut_attempts = 0;   ///< plan improvement (improve<...>): shortcuts tried
+  std::uint64_t shortcuts_accepted = 0;  ///< ... and kept
+  std::uint64_t improvement_controller_calls = 0;  ///< controller calls made by shortcuts
+  std::uint64_t improvements_rejected = 0;  ///< improved plans that failed re-propagation: a bug
   double seconds = 0.0;
 };
 

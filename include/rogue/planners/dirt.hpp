@@ -19,6 +19,10 @@
 /// Usage:
 ///   rogue::Dirt<MyProblem> planner(problem, {.blossom = 5}, rogue::RandomExpansion{}, seed);
 ///   auto solution = planner.solve({.seconds = 10});  // call again to continue (anytime)
+/// With `improve<ControllerShortcut<C>>` (planners/shortcut.hpp), the best plan is shortcut with
+/// controller C between iterations; a cheaper plan tightens branch and bound like any other:
+///   rogue::Dirt<MyProblem, rogue::improve<rogue::ControllerShortcut<C>>> planner(
+///       problem, {}, {}, seed, rogue::ControllerShortcut<C>(controller));
 
 #include <algorithm>
 #include <cstdint>
@@ -41,6 +45,7 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
  public:
   using typename Base::CandidateType;
   using typename Base::ExpansionType;
+  using typename Base::ImproverType;
   using typename Base::SolutionType;
   using typename Base::State;
   static_assert(RegionNearestNeighbors<typename Base::Nn, State>,
@@ -48,14 +53,16 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
                 "as rogue::kd_tree and rogue::linear_scan have");
 
   explicit Dirt(ProblemT problem, DirtParams params = {}, ExpansionType expansion = {},
-                std::uint64_t seed = 1)
-      : Base(std::move(problem), std::move(expansion), seed), params_(params) {
+                std::uint64_t seed = 1, ImproverType improver = {})
+      : Base(std::move(problem), std::move(expansion), seed, std::move(improver)), params_(params) {
     if (params_.blossom < 1) throw std::invalid_argument("DirtParams.blossom must be >= 1");
   }
 
   /// Grows the tree until the budget is spent; returns the best plan so far, re-propagated.
   SolutionType solve(const Budget& budget) {
-    return this->run(budget, [this](const detail::Stopwatch& clock) { iterate(clock); });
+    return this->run(
+        budget, [this](const detail::Stopwatch& clock) { iterate(clock); },
+        [this] { branch_and_bound(); });
   }
 
  private:

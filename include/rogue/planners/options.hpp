@@ -8,7 +8,9 @@
 /// - `expansion<E>`: how nodes grow (default RandomExpansion);
 /// - `nearest<Strategy>`: nearest-neighbour structure for the tree (default kd_tree);
 /// - `propagator<Strategy>`: how propagations are checked, for the tree and the re-validation of
-///   its plans (default state_check; swept_check also checks the motion between states).
+///   its plans (default state_check; swept_check also checks the motion between states);
+/// - `improve<Policy>`: plan improvement between growth phases (default no_improvement;
+///   ControllerShortcut<C>, planners/shortcut.hpp).
 /// An unknown tag, or the same option twice, is rejected by a static_assert that says so.
 
 #include <type_traits>
@@ -17,6 +19,7 @@
 #include "rogue/expansions/random.hpp"
 #include "rogue/nn/kd_tree.hpp"
 #include "rogue/nn/linear_scan.hpp"
+#include "rogue/planners/shortcut.hpp"
 
 namespace rogue {
 
@@ -31,6 +34,8 @@ template <class Strategy>
 struct nearest : option_tag<Strategy> {};
 template <class Strategy>
 struct propagator : option_tag<Strategy> {};
+template <class Policy>
+struct improve : option_tag<Policy> {};
 
 /// Nearest-neighbour strategies (nigh-style tags).
 struct kd_tree {
@@ -71,13 +76,13 @@ struct select_option {
 template <class O>
 inline constexpr bool is_known_option =
     is_option<expansion, O>::value || is_option<nearest, O>::value ||
-    is_option<propagator, O>::value;
+    is_option<propagator, O>::value || is_option<improve, O>::value;
 
 template <class... Options>
 struct check_options {
   static_assert((... && is_known_option<Options>),
-                "rogue: unknown planner option; expected rogue::expansion<E>, rogue::nearest<S> or "
-                "rogue::propagator<P>");
+                "rogue: unknown planner option; expected rogue::expansion<E>, rogue::nearest<S>, "
+                "rogue::propagator<P> or rogue::improve<I>");
   static constexpr bool value = true;
 };
 
@@ -90,6 +95,7 @@ struct PlannerOptions {
   using Expansion = typename detail::select_option<expansion, RandomExpansion, Options...>::type;
   using NearestStrategy = typename detail::select_option<nearest, kd_tree, Options...>::type;
   using Propagation = typename detail::select_option<propagator, state_check, Options...>::type;
+  using Improver = typename detail::select_option<improve, no_improvement, Options...>::type;
 };
 
 }  // namespace rogue

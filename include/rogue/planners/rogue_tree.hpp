@@ -22,7 +22,9 @@
 /// structure;
 /// - `propagator<state_check>` (default) or `propagator<swept_check>`: used for the tree, the
 ///   query's connection and the re-validation of plans;
-/// - `roadmap_metric<M>`: the roadmap's configuration metric type (default WeightedMetric<N>).
+/// - `roadmap_metric<M>`: the roadmap's configuration metric type (default WeightedMetric<N>);
+/// - `improve<I>`: plan improvement between growth phases (default no_improvement, or
+///   ControllerShortcut<C>: planners/shortcut.hpp), given to the constructor.
 ///
 /// Threads: one RogueTree per query and thread; many may share one roadmap.
 ///
@@ -59,7 +61,7 @@ namespace detail {
 template <class O>
 inline constexpr bool is_rogue_tree_option =
     is_option<tree, O>::value || is_option<roadmap_metric, O>::value ||
-    is_option<nearest, O>::value || is_option<propagator, O>::value;
+    is_option<nearest, O>::value || is_option<propagator, O>::value || is_option<improve, O>::value;
 
 template <int N, class... Options>
 struct RogueTreeOptions {
@@ -67,13 +69,14 @@ struct RogueTreeOptions {
                 "rogue: RogueTree always expands with RoGuE; use Dirt or Rrt for other expansions");
   static_assert((... && is_rogue_tree_option<Options>),
                 "rogue: unknown RogueTree option; expected rogue::tree<A>, rogue::nearest<S>, "
-                "rogue::propagator<P> or rogue::roadmap_metric<M>");
+                "rogue::propagator<P>, rogue::roadmap_metric<M> or rogue::improve<I>");
   using Algorithm = typename select_option<tree, dirt, Options...>::type;
   static_assert(std::is_same_v<Algorithm, dirt> || std::is_same_v<Algorithm, rrt>,
                 "rogue: tree<A> takes rogue::dirt or rogue::rrt");
   using Nearest = typename select_option<nearest, kd_tree, Options...>::type;
   using Propagation = typename select_option<propagator, state_check, Options...>::type;
   using Metric = typename select_option<roadmap_metric, WeightedMetric<N>, Options...>::type;
+  using Improver = typename select_option<improve, no_improvement, Options...>::type;
 };
 
 }  // namespace detail
@@ -103,9 +106,10 @@ class RogueTree {
   using Guide = WavefrontGuide<S, Metric>;
   using ExpansionType = RogueExpansion<ControllerT, Guide>;
   using Propagation = typename Opts::Propagation;
+  using ImproverType = typename Opts::Improver;
   template <template <class, class...> class Planner>
   using PlannerOver = Planner<ProblemT, expansion<ExpansionType>, nearest<typename Opts::Nearest>,
-                              propagator<Propagation>>;
+                              propagator<Propagation>, improve<ImproverType>>;
   using TreePlanner = std::conditional_t<std::is_same_v<typename Opts::Algorithm, dirt>,
                                          PlannerOver<Dirt>, PlannerOver<Rrt>>;
   using SolutionType = typename TreePlanner::SolutionType;
@@ -116,9 +120,10 @@ class RogueTree {
   /// for a bad problem (see Problem::check), a null or empty roadmap, or connection parameters
   /// that contradict the roadmap's fingerprint.
   RogueTree(ProblemT problem, ControllerT controller, std::shared_ptr<const RoadmapType> roadmap,
-            RogueTreeParams params = {}, std::uint64_t seed = 1)
+            RogueTreeParams params = {}, std::uint64_t seed = 1, ImproverType improver = {})
       : query_(prepare(problem, controller, std::move(roadmap), params)),
-        planner_(make_planner(std::move(problem), std::move(controller), query_, params, seed)) {}
+        planner_(make_planner(std::move(problem), std::move(controller), query_, params, seed,
+                              std::move(improver))) {}
 
   /// Grows the tree until the budget is spent; returns the best plan so far, re-propagated.
   SolutionType solve(const Budget& budget) { return planner_.solve(budget); }
@@ -166,14 +171,15 @@ class RogueTree {
 
   static TreePlanner make_planner(ProblemT problem, ControllerT controller,
                                   const std::shared_ptr<const Query>& query,
-                                  const RogueTreeParams& params, std::uint64_t seed) {
+                                  const RogueTreeParams& params, std::uint64_t seed,
+                                  ImproverType improver) {
     Guide guide(problem.system, query);
     ExpansionType e(std::move(controller), std::move(guide),
                     {.control_period = params.connection.rollout.control_period}, params.random);
     if constexpr (std::is_same_v<typename Opts::Algorithm, dirt>)
-      return TreePlanner(std::move(problem), params.dirt, std::move(e), seed);
+      return TreePlanner(std::move(problem), params.dirt, std::move(e), seed, std::move(improver));
     else
-      return TreePlanner(std::move(problem), params.rrt, std::move(e), seed);
+      return TreePlanner(std::move(problem), params.rrt, std::move(e), seed, std::move(improver));
   }
 
   std::shared_ptr<const Query> query_;

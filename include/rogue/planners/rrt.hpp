@@ -28,12 +28,13 @@ class Rrt : public detail::TreePlannerBase<ProblemT, Options...> {
  public:
   using typename Base::CandidateType;
   using typename Base::ExpansionType;
+  using typename Base::ImproverType;
   using typename Base::SolutionType;
   using typename Base::State;
 
   explicit Rrt(ProblemT problem, RrtParams params = {}, ExpansionType expansion = {},
-               std::uint64_t seed = 1)
-      : Base(std::move(problem), std::move(expansion), seed), params_(params) {
+               std::uint64_t seed = 1, ImproverType improver = {})
+      : Base(std::move(problem), std::move(expansion), seed, std::move(improver)), params_(params) {
     if (params_.blossom < 1) throw std::invalid_argument("RrtParams.blossom must be >= 1");
     if (!(params_.goal_bias >= 0 && params_.goal_bias <= 1))
       throw std::invalid_argument("RrtParams.goal_bias must be in [0, 1]");

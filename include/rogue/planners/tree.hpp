@@ -4,6 +4,12 @@
 /// heuristic, a nearest-neighbour structure over the selectable nodes, the best solution, the
 /// anytime record, and the extraction and re-propagation of a plan.
 ///
+/// With a plan improvement policy (the `improve<...>` option, planners/shortcut.hpp), each
+/// iteration may be followed by an improvement round on the best plan; a shorter plan that
+/// re-propagates valid into the goal region joins the tree as a new branch (one node per segment,
+/// from the deepest node it shares with the old plan), becomes the best solution and enters the
+/// anytime record like any other.
+///
 /// Invariants: node i's id in the nearest-neighbour structure is i (nodes are inserted once, in
 /// order); a node's parent chain always reaches the root, even for nodes that were removed, so any
 /// node ever added has a valid plan.
@@ -12,6 +18,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "rogue/core/propagator.hpp"
@@ -20,6 +27,7 @@
 #include "rogue/planners/budget.hpp"
 #include "rogue/planners/options.hpp"
 #include "rogue/planners/problem.hpp"
+#include "rogue/planners/shortcut.hpp"
 #include "rogue/planners/solution.hpp"
 
 namespace rogue {
@@ -58,6 +66,8 @@ class TreePlannerBase {
   using Node = TreeNode<State, Control>;
   using CandidateType = Candidate<State, Control>;
   using SolutionType = Solution<State, Control>;
+  using ImproverType = typename Opts::Improver;
+  static constexpr bool improves = !std::is_same_v<ImproverType, no_improvement>;
   static_assert(Expansion<ExpansionType, ProblemT, PropagatorType>,
                 "rogue: the expansion option does not model rogue::Expansion for this problem");
   static_assert(Propagator<PropagatorType>,
@@ -65,9 +75,11 @@ class TreePlannerBase {
   static_assert(NearestNeighbors<Nn, State>,
                 "rogue: the nearest strategy does not model rogue::NearestNeighbors");
 
-  TreePlannerBase(ProblemT problem, ExpansionType expansion, std::uint64_t seed)
+  TreePlannerBase(ProblemT problem, ExpansionType expansion, std::uint64_t seed,
+                  ImproverType improver)
       : problem_((problem.check(), std::move(problem))),
         expansion_(std::move(expansion)),
+        improver_(std::move(improver)),
         propagator_(problem_.system, problem_.validity),
         metric_(problem_.system.state_metric()),
         nn_(metric_),
@@ -79,6 +91,7 @@ class TreePlannerBase {
   const std::vector<Node>& nodes() const { return nodes_; }
   const PlannerStats& stats() const { return stats_; }
   const ExpansionType& expansion_strategy() const { return expansion_; }
+  const ImproverType& improver() const { return improver_; }
   bool has_solution() const { return best_goal_ >= 0; }
   double best_cost() const {
     return has_solution() ? nodes_[best_goal_].cost : std::numeric_limits<double>::infinity();
@@ -156,22 +169,98 @@ class TreePlannerBase {
 
   void sync_stats(double seconds) {
     stats_.dynamics_steps = propagator_.dynamics_steps();
+    stats_.controller_calls = stats_.improvement_controller_calls;
     if constexpr (requires { expansion_.controller_calls(); })
-      stats_.controller_calls = expansion_.controller_calls();
+      stats_.controller_calls += expansion_.controller_calls();
     stats_.seconds = elapsed_ + seconds;
   }
 
-  /// Runs `iterate(clock)` until the budget is spent; returns the best plan so far,
-  /// re-propagated. Shared by every tree planner's solve().
-  template <class Iterate>
-  SolutionType run(const Budget& budget, Iterate&& iterate) {
+  /// Runs `iterate(clock)`, each time followed by the improvement policy's round (which calls
+  /// `on_new_best()` when it made the best solution cheaper), until the budget is spent; returns
+  /// the best plan so far, re-propagated. Shared by every tree planner's solve().
+  template <class Iterate, class OnNewBest>
+  SolutionType run(const Budget& budget, Iterate&& iterate, OnNewBest&& on_new_best) {
     const Stopwatch clock;
     const auto it0 = stats_.iterations;
     const auto steps0 = propagator_.dynamics_steps();
-    while (!budget_exhausted(budget, clock, it0, steps0)) iterate(clock);
+    while (!budget_exhausted(budget, clock, it0, steps0)) {
+      iterate(clock);
+      if constexpr (improves)
+        if (improve_best(clock)) on_new_best();
+    }
     sync_stats(clock.seconds());
     elapsed_ = stats_.seconds;
     return make_solution();
+  }
+  template <class Iterate>
+  SolutionType run(const Budget& budget, Iterate&& iterate) {
+    return run(budget, std::forward<Iterate>(iterate), [] {});
+  }
+
+  /// One improvement round on the best plan when the policy asks for one; true when it made the
+  /// best solution cheaper.
+  bool improve_best(const Stopwatch& clock) {
+    if (!has_solution()) return false;
+    const int attempts = improver_.attempts(best_goal_ != improved_goal_, stats_.iterations);
+    if (attempts <= 0) return false;
+    improved_goal_ = best_goal_;
+    PlanPath<State, Control> path;
+    std::vector<std::int32_t> owners;
+    best_path(path, owners);
+    if (!improver_.improve(problem_, propagator_, rng_, path, attempts, stats_)) return false;
+    // Returned only when re-propagated valid: checked before the tree adopts it, with a fresh
+    // propagator, exactly as make_solution checks what it returns.
+    SolutionType check;
+    check.solved = true;
+    check.plan = path.segments;
+    validate_solution<Propagation>(problem_, path.states.back(), check);
+    if (!check.valid) {
+      ++stats_.improvements_rejected;
+      return false;
+    }
+    const bool better = consider_goal(splice(path, owners), clock);
+    improved_goal_ = best_goal_;
+    return better;
+  }
+
+  /// The best plan with its state at every segment boundary; owners[k] is the tree node that
+  /// ends at boundary k, -1 inside a multi-segment edge (whose states are re-propagated).
+  void best_path(PlanPath<State, Control>& path, std::vector<std::int32_t>& owners) {
+    std::vector<std::int32_t> chain;
+    for (std::int32_t j = best_goal_; j > 0; j = nodes_[j].parent) chain.push_back(j);
+    std::reverse(chain.begin(), chain.end());
+    path.clear();
+    path.states.push_back(nodes_[0].state);
+    path.steps.push_back(0);
+    owners.assign(1, 0);
+    for (const std::int32_t j : chain) {
+      const auto& edge = nodes_[j].edge;
+      for (std::size_t k = 0; k < edge.size(); ++k) {
+        const bool last = k + 1 == edge.size();
+        const State x =
+            last ? nodes_[j].state
+                 : propagator_.apply(path.states.back(), edge[k].control, edge[k].steps).end;
+        path.push(edge[k], x);
+        owners.push_back(last ? j : -1);
+      }
+    }
+    path.unchanged_prefix = path.segments.size();
+  }
+
+  /// Adds `path` to the tree below the deepest node it shares with the plan `owners` was made
+  /// for, one node per new segment; returns the node at its end.
+  std::int32_t splice(const PlanPath<State, Control>& path,
+                      const std::vector<std::int32_t>& owners) {
+    std::size_t k = path.unchanged_prefix;
+    while (owners[k] < 0) --k;  // owners[0] is the root
+    std::int32_t parent = owners[k];
+    const double dt = problem_.system.time_step();
+    for (std::size_t i = k; i < path.segments.size(); ++i) {
+      SmallVector<Segment<Control>, 1> edge;
+      edge.push_back(path.segments[i]);
+      parent = add_node(path.states[i + 1], parent, edge, path.segments[i].steps * dt);
+    }
+    return parent;
   }
 
   /// The best plan (or the approximate one), re-propagated and checked.
@@ -194,6 +283,7 @@ class TreePlannerBase {
 
   ProblemT problem_;
   ExpansionType expansion_;
+  [[no_unique_address]] ImproverType improver_;
   PropagatorType propagator_;
   StateMetric metric_;
   Nn nn_;
@@ -202,6 +292,7 @@ class TreePlannerBase {
   PlannerStats stats_;
   std::vector<Improvement> improvements_;
   std::int32_t best_goal_ = -1;
+  std::int32_t improved_goal_ = -1;  ///< the best goal node of the last improvement round
   std::int32_t closest_node_ = 0;
   double closest_distance_ = std::numeric_limits<double>::infinity();
   double elapsed_ = 0.0;  ///< seconds spent in earlier solve() calls

@@ -1,0 +1,254 @@
+// Plan improvement by shortcutting with the controller (planners/shortcut.hpp): on hand-made
+// plans (a zig-zag in an empty world, a detour around a wall) and inside the planners' anytime
+// loop. Seeded and capped by iterations.
+#include <doctest/doctest.h>
+
+#include "plan_check.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rogue/controllers/pose_reaching.hpp"
+#include "rogue/io/scenario_problem.hpp"
+#include "rogue/planners/dirt.hpp"
+#include "rogue/planners/rrt.hpp"
+#include "rogue/planners/shortcut.hpp"
+#include "rogue/systems/unicycle.hpp"
+
+using namespace rogue;
+
+namespace {
+
+using Pose = PoseReaching<Unicycle>;
+using Shortcut = ControllerShortcut<Pose>;
+using P = PlanarProblem<Unicycle>;
+using Path = PlanPath<Unicycle::State, Unicycle::Control>;
+
+Unicycle treaded() {
+  return Unicycle(UnicycleParams::treaded());
+}
+
+/// A 12 x 8 m world around the origin, with the given boxes.
+P world_problem(std::vector<Box> boxes, const Eigen::Vector2d& goal) {
+  const Unicycle s = treaded();
+  const Eigen::Vector2d lo(-2, -4), hi(10, 4);
+  PlanarValidity<Unicycle> validity(PlanarWorld(lo, hi, std::move(boxes)), footprint_of(s), s);
+  return P{.system = s,
+           .validity = validity,
+           .goal_metric = se2_metric(1.0, 0.0),
+           .start = s.from_config({0, 0, 0}),
+           .goal = {goal.x(), goal.y(), 0},
+           .goal_radius = 0.5,
+           .sample_lower = {lo.x(), lo.y(), -M_PI},
+           .sample_upper = {hi.x(), hi.y(), M_PI},
+           .heuristic_speed = s.max_speed()};
+}
+
+/// The plan that drives the pose controller through `waypoints` (each within 0.3 m) and then into
+/// the problem's goal region, with its boundary states, as a planner would hand it over.
+Path waypoint_plan(const P& problem, const std::vector<Eigen::Vector3d>& waypoints) {
+  StepPropagator<Unicycle, PlanarValidity<Unicycle>> prop(problem.system, problem.validity);
+  Pose pose(problem.system);
+  Path path;
+  path.states.push_back(problem.start);
+  path.steps.push_back(0);
+  auto follow = [&](const Eigen::Vector3d& q, double radius) {
+    std::vector<Unicycle::State> traj;
+    const auto r = prop.rollout(
+        path.states.back(), pose, q, problem.system.config_metric(),
+        {.control_period = 0.5, .max_duration = 30, .goal_radius = radius},
+        [&](const Unicycle::State& x) { return radius == 0 && problem.in_goal(x); }, &traj);
+    REQUIRE(r.valid);
+    int k = 0;
+    for (const auto& [u, steps] : r.segments) {
+      k += steps;
+      path.push({u, steps}, traj[static_cast<std::size_t>(k) - 1]);
+    }
+  };
+  for (const auto& q : waypoints) follow(q, 0.3);
+  follow(problem.goal, 0.0);  // radius 0: only the goal region stops it
+  REQUIRE(problem.in_goal(path.states.back()));
+  path.unchanged_prefix = path.segments.size();
+  return path;
+}
+
+/// The path as a planner's solution, re-propagated and checked by the library's validation.
+Solution<Unicycle::State, Unicycle::Control> as_solution(const P& problem, const Path& path) {
+  Solution<Unicycle::State, Unicycle::Control> s;
+  s.solved = true;
+  s.plan = path.segments;
+  s.cost = path.total_steps() * problem.system.time_step();
+  validate_solution(problem, path.states.back(), s);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("shortcut: a zig-zag plan in an empty world gets strictly cheaper and stays valid") {
+  const P problem = world_problem({}, {8, 0});
+  Path path = waypoint_plan(problem, {{2, 2, 0}, {4, -2, 0}, {6, 2, 0}});
+  const int before = path.total_steps();
+  REQUIRE(as_solution(problem, path).valid);
+
+  StepPropagator<Unicycle, PlanarValidity<Unicycle>> prop(problem.system, problem.validity);
+  Shortcut shortcut{Pose(problem.system)};
+  Rng rng(3);
+  PlannerStats stats;
+  const bool improved = shortcut.improve(problem, prop, rng, path, 40, stats);
+  CHECK(improved);
+  CHECK(stats.shortcut_attempts == 40);
+  CHECK(stats.shortcuts_accepted >= 1);
+  CHECK(path.total_steps() < before);
+  CHECK(path.unchanged_prefix < path.segments.size());
+  // A straight 8 m run at 0.7 m/s takes at least 11.4 s; the zig-zag took much longer.
+  MESSAGE("zig-zag " << before * 0.1 << " s -> " << path.total_steps() * 0.1 << " s");
+  CHECK(path.total_steps() * 0.1 < 0.8 * before * 0.1);
+
+  const auto s = as_solution(problem, path);
+  CHECK(s.valid);
+  CHECK(s.validation_message == "ok");
+  check_plan_independently(problem, s);
+  // The boundary states are the propagator's: re-propagation ends where the path says.
+  CHECK(problem.system.state_metric().distance(s.trajectory.back(), path.states.back()) <=
+        kReplayTolerance);
+  REQUIRE(path.states.size() == path.segments.size() + 1);
+  REQUIRE(path.steps.size() == path.states.size());
+  auto x = problem.start;
+  for (std::size_t k = 0; k < path.segments.size(); ++k) {
+    x = prop.apply(x, path.segments[k].control, path.segments[k].steps).end;
+    CHECK(problem.system.state_metric().distance(x, path.states[k + 1]) <= kReplayTolerance);
+    CHECK(path.steps[k + 1] == path.steps[k] + path.segments[k].steps);
+  }
+}
+
+TEST_CASE("shortcut: a shortcut through a wall is refused, and taken once the wall is gone") {
+  // The plan goes round a wall between start and goal; the direct rollout would cross it.
+  const Box wall{{4, 0}, {0.4, 5}};
+  const P walled = world_problem({wall}, {8, 0});
+  const P open = world_problem({}, {8, 0});
+  const Path detour = waypoint_plan(walled, {{2, 3.2, 0}, {6, 3.2, 0}});
+  REQUIRE(as_solution(walled, detour).valid);
+  const std::size_t n = detour.segments.size();
+
+  Shortcut shortcut{Pose(walled.system)};
+  PlannerStats stats;
+  {
+    StepPropagator<Unicycle, PlanarValidity<Unicycle>> prop(walled.system, walled.validity);
+    Path path = detour;
+    CHECK_FALSE(shortcut.try_shortcut(walled, prop, path, 0, n, stats));
+    CHECK(path.total_steps() == detour.total_steps());
+    CHECK(path.segments.size() == n);
+    // Many random attempts: whatever is kept never crosses the wall.
+    Rng rng(5);
+    shortcut.improve(walled, prop, rng, path, 60, stats);
+    CHECK(path.total_steps() <= detour.total_steps());
+    const auto s = as_solution(walled, path);
+    CHECK(s.valid);
+    check_plan_independently(walled, s);
+  }
+  {
+    StepPropagator<Unicycle, PlanarValidity<Unicycle>> prop(open.system, open.validity);
+    Path path = detour;
+    CHECK(shortcut.try_shortcut(open, prop, path, 0, n, stats));
+    CHECK(path.total_steps() < detour.total_steps());
+    CHECK(as_solution(open, path).valid);
+  }
+}
+
+namespace {
+
+const Scenario& narrow() {
+  static const Scenario sc = load_scenario(std::string(ROGUE_SCENARIO_DIR) + "/narrow.yaml");
+  return sc;
+}
+
+template <template <class, class...> class Planner, class Params>
+auto solve_narrow(std::size_t query, std::uint64_t seed, Params params, bool shortcutting,
+                  std::uint64_t iterations, int attempts = 40) {
+  const auto problem = planar_problem(narrow(), query, treaded(), {.radius = 0.5});
+  using Improving = Planner<P, improve<Shortcut>>;
+  Shortcut shortcut(Pose(problem.system), {.attempts_on_solution = shortcutting ? attempts : 0,
+                                           .attempts_periodic = shortcutting ? 10 : 0});
+  Improving planner(problem, params, RandomExpansion{}, seed, shortcut);
+  auto s = planner.solve({.iterations = iterations});
+  if (s.solved) check_plan_independently(problem, s);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("shortcut: with zero attempts the planner is exactly the planner without the option") {
+  const auto problem = planar_problem(narrow(), 0, treaded(), {.radius = 0.5});
+  Dirt<P> plain(problem, {}, RandomExpansion{}, 2);
+  const auto a = plain.solve({.iterations = 6000});
+  const auto b = solve_narrow<Dirt>(0, 2, DirtParams{}, false, 6000);
+  CHECK(a.stats.dynamics_steps == b.stats.dynamics_steps);
+  CHECK(a.stats.nodes_added == b.stats.nodes_added);
+  CHECK(a.cost == b.cost);
+  CHECK(b.stats.shortcut_attempts == 0);
+}
+
+TEST_CASE("shortcut: DIRT and RRT with shortcutting return valid plans no costlier than without") {
+  // Same seed, same iteration cap: the shortcut rounds are extra work between iterations, and a
+  // shorter plan tightens DIRT's branch and bound.
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    CAPTURE(seed);
+    const auto without = solve_narrow<Dirt>(0, seed, DirtParams{}, false, 8000);
+    const auto with = solve_narrow<Dirt>(0, seed, DirtParams{}, true, 8000);
+    REQUIRE(without.solved);
+    REQUIRE(with.solved);
+    CHECK(with.valid);
+    CHECK(with.stats.shortcuts_accepted > 0);
+    CHECK(with.stats.improvements_rejected == 0);
+    CHECK(with.cost <= without.cost);
+    MESSAGE("DIRT seed " << seed << ": " << without.cost << " s -> " << with.cost << " s");
+    // Every improvement, shortcut or grown, is in the anytime record, cheaper than the last.
+    REQUIRE(!with.improvements.empty());
+    for (std::size_t i = 1; i < with.improvements.size(); ++i)
+      CHECK(with.improvements[i].cost < with.improvements[i - 1].cost);
+    CHECK(with.improvements.back().cost == doctest::Approx(with.cost));
+  }
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    CAPTURE(seed);
+    const auto without = solve_narrow<Rrt>(0, seed, RrtParams{}, false, 20000);
+    const auto with = solve_narrow<Rrt>(0, seed, RrtParams{}, true, 20000);
+    REQUIRE(without.solved);
+    REQUIRE(with.solved);
+    CHECK(with.valid);
+    CHECK(with.cost <= without.cost);
+    MESSAGE("RRT seed " << seed << ": " << without.cost << " s -> " << with.cost << " s");
+  }
+}
+
+TEST_CASE("shortcut: never a costlier or invalid plan, over many seeds (property)") {
+  const P problem = world_problem({Box{{4, 0}, {0.4, 5}}}, {8, 0});
+  const Path detour = waypoint_plan(problem, {{1, -3.2, 1}, {3, 3.2, 0}, {6, 3.2, 0}, {6, -2, 0}});
+  StepPropagator<Unicycle, PlanarValidity<Unicycle>> prop(problem.system, problem.validity);
+  Shortcut shortcut{Pose(problem.system), {.toward_goal = 0.1}};
+  int improved = 0;
+  for (std::uint64_t seed = 1; seed <= 25; ++seed) {
+    CAPTURE(seed);
+    Path path = detour;
+    Rng rng(seed);
+    PlannerStats stats;
+    improved += shortcut.improve(problem, prop, rng, path, 8, stats) ? 1 : 0;
+    CHECK(path.total_steps() <= detour.total_steps());
+    const auto s = as_solution(problem, path);
+    REQUIRE(s.valid);
+    CHECK(problem.in_goal(s.trajectory.back()));
+  }
+  CHECK(improved > 0);
+}
+
+TEST_CASE("shortcut: parameters out of range are refused, naming the field") {
+  const Pose pose(treaded());
+  CHECK_THROWS_WITH_AS(Shortcut(pose, {.attempts_on_solution = -1}),
+                       "ShortcutParams: attempts must be >= 0", std::invalid_argument);
+  CHECK_THROWS_WITH_AS(Shortcut(pose, {.local_goal_radius = 0}),
+                       "ShortcutParams.local_goal_radius must be > 0", std::invalid_argument);
+  CHECK_THROWS_WITH_AS(Shortcut(pose, {.control_period = -1}),
+                       "ShortcutParams.control_period must be > 0", std::invalid_argument);
+  CHECK_THROWS_WITH_AS(Shortcut(pose, {.toward_goal = 2}),
+                       "ShortcutParams.toward_goal must be in [0, 1]", std::invalid_argument);
+}

@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""Cost over time with and without plan improvement, from `rogue bench --improve shortcut,none`
+results (JSONL, one record per run). Runs are paired by (scenario, system, planner, expansion,
+query, seed): both arms ran in the same bench invocation, so their ratio does not depend on how
+busy the machine was.
+
+Prints a Markdown table per (system, planner-expansion): at each time, the share of runs solved
+in each arm, the median normalised cost of each arm (cost / best cost either arm found for that
+query and seed... over all seeds: the best cost of the query) and the median of the paired ratio
+cost_shortcut / cost_none over the pairs solved by both. With --png, draws the median normalised
+cost over time, both arms side by side.
+
+usage: plan_quality.py RESULTS.jsonl [--png OUT.png] [--times 1,5,10]
+"""
+import argparse
+import collections
+import json
+import math
+import statistics
+import sys
+
+
+def load(paths):
+    runs = []
+    for p in paths:
+        with open(p) as f:
+            for line in f:
+                if line.strip():
+                    runs.append(json.loads(line))
+    return runs
+
+
+def best_by(run, t):
+    """Best cost a valid solved run had found by t seconds, or None."""
+    if not (run["solved"] and run["valid"]):
+        return None
+    best = None
+    for a in sorted(run.get("anytime", []), key=lambda a: a["seconds"]):
+        if a["seconds"] <= t:
+            best = a["cost"] if best is None else min(best, a["cost"])
+    return best
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results", nargs="+")
+    ap.add_argument("--png")
+    ap.add_argument("--times", default="1,5,10")
+    args = ap.parse_args(argv)
+    runs = load(args.results)
+    times = [float(t) for t in args.times.split(",")]
+    arms = sorted({r.get("improve", "none") for r in runs})
+    if "none" not in arms or len(arms) < 2:
+        sys.exit("plan_quality.py: need runs with improve=none and another arm, found %s" % arms)
+    other = [a for a in arms if a != "none"][0]
+    best_known = collections.defaultdict(lambda: math.inf)  # per query: over every run and arm
+    pairs = collections.defaultdict(dict)  # (system, pe, scenario, query, seed) -> arm -> run
+    for r in runs:
+        q = (r["scenario"], r["system"], r["query"])
+        if r["solved"] and r["valid"]:
+            best_known[q] = min(best_known[q], r["cost"])
+        pe = r["planner"] + "-" + r["expansion"]
+        pairs[(r["system"], pe, r["scenario"], r["query"], r["seed"])][r.get("improve", "none")] = r
+    groups = collections.defaultdict(list)
+    for key, by_arm in pairs.items():
+        if "none" in by_arm and other in by_arm:
+            groups[key[:2]].append((key, by_arm))
+    curves = {}
+    for (system, pe), items in sorted(groups.items()):
+        print(f"\n### {system}, {pe} ({len(items)} paired runs)\n")
+        print(f"| t (s) | solved none | solved {other} | median norm. cost none | "
+              f"median norm. cost {other} | median ratio {other}/none |")
+        print("|---|---|---|---|---|---|")
+        grid = [0.25 * k for k in range(1, int(max(times) / 0.25) + 1)]
+        for t in sorted(set(times) | set(grid)):
+            norm = {"none": [], other: []}
+            solved = {"none": 0, other: 0}
+            ratios = []
+            for key, by_arm in items:
+                q = (key[2], key[0], key[3])
+                c = {a: best_by(by_arm[a], t) for a in ("none", other)}
+                for a in c:
+                    if c[a] is not None:
+                        solved[a] += 1
+                        norm[a].append(c[a] / best_known[q])
+                if c["none"] is not None and c[other] is not None:
+                    ratios.append(c[other] / c["none"])
+            med = {a: statistics.median(v) if v else float("nan") for a, v in norm.items()}
+            curves.setdefault((system, pe), []).append((t, med["none"], med[other]))
+            if t in times:
+                r = statistics.median(ratios) if ratios else float("nan")
+                print(f"| {t:g} | {solved['none']}/{len(items)} | {solved[other]}/{len(items)} | "
+                      f"{med['none']:.3f} | {med[other]:.3f} | {r:.3f} |")
+    if args.png:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        n = len(curves)
+        fig, axes = plt.subplots(1, n, figsize=(4.5 * n, 3.6), squeeze=False)
+        for ax, ((system, pe), pts) in zip(axes[0], sorted(curves.items())):
+            ts = [p[0] for p in pts]
+            ax.plot(ts, [p[1] for p in pts], label="none", color="#888888")
+            ax.plot(ts, [p[2] for p in pts], label=other, color="#d62728")
+            ax.set_title(f"{system}, {pe}")
+            ax.set_xlabel("seconds")
+            ax.set_ylabel("median cost / best known")
+            ax.grid(alpha=0.3)
+            ax.legend()
+        fig.tight_layout()
+        fig.savefig(args.png, dpi=110)
+        print(f"\nwrote {args.png}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
