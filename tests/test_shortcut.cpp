@@ -190,18 +190,20 @@ TEST_CASE("shortcut: with zero attempts the planner is exactly the planner witho
 }
 
 TEST_CASE("shortcut: DIRT and RRT with shortcutting return valid plans no costlier than without") {
-  // Same seed, same iteration cap: the shortcut rounds are extra work between iterations, and a
-  // shorter plan tightens DIRT's branch and bound.
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+  // Same seed, same iteration cap. Not a guarantee for every seed: a shorter plan tightens DIRT's
+  // branch and bound and its branch joins the tree, so the two trees grow apart after the first
+  // solution (Narrow query 6, seed 4, DIRT ends at 39.6 s with shortcuts and 24.1 s without; see
+  // docs/plan_quality.md). Query 2 is one where DIRT solves seeds 1, 2 and 4 within the cap.
+  for (std::uint64_t seed : {1u, 2u, 4u}) {
     CAPTURE(seed);
-    const auto without = solve_narrow<Dirt>(0, seed, DirtParams{}, false, 8000);
-    const auto with = solve_narrow<Dirt>(0, seed, DirtParams{}, true, 8000);
+    const auto without = solve_narrow<Dirt>(2, seed, DirtParams{}, false, 8000);
+    const auto with = solve_narrow<Dirt>(2, seed, DirtParams{}, true, 8000);
     REQUIRE(without.solved);
     REQUIRE(with.solved);
     CHECK(with.valid);
     CHECK(with.stats.shortcuts_accepted > 0);
     CHECK(with.stats.improvements_rejected == 0);
-    CHECK(with.cost <= without.cost);
+    CHECK(with.cost < without.cost);
     MESSAGE("DIRT seed " << seed << ": " << without.cost << " s -> " << with.cost << " s");
     // Every improvement, shortcut or grown, is in the anytime record, cheaper than the last.
     REQUIRE(!with.improvements.empty());
@@ -209,14 +211,14 @@ TEST_CASE("shortcut: DIRT and RRT with shortcutting return valid plans no costli
       CHECK(with.improvements[i].cost < with.improvements[i - 1].cost);
     CHECK(with.improvements.back().cost == doctest::Approx(with.cost));
   }
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     CAPTURE(seed);
-    const auto without = solve_narrow<Rrt>(0, seed, RrtParams{}, false, 20000);
-    const auto with = solve_narrow<Rrt>(0, seed, RrtParams{}, true, 20000);
+    const auto without = solve_narrow<Rrt>(6, seed, RrtParams{}, false, 20000);
+    const auto with = solve_narrow<Rrt>(6, seed, RrtParams{}, true, 20000);
     REQUIRE(without.solved);
     REQUIRE(with.solved);
     CHECK(with.valid);
-    CHECK(with.cost <= without.cost);
+    CHECK(with.cost < without.cost);
     MESSAGE("RRT seed " << seed << ": " << without.cost << " s -> " << with.cost << " s");
   }
 }
