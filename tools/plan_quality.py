@@ -4,11 +4,11 @@ results (JSONL, one record per run). Runs are paired by (scenario, system, plann
 query, seed): both arms ran in the same bench invocation, so their ratio does not depend on how
 busy the machine was.
 
-Prints a Markdown table per (system, planner-expansion): at each time, the share of runs solved
-in each arm, the median normalised cost of each arm (cost / best cost either arm found for that
-query and seed... over all seeds: the best cost of the query) and the median of the paired ratio
-cost_shortcut / cost_none over the pairs solved by both. With --png, draws the median normalised
-cost over time, both arms side by side.
+Prints a Markdown table per (system, planner-expansion): at each time, the runs solved in each
+arm, the median normalised cost of each arm (cost / the best cost any run of either arm found for
+that query), the median and geometric mean of the paired ratio cost_other / cost_none over the
+pairs solved by both, and how many pairs the other arm made cheaper / costlier. With --png, draws
+the median normalised cost over time, both arms side by side.
 
 usage: plan_quality.py RESULTS.jsonl [--png OUT.png] [--times 1,5,10]
 """
@@ -69,8 +69,9 @@ def main(argv):
     for (system, pe), items in sorted(groups.items()):
         print(f"\n### {system}, {pe} ({len(items)} paired runs)\n")
         print(f"| t (s) | solved none | solved {other} | median norm. cost none | "
-              f"median norm. cost {other} | median ratio {other}/none |")
-        print("|---|---|---|---|---|---|")
+              f"median norm. cost {other} | median ratio {other}/none | geo. mean ratio | "
+              f"cheaper / costlier |")
+        print("|---|---|---|---|---|---|---|---|")
         grid = [0.25 * k for k in range(1, int(max(times) / 0.25) + 1)]
         for t in sorted(set(times) | set(grid)):
             norm = {"none": [], other: []}
@@ -89,8 +90,12 @@ def main(argv):
             curves.setdefault((system, pe), []).append((t, med["none"], med[other]))
             if t in times:
                 r = statistics.median(ratios) if ratios else float("nan")
+                g = math.exp(statistics.fmean(math.log(x) for x in ratios)) if ratios else float("nan")
+                better = sum(1 for x in ratios if x < 1 - 1e-9)
+                worse = sum(1 for x in ratios if x > 1 + 1e-9)
                 print(f"| {t:g} | {solved['none']}/{len(items)} | {solved[other]}/{len(items)} | "
-                      f"{med['none']:.3f} | {med[other]:.3f} | {r:.3f} |")
+                      f"{med['none']:.3f} | {med[other]:.3f} | {r:.3f} | {g:.3f} | "
+                      f"{better} / {worse} |")
     if args.png:
         import matplotlib
 

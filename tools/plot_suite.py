@@ -163,7 +163,9 @@ def sample_times(budget):
 
 
 def label_key(r):
-    return (r["planner"], r["expansion"], controller_of(r))
+    # Runs with plan improvement (rogue bench --improve shortcut,none) are a series of their own.
+    improve = r.get("improve", "none")
+    return (r["planner"], r["expansion"], controller_of(r) + ("" if improve == "none" else "+" + improve))
 
 
 def make_labels(keys):
