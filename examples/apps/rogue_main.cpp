@@ -593,8 +593,9 @@ int main(int argc, char** argv) {
   bench->add_option("--systems", bench_opt.systems, "vehicles")->delimiter(',');
   bench->add_option("--planners", bench_opt.planners, "planners")->delimiter(',');
   bench->add_option("--expansions", bench_opt.expansions, "expansions")->delimiter(',');
-  bench->add_option("--improve", bench_opt.improve,
-                    std::string("plan improvements, run side by side: ") + ex::improve_names())
+  bench
+      ->add_option("--improve", bench_opt.improve,
+                   std::string("plan improvements, run side by side: ") + ex::improve_names())
       ->delimiter(',')
       ->check(CLI::IsMember({"shortcut", "none"}));
   auto* bench_queries =
