@@ -3,6 +3,7 @@
 // loop. Seeded and capped by iterations.
 #include <doctest/doctest.h>
 
+#include "narrow_fixture.hpp"
 #include "plan_check.hpp"
 
 #include <memory>
@@ -12,6 +13,7 @@
 #include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/io/scenario_problem.hpp"
 #include "rogue/planners/dirt.hpp"
+#include "rogue/planners/rogue_tree.hpp"
 #include "rogue/planners/rrt.hpp"
 #include "rogue/planners/shortcut.hpp"
 #include "rogue/systems/unicycle.hpp"
@@ -220,6 +222,27 @@ TEST_CASE("shortcut: DIRT and RRT with shortcutting return valid plans no costli
     CHECK(with.valid);
     CHECK(with.cost < without.cost);
     MESSAGE("RRT seed " << seed << ": " << without.cost << " s -> " << with.cost << " s");
+  }
+}
+
+TEST_CASE("shortcut: RogueTree with shortcutting returns valid plans, every improvement recorded") {
+  const auto problem = planar_problem(narrow(), 6, treaded(), {.radius = 0.5});
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    CAPTURE(seed);
+    RogueTree<P, Pose, improve<Shortcut>> planner(problem, Pose(problem.system),
+                                                  fixture::narrow_roadmap(), {}, seed,
+                                                  Shortcut(Pose(problem.system)));
+    const auto s = planner.solve({.iterations = 3000});
+    REQUIRE(s.solved);
+    CHECK(s.valid);
+    check_plan_independently(problem, s);
+    CHECK(s.stats.shortcut_attempts > 0);
+    CHECK(s.stats.improvements_rejected == 0);
+    for (std::size_t i = 1; i < s.improvements.size(); ++i)
+      CHECK(s.improvements[i].cost < s.improvements[i - 1].cost);
+    CHECK(s.improvements.back().cost == doctest::Approx(s.cost));
+    MESSAGE("RogueTree seed " << seed << ": " << s.cost << " s, " << s.stats.shortcuts_accepted
+                              << " shortcuts kept");
   }
 }
 
