@@ -174,7 +174,9 @@ def plot_times(budget, first=1e-3, points=48):
 
 
 def label_key(r):
-    return (r["planner"], r["expansion"], controller_of(r))
+    # Runs with plan improvement (rogue bench --improve shortcut,none) are a series of their own.
+    improve = r.get("improve", "none")
+    return (r["planner"], r["expansion"], controller_of(r) + ("" if improve == "none" else "+" + improve))
 
 
 def make_labels(keys):
