@@ -69,6 +69,27 @@ else()
   message(STATUS "rogue: MuJoCo not found, the MuJoCo adapter is skipped")
 endif()
 
+# Optional: the OMPL adapter (include/rogue/ompl/): our planners as ompl::base::Planners over an
+# ompl::control::SpaceInformation. OMPL 1.5 exports variables, not a target, so rogue::ompl carries
+# its include directories (as system headers: they do not pass our warnings) and libraries.
+find_package(ompl QUIET)
+if(OMPL_FOUND)
+  add_library(rogue_ompl INTERFACE)
+  add_library(rogue::ompl ALIAS rogue_ompl)
+  # Only libompl itself: OMPL_LIBRARIES also names Boost.Filesystem/System and ODE, which
+  # libompl.so links already and whose -dev packages Debian's libompl-dev does not install.
+  find_library(ROGUE_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH)
+  mark_as_advanced(ROGUE_OMPL_LIBRARY)
+  target_link_libraries(rogue_ompl INTERFACE rogue "$<BUILD_INTERFACE:${ROGUE_OMPL_LIBRARY}>")
+  target_include_directories(rogue_ompl SYSTEM INTERFACE "$<BUILD_INTERFACE:${OMPL_INCLUDE_DIRS}>")
+  target_compile_definitions(rogue_ompl INTERFACE ROGUE_HAS_OMPL=1)
+  set(ROGUE_HAS_OMPL ON)
+  message(STATUS "rogue: OMPL ${OMPL_VERSION} found, building the OMPL adapter (rogue::ompl)")
+else()
+  set(ROGUE_HAS_OMPL OFF)
+  message(STATUS "rogue: OMPL not found, the OMPL adapter is skipped (apt-get install libompl-dev)")
+endif()
+
 # ---- install + export -------------------------------------------------------------------------
 install(DIRECTORY include/rogue DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS rogue EXPORT rogueTargets)
@@ -78,6 +99,12 @@ if(ROGUE_HAS_MUJOCO)
   set_target_properties(rogue_mujoco PROPERTIES EXPORT_NAME mujoco)
   install(TARGETS rogue_mujoco EXPORT rogueMujocoTargets)
   install(EXPORT rogueMujocoTargets NAMESPACE rogue:: DESTINATION ${ROGUE_CMAKE_DIR})
+endif()
+if(ROGUE_HAS_OMPL)
+  # OMPL's paths are added by rogueConfig.cmake from the consumer's own find_package(ompl).
+  set_target_properties(rogue_ompl PROPERTIES EXPORT_NAME ompl)
+  install(TARGETS rogue_ompl EXPORT rogueOmplTargets)
+  install(EXPORT rogueOmplTargets NAMESPACE rogue:: DESTINATION ${ROGUE_CMAKE_DIR})
 endif()
 # pkg-config: relocatable (the prefix is found from the file's own place, ${pcfiledir}), in
 # share/ because the library is header-only; eigen3, yaml-cpp and nlohmann_json bring their flags.

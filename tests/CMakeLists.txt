@@ -35,6 +35,9 @@ file(GLOB_RECURSE ROGUE_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOUR
 if(NOT ROGUE_HAS_MUJOCO)
   list(FILTER ROGUE_PUBLIC_HEADERS EXCLUDE REGEX "^rogue/mujoco/")
 endif()
+if(NOT ROGUE_HAS_OMPL)
+  list(FILTER ROGUE_PUBLIC_HEADERS EXCLUDE REGEX "^rogue/ompl/")
+endif()
 set(ROGUE_HEADER_TUS)
 foreach(header IN LISTS ROGUE_PUBLIC_HEADERS)
   string(MAKE_C_IDENTIFIER ${header} id)
@@ -47,7 +50,20 @@ target_link_libraries(rogue_header_check PRIVATE rogue::rogue rogue_project_opti
 if(ROGUE_HAS_MUJOCO)
   target_link_libraries(rogue_header_check PRIVATE rogue::mujoco)
 endif()
+if(ROGUE_HAS_OMPL)
+  target_link_libraries(rogue_header_check PRIVATE rogue::ompl)
+endif()
 add_dependencies(rogue_tests rogue_header_check)
+
+# The OMPL adapter's tests: a program of their own, so that the library tests build without OMPL.
+if(ROGUE_HAS_OMPL)
+  add_executable(rogue_ompl_tests main.cpp ompl/test_ompl_planners.cpp)
+  target_link_libraries(rogue_ompl_tests PRIVATE rogue::ompl rogue_project_options
+                        doctest::doctest)
+  target_compile_definitions(rogue_ompl_tests PRIVATE
+    ROGUE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/examples/scenarios")
+  add_test(NAME ompl_planners COMMAND rogue_ompl_tests --no-version)
+endif()
 
 add_subdirectory(consumer)
 

@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(g++ cmake make libeigen3-dev libboost-graph-dev doctest-dev libbenchmark-dev
           libnanoflann-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev python3-matplotlib python3-yaml python3-jsonschema clang-format
           libmujoco-dev libqhull-dev  # MuJoCo 2.2.2 for the optional adapter; its CMake config needs qhull
+          libompl-dev  # OMPL 1.5.2 for the optional rogue::ompl adapter
           pkg-config dpkg-dev file)  # the rogue.pc and .deb tests: pkg-config, cpack's dpkg-shlibdeps and file
 missing=()
 for p in "${packages[@]}"; do

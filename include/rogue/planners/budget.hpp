@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct Budget {
   std::uint64_t iterations = std::numeric_limits<std::uint64_t>::max();
   std::uint64_t dynamics_steps = std::numeric_limits<std::uint64_t>::max();
   bool stop_at_first_solution = false;
+  /// Checked once per iteration, when set: true stops the planner. An outside condition (an
+  /// OMPL PlannerTerminationCondition, a new best solution to report) without a time limit.
+  std::function<bool()> stop_when = nullptr;
 };
 
 /// Counters a planner keeps; all cumulative over the planner's lifetime.

@@ -149,6 +149,7 @@ class TreePlannerBase {
   bool budget_exhausted(const Budget& b, const Stopwatch& clock, std::uint64_t it0,
                         std::uint64_t steps0) const {
     if (b.stop_at_first_solution && has_solution()) return true;
+    if (b.stop_when && b.stop_when()) return true;
     if (stats_.iterations - it0 >= b.iterations) return true;
     if (propagator_.dynamics_steps() - steps0 >= b.dynamics_steps) return true;
     return clock.seconds() >= b.seconds;
