@@ -5,3 +5,13 @@ foreach(src IN LISTS ROGUE_BENCH_SOURCES)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE rogue_examples benchmark::benchmark_main)
 endforeach()
+
+# Programs that run our planners through OMPL (built when OMPL is found): the adapter's overhead.
+if(ROGUE_HAS_OMPL)
+  file(GLOB ROGUE_OMPL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ompl_*.cpp)
+  foreach(src IN LISTS ROGUE_OMPL_BENCH_SOURCES)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE rogue_examples rogue::ompl)
+  endforeach()
+endif()

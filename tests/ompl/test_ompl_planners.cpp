@@ -12,7 +12,9 @@
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/Console.h>
 
+#include "rogue/ompl/model.hpp"
 #include "rogue/ompl/planners.hpp"
+#include "rogue/ompl/propagator.hpp"
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
@@ -49,29 +51,6 @@ bool car_valid(const oc::SpaceInformation* si, const ob::State* s) {
   return si->satisfiesBounds(s) && !in_box;
 }
 
-// Reached when the position is within the threshold of (gx, gy); samples that position at rest.
-class PositionGoal : public ob::GoalSampleableRegion {
- public:
-  PositionGoal(const ob::SpaceInformationPtr& si, double gx, double gy)
-      : ob::GoalSampleableRegion(si), gx_(gx), gy_(gy) {
-    setThreshold(0.5);
-  }
-  double distanceGoal(const ob::State* s) const override {
-    const auto* se2 = s->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(0);
-    return std::hypot(se2->getX() - gx_, se2->getY() - gy_);
-  }
-  void sampleGoal(ob::State* s) const override {
-    auto* cs = s->as<ob::CompoundState>();
-    cs->as<ob::SE2StateSpace::StateType>(0)->setXY(gx_, gy_);
-    cs->as<ob::SE2StateSpace::StateType>(0)->setYaw(0.0);
-    cs->as<ob::RealVectorStateSpace::StateType>(1)->values[0] = 0.0;
-  }
-  unsigned maxSampleCount() const override { return 1; }
-
- private:
-  double gx_, gy_;
-};
-
 std::shared_ptr<oc::SimpleSetup> car_setup(double gx = 9.0, double gy = 9.0) {
   auto se2 = std::make_shared<ob::SE2StateSpace>();
   ob::RealVectorBounds b(2);
@@ -102,7 +81,7 @@ std::shared_ptr<oc::SimpleSetup> car_setup(double gx = 9.0, double gy = 9.0) {
   start[2] = 0.0;
   start[3] = 0.0;
   ss->setStartState(start);
-  ss->setGoal(std::make_shared<PositionGoal>(ss->getSpaceInformation(), gx, gy));
+  ss->setGoal(std::make_shared<rogue::ompl::PositionGoal>(ss->getSpaceInformation(), gx, gy, 0.5));
   return ss;
 }
 
@@ -225,4 +204,36 @@ TEST_CASE("a SpaceInformation of the wrong dimension is refused with a message, 
   auto dirt = std::make_shared<rogue::ompl::Dirt<4, 2>>(ss->getSpaceInformation());
   CHECK_THROWS_WITH(dirt->params().setParam("blossom", "0"),
                     "rogue::DIRT: blossom must be >= 1, got 0");
+}
+
+TEST_CASE("OmplPropagator gives StepPropagator's states, validity and step count on OMPL's model") {
+  auto ss = car_setup();
+  ss->setup();
+  const auto si = ss->getSpaceInformation();
+  const auto problem = rogue::ompl::make_problem<4, 2>(
+      si, ss->getProblemDefinition()->getStartState(0), ss->getGoal(), {.max_speed = 1.0});
+  rogue::StepPropagator<rogue::ompl::OmplSystem<4, 2>, rogue::ompl::OmplValidity<4>> reference(
+      problem.system, problem.validity);
+  rogue::ompl::OmplPropagator<4, 2> fast(problem.system, problem.validity);
+  rogue::Rng rng(3);
+  int invalid = 0, stopped = 0;
+  for (int i = 0; i < 300; ++i) {
+    const auto x = problem.sample_state(rng);
+    if (!reference.is_valid(x)) continue;
+    const auto u = problem.system.sample_control(rng);
+    const int steps = static_cast<int>(rng.uniform_int(1, 40));
+    auto near_goal = [&](const auto& y) { return problem.goal_distance(y) < 3.0; };
+    std::vector<rogue::ompl::OmplSystem<4, 2>::State> ta, tb;
+    const auto a = reference.apply_until(x, u, steps, near_goal, &ta);
+    const auto b = fast.apply_until(x, u, steps, near_goal, &tb);
+    CHECK(a.end == b.end);
+    CHECK(a.steps == b.steps);
+    CHECK(a.valid == b.valid);
+    CHECK(ta == tb);
+    invalid += !a.valid;
+    stopped += a.valid && a.steps < steps;
+  }
+  CHECK(reference.dynamics_steps() == fast.dynamics_steps());
+  CHECK(invalid > 0);  // both ways out of a propagation were exercised
+  CHECK(stopped > 0);
 }

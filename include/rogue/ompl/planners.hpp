@@ -8,7 +8,8 @@
 /// RRT: S. M. LaValle and J. J. Kuffner, "Randomized Kinodynamic Planning", IJRR 2001.
 ///
 /// The algorithm is rogue::Dirt / rogue::Rrt itself, run on the OMPL problem through the
-/// adapters of rogue/ompl/space.hpp; this file only translates OMPL's conventions:
+/// adapters of rogue/ompl/space.hpp and propagated by OmplPropagator (rogue/ompl/propagator.hpp);
+/// this file only translates OMPL's conventions:
 /// - the termination condition is checked once per iteration (a condition that counts its calls
 ///   caps a run by iterations);
 /// - random control durations are the SpaceInformation's min and max control duration (steps);
@@ -42,6 +43,7 @@
 #include <ompl/control/PlannerData.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "rogue/ompl/propagator.hpp"
 #include "rogue/ompl/space.hpp"
 #include "rogue/planners/dirt.hpp"
 #include "rogue/planners/rrt.hpp"
@@ -54,7 +56,7 @@ template <template <class, class...> class Algorithm, class Params, int N, int M
 class TreePlanner : public ob::Planner {
  public:
   using ProblemType = OmplProblem<N, M>;
-  using PlannerType = Algorithm<ProblemType>;
+  using PlannerType = Algorithm<ProblemType, propagator<ompl_check>>;
 
   TreePlanner(const oc::SpaceInformationPtr& si, const std::string& name, bool optimizing)
       : ob::Planner(si, name), si_control_(si) {
