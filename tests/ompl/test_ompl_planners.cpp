@@ -203,7 +203,7 @@ TEST_CASE("a SpaceInformation of the wrong dimension is refused with a message, 
                        std::invalid_argument);
   auto dirt = std::make_shared<rogue::ompl::Dirt<4, 2>>(ss->getSpaceInformation());
   CHECK_THROWS_WITH(dirt->params().setParam("blossom", "0"),
-                    "rogue::DIRT: blossom must be >= 1, got 0");
+                    "rogue_DIRT: blossom must be >= 1, got 0");
 }
 
 TEST_CASE("OmplPropagator gives StepPropagator's states, validity and step count on OMPL's model") {

@@ -16,6 +16,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -33,6 +34,23 @@ struct PlanarModelBounds {
   Eigen::Vector2d position_lower, position_upper;
   Eigen::Matrix<double, N - 3, 1> rest_lower, rest_upper;
   Eigen::Matrix<double, M, 1> control_lower, control_upper;
+};
+
+/// The position (x, y) of the SE2 subspace: the default projection of the model's space, which
+/// OMPL's KPIECE1 and EST need (a compound of our making has none). Cells of 1/20 of the bounds.
+class PositionProjection : public ob::ProjectionEvaluator {
+ public:
+  explicit PositionProjection(const ob::StateSpace* space) : ob::ProjectionEvaluator(space) {}
+  unsigned getDimension() const override { return 2; }
+  void project(const ob::State* s, Eigen::Ref<Eigen::VectorXd> out) const override {
+    const auto* se2 = s->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(0);
+    out[0] = se2->getX();
+    out[1] = se2->getY();
+  }
+  void defaultCellSizes() override {
+    const auto& b = space_->as<ob::CompoundStateSpace>()->as<ob::SE2StateSpace>(0)->getBounds();
+    cellSizes_ = {(b.high[0] - b.low[0]) / 20.0, (b.high[1] - b.low[1]) / 20.0};
+  }
 };
 
 /// An ompl::control::SpaceInformation (set up) for system s in validity v. Throws
@@ -68,6 +86,7 @@ oc::SpaceInformationPtr planar_space_information(
     r->setBounds(b.rest_lower[i - 3], b.rest_upper[i - 3]);
     space->addSubspace(r, w[i]);
   }
+  space->registerDefaultProjection(std::make_shared<PositionProjection>(space.get()));
   space->lock();
   auto controls = std::make_shared<oc::RealVectorControlSpace>(space, M);
   ob::RealVectorBounds cb(M);

@@ -238,13 +238,13 @@ class Dirt : public TreePlanner<rogue::Dirt, DirtParams, N, M> {
   using Base = TreePlanner<rogue::Dirt, DirtParams, N, M>;
 
  public:
-  explicit Dirt(const oc::SpaceInformationPtr& si) : Base(si, "rogue::DIRT", true) {
+  explicit Dirt(const oc::SpaceInformationPtr& si) : Base(si, "rogue_DIRT", true) {
     this->template declareParam<int>("blossom", this, &Dirt::set_blossom, &Dirt::blossom, "1:1:20");
     this->template declareParam<bool>("pruning", this, &Dirt::set_pruning, &Dirt::pruning, "0,1");
   }
   void set_blossom(int k) {
     if (k < 1)
-      throw ::ompl::Exception("rogue::DIRT: blossom must be >= 1, got " + std::to_string(k));
+      throw ::ompl::Exception("rogue_DIRT: blossom must be >= 1, got " + std::to_string(k));
     this->params_.blossom = k;
     this->params_changed();
   }
@@ -262,21 +262,20 @@ class Rrt : public TreePlanner<rogue::Rrt, RrtParams, N, M> {
   using Base = TreePlanner<rogue::Rrt, RrtParams, N, M>;
 
  public:
-  explicit Rrt(const oc::SpaceInformationPtr& si) : Base(si, "rogue::RRT", false) {
+  explicit Rrt(const oc::SpaceInformationPtr& si) : Base(si, "rogue_RRT", false) {
     this->template declareParam<int>("blossom", this, &Rrt::set_blossom, &Rrt::blossom, "1:1:20");
     this->template declareParam<double>("goal_bias", this, &Rrt::set_goal_bias, &Rrt::goal_bias,
                                         "0.:.05:1.");
   }
   void set_blossom(int k) {
-    if (k < 1)
-      throw ::ompl::Exception("rogue::RRT: blossom must be >= 1, got " + std::to_string(k));
+    if (k < 1) throw ::ompl::Exception("rogue_RRT: blossom must be >= 1, got " + std::to_string(k));
     this->params_.blossom = k;
     this->params_changed();
   }
   int blossom() const { return this->params_.blossom; }
   void set_goal_bias(double b) {
     if (!(b >= 0 && b <= 1))
-      throw ::ompl::Exception("rogue::RRT: goal_bias must be in [0, 1], got " + std::to_string(b));
+      throw ::ompl::Exception("rogue_RRT: goal_bias must be in [0, 1], got " + std::to_string(b));
     this->params_.goal_bias = b;
     this->params_changed();
   }
