@@ -50,13 +50,13 @@
 
 namespace rogue::ompl {
 
-/// The OMPL planner around one of our tree planners `Algorithm<OmplProblem<N, M>>` built with
-/// `Params`; Dirt and Rrt below add their parameters.
-template <template <class, class...> class Algorithm, class Params, int N, int M>
+/// The OMPL planner around one of our planners (PlannerT: rogue::Dirt, rogue::Rrt or
+/// rogue::RogueTree over OmplProblem<N, M, K>); the classes below say how to build it.
+template <class PlannerT, int N, int M, int K = N>
 class TreePlanner : public ob::Planner {
  public:
-  using ProblemType = OmplProblem<N, M>;
-  using PlannerType = Algorithm<ProblemType, propagator<ompl_check>>;
+  using ProblemType = OmplProblem<N, M, K>;
+  using PlannerType = PlannerT;
 
   TreePlanner(const oc::SpaceInformationPtr& si, const std::string& name, bool optimizing)
       : ob::Planner(si, name), si_control_(si) {
@@ -79,9 +79,8 @@ class TreePlanner : public ob::Planner {
     clear();
   }
   unsigned seed() const { return seed_; }
-  const Params& algorithm_params() const { return params_; }
   /// The planner of the current problem (null before the first solve and after clear()).
-  const PlannerType* planner() const { return planner_ ? &*planner_ : nullptr; }
+  const PlannerType* planner() const { return planner_.get(); }
 
   void clear() override {
     ob::Planner::clear();
@@ -101,15 +100,15 @@ class TreePlanner : public ob::Planner {
       const std::uint64_t seed =
           seed_ != 0 ? seed_ : static_cast<std::uint64_t>(rng_.uniformInt(1, 1 << 30));
       try {
-        planner_.emplace(make_problem<N, M>(si_control_, start, pdef_->getGoal(), system_params_),
-                         params_, RandomExpansion(random_params()), seed);
+        planner_ = build(
+            make_problem<N, M, K>(si_control_, start, pdef_->getGoal(), system_params_), seed);
       } catch (const std::invalid_argument& e) {
         OMPL_ERROR("%s: %s", getName().c_str(), e.what());
         return ob::PlannerStatus::ABORT;
       }
     }
     Budget budget;
-    budget.stop_when = [&] { return ptc() || planner_->best_cost() < reported_cost_; };
+    budget.stop_when = [&] { return ptc() || tree().best_cost() < reported_cost_; };
     while (!ptc()) {
       const auto solution = planner_->solve(budget);
       if (!(solution.solved && solution.cost < reported_cost_)) continue;
@@ -117,7 +116,7 @@ class TreePlanner : public ob::Planner {
       reported_cost_ = solution.cost;
       if (!specs_.optimizingPaths) break;
     }
-    if (planner_->has_solution()) {
+    if (tree().has_solution()) {
       // Solved in an earlier call: the ProblemDefinition may have been cleared since.
       if (pdef_->getSolutionCount() == 0 &&
           !report(planner_->solve(Budget{.iterations = 0}), false))
@@ -133,8 +132,8 @@ class TreePlanner : public ob::Planner {
   void getPlannerData(ob::PlannerData& data) const override {
     ob::Planner::getPlannerData(data);
     if (!planner_) return;
-    const auto& system = planner_->problem().system;
-    const auto& nodes = planner_->nodes();
+    const auto& system = tree().problem().system;
+    const auto& nodes = tree().nodes();
     const double dt = system.time_step();
     // OMPL's vertices and edges point at states and controls the planner owns: ours are Eigen
     // vectors, so their OMPL copies live here until clear(), one per node.
@@ -155,7 +154,7 @@ class TreePlanner : public ob::Planner {
       const ob::PlannerDataVertex v(data_states_[i]);
       if (i == 0)
         data.addStartVertex(v);
-      else if (planner_->problem().in_goal(nodes[i].state))
+      else if (tree().problem().in_goal(nodes[i].state))
         data.addGoalVertex(v);
       else
         data.addVertex(v);
@@ -171,14 +170,21 @@ class TreePlanner : public ob::Planner {
   }
 
  protected:
-  Params params_;
-  void params_changed() { clear(); }
-
- private:
+  /// Our planner for `problem`, seeded with `seed`; called at the first solve() after clear().
+  virtual std::unique_ptr<PlannerType> build(ProblemType problem, std::uint64_t seed) const = 0;
   RandomExpansionParams random_params() const {
     const double dt = si_control_->getPropagationStepSize();
     return {.min_duration = si_control_->getMinControlDuration() * dt,
             .max_duration = si_control_->getMaxControlDuration() * dt};
+  }
+
+ private:
+  /// The tree planner (RogueTree holds one).
+  const auto& tree() const {
+    if constexpr (requires { planner_->planner(); })
+      return planner_->planner();
+    else
+      return *planner_;
   }
 
   /// Adds the solution's plan to the ProblemDefinition as a PathControl; false (and an error)
@@ -190,7 +196,7 @@ class TreePlanner : public ob::Planner {
                  solution.validation_message.c_str());
       return false;
     }
-    const auto& system = planner_->problem().system;
+    const auto& system = tree().problem().system;
     auto path = std::make_shared<oc::PathControl>(si_);
     ScratchState s(si_->getStateSpace());
     ScratchControl c(si_control_->getControlSpace());
@@ -226,7 +232,7 @@ class TreePlanner : public ob::Planner {
   SystemParams system_params_;
   unsigned seed_ = 0;
   ::ompl::RNG rng_;
-  std::optional<PlannerType> planner_;
+  std::unique_ptr<PlannerType> planner_;
   double reported_cost_ = std::numeric_limits<double>::infinity();
   mutable std::vector<ob::State*> data_states_;
   mutable std::vector<oc::Control*> data_controls_;
@@ -234,8 +240,8 @@ class TreePlanner : public ob::Planner {
 
 /// DIRT with the Random expansion (anytime, asymptotically optimal) as an OMPL planner.
 template <int N, int M>
-class Dirt : public TreePlanner<rogue::Dirt, DirtParams, N, M> {
-  using Base = TreePlanner<rogue::Dirt, DirtParams, N, M>;
+class Dirt : public TreePlanner<rogue::Dirt<OmplProblem<N, M>, propagator<ompl_check>>, N, M> {
+  using Base = TreePlanner<rogue::Dirt<OmplProblem<N, M>, propagator<ompl_check>>, N, M>;
 
  public:
   explicit Dirt(const oc::SpaceInformationPtr& si) : Base(si, "rogue_DIRT", true) {
@@ -245,21 +251,32 @@ class Dirt : public TreePlanner<rogue::Dirt, DirtParams, N, M> {
   void set_blossom(int k) {
     if (k < 1)
       throw ::ompl::Exception("rogue_DIRT: blossom must be >= 1, got " + std::to_string(k));
-    this->params_.blossom = k;
-    this->params_changed();
+    params_.blossom = k;
+    this->clear();
   }
-  int blossom() const { return this->params_.blossom; }
+  int blossom() const { return params_.blossom; }
   void set_pruning(bool on) {
-    this->params_.pruning = on;
-    this->params_changed();
+    params_.pruning = on;
+    this->clear();
   }
-  bool pruning() const { return this->params_.pruning; }
+  bool pruning() const { return params_.pruning; }
+  const DirtParams& algorithm_params() const { return params_; }
+
+ protected:
+  std::unique_ptr<typename Base::PlannerType> build(typename Base::ProblemType problem,
+                                                    std::uint64_t seed) const override {
+    return std::make_unique<typename Base::PlannerType>(
+        std::move(problem), params_, RandomExpansion(this->random_params()), seed);
+  }
+
+ private:
+  DirtParams params_;
 };
 
 /// RRT with the Random expansion as an OMPL planner; returns at its first exact solution.
 template <int N, int M>
-class Rrt : public TreePlanner<rogue::Rrt, RrtParams, N, M> {
-  using Base = TreePlanner<rogue::Rrt, RrtParams, N, M>;
+class Rrt : public TreePlanner<rogue::Rrt<OmplProblem<N, M>, propagator<ompl_check>>, N, M> {
+  using Base = TreePlanner<rogue::Rrt<OmplProblem<N, M>, propagator<ompl_check>>, N, M>;
 
  public:
   explicit Rrt(const oc::SpaceInformationPtr& si) : Base(si, "rogue_RRT", false) {
@@ -269,17 +286,28 @@ class Rrt : public TreePlanner<rogue::Rrt, RrtParams, N, M> {
   }
   void set_blossom(int k) {
     if (k < 1) throw ::ompl::Exception("rogue_RRT: blossom must be >= 1, got " + std::to_string(k));
-    this->params_.blossom = k;
-    this->params_changed();
+    params_.blossom = k;
+    this->clear();
   }
-  int blossom() const { return this->params_.blossom; }
+  int blossom() const { return params_.blossom; }
   void set_goal_bias(double b) {
     if (!(b >= 0 && b <= 1))
       throw ::ompl::Exception("rogue_RRT: goal_bias must be in [0, 1], got " + std::to_string(b));
-    this->params_.goal_bias = b;
-    this->params_changed();
+    params_.goal_bias = b;
+    this->clear();
   }
-  double goal_bias() const { return this->params_.goal_bias; }
+  double goal_bias() const { return params_.goal_bias; }
+  const RrtParams& algorithm_params() const { return params_; }
+
+ protected:
+  std::unique_ptr<typename Base::PlannerType> build(typename Base::ProblemType problem,
+                                                    std::uint64_t seed) const override {
+    return std::make_unique<typename Base::PlannerType>(
+        std::move(problem), params_, RandomExpansion(this->random_params()), seed);
+  }
+
+ private:
+  RrtParams params_;
 };
 
 }  // namespace rogue::ompl

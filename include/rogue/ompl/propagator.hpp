@@ -21,12 +21,13 @@
 
 namespace rogue::ompl {
 
-template <int N, int M>
+template <int N, int M, int K = N>
 class OmplPropagator {
  public:
-  using SystemType = OmplSystem<N, M>;
+  using SystemType = OmplSystem<N, M, K>;
   using State = typename SystemType::State;
   using Control = typename SystemType::Control;
+  using Config = typename SystemType::Config;
   using Result = PropagationResult<State>;
 
   OmplPropagator(SystemType system, OmplValidity<N> validity)
@@ -71,13 +72,13 @@ class OmplPropagator {
   }
 
   template <class C, class Metric, class Stop>
-  RolloutResult<State, Control> rollout(const State& x, C& controller, const State& q,
+  RolloutResult<State, Control> rollout(const State& x, C& controller, const Config& q,
                                         const Metric& metric, const RolloutParams& p, Stop&& stop,
                                         std::vector<State>* trajectory = nullptr) {
     return inner_.rollout(x, controller, q, metric, p, std::forward<Stop>(stop), trajectory);
   }
   template <class C, class Metric>
-  RolloutResult<State, Control> rollout(const State& x, C& controller, const State& q,
+  RolloutResult<State, Control> rollout(const State& x, C& controller, const Config& q,
                                         const Metric& metric, const RolloutParams& p,
                                         std::vector<State>* trajectory = nullptr) {
     return inner_.rollout(x, controller, q, metric, p, trajectory);
@@ -97,7 +98,8 @@ class OmplPropagator {
 /// The propagation strategy for `rogue::propagator<...>` on OmplProblem<N, M>.
 struct ompl_check {
   template <class S, class V>
-  using type = OmplPropagator<S::State::RowsAtCompileTime, S::Control::RowsAtCompileTime>;
+  using type = OmplPropagator<S::State::RowsAtCompileTime, S::Control::RowsAtCompileTime,
+                              S::Config::RowsAtCompileTime>;
 };
 
 }  // namespace rogue::ompl

@@ -5,9 +5,11 @@
 ///
 /// State and Control are fixed-size Eigen vectors of the OMPL state's real values (the order of
 /// StateSpace::getValueLocations) and of the RealVectorControlSpace's values; the dimensions are
-/// template arguments, checked against the space at construction. Config is the State itself
-/// (OMPL has no configuration map): planners sample it uniformly in the state space's bounds, and
-/// the goal is OMPL's Goal, asked through OmplGoal.
+/// template arguments, checked against the space at construction. OMPL has no configuration map:
+/// Config is the first K values (K = N by default: the whole state; K = 3 for x, y, heading of an
+/// SE2 space, what a roadmap needs), M(x) their copy and M^-1(q) the state with q there and the
+/// other values at 0 (at rest) clamped into their bounds. Planners sample every value uniformly
+/// in the state space's bounds. The goal is OMPL's Goal, asked through OmplGoal.
 ///
 /// Supported spaces: state spaces built from RealVectorStateSpace and SO2StateSpace (SE2 and any
 /// compound of them; SO2 axes are wrapped in the metric), control space RealVectorControlSpace.
@@ -182,12 +184,14 @@ struct SystemParams {
 
 /// The System role over an ompl::control::SpaceInformation: step() is one call of OMPL's
 /// StatePropagator for the propagation step size.
-template <int N, int M>
+template <int N, int M, int K = N>
 class OmplSystem {
+  static_assert(K >= 1 && K <= N, "rogue::ompl: the configuration is the first K <= N values");
+
  public:
   using State = Eigen::Matrix<double, N, 1>;
   using Control = Eigen::Matrix<double, M, 1>;
-  using Config = State;
+  using Config = Eigen::Matrix<double, K, 1>;
 
   explicit OmplSystem(oc::SpaceInformationPtr si, SystemParams params = {})
       : si_(std::move(si)),
@@ -214,6 +218,17 @@ class OmplSystem {
       throw std::invalid_argument("rogue::ompl: the SpaceInformation has no StatePropagator");
     if (!(params_.max_speed > 0) || !std::isfinite(params_.max_speed))
       throw std::invalid_argument("rogue::ompl: SystemParams.max_speed must be finite and > 0");
+    const ValueBounds& b = map_.bounds();
+    std::array<double, K> w{};
+    std::array<bool, K> wrapped{};
+    for (int i = 0; i < N; ++i) {
+      rest_[i] = std::clamp(0.0, b.lower[i], b.upper[i]);
+      if (i < K) {
+        w[i] = map_.metric().weights()[i];
+        wrapped[i] = b.wrapped[i];
+      }
+    }
+    config_metric_ = WeightedMetric<K>(w, wrapped);
   }
 
   State step(const State& x, const Control& u, double dt) const {
@@ -223,8 +238,12 @@ class OmplSystem {
     return map_.to_vector(to_.get());
   }
   double time_step() const { return si_->getPropagationStepSize(); }
-  State to_config(const State& x) const { return x; }
-  State from_config(const State& q) const { return q; }
+  Config to_config(const State& x) const { return x.template head<K>(); }
+  State from_config(const Config& q) const {
+    State x = rest_;
+    x.template head<K>() = q;
+    return x;
+  }
 
   Control sample_control(Rng& rng) const {
     Control u;
@@ -236,9 +255,17 @@ class OmplSystem {
       if (!(u[i] >= control_lower_[i] && u[i] <= control_upper_[i])) return false;
     return true;
   }
-  State sample_state(const State& q, Rng&) const { return q; }
+  /// q, and the other values uniform in their bounds.
+  State sample_state(const Config& q, Rng& rng) const {
+    State x;
+    x.template head<K>() = q;
+    const ValueBounds& b = map_.bounds();
+    for (int i = K; i < N; ++i) x[i] = rng.uniform(b.lower[i], b.upper[i]);
+    return x;
+  }
   WeightedMetric<N> state_metric() const { return map_.metric(); }
-  WeightedMetric<N> config_metric() const { return map_.metric(); }
+  /// The state metric's first K axes.
+  WeightedMetric<K> config_metric() const { return config_metric_; }
   double max_speed() const { return params_.max_speed; }
   std::string name() const { return "ompl:" + si_->getStateSpace()->getName(); }
 
@@ -262,6 +289,8 @@ class OmplSystem {
   ScratchState from_, to_;
   ScratchControl control_;
   Control control_lower_, control_upper_;
+  State rest_;  ///< M^-1's values beyond the configuration
+  WeightedMetric<K> config_metric_;
 };
 
 /// The validity role: SpaceInformation::isValid (the user's StateValidityChecker).
@@ -325,34 +354,35 @@ class OmplGoal {
   double max_speed_;
 };
 
-template <int N, int M>
-using OmplProblem = Problem<OmplSystem<N, M>, OmplValidity<N>, WeightedMetric<N>, OmplGoal<N>>;
+template <int N, int M, int K = N>
+using OmplProblem = Problem<OmplSystem<N, M, K>, OmplValidity<N>, WeightedMetric<K>, OmplGoal<N>>;
 
-/// Our Problem for an OMPL start state and goal. `goal` (what RRT's goal bias samples) is a
-/// sample of a GoalSampleableRegion, else the start (goal bias then only re-grows the root).
-template <int N, int M>
-OmplProblem<N, M> make_problem(const oc::SpaceInformationPtr& si, const ob::State* start,
-                               const ob::GoalPtr& goal, SystemParams params = {}) {
-  OmplSystem<N, M> system(si, params);
+/// Our Problem for an OMPL start state and goal. `goal` (the configuration RRT's goal bias
+/// samples and RoGuE connects to its roadmap) is that of a sample of a GoalSampleableRegion, else
+/// the start's.
+template <int N, int M, int K = N>
+OmplProblem<N, M, K> make_problem(const oc::SpaceInformationPtr& si, const ob::State* start,
+                                  const ob::GoalPtr& goal, SystemParams params = {}) {
+  OmplSystem<N, M, K> system(si, params);
   const StateMap<N>& map = system.states();
-  OmplProblem<N, M> p{system,
-                      OmplValidity<N>(si),
-                      map.metric(),
-                      map.to_vector(start),
-                      map.to_vector(start),
-                      1.0,
-                      {},
-                      {},
-                      params.max_speed,
-                      OmplGoal<N>(goal, si->getStateSpace(), params.max_speed)};
+  OmplProblem<N, M, K> p{system,
+                         OmplValidity<N>(si),
+                         system.config_metric(),
+                         map.to_vector(start),
+                         system.to_config(map.to_vector(start)),
+                         1.0,
+                         {},
+                         {},
+                         params.max_speed,
+                         OmplGoal<N>(goal, si->getStateSpace(), params.max_speed)};
   if (const auto* sampleable = dynamic_cast<const ob::GoalSampleableRegion*>(goal.get());
       sampleable && sampleable->canSample()) {
     ScratchState g(si->getStateSpace());
     sampleable->sampleGoal(g.get());
-    p.goal = map.to_vector(g.get());
+    p.goal = system.to_config(map.to_vector(g.get()));
   }
   const ValueBounds& b = map.bounds();
-  for (int i = 0; i < N; ++i) {
+  for (int i = 0; i < K; ++i) {
     p.sample_lower[i] = b.lower[i];
     p.sample_upper[i] = b.upper[i];
   }
