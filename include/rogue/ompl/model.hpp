@@ -7,7 +7,7 @@
 /// The state space is SE2 (x, y, heading: our first three values) times R^(N-3) (the rest, e.g.
 /// velocities), with the compound weights of our state metric, so that the adapter's metric over
 /// this space is the system's own; SE2 gives OMPL's planners their default projection (x, y).
-/// The control space is R^M with box bounds. The StatePropagator calls system.step for the
+/// The control space is R^M with box bounds; control durations are 0.1 to 1 s in steps. The StatePropagator calls system.step for the
 /// duration OMPL asks (one propagation step); the validity checker is the system's own bounds
 /// (state_admissible) and our validity checker, as in rogue::StepPropagator.
 
@@ -25,6 +25,7 @@
 
 #include "rogue/concepts/system.hpp"
 #include "rogue/ompl/space.hpp"
+#include "rogue/systems/unicycle.hpp"
 
 namespace rogue::ompl {
 
@@ -35,6 +36,24 @@ struct PlanarModelBounds {
   Eigen::Matrix<double, N - 3, 1> rest_lower, rest_upper;
   Eigen::Matrix<double, M, 1> control_lower, control_upper;
 };
+
+/// The model bounds of a Unicycle in the box [lower, upper]: its speed and turn-rate limits, and
+/// the box around its acceleration limits (the wheel model's diamond inside it is enforced by
+/// Unicycle::step).
+inline PlanarModelBounds<5, 2> unicycle_model_bounds(const Unicycle& u,
+                                                     const Eigen::Vector2d& lower,
+                                                     const Eigen::Vector2d& upper) {
+  const auto& p = u.params();
+  const bool body = p.limits == UnicycleParams::LimitModel::body;
+  const double accel = body ? p.max_accel : p.max_wheel_accel;
+  const double turn_accel = body ? p.max_turn_accel : 2 * p.max_wheel_accel / p.track_width;
+  return {lower,
+          upper,
+          {-u.max_speed(), -u.max_turn_rate()},
+          {u.max_speed(), u.max_turn_rate()},
+          {-accel, -turn_accel},
+          {accel, turn_accel}};
+}
 
 /// The position (x, y) of the SE2 subspace: the default projection of the model's space, which
 /// OMPL's KPIECE1 and EST need (a compound of our making has none). Cells of 1/20 of the bounds.
@@ -97,6 +116,12 @@ oc::SpaceInformationPtr planar_space_information(
   controls->setBounds(cb);
   auto si = std::make_shared<oc::SpaceInformation>(space, controls);
   si->setPropagationStepSize(s.time_step());
+  // Random controls held 0.1 to 1 s, RandomExpansion's defaults (setMinMaxControlDuration after
+  // this call to change them).
+  const auto steps = [&](double seconds) {
+    return static_cast<unsigned>(std::max(1L, std::lround(seconds / s.time_step())));
+  };
+  si->setMinMaxControlDuration(steps(0.1), steps(1.0));
   space->setup();  // value locations, needed by the maps below
   auto map = std::make_shared<const StateMap<N>>(space);
   si->setStateValidityChecker([s, v, map](const ob::State* x) {
