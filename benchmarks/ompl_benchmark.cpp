@@ -1,11 +1,11 @@
 // OMPL's own benchmark harness (ompl::tools::Benchmark) on our treaded vehicle written as an
 // OMPL model (rogue/ompl/model.hpp), in two of our worlds: OMPL's RRT, SST, KPIECE1 and EST
-// beside rogue::ompl::Dirt and rogue::ompl::Rrt, on one SimpleSetup per world (the same
-// SpaceInformation, start and goal for every planner). Writes OMPL's benchmark log (the format
-// Planner Arena reads), one file per world, with two properties of ours per run:
-// "time to first solution REAL" (from the ProblemDefinition's intermediate-solution callback; a
-// planner that never calls it and stops at its first solution gets its run time) and
-// "plan duration REAL" (the solution's duration in seconds, NaN when unsolved).
+// beside rogue::ompl::Dirt, rogue::ompl::Rrt and rogue::ompl::RogueTree, on one SimpleSetup per
+// world (the same SpaceInformation, start and goal for every planner). Writes OMPL's benchmark log
+// (the format Planner Arena reads), one file per world, with two properties of ours per run: "time
+// to first solution REAL" (from the ProblemDefinition's intermediate-solution callback; a planner
+// that never calls it and stops at its first solution gets its run time) and "plan duration REAL"
+// (the solution's duration in seconds, NaN when unsolved).
 //
 //   ompl_benchmark OUT_DIR [seconds=5] [runs=10]
 // Figures: tools/python.sh tools/plot_ompl_benchmark.py OUT_DIR (docs/ompl.md).
@@ -26,9 +26,12 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 
+#include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/io/scenario_problem.hpp"
 #include "rogue/ompl/model.hpp"
 #include "rogue/ompl/planners.hpp"
+#include "rogue/ompl/rogue_tree.hpp"
+#include "rogue/roadmap/roadmap_io.hpp"
 #include "rogue/systems/unicycle.hpp"
 
 namespace ob = ompl::base;
@@ -47,17 +50,37 @@ void run_world(const World& world, const std::filesystem::path& out, double seco
       rogue::load_scenario(std::string(ROGUE_SCENARIO_DIR) + "/" + world.file);
   const rogue::Unicycle treaded(rogue::UnicycleParams::treaded());
   const auto problem = rogue::planar_problem(sc, world.query, treaded, {.radius = 0.5});
-  const auto& p = treaded.params();
-  const double turn = 2 * p.max_wheel_speed / p.track_width;
-  const double turn_accel = 2 * p.max_wheel_accel / p.track_width;
-  const auto si = rogue::ompl::planar_space_information(treaded, problem.validity,
-                                                        {sc.world.min(),
-                                                         sc.world.max(),
-                                                         {-p.max_wheel_speed, -turn},
-                                                         {p.max_wheel_speed, turn},
-                                                         {-p.max_wheel_accel, -turn_accel},
-                                                         {p.max_wheel_accel, turn_accel}});
-  si->setMinMaxControlDuration(1, 10);  // 0.1 to 1 s, rogue's RandomExpansion defaults
+  const auto si = rogue::ompl::planar_space_information(
+      treaded, problem.validity,
+      rogue::ompl::unicycle_model_bounds(treaded, sc.world.min(), sc.world.max()));
+
+  // RoGuE's roadmap (the paper's 1 m grid, 4 headings; pose-reaching controller): built once
+  // on all cores and kept beside the logs, loaded by later runs (its fingerprint checked).
+  const rogue::PoseReaching<rogue::Unicycle> law(treaded);
+  const rogue::ompl::CallbackController<5, 2, 3> pi(
+      [law](const Eigen::Matrix<double, 5, 1>& x, const Eigen::Vector3d& q) {
+        auto copy = law;
+        return copy.control(x, q);
+      });
+  const auto grid = rogue::se2_grid(sc.world.min(), sc.world.max(), 1.0);
+  const rogue::ompl::OmplSystem<5, 2, 3> system(si);
+  const rogue::RoadmapBuildParams build{};
+  const auto roadmap_file = out / (std::string(world.name) + ".roadmap");
+  std::shared_ptr<const rogue::Roadmap<Eigen::Vector3d>> roadmap;
+  if (std::filesystem::exists(roadmap_file)) {
+    roadmap = std::make_shared<const rogue::Roadmap<Eigen::Vector3d>>(
+        rogue::load_roadmap<Eigen::Vector3d>(
+            roadmap_file, rogue::roadmap_fingerprint(system, system.config_metric(), grid, build),
+            system.config_metric()));
+  } else {
+    const auto t = std::chrono::steady_clock::now();
+    roadmap = std::make_shared<const rogue::Roadmap<Eigen::Vector3d>>(
+        rogue::ompl::build_roadmap(si, pi, grid, build));
+    rogue::save_roadmap(roadmap_file, *roadmap);
+    std::printf("built %s: %zu milestones, %zu edges in %.1f s\n", roadmap_file.c_str(),
+                roadmap->num_milestones(), roadmap->num_edges(),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
+  }
 
   oc::SimpleSetup ss(si);
   ob::ScopedState<> start(si->getStateSpace());
@@ -78,6 +101,9 @@ void run_world(const World& world, const std::filesystem::path& out, double seco
   auto rrt = std::make_shared<rogue::ompl::Rrt<5, 2>>(si);
   rrt->params().setParam("max_speed", std::to_string(treaded.max_speed()));
   b.addPlanner(rrt);
+  auto rogue_tree = std::make_shared<rogue::ompl::RogueTree<5, 2, 3>>(si, pi, roadmap);
+  rogue_tree->params().setParam("max_speed", std::to_string(treaded.max_speed()));
+  b.addPlanner(rogue_tree);
 
   using Clock = std::chrono::steady_clock;
   auto t0 = std::make_shared<Clock::time_point>();

@@ -48,18 +48,9 @@ int main(int argc, char** argv) {
   const rogue::Unicycle treaded(rogue::UnicycleParams::treaded());
   const auto problem = rogue::planar_problem(sc, query, treaded, {.radius = 0.5});
 
-  const auto& p = treaded.params();
-  const double turn = 2 * p.max_wheel_speed / p.track_width;
-  const rogue::ompl::PlanarModelBounds<5, 2> bounds{
-      sc.world.min(),
-      sc.world.max(),
-      {-p.max_wheel_speed, -turn},
-      {p.max_wheel_speed, turn},
-      {-p.max_wheel_accel, -2 * p.max_wheel_accel / p.track_width},
-      {p.max_wheel_accel, 2 * p.max_wheel_accel / p.track_width}};
-  const auto si = rogue::ompl::planar_space_information(treaded, problem.validity, bounds);
-  // RandomExpansion's default durations, 0.1 to 1 s, in OMPL's steps.
-  si->setMinMaxControlDuration(1, static_cast<unsigned>(std::lround(1.0 / treaded.time_step())));
+  const auto si = rogue::ompl::planar_space_information(
+      treaded, problem.validity,
+      rogue::ompl::unicycle_model_bounds(treaded, sc.world.min(), sc.world.max()));
   ompl::base::ScopedState<> start(si->getStateSpace());
   si->getStateSpace()->copyFromReals(
       start.get(), std::vector<double>(problem.start.data(), problem.start.data() + 5));
