@@ -5,3 +5,8 @@ add_executable(consumer ../consumer.cpp)
 target_link_libraries(consumer PRIVATE rogue::rogue)
 add_executable(rogue_tree_consumer ../rogue_tree_consumer.cpp)
 target_link_libraries(rogue_tree_consumer PRIVATE rogue::rogue)
+# The OMPL adapter, when rogue was installed with it and OMPL is found here.
+if(TARGET rogue::ompl)
+  add_executable(ompl_consumer ../ompl_consumer.cpp)
+  target_link_libraries(ompl_consumer PRIVATE rogue::ompl)
+endif()
