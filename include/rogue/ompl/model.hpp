@@ -6,10 +6,11 @@
 ///
 /// The state space is SE2 (x, y, heading: our first three values) times R^(N-3) (the rest, e.g.
 /// velocities), with the compound weights of our state metric, so that the adapter's metric over
-/// this space is the system's own; SE2 gives OMPL's planners their default projection (x, y).
-/// The control space is R^M with box bounds; control durations are 0.1 to 1 s in steps. The StatePropagator calls system.step for the
-/// duration OMPL asks (one propagation step); the validity checker is the system's own bounds
-/// (state_admissible) and our validity checker, as in rogue::StepPropagator.
+/// this space is the system's own; PositionProjection (x, y) is its default projection.
+/// The control space is R^M with box bounds; control durations are 0.1 to 1 s in steps. The
+/// StatePropagator calls system.step for the duration OMPL asks (one propagation step); the
+/// validity checker is the system's own bounds (state_admissible) and our validity checker, as in
+/// rogue::StepPropagator.
 
 #include <Eigen/Core>
 #include <cmath>
