@@ -72,8 +72,11 @@ endif()
 # Optional: the OMPL adapter (include/rogue/ompl/): our planners as ompl::base::Planners over an
 # ompl::control::SpaceInformation. OMPL 1.5 exports variables, not a target, so rogue::ompl carries
 # its include directories (as system headers: they do not pass our warnings) and libraries.
-find_package(ompl QUIET)
-if(OMPL_FOUND)
+option(ROGUE_WITH_OMPL "Build the OMPL adapter when OMPL is found (OFF skips it and its tests)" ON)
+if(ROGUE_WITH_OMPL)
+  find_package(ompl QUIET)
+endif()
+if(ROGUE_WITH_OMPL AND OMPL_FOUND)
   add_library(rogue_ompl INTERFACE)
   add_library(rogue::ompl ALIAS rogue_ompl)
   # Only libompl itself: OMPL_LIBRARIES also names Boost.Filesystem/System and ODE, which

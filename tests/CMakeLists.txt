@@ -57,16 +57,14 @@ add_dependencies(rogue_tests rogue_header_check)
 
 # The OMPL adapter's tests: a program of their own, so that the library tests build without OMPL.
 if(ROGUE_HAS_OMPL)
-  add_executable(rogue_ompl_tests main.cpp ompl/test_ompl_planners.cpp
-                 ompl/test_ompl_rogue_tree.cpp)
+  add_executable(rogue_ompl_tests main.cpp ompl/test_ompl.cpp)
   target_link_libraries(rogue_ompl_tests PRIVATE rogue::ompl rogue_project_options
                         doctest::doctest)
   target_compile_definitions(rogue_ompl_tests PRIVATE
     ROGUE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/examples/scenarios")
-  add_test(NAME ompl_planners COMMAND rogue_ompl_tests --source-file=*test_ompl_planners.cpp
-           --no-version)
-  add_test(NAME ompl_rogue_tree COMMAND rogue_ompl_tests --source-file=*test_ompl_rogue_tree.cpp
-           --no-version)
+  foreach(suite ompl_planners ompl_rogue_tree)
+    add_test(NAME ${suite} COMMAND rogue_ompl_tests --test-suite=${suite} --no-version)
+  endforeach()
 endif()
 
 add_subdirectory(consumer)
