@@ -22,8 +22,10 @@ struct AlignedAllocator {
   T* allocate(std::size_t n) {
     return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(alignof(T))));
   }
-  void deallocate(T* p, std::size_t n) noexcept {
-    ::operator delete(p, n * sizeof(T), std::align_val_t(alignof(T)));
+  // The unsized aligned delete: the sized one exists only with -fsized-deallocation, which
+  // clang++ 14 does not enable by default (g++ does).
+  void deallocate(T* p, std::size_t) noexcept {
+    ::operator delete(p, std::align_val_t(alignof(T)));
   }
   template <class U>
   bool operator==(const AlignedAllocator<U>&) const noexcept {
