@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "planning/results_file.hpp"
 #include "planning/run.hpp"
 #include "rogue/core/parallel_for.hpp"
 
@@ -63,32 +64,16 @@ struct SuiteRun {
 };
 
 /// The keys of the runs already in a results file (missing file: none). A last line cut short
-/// by an interruption is ignored with a warning; any other unreadable line is an error.
+/// by an interruption is removed from the file (its run is redone); any other unreadable line is
+/// an error.
 inline std::set<std::string> finished_runs(const std::string& path) {
   std::set<std::string> done;
-  std::ifstream in(path);
-  if (!in) return done;
-  std::string line;
-  std::size_t number = 0;
-  std::optional<std::size_t> bad;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    if (bad)
-      throw std::runtime_error(path + ":" + std::to_string(*bad) + ": not a JSON result line");
-    try {
-      const RunRecord r = run_record_from_json(nlohmann::json::parse(line));
-      if (!r.budget) throw std::runtime_error("no budget");
-      done.insert(SuiteRun::run_key(r.scenario, r.system, r.planner, r.expansion, r.controller,
-                                    r.query, r.seed, *r.budget));
-    } catch (const std::exception&) {
-      bad = number;
-    }
-  }
-  if (bad)
-    std::fprintf(stderr,
-                 "bench: %s:%zu: ignoring a cut-off last line (an interrupted run is redone)\n",
-                 path.c_str(), *bad);
+  read_result_lines(path, "bench", [&](const nlohmann::json& line, std::size_t) {
+    const RunRecord r = run_record_from_json(line);
+    if (!r.budget) throw std::runtime_error("a result line without a budget");
+    done.insert(SuiteRun::run_key(r.scenario, r.system, r.planner, r.expansion, r.controller,
+                                  r.query, r.seed, *r.budget));
+  });
   return done;
 }
 
@@ -202,8 +187,7 @@ inline SuiteReport run_suite(const SuiteOptions& o,
                o.budget, rep.skipped, o.out.c_str(), todo.size());
   if (const auto dir = std::filesystem::path(o.out).parent_path(); !dir.empty())
     std::filesystem::create_directories(dir);
-  std::ofstream out(o.out, std::ios::app);
-  if (!out) throw std::runtime_error("bench: cannot append to " + o.out);
+  AppendOnlyLines out(o.out);
   std::mutex io;
   ParallelOptions parallel{.threads = o.jobs, .cancel = stop};
   parallel_for(todo.size(), parallel, [&](std::size_t i) {
@@ -227,8 +211,7 @@ inline SuiteReport run_suite(const SuiteOptions& o,
       return;
     }
     ++rep.ran;
-    out << to_json(j).dump() << '\n';
-    out.flush();  // each finished run is on disk before the next starts: resume loses nothing
+    out.append(to_json(j).dump());  // a whole line as the run ends: resume loses nothing
     const bool solved = j.solved, valid = j.valid;
     if (solved) ++rep.solved;
     if (solved && !valid) {

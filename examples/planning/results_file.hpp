@@ -1,0 +1,108 @@
+#pragma once
+/// \file
+/// A results file of one JSON object per line (the bench's JSONL), written so that an interruption
+/// at any moment (Ctrl-C, kill -9, power loss) costs at most the run being written:
+/// - AppendOnlyLines writes each line with one write(2) on a descriptor opened with O_APPEND, so
+///   the file only ever grows by whole lines while the process lives;
+/// - read_result_lines, which a resume calls first, truncates a last line that was cut short (no
+///   newline at its end, or not JSON) back to the end of the last whole line, so the run it
+///   belonged to is redone once and the next append starts on a fresh line. Any other unreadable
+///   line is an error naming the file and the line: it was not written by us.
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+
+namespace rogue::examples {
+
+/// Calls `on_line(json, line_number)` for every line of `path` (missing file: no call) and
+/// returns how many bytes of a cut-off last line it truncated (0: none). `who` prefixes the
+/// warning ("bench"). What on_line throws is rethrown with the file and line in front.
+inline std::size_t read_result_lines(
+    const std::string& path, const char* who,
+    const std::function<void(const nlohmann::json&, std::size_t)>& on_line) {
+  std::string text;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return 0;
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  std::size_t begin = 0, number = 0, whole_end = 0;
+  while (begin < text.size()) {
+    ++number;
+    const std::size_t nl = text.find('\n', begin);
+    const bool last = nl == std::string::npos || nl + 1 == text.size();
+    const std::string line = text.substr(begin, nl == std::string::npos ? nl : nl - begin);
+    // A line without its newline, or whose JSON is incomplete, was cut off.
+    nlohmann::json j;
+    bool ok = nl != std::string::npos;
+    if (ok && !line.empty()) {
+      j = nlohmann::json::parse(line, nullptr, false);
+      ok = !j.is_discarded();
+    }
+    if (!ok && !last)
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": not a JSON result line");
+    if (!ok) break;
+    if (!line.empty()) {
+      try {
+        on_line(j, number);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(path + ":" + std::to_string(number) + ": " + e.what());
+      }
+    }
+    whole_end = nl + 1;
+    begin = nl + 1;
+  }
+  const std::size_t cut = text.size() - whole_end;
+  if (cut > 0) {
+    std::filesystem::resize_file(path, whole_end);
+    std::fprintf(stderr,
+                 "%s: %s:%zu: removed a cut-off last line (%zu bytes); its run is done again\n",
+                 who, path.c_str(), number, cut);
+  }
+  return cut;
+}
+
+/// Appends whole lines to a file: each line is one write(2) to an O_APPEND descriptor.
+class AppendOnlyLines {
+ public:
+  explicit AppendOnlyLines(const std::string& path)
+      : path_(path), fd_(::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644)) {
+    if (fd_ < 0) throw std::runtime_error("cannot append to " + path + ": " + std::strerror(errno));
+  }
+  AppendOnlyLines(const AppendOnlyLines&) = delete;
+  AppendOnlyLines& operator=(const AppendOnlyLines&) = delete;
+  ~AppendOnlyLines() { ::close(fd_); }
+
+  /// Writes `line` and a newline (`line` must not contain one).
+  void append(std::string line) {
+    if (line.find('\n') != std::string::npos)
+      throw std::invalid_argument("AppendOnlyLines: a line with a newline inside");
+    line += '\n';
+    std::size_t done = 0;
+    // A regular file takes the whole buffer in one call; the loop only covers a signal's EINTR.
+    while (done < line.size()) {
+      const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw std::runtime_error("writing " + path_ + ": " + std::strerror(errno));
+      done += static_cast<std::size_t>(n);
+    }
+  }
+
+ private:
+  std::string path_;
+  int fd_;
+};
+
+}  // namespace rogue::examples
