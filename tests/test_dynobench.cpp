@@ -136,7 +136,7 @@ TEST_CASE("dynobench model file: errors name the file, the key and what was expe
   fails("distance_weights", "distance_weights: [1, 0.5, -1, 0.25]",
         "distance_weights[2]: expected a number >= 0");
   fails("max_acc_abs", "max_acc_abs: fast", "max_acc_abs: expected a finite number, got 'fast'");
-  fails("max_acc_abs", "max_acc_abs: 0", "max_accel must be finite and > 0");
+  fails("max_acc_abs", "max_acc_abs: 0", "max_accel: expected a number > 0, got 0");
   CHECK_THROWS_WITH_AS(load_dynobench_model(dyno_dir + "/no_such_model.yaml"),
                        doctest::Contains("no_such_model.yaml"), ScenarioError);
 }

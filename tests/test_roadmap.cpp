@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -431,6 +432,41 @@ TEST_CASE("Builder: explicit milestones must be valid; grid points in collision 
                        std::invalid_argument);
   const MilestoneGrid<Config> grid = se2_grid({-10, -10}, {10, 10}, 4, 1);
   CHECK_THROWS_AS(build_roadmap(sys, validity, controller, sys.config_metric(), grid, {}, bad),
+                  std::invalid_argument);
+}
+
+TEST_CASE("Builder: NaN or non-positive rollout knobs and a NaN reach are refused by name") {
+  // A NaN T_max or eps made every rollout end at once (a roadmap of 0 edges, saved with exit 0);
+  // a NaN control period a different, slower roadmap; a NaN reach "no limit".
+  const Unicycle sys(UnicycleParams::treaded());
+  const TurnThenDrive controller{sys};
+  const std::vector<Config> qs{Config(0, 0, 0), Config(1, 0, 0)};
+  const double nan = std::nan("");
+  auto refused = [&](RoadmapBuildParams p) {
+    try {
+      (void)build_roadmap(sys, AlwaysValid{}, controller, sys.config_metric(), qs, p);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK(refused({.rollout = {.max_duration = nan}}) ==
+        "RoadmapBuildParams.rollout.max_duration: expected a number > 0, got nan");
+  CHECK(refused({.rollout = {.goal_radius = nan}}) ==
+        "RoadmapBuildParams.rollout.goal_radius: expected a number > 0, got nan");
+  CHECK(refused({.rollout = {.control_period = nan}}) ==
+        "RoadmapBuildParams.rollout.control_period: expected a number > 0, got nan");
+  CHECK(refused({.rollout = {.goal_radius = -1}}) ==
+        "RoadmapBuildParams.rollout.goal_radius: expected a number > 0, got -1");
+  CHECK(refused({.reach_radius = nan}) ==
+        "RoadmapBuildParams.reach_radius: expected a number or inf, got nan");
+  CHECK(refused({.reach_radius = std::numeric_limits<double>::infinity()}) == "accepted");
+  // The query connection uses the same parameters and the same check.
+  const auto rm = build_roadmap(sys, AlwaysValid{}, controller, sys.config_metric(), qs);
+  QueryGraph<Config> overlay(rm);
+  TurnThenDrive c = controller;
+  CHECK_THROWS_AS(connect_goal(rm, overlay, sys, AlwaysValid{}, c, Config(2, 0, 0),
+                               {.rollout = {.max_duration = nan}}),
                   std::invalid_argument);
 }
 

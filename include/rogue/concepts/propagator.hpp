@@ -25,10 +25,12 @@
 
 #include <concepts>
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "rogue/concepts/system.hpp"
+#include "rogue/core/finite.hpp"
 #include "rogue/core/small_vector.hpp"
 
 namespace rogue {
@@ -47,6 +49,14 @@ struct RolloutParams {
   double control_period = 1.0;  ///< the controller is queried every period; its control is held
   double max_duration = 10.0;   ///< T_max, s
   double goal_radius = 0.5;     ///< eps: the rollout stops on entering B(q, eps)
+
+  /// Throws std::invalid_argument "<who>.control_period: expected a number > 0, got nan" (each
+  /// field finite and > 0: a NaN T_max would make every rollout end at once).
+  void validate(const std::string& who) const {
+    checked(control_period, kPositive, who + ".control_period");
+    checked(max_duration, kPositive, who + ".max_duration");
+    checked(goal_radius, kPositive, who + ".goal_radius");
+  }
 };
 
 /// What a controller rollout produced: the held controls (one segment per controller query) and

@@ -16,6 +16,8 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/core/finite.hpp"
+
 namespace rogue {
 namespace detail {
 
@@ -79,12 +81,7 @@ class Fnv1a {
 
 namespace detail {
 
-/// Shortest text that reads back as the same double ("0.5", "10", "1e-07").
-inline std::string format_double(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+// format_double (the shortest text that reads back as the same double) is in core/finite.hpp.
 
 /// "(a, b, c)" with format_double.
 template <class V>

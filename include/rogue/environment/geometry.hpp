@@ -19,6 +19,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "rogue/core/finite.hpp"
+
 namespace rogue {
 
 /// A planar pose: position (x, y) in metres and heading theta in radians (any value; not wrapped).
@@ -86,9 +88,7 @@ class Footprint {
       : shape_(shape), half_length_(half_length), half_width_(half_width) {}
 
   static void check_positive(const char* what, double v) {
-    if (!(v > 0.0) || !std::isfinite(v))
-      throw std::invalid_argument(std::string("Footprint: ") + what +
-                                  " must be finite and > 0, got " + std::to_string(v));
+    checked(v, kPositive, std::string("Footprint: ") + what);
   }
 
   Shape shape_;

@@ -13,14 +13,12 @@
 ///   eps} and the metric reaches B(q_j, eps) without collision; its duration is the rollout's.
 ///   Only pairs whose positions are within the reach radius are tried (see reach_radius()).
 /// - Threads: sources are shared out dynamically by parallel_for, each worker with its own
-///   propagator and its own copy of the controller. Results are gathered per source and
-///   inserted source by source, targets ascending, so the roadmap is identical for any thread
-///   count, provided the controller's output depends only on (x, q) and its construction (true of
-///   every controller in rogue: gains and weights, no memory between calls).
+///   propagator and controller copy. Results are inserted source by source, targets ascending, so
+///   the roadmap is identical for any thread count, provided the controller's output depends only
+///   on (x, q) and its construction (true of every controller in rogue: no memory between calls).
 /// - Progress goes to an ostream and/or a callback at most every `progress_interval`; a set
 ///   `*cancel` stops the build at the next rollout and build_roadmap throws BuildCancelled once
-///   every thread has joined. An exception in a worker (a controller returning a control outside
-///   the bounds, say) stops the others and is rethrown the same way.
+///   every thread has joined. A worker's exception stops the others and is rethrown the same way.
 ///
 /// Query connection (RoGuE-Tree, step 3): connect_goal adds qG to a QueryGraph overlay with edges
 /// from the roadmap milestones whose rollouts reach it; connect_start adds M(x0) with edges to the
@@ -28,9 +26,8 @@
 /// is never modified (see QueryGraph in roadmap.hpp); compute_wavefront(roadmap, overlay, goal)
 /// takes the overlay into account. Both run on the calling thread: a query tries only the few
 /// hundred milestones within the reach radius of one configuration. Connect the goal first:
-/// connect_start also tries the overlay's goal, giving a direct start -> goal edge when one rollout
-/// does it all. The cheaper alternative is stand_in_milestone: the nearest roadmap milestone stands
-/// in for the start or the goal.
+/// connect_start also tries the overlay's goal (a direct start -> goal edge). The cheaper
+/// alternative is stand_in_milestone: the nearest roadmap milestone stands in for start or goal.
 
 #include <algorithm>
 #include <atomic>
@@ -78,7 +75,7 @@ struct RoadmapBuildParams {
   RolloutParams rollout{};
   /// Position distance beyond which no pair is tried; <= 0 (the default) computes the exact
   /// bound of reach_radius(). A smaller value prunes edges that could exist (and is recorded in
-  /// the fingerprint); a larger one only costs time.
+  /// the fingerprint); a larger one only costs time. NaN is refused.
   double reach_radius = 0.0;
   /// Worker threads; 0: std::thread::hardware_concurrency(). Does not change the result.
   unsigned threads = 0;
@@ -153,8 +150,11 @@ inline std::string describe_progress(const BuildProgress& p) {
 /// weight of a WeightedMetric, 1 for a metric without weights()), so |p_end - p_j| < eps / w. By
 /// the triangle inequality |p_i - p_j| < max_speed * T + eps / w. A zero position weight gives an
 /// infinite radius: every pair is tried. A positive `params.reach_radius` overrides the bound.
+/// Every build and query connection asks for it first: it refuses NaN and non-positive knobs.
 template <System S, class Metric>
 double reach_radius(const S& system, const Metric& metric, const RoadmapBuildParams& params) {
+  params.rollout.validate("RoadmapBuildParams.rollout");
+  checked(params.reach_radius, {.allow_infinity = true}, "RoadmapBuildParams.reach_radius");
   if (params.reach_radius > 0) return params.reach_radius;
   const double dt = system.time_step();
   const double t_max = static_cast<double>(std::lround(params.rollout.max_duration / dt)) * dt;

@@ -18,6 +18,7 @@
 
 #include "rogue/concepts/distance.hpp"
 #include "rogue/core/angles.hpp"
+#include "rogue/core/finite.hpp"
 
 namespace rogue {
 
@@ -35,9 +36,7 @@ class WeightedMetric {
   WeightedMetric(const std::array<double, N>& weights, const std::array<bool, N>& wrapped)
       : weights_(weights), wrapped_(wrapped) {
     for (int i = 0; i < N; ++i)
-      if (!(weights_[i] >= 0.0) || !std::isfinite(weights_[i]))
-        throw std::invalid_argument("WeightedMetric: weight " + std::to_string(i) +
-                                    " must be finite and >= 0, got " + std::to_string(weights_[i]));
+      checked(weights_[i], kNonNegative, "WeightedMetric: weight " + std::to_string(i));
   }
 
   double axis_difference(int axis, double a, double b) const {

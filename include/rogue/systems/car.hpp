@@ -19,6 +19,7 @@
 
 #include "rogue/concepts/system.hpp"
 #include "rogue/core/angles.hpp"
+#include "rogue/core/finite.hpp"
 #include "rogue/core/random.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 #include "rogue/systems/body.hpp"
@@ -38,11 +39,7 @@ struct CarParams {
   double time_step = 0.1;                        ///< s
 
   void validate() const {
-    auto positive = [&](double v, const char* what) {
-      if (!(v > 0) || !std::isfinite(v))
-        throw std::invalid_argument(name + ": " + what + " must be finite and > 0, got " +
-                                    std::to_string(v));
-    };
+    auto positive = [&](double v, const char* what) { checked(v, kPositive, name + ": " + what); };
     positive(wheelbase, "wheelbase");
     positive(max_steering, "max_steering");
     positive(max_speed, "max_speed");

@@ -32,6 +32,7 @@
 
 #include "rogue/concepts/system.hpp"
 #include "rogue/core/angles.hpp"
+#include "rogue/core/finite.hpp"
 #include "rogue/core/random.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 #include "rogue/systems/body.hpp"
@@ -74,11 +75,7 @@ struct UnicycleParams {
   static UnicycleParams unicycle2() { return UnicycleParams{}; }
 
   void validate() const {
-    auto positive = [&](double v, const char* what) {
-      if (!(v > 0) || !std::isfinite(v))
-        throw std::invalid_argument(name + ": " + what + " must be finite and > 0, got " +
-                                    std::to_string(v));
-    };
+    auto positive = [&](double v, const char* what) { checked(v, kPositive, name + ": " + what); };
     positive(time_step, "time_step");
     positive(body_length, "body_length");
     positive(body_width, "body_width");
