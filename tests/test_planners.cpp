@@ -2,6 +2,8 @@
 
 #include "plan_check.hpp"
 
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "rogue/io/scenario_problem.hpp"
@@ -155,6 +157,39 @@ TEST_CASE("budgets by iterations and dynamics steps are honoured") {
   const auto s = b.solve({.dynamics_steps = 5000});
   CHECK(s.stats.dynamics_steps >= 5000);
   CHECK(s.stats.dynamics_steps < 5000 + 10 * 5);  // at most one more expansion
+}
+
+TEST_CASE("a NaN time budget is refused, never taken for 'unlimited'") {
+  Dirt<PlanarProblem<Unicycle>> planner(treaded_problem(0), {}, RandomExpansion{}, 1);
+  CHECK_THROWS_WITH_AS(planner.solve({.seconds = std::nan(""), .iterations = 10}),
+                       "Budget.seconds: expected a number >= 0 or inf, got nan",
+                       std::invalid_argument);
+  CHECK_THROWS_AS(planner.solve({.seconds = -1, .iterations = 10}), std::invalid_argument);
+  CHECK(planner.solve({.seconds = std::numeric_limits<double>::infinity(), .iterations = 10})
+            .stats.iterations == 10);
+}
+
+TEST_CASE("a huge blossom stops with the budget instead of running past it") {
+  // 10^6 random candidates at the first expansion would take some 5 * 10^6 dynamics steps and
+  // hundreds of MB; the blossom checks the budget between candidates and ends at 2000 steps.
+  const auto problem = treaded_problem(0);
+  Dirt<PlanarProblem<Unicycle>> dirt(problem, {.blossom = 1'000'000}, RandomExpansion{}, 1);
+  const auto s = dirt.solve({.dynamics_steps = 2000});
+  CHECK(s.stats.dynamics_steps >= 2000);
+  CHECK(s.stats.dynamics_steps < 2000 + 10);  // at most one more candidate (<= 1 s of 0.1 s steps)
+  Rrt<PlanarProblem<Unicycle>> rrt(problem, {.blossom = 1'000'000}, RandomExpansion{}, 1);
+  const auto r = rrt.solve({.dynamics_steps = 2000});
+  CHECK(r.stats.dynamics_steps < 2000 + 10);
+  CHECK(r.valid);
+  // The wall-clock limit is the same check (no timing here: a deadline already passed, and none).
+  const detail::Stopwatch clock;
+  struct Steps {
+    std::uint64_t n;
+    std::uint64_t dynamics_steps() const { return n; }
+  };
+  CHECK(BlossomStop{&clock, 0.0}.reached(Steps{0}));
+  CHECK_FALSE(BlossomStop{&clock}.reached(Steps{0}));
+  CHECK(BlossomStop{&clock, std::numeric_limits<double>::infinity(), 7}.reached(Steps{7}));
 }
 
 TEST_CASE("a start in collision or a NaN start is refused with a clear message") {

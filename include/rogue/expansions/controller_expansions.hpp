@@ -79,7 +79,7 @@ class RlgExpansion {
               Prop& propagator,
               std::vector<Candidate<typename P::State, typename P::Control>>& out) {
     const int steps = detail::period_steps(p_.control_period, problem.system.time_step());
-    for (int i = 0; i < req.count; ++i)
+    for (int i = 0; i < req.count && !req.stop_before(i, propagator); ++i)
       detail::controller_candidate(problem, req.state, problem.sample_config(rng), controller_,
                                    steps, propagator, calls_, out);
   }

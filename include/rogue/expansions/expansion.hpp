@@ -5,7 +5,8 @@
 /// `e.expand(problem, request, rng, propagator, out)` appends candidate edges from request.state to
 /// `out`; each is already propagated (with validity checking) by `propagator`. `request.expansions`
 /// says how many times this node was expanded before (RoGuE acts differently the first time) and
-/// `request.count` how many candidates are wanted (the blossom size).
+/// `request.count` how many candidates are wanted (the blossom size); the expansion stops early
+/// when `request.stop_before(i, propagator)` says the planner's budget is spent.
 ///
 /// Optional capability, detected: `e.guidance(state)` -> double, a cost-to-go estimate other than
 /// the goal heuristic (RoGuE: the roadmap's wavefront value). DIRT's greedy descent then continues
@@ -16,6 +17,7 @@
 #include <vector>
 #include "rogue/core/small_vector.hpp"
 
+#include "rogue/planners/budget.hpp"
 #include "rogue/planners/solution.hpp"
 
 namespace rogue {
@@ -49,6 +51,12 @@ struct ExpansionRequest {
   const State& state;
   unsigned expansions = 0;
   int count = 1;
+  /// When set, a blossom stops making candidates once it is reached (the first is always made).
+  const BlossomStop* stop = nullptr;
+  template <class Propagator>
+  bool stop_before(int candidate, const Propagator& propagator) const {
+    return candidate > 0 && stop && stop->reached(propagator);
+  }
 };
 
 template <class E, class P, class Prop>

@@ -36,7 +36,7 @@ class RandomExpansion {
     const double dt = problem.system.time_step();
     const int lo = std::max(1, static_cast<int>(std::lround(p_.min_duration / dt)));
     const int hi = std::max(lo, static_cast<int>(std::lround(p_.max_duration / dt)));
-    for (int i = 0; i < req.count; ++i) {
+    for (int i = 0; i < req.count && !req.stop_before(i, propagator); ++i) {
       const auto u = problem.system.sample_control(rng);
       const int steps = static_cast<int>(rng.uniform_int(lo, hi));
       const auto r = propagator.apply_until(req.state, u, steps,

@@ -54,4 +54,20 @@ class Stopwatch {
 };
 }  // namespace detail
 
+/// What an expansion checks between the candidates of a blossom, so that a blossom of any size
+/// ends with the run's budget: the wall-clock deadline on the run's stopwatch and the
+/// propagator's dynamics-step count at which the run stops.
+struct BlossomStop {
+  const detail::Stopwatch* clock = nullptr;
+  double seconds = std::numeric_limits<double>::infinity();
+  std::uint64_t dynamics_steps = std::numeric_limits<std::uint64_t>::max();
+
+  template <class Propagator>
+  bool reached(const Propagator& propagator) const {
+    if (propagator.dynamics_steps() >= dynamics_steps) return true;
+    return clock && seconds < std::numeric_limits<double>::infinity() &&
+           clock->seconds() >= seconds;
+  }
+};
+
 }  // namespace rogue

@@ -94,9 +94,10 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
     auto& node = this->nodes_[parent];
     if (node.pending.empty()) {
       const int count = node.expansions == 0 ? params_.blossom : 1;
-      this->expansion_.expand(this->problem_,
-                              ExpansionRequest<State>{node.state, node.expansions, count},
-                              this->rng_, this->propagator_, node.pending);
+      this->expansion_.expand(
+          this->problem_,
+          ExpansionRequest<State>{node.state, node.expansions, count, &this->blossom_stop_},
+          this->rng_, this->propagator_, node.pending);
       ++node.expansions;
       for (auto& c : node.pending) c.sort_key = this->problem_.heuristic(c.end);
       // Best (smallest heuristic) last, so candidates are popped best first. A stable insertion

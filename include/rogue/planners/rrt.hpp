@@ -54,9 +54,10 @@ class Rrt : public detail::TreePlannerBase<ProblemT, Options...> {
     const auto parent = static_cast<std::int32_t>(this->nn_.nearest(sample)->id);
     auto& node = this->nodes_[parent];
     this->scratch_.clear();
-    this->expansion_.expand(problem,
-                            ExpansionRequest<State>{node.state, node.expansions, params_.blossom},
-                            rng, this->propagator_, this->scratch_);
+    this->expansion_.expand(
+        problem,
+        ExpansionRequest<State>{node.state, node.expansions, params_.blossom, &this->blossom_stop_},
+        rng, this->propagator_, this->scratch_);
     ++node.expansions;
     const CandidateType* best = nullptr;
     double best_distance = std::numeric_limits<double>::infinity();

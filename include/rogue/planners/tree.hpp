@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "rogue/core/finite.hpp"
 #include "rogue/core/propagator.hpp"
 #include "rogue/core/small_vector.hpp"
 #include "rogue/expansions/expansion.hpp"
@@ -165,10 +166,16 @@ class TreePlannerBase {
   /// re-propagated. Shared by every tree planner's solve().
   template <class Iterate>
   SolutionType run(const Budget& budget, Iterate&& iterate) {
+    checked(budget.seconds, kNonNegativeOrUnlimited, "Budget.seconds");  // NaN would never stop
     const Stopwatch clock;
     const auto it0 = stats_.iterations;
     const auto steps0 = propagator_.dynamics_steps();
+    const auto no_limit = std::numeric_limits<std::uint64_t>::max();
+    blossom_stop_ = {
+        &clock, budget.seconds,
+        budget.dynamics_steps > no_limit - steps0 ? no_limit : steps0 + budget.dynamics_steps};
     while (!budget_exhausted(budget, clock, it0, steps0)) iterate(clock);
+    blossom_stop_ = {};  // it pointed at this call's stopwatch
     sync_stats(clock.seconds());
     elapsed_ = stats_.seconds;
     return make_solution();
@@ -207,6 +214,7 @@ class TreePlannerBase {
   double elapsed_ = 0.0;  ///< seconds spent in earlier solve() calls
   std::vector<CandidateType> scratch_;
   std::vector<Neighbor> neighbors_;
+  BlossomStop blossom_stop_;  ///< the running solve()'s budget, for the expansions' blossoms
 };
 
 }  // namespace detail
