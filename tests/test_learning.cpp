@@ -227,6 +227,23 @@ TEST_CASE(
   std::filesystem::remove(path);
 }
 
+TEST_CASE("policy file: declared sizes are checked against the bytes present before allocating") {
+  // A small, well-sealed file that declares 2000 layers of 1024 units: the loader asked for 8.4 GB
+  // (Mlp's parameters) before it compared the declared count with the file's size.
+  detail::ByteWriter w;
+  w.header(PolicyFormat::magic, PolicyFormat::version, 0);
+  w.fingerprint(point_policy_template().fingerprint);
+  w.u32(0);
+  w.u64(2000);
+  for (int i = 0; i < 2000; ++i) w.u64(1024);
+  const std::string image = w.seal();
+  REQUIRE(image.size() < 40'000);
+  CHECK_THROWS_WITH_AS(
+      decode_policy(image, "huge.weights", {}),
+      "huge.weights: corrupt: parameter count 2098150400 does not fit in the file",
+      PolicyFileError);
+}
+
 TEST_CASE("policy controller: controls within bounds, and a size mismatch is refused") {
   Policy p = point_policy_template();
   p.net = Mlp<float>({4, 8, 4}, Activation::relu);

@@ -302,6 +302,13 @@ inline Policy decode_policy(std::string_view data, const std::filesystem::path& 
     if (sizes.back() % 2 != 0)
       throw std::runtime_error("the network outputs " + std::to_string(sizes.back()) +
                                " numbers, expected an even count (mean and log-std per control)");
+    // What the sizes declare must fit in the bytes present before anything is allocated: 2000
+    // declared layers of 1024 units asked for 8 GB from a 33 KB file.
+    std::uint64_t declared = 0;
+    for (std::size_t l = 0; l + 1 < sizes.size(); ++l)
+      declared +=
+          static_cast<std::uint64_t>(sizes[l + 1]) * (static_cast<std::uint64_t>(sizes[l]) + 1);
+    r.need_items(declared, 4, "parameter");
     p.net = Mlp<float>(sizes, act == 0 ? Activation::relu : Activation::tanh);
     const int in = sizes.front(), m = sizes.back() / 2;
     if (expected.observation_size > 0 && in != expected.observation_size)
