@@ -631,3 +631,39 @@ TEST_CASE("resolve_scenario: built-in names, existing paths, and a helpful error
                  {"available: none"});
   CHECK(load_scenario(resolve_scenario("narrow", scenario_dir)).queries.size() == 8);
 }
+
+TEST_CASE(
+    "hostile files: a key given twice, NUL bytes, deep nesting and a huge world are refused") {
+  const std::string tail =
+      "environment: {min: [-5, -5], max: [5, 5]}\nrobots:\n"
+      "  - {type: treaded, start: [-4, 0, 0], goal: [4, 0, 0]}\n";
+  // yaml-cpp keeps both entries of a duplicate key and lookups took the first.
+  CHECK(error_of([&] { parse_scenario("eps: 0.3\neps: 0.7\n" + tail, "dup.yaml"); }) ==
+        "dup.yaml: eps: expected each key once in a map, got it at lines 1 and 2");
+  CHECK(error_of([&] {
+          parse_scenario("environment: {min: [-5, -5], max: [5, 5], min: [0, 0]}\nrobots: []\n",
+                         "dup.yaml");
+        }) ==
+        "dup.yaml: environment.min: expected each key once in a map, got it at lines 1 "
+        "and 1");
+  // A NUL byte gave "unknown escape character" or a silently cut document.
+  CHECK(error_of([&] { parse_scenario("name: a\n" + std::string(1, '\0') + tail, "nul.yaml"); }) ==
+        "nul.yaml: a NUL byte at offset 8 (line 2): expected YAML text");
+  // Deep nesting gave "bad file".
+  const std::string deep = "environment: " + std::string(5000, '[') + std::string(5000, ']');
+  CHECK(error_of([&] { parse_scenario(deep, "deep.yaml"); }) ==
+        "deep.yaml: lists or maps nested deeper than 64 levels at line 1");
+  // Brackets inside quotes and comments do not count.
+  CHECK_NOTHROW(parse_scenario(
+      "name: '" + std::string(100, '[') + "' # " + std::string(100, '{') + "\n" + tail,
+      "quoted.yaml"));
+  // A world of +-1e308 made the roadmap grid's cell count overflow (UB in the builder).
+  CHECK(error_of([&] {
+          parse_scenario(
+              "environment: {min: [-1e308, -1e308], max: [1e308, 1e308]}\nrobots:\n"
+              "  - {type: treaded, start: [0, 0, 0], goal: [1, 0, 0]}\n",
+              "huge.yaml");
+        }) ==
+        "huge.yaml: environment.min: expected coordinates within +-1e6 m, got (-1e+308, "
+        "-1e+308) (line 1)");
+}

@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -129,6 +130,12 @@ class ScenarioReader {
     const Eigen::Vector2d lo = point(child(env, "min"), key + ".min");
     const YAML::Node max_node = child(env, "max");
     const Eigen::Vector2d hi = point(max_node, key + ".max");
+    // A world past +-1e6 m is a typo (or a probe): a roadmap grid over it overflows its cell count
+    // and distances lose every digit that a 1 m footprint needs.
+    for (const auto& [v, k, node] :
+         {std::tuple{lo, ".min", child(env, "min")}, {hi, ".max", max_node}})
+      if (!(v.cwiseAbs().maxCoeff() <= kCoordinateLimit))
+        fail(node, key + k, "coordinates within +-1e6 m", format_values(v));
     if (!(lo.x() < hi.x()) || !(lo.y() < hi.y()))
       fail(max_node, key + ".max",
            "each coordinate greater than environment.min " + format_values(lo), format_values(hi));
@@ -234,12 +241,83 @@ class ScenarioReader {
   std::string file_;
 };
 
-/// Parses YAML text of the file called `file_label`; malformed YAML is a ScenarioError naming the
-/// file, line and column. Used by every reader of our YAML files (scenarios, Dynobench models
-/// and trajectories).
+/// Deepest nesting of flow collections ([ and {) a file may have: our files need 4, and yaml-cpp
+/// recurses once per level (it reported "bad file" at some thousands).
+inline constexpr int kMaxYamlNesting = 64;
+
+/// Refuses, before yaml-cpp sees the text, what it would misreport: a NUL byte ("unknown escape
+/// character", or a silently cut document) and nesting deeper than kMaxYamlNesting.
+inline void check_yaml_text(const std::string& text, const std::string& file_label) {
+  int line = 1, depth = 0;
+  char quote = 0;
+  bool comment = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\0')
+      throw ScenarioError(file_label, "",
+                          "a NUL byte at offset " + std::to_string(i) + " (line " +
+                              std::to_string(line) + "): expected YAML text");
+    if (c == '\n') {
+      ++line;
+      comment = false;
+      continue;
+    }
+    if (comment) continue;
+    if (quote) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#') {
+      comment = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxYamlNesting)
+        throw ScenarioError(file_label, "",
+                            "lists or maps nested deeper than " + std::to_string(kMaxYamlNesting) +
+                                " levels at line " + std::to_string(line));
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
+/// Refuses a map that gives a key twice (yaml-cpp keeps both and lookups take the first), naming
+/// the key path and both lines.
+inline void check_unique_keys(const YAML::Node& n, const std::string& file_label,
+                              const std::string& path, int depth = 0) {
+  if (depth > kMaxYamlNesting)
+    throw ScenarioError(file_label, path,
+                        "nested deeper than " + std::to_string(kMaxYamlNesting) + " levels");
+  auto join = [&](const std::string& k) { return path.empty() ? k : path + "." + k; };
+  if (n.IsMap()) {
+    std::vector<std::pair<std::string, int>> seen;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+      const int line = kv.first.Mark().line + 1;
+      for (const auto& [k, first_line] : seen)
+        if (k == key)
+          throw ScenarioError(file_label, join(key),
+                              "expected each key once in a map, got it at lines " +
+                                  std::to_string(first_line) + " and " + std::to_string(line));
+      seen.emplace_back(key, line);
+      check_unique_keys(kv.second, file_label, join(key), depth + 1);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i)
+      check_unique_keys(n[i], file_label, path + "[" + std::to_string(i) + "]", depth + 1);
+  }
+}
+
+/// Parses YAML text of the file called `file_label`; malformed YAML, a NUL byte, deep nesting or
+/// a key given twice is a ScenarioError naming the file and the line (and column, or key). Used by
+/// every reader of our YAML files (scenarios, Dynobench models and trajectories).
 inline YAML::Node parse_yaml(const std::string& yaml_text, const std::string& file_label) {
+  check_yaml_text(yaml_text, file_label);
   try {
-    return YAML::Load(yaml_text);
+    YAML::Node root = YAML::Load(yaml_text);
+    check_unique_keys(root, file_label, "");
+    return root;
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(file_label, "",
                         "malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
