@@ -51,9 +51,11 @@ Roadmap<Config> sample_roadmap(std::size_t n = 50) {
   for (std::size_t v = 0; v < n; ++v)
     r.add_milestone(Config(rng.uniform(-10, 10), rng.uniform(-10, 10), rng.angle()));
   for (std::size_t v = 0; v < n; ++v)
-    for (int k = 0; k < 6; ++k)
-      r.add_edge(v, static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(n) - 1)),
-                 k == 0 ? 0.0 : rng.uniform(0.1, 10.0));
+    for (int k = 0; k < 6; ++k) {
+      auto t = static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(n) - 2));
+      if (t >= v) ++t;  // no self-loop: the loader refuses them
+      r.add_edge(v, t, k == 0 ? 0.0 : rng.uniform(0.1, 10.0));
+    }
   r.stats() = RoadmapStats{.milestones = n,
                            .rejected_milestones = 7,
                            .edges = r.num_edges(),
@@ -92,7 +94,7 @@ std::size_t milestones_offset(const std::string& image) {
     r.text("key");
     r.text("value");
   }
-  return r.position() + 6 * 8 + 8;  // six counters and the seconds
+  return r.position() + 6 * 8;  // six counters
 }
 
 /// The message load_roadmap refuses `path` with ("" when it loads).
@@ -120,7 +122,9 @@ TEST_CASE("Roadmap file: save then load gives the same roadmap, statistics and f
   save_roadmap(p, r);
   const auto back = load_roadmap<Config>(p, narrow_fingerprint(), se2_metric(1.0, 0.5));
   CHECK(same_graph(r, back));
-  CHECK(back.stats() == r.stats());
+  RoadmapStats stored = r.stats();
+  stored.seconds = 0;  // the build time is not kept in the file: same roadmap, same bytes
+  CHECK(back.stats() == stored);
   CHECK(back.fingerprint() == r.fingerprint());
   CHECK(back.metric().weights() == r.metric().weights());
   const Config q(1.0, 2.0, 3.0);
@@ -164,7 +168,7 @@ TEST_CASE("Roadmap file: refused with a message that names the problem") {
     std::string s = image;
     s[8] = 7;
     write_bytes(p, s);
-    CHECK(contains(refusal(p), "unsupported format version 7 (this build reads version 1)"));
+    CHECK(contains(refusal(p), "unsupported format version 7 (this build reads versions 1 to 2)"));
   }
   SUBCASE("dimension mismatch") {
     try {
@@ -251,6 +255,22 @@ TEST_CASE("Roadmap file: refused with a message that names the problem") {
     CHECK(contains(refusal(p), "edge 3 (0 -> "));
     CHECK(contains(refusal(p), "has duration -1, expected finite and >= 0"));
   }
+  SUBCASE("a self-loop edge") {
+    std::string s = image;
+    const std::size_t edges = milestones_offset(s) + 8 + 50 * 3 * 8;
+    put_u64(s, edges + 8 + 2 * 24 + 8, 0);  // edge 2: 0 -> 0
+    reseal(s);
+    write_bytes(p, s);
+    CHECK(contains(refusal(p), "edge 2 (0 -> 0) is a self-loop: expected two milestones"));
+  }
+  SUBCASE("a milestone far outside any world") {
+    std::string s = image;
+    put_u64(s, milestones_offset(s) + 8 + 3 * 8 * 4, std::bit_cast<std::uint64_t>(1e300));
+    reseal(s);
+    write_bytes(p, s);
+    CHECK(contains(refusal(p), "milestone 4 (1e+300, "));
+    CHECK(contains(refusal(p), "lies beyond +-1e6"));
+  }
   SUBCASE("counts that contradict the size") {
     std::string s = image;
     put_u64(s, milestones_offset(s), 1u << 30);
@@ -268,4 +288,29 @@ TEST_CASE("Roadmap file: a failed save leaves the old file in place") {
   CHECK_THROWS_AS(save_roadmap(dir / "no_such_dir" / "r.roadmap", sample_roadmap(5)),
                   RoadmapFileError);
   CHECK(read_bytes(p) == before);
+}
+
+TEST_CASE("Roadmap file: the same roadmap gives the same bytes, whatever its build took") {
+  // Two builds of one roadmap differed in 8 bytes (the stored build time) and the checksum.
+  auto a = sample_roadmap(), b = sample_roadmap();
+  a.stats().seconds = 1.25;
+  b.stats().seconds = 7.5;
+  CHECK(detail::encode_roadmap(a) == detail::encode_roadmap(b));
+}
+
+TEST_CASE("Roadmap file: a version 1 file (with the build time) still loads") {
+  TempDir dir;
+  const auto r = sample_roadmap();
+  std::string v1 = detail::encode_roadmap(r);
+  // Version 1 had an f64 build time after the six counters: insert one, fix version and size.
+  v1.insert(milestones_offset(v1), std::string(8, '\0'));
+  v1[8] = 1;
+  put_u64(v1, 16, v1.size());
+  reseal(v1);
+  const fs::path p = dir / "v1.roadmap";
+  write_bytes(p, v1);
+  const auto back = load_roadmap<Config>(p, narrow_fingerprint(), se2_metric(1.0, 0.5));
+  CHECK(same_graph(r, back));
+  CHECK(back.stats().rollouts == r.stats().rollouts);
+  CHECK(back.stats().seconds == 0);
 }

@@ -3,23 +3,28 @@
 /// Saving a roadmap once and loading it in many planning runs, refusing any file that is not
 /// exactly what the run asks for.
 ///
-/// File format, version 1. All integers are unsigned little-endian, all reals IEEE-754 binary64
+/// File format, version 2. All integers are unsigned little-endian, all reals IEEE-754 binary64
 /// stored as the little-endian bytes of their bit pattern, so files are byte-identical across
 /// machines and values round-trip exactly.
 ///
 ///     offset  size  field
 ///     0       8     magic "ROGUERMP"
-///     8       4     format version (1)
+///     8       4     format version (2)
 ///     12      4     configuration dimension D
 ///     16      8     file size in bytes, checksum included
 ///     24            fingerprint: u64 entry count, then per entry u64 key length, key bytes,
 ///                   u64 value length, value bytes
 ///                   statistics: u64 milestones, rejected_milestones, edges, rollouts,
-///                   dynamics_steps, controller_calls; f64 seconds
+///                   dynamics_steps, controller_calls
 ///                   milestones: u64 count n, then n x D f64
 ///                   edges: u64 count m, then m x (u64 source, u64 target, f64 duration), grouped
 ///                   by source in increasing order, each source's out-edges in graph order
 ///     size-8  8     checksum: 64-bit FNV-1a of every byte before it
+///
+/// Two builds of the same roadmap give the same bytes, so files can be compared and cached by
+/// them: nothing that depends on the run (the build's wall-clock time) is stored. Version 1 files,
+/// which stored it (f64 seconds after the statistics), still load; a loaded roadmap's
+/// stats().seconds is 0.
 ///
 /// save_roadmap writes to a temporary file beside the target and renames it over the target, so a
 /// reader sees the old file or the new one, never half of one (rename is atomic on POSIX within a
@@ -28,8 +33,9 @@
 /// load_roadmap checks, in this order, and throws RoadmapFileError naming the file and the first
 /// problem: the file can be read; the magic ("not a rogue roadmap file"); the version; the
 /// dimension; the size against the header ("truncated: file ends after N bytes, expected M"); the
-/// checksum ("corrupt: ..."); the structure; at least one milestone; finite milestones; edges that
-/// name existing milestones and have finite durations >= 0; and last the fingerprint (every key
+/// checksum ("corrupt: ..."); the structure; at least one milestone; milestones finite and within
+/// +-kCoordinateLimit; edges that name two different existing milestones and have finite durations
+/// >= 0; and last the fingerprint (every key
 /// that differs: "built for eps=0.5, asked for eps=0.3").
 
 #include <Eigen/Core>
@@ -70,8 +76,9 @@ class RoadmapFileError : public FileError {
 /// The roadmap file format's identification and layout constants.
 struct RoadmapFormat {
   static constexpr std::string_view magic{"ROGUERMP", 8};
-  static constexpr std::uint32_t version = 1;
-  static constexpr std::size_t header_size = 24;  ///< magic, version, dimension, file size
+  static constexpr std::uint32_t version = 2;
+  static constexpr std::uint32_t oldest_version = 1;  ///< also stored the build time
+  static constexpr std::size_t header_size = 24;      ///< magic, version, dimension, file size
 };
 
 namespace detail {
@@ -87,7 +94,6 @@ std::string encode_roadmap(const Roadmap<Config, Metric>& roadmap) {
   for (const std::uint64_t v : {s.milestones, s.rejected_milestones, s.edges, s.rollouts,
                                 s.dynamics_steps, s.controller_calls})
     w.u64(v);
-  w.f64(s.seconds);
   w.u64(roadmap.num_milestones());
   for (std::size_t v = 0; v < roadmap.num_milestones(); ++v)
     for (int a = 0; a < dim; ++a) w.f64(roadmap.milestone(v)[a]);
@@ -139,9 +145,10 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
                std::to_string(RoadmapFormat::header_size) + " (the header)");
   detail::ByteReader header(data, RoadmapFormat::magic.size());
   const std::uint32_t version = header.u32();
-  if (version != RoadmapFormat::version)
+  if (version < RoadmapFormat::oldest_version || version > RoadmapFormat::version)
     throw fail("unsupported format version " + std::to_string(version) +
-               " (this build reads version " + std::to_string(RoadmapFormat::version) + ")");
+               " (this build reads versions " + std::to_string(RoadmapFormat::oldest_version) +
+               " to " + std::to_string(RoadmapFormat::version) + ")");
   const std::uint32_t file_dim = header.u32();
   if (file_dim != static_cast<std::uint32_t>(dim))
     throw fail("configuration dimension mismatch: the file has " + std::to_string(file_dim) +
@@ -165,7 +172,7 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
     st.rollouts = r.u64();
     st.dynamics_steps = r.u64();
     st.controller_calls = r.u64();
-    st.seconds = r.f64();
+    if (version == 1) (void)r.f64();  // the build time, no longer kept
     const std::uint64_t n = r.u64();
     r.need_items(n, 8 * static_cast<std::size_t>(dim), "milestone");
     if (n == 0) throw std::runtime_error("empty roadmap (0 milestones)");
@@ -175,6 +182,9 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
       if (!all_finite(q))
         throw std::runtime_error("milestone " + std::to_string(v) +
                                  " is not finite: " + detail::format_values(q));
+      if (!(q.cwiseAbs().maxCoeff() <= kCoordinateLimit))
+        throw std::runtime_error("milestone " + std::to_string(v) + " " + detail::format_values(q) +
+                                 " lies beyond +-1e6, expected coordinates within it");
       roadmap.add_milestone(q);
     }
     const std::uint64_t m = r.u64();
@@ -186,6 +196,9 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
         throw std::runtime_error("edge " + std::to_string(k) + " (" + std::to_string(s) + " -> " +
                                  std::to_string(t) + ") refers to a missing milestone: " +
                                  "the file has " + std::to_string(n) + " milestones");
+      if (s == t)
+        throw std::runtime_error("edge " + std::to_string(k) + " (" + std::to_string(s) + " -> " +
+                                 std::to_string(t) + ") is a self-loop: expected two milestones");
       if (!(d >= 0.0) || !std::isfinite(d))
         throw std::runtime_error("edge " + std::to_string(k) + " (" + std::to_string(s) + " -> " +
                                  std::to_string(t) + ") has duration " + detail::format_double(d) +
