@@ -77,6 +77,10 @@ if(TARGET rogue_cli)
   add_test(NAME cli_dynobench
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_cli_dynobench.sh $<TARGET_FILE:rogue_cli>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_dynobench)
+  # The hostile inputs of issue 15: each refused by name before any work (a few seconds).
+  add_test(NAME cli_refusals
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_cli_refusals.sh $<TARGET_FILE:rogue_cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/cli_refusals)
   add_test(NAME suite_quick
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_suite_quick.sh $<TARGET_FILE:rogue_cli>
             ${CMAKE_CURRENT_BINARY_DIR}/suite_quick)

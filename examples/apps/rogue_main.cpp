@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "option_checks.hpp"
 #include "planning/naive.hpp"
 #include "planning/run.hpp"
 #include "planning/suite.hpp"
@@ -29,6 +30,8 @@
 #include "rogue/version.hpp"
 
 namespace ex = rogue::examples;
+using ex::number_option;
+using ex::whole_option;
 
 namespace {
 
@@ -37,10 +40,12 @@ rogue::Scenario load(const std::string& name_or_path) {
 }
 
 void add_budget_options(CLI::App& app, ex::RunConfig& cfg) {
-  app.add_option("--time", cfg.budget.seconds, "wall-clock budget per run, seconds")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--iterations", cfg.budget.iterations, "iteration budget per run");
-  app.add_option("--steps", cfg.budget.dynamics_steps, "dynamics-step budget per run");
+  app.add_option("--time", cfg.budget.seconds, "wall-clock budget per run, seconds (inf: none)")
+      ->check(number_option(rogue::kPositiveOrUnlimited));
+  app.add_option("--iterations", cfg.budget.iterations, "iteration budget per run")
+      ->check(whole_option(1));
+  app.add_option("--steps", cfg.budget.dynamics_steps, "dynamics-step budget per run")
+      ->check(whole_option(1));
   app.add_flag("--first", cfg.budget.stop_at_first_solution, "stop at the first solution");
 }
 
@@ -51,31 +56,32 @@ void add_roadmap_options(CLI::App& app, ex::RoadmapOptions& o) {
     return [&o, field](const std::string&) { o.given |= field; };
   };
   app.add_option("--spacing", o.spacing, "roadmap grid spacing in x and y, m (default 1, x2 2)")
-      ->check(CLI::PositiveNumber)
+      ->check(number_option(rogue::kPositive))
       ->each(mark(ex::RoadmapOptions::kSpacing));
   app.add_option("--headings", o.headings, "roadmap headings per grid point (default 4)")
-      ->check(CLI::PositiveNumber)
+      ->check(whole_option(1, ex::kIntMax))
       ->each(mark(ex::RoadmapOptions::kHeadings));
   app.add_option("--tmax", o.t_max,
                  "T_max of a roadmap edge rollout, s (default 10, MuJoCo robots 5)")
-      ->check(CLI::PositiveNumber)
+      ->check(number_option(rogue::kPositive))
       ->each(mark(ex::RoadmapOptions::kTmax));
   app.add_option("--eps", o.eps, "roadmap edge goal radius (default 0.5)")
-      ->check(CLI::PositiveNumber)
+      ->check(number_option(rogue::kPositive))
       ->each(mark(ex::RoadmapOptions::kEps));
   app.add_option("--control-period", o.control_period,
                  "seconds each controller decision is held (default 1, mushr 0.2, x2 0.05)")
-      ->check(CLI::PositiveNumber)
+      ->check(number_option(rogue::kPositive))
       ->each(mark(ex::RoadmapOptions::kControlPeriod));
   app.add_option("--reach", o.reach_radius,
                  "roadmap pairs further apart are not tried, m (default: every pair that could "
                  "connect; mushr 3)")
-      ->check(CLI::PositiveNumber)
+      ->check(number_option(rogue::kPositiveOrUnlimited))
       ->each(mark(ex::RoadmapOptions::kReach));
   app.add_option("--z-spacing", o.z_spacing, "height between a flying robot's milestone levels, m")
-      ->check(CLI::PositiveNumber)
+      ->check(number_option(rogue::kPositive))
       ->each(mark(ex::RoadmapOptions::kZSpacing));
-  app.add_option("--threads", o.threads, "roadmap build threads (0: all cores)");
+  app.add_option("--threads", o.threads, "roadmap build threads (0: all cores)")
+      ->check(whole_option(0, ex::kUnsignedMax));
 }
 
 /// The roadmap a run needs: loaded from `path` when it exists (and matches), else built (and
@@ -128,11 +134,13 @@ void add_common_options(CLI::App& app, ex::RunConfig& cfg) {
   app.add_option("--system", cfg.system, std::string("vehicle: ") + ex::system_names());
   app.add_option("--planner", cfg.planner, std::string("planner: ") + ex::planner_names());
   app.add_option("--expansion", cfg.expansion, std::string("expansion: ") + ex::expansion_names());
-  app.add_option("--blossom", cfg.blossom, "candidates at a node's first expansion (0: default)");
-  app.add_option("--goal-radius", cfg.goal.radius, "goal radius (default: the scenario's eps)");
+  app.add_option("--blossom", cfg.blossom, "candidates at a node's first expansion (0: default)")
+      ->check(whole_option(0, ex::kIntMax));
+  app.add_option("--goal-radius", cfg.goal.radius, "goal radius (default: the scenario's eps)")
+      ->check(number_option(rogue::kPositive));
   app.add_option("--goal-heading-weight", cfg.goal.heading_weight,
                  "metres per radian of heading error in the goal test (0: position only)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(number_option(rogue::kNonNegative));
 }
 
 int plan_command(const std::string& scenario, ex::RunConfig cfg, bool json,
@@ -487,8 +495,9 @@ int main(int argc, char** argv) {
   bool json = false;
   auto* plan = app.add_subcommand("plan", "plan one query of a scenario");
   plan->add_option("--scenario", plan_scenario, "scenario file or built-in name (narrow, ...)");
-  plan->add_option("--query", plan_cfg.query, "query index in the scenario");
-  plan->add_option("--seed", plan_cfg.seed, "random seed");
+  plan->add_option("--query", plan_cfg.query, "query index in the scenario")
+      ->check(whole_option(0));
+  plan->add_option("--seed", plan_cfg.seed, "random seed")->check(whole_option(0));
   add_common_options(*plan, plan_cfg);
   add_budget_options(*plan, plan_cfg);
   plan->add_option("--svg", plan_cfg.svg, "write a picture of the tree and the plan");
@@ -497,7 +506,7 @@ int main(int argc, char** argv) {
   plan->add_option("--goal-state-tolerance", plan_cfg.goal_state_tolerance,
                    "Dynobench's goal: the full goal state (at rest) within this weighted state "
                    "distance (the model's distance_weights; Dynobench: 0.03)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_option(rogue::kPositive));
   plan->add_option("--model", plan_cfg.model,
                    "Dynobench model file (default: models/<robot>.yaml beside the scenario, "
                    "Dynobench's tree, or the shipped one)");
@@ -515,7 +524,7 @@ int main(int argc, char** argv) {
   check->add_option("--scenario", check_scenario, "scenario file or built-in name")->required();
   check->add_option("--plan", check_plan, "Dynobench trajectory (YAML states:, actions:)")
       ->required();
-  check->add_option("--query", check_query, "query index in the scenario");
+  check->add_option("--query", check_query, "query index in the scenario")->check(whole_option(0));
   check->add_option("--system", check_system, "robot (default: the file's robot)");
   check->add_option("--model", check_model, "Dynobench model file (default: found as for plan)");
 
@@ -526,8 +535,8 @@ int main(int argc, char** argv) {
   auto* demo = app.add_subcommand(
       "demo", "DIRT and RRT with the RoGuE, RLG and Random expansions on Narrow");
   demo->add_option("--scenario", demo_scenario, "scenario file or built-in name");
-  demo->add_option("--query", demo_cfg.query, "query index");
-  demo->add_option("--seeds", demo_seeds, "seeds per planner")->check(CLI::PositiveNumber);
+  demo->add_option("--query", demo_cfg.query, "query index")->check(whole_option(0));
+  demo->add_option("--seeds", demo_seeds, "seeds per planner")->check(whole_option(1, ex::kIntMax));
   demo->add_option("--out", demo_out, "directory for the pictures");
   add_common_options(*demo, demo_cfg);
   add_budget_options(*demo, demo_cfg);
@@ -550,20 +559,29 @@ int main(int argc, char** argv) {
   train->add_option("--system", train_opt.system, std::string("vehicle: ") + ex::system_names());
   train->add_option("--out", train_opt.out, "weights file to write (also <out>.curve.csv and .png)")
       ->required();
-  train->add_option("--decisions", train_opt.decisions, "environment decisions in all");
+  train->add_option("--decisions", train_opt.decisions, "environment decisions in all")
+      ->check(whole_option(1));
   train->add_option("--hidden", train_opt.hidden, "hidden layer widths, e.g. 64,64")
-      ->delimiter(',');
-  train->add_option("--seed", train_opt.seed, "random seed");
-  train->add_option("--batch", train_opt.batch, "batch size")->check(CLI::PositiveNumber);
-  train->add_option("--gamma", train_opt.gamma, "discount")->check(CLI::Range(0.0, 0.9999));
-  train->add_option("--lr", train_opt.learning_rate, "learning rate (actor, critics, temperature)");
-  train->add_option("--eval-every", train_opt.eval_every, "decisions between evaluations");
-  train->add_option("--eval-episodes", train_opt.eval_episodes, "goals per evaluation");
+      ->delimiter(',')
+      ->check(whole_option(1, 4096));
+  train->add_option("--seed", train_opt.seed, "random seed")->check(whole_option(0));
+  train->add_option("--batch", train_opt.batch, "batch size")->check(whole_option(1, ex::kIntMax));
+  train->add_option("--gamma", train_opt.gamma, "discount")
+      ->check(number_option({.min = 0, .max = 0.9999}));
+  train->add_option("--lr", train_opt.learning_rate, "learning rate (actor, critics, temperature)")
+      ->check(number_option(rogue::kPositive));
+  train->add_option("--eval-every", train_opt.eval_every, "decisions between evaluations")
+      ->check(whole_option(1));
+  train->add_option("--eval-episodes", train_opt.eval_episodes, "goals per evaluation")
+      ->check(whole_option(1, ex::kIntMax));
   train->add_option("--checkpoint", train_opt.checkpoint, "checkpoint file (default <out>.ckpt)");
   train->add_option("--curve", train_opt.curve, "learning curve CSV (default <out>.curve.csv)");
-  train->add_option("--tmax", train_opt.task.max_duration, "T_max of an episode, s");
-  train->add_option("--control-period", train_opt.task.control_period, "seconds per decision");
-  train->add_option("--eps", train_opt.task.goal_radius, "goal radius");
+  train->add_option("--tmax", train_opt.task.max_duration, "T_max of an episode, s")
+      ->check(number_option(rogue::kPositive));
+  train->add_option("--control-period", train_opt.task.control_period, "seconds per decision")
+      ->check(number_option(rogue::kPositive));
+  train->add_option("--eps", train_opt.task.goal_radius, "goal radius")
+      ->check(number_option(rogue::kPositive));
 
   EvalOptions eval_opt;
   auto* controller_cmd = app.add_subcommand("controller", "evaluate goal-reaching controllers");
@@ -573,11 +591,15 @@ int main(int argc, char** argv) {
   eval->add_option("--system", eval_opt.system, std::string("vehicle: ") + ex::system_names());
   eval->add_option("--controller", eval_opt.controller,
                    std::string("controller: ") + ex::controller_names());
-  eval->add_option("--episodes", eval_opt.episodes, "random goals")->check(CLI::PositiveNumber);
-  eval->add_option("--seed", eval_opt.seed, "seed of the goals");
-  eval->add_option("--tmax", eval_opt.task.max_duration, "T_max, s")->check(CLI::PositiveNumber);
-  eval->add_option("--control-period", eval_opt.task.control_period, "seconds per decision");
-  eval->add_option("--eps", eval_opt.task.goal_radius, "goal radius");
+  eval->add_option("--episodes", eval_opt.episodes, "random goals")
+      ->check(whole_option(1, ex::kIntMax));
+  eval->add_option("--seed", eval_opt.seed, "seed of the goals")->check(whole_option(0));
+  eval->add_option("--tmax", eval_opt.task.max_duration, "T_max, s")
+      ->check(number_option(rogue::kPositive));
+  eval->add_option("--control-period", eval_opt.task.control_period, "seconds per decision")
+      ->check(number_option(rogue::kPositive));
+  eval->add_option("--eps", eval_opt.task.goal_radius, "goal radius")
+      ->check(number_option(rogue::kPositive));
   eval->add_flag("--json", eval_opt.json, "print one JSON object");
 
   ex::SuiteOptions bench_opt;
@@ -592,17 +614,20 @@ int main(int argc, char** argv) {
   bench->add_option("--expansions", bench_opt.expansions, "expansions")->delimiter(',');
   auto* bench_queries =
       bench->add_option("--queries", bench_opt.queries, "query indices (default: all)")
-          ->delimiter(',');
+          ->delimiter(',')
+          ->check(whole_option(0));
   bench->add_option("--controller", bench_opt.controller,
                     std::string("controller of rlg and rogue: ") + ex::controller_names());
   auto* bench_seeds = bench->add_option("--seeds", bench_opt.seeds, "seeds 1..N per run")
-                          ->check(CLI::PositiveNumber);
+                          ->check(whole_option(1, ex::kIntMax));
   auto* bench_time = bench->add_option("--time", bench_opt.budget, "budget per run, s")
-                         ->check(CLI::PositiveNumber);
-  bench->add_option("--jobs", bench_opt.jobs, "parallel runs (0: one per core)");
-  bench->add_option(
-      "--blossom", bench_opt.blossom,
-      "candidates at a node's first expansion (0: DIRT 5 with random and rlg, else 1)");
+                         ->check(number_option(rogue::kPositive));
+  bench->add_option("--jobs", bench_opt.jobs, "parallel runs (0: one per core)")
+      ->check(whole_option(0, ex::kUnsignedMax));
+  bench
+      ->add_option("--blossom", bench_opt.blossom,
+                   "candidates at a node's first expansion (0: DIRT 5 with random and rlg, else 1)")
+      ->check(whole_option(0, ex::kIntMax));
   bench->add_option("--out", bench_opt.out, "results file (JSONL, appended; resumed)");
   bench->add_option("--roadmap-dir", bench_opt.roadmap_dir, "where roadmaps are cached");
   // --quick picks its own scenarios, queries, seeds and budget: asking for both is an error, not

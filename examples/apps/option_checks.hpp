@@ -1,0 +1,51 @@
+#pragma once
+// The program's numeric options go through the library's one number check (rogue::NumberRule in
+// core/finite.hpp), as CLI11 validators: CLI11 puts the flag in front of the message, e.g.
+// "--time: expected a number > 0 or inf, got nan". CLI11's own PositiveNumber lets NaN through,
+// and its unsigned conversion wraps "-1" and saturates 2^64: whole numbers are checked here as
+// text, before any conversion.
+#include <CLI/CLI.hpp>
+
+#include <charconv>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "rogue/core/finite.hpp"
+
+namespace rogue::examples {
+
+/// A real-valued option admitted by `rule`.
+inline CLI::Validator number_option(const NumberRule& rule) {
+  return CLI::Validator(
+      [rule](std::string& text) -> std::string {
+        double v = 0;
+        if (!CLI::detail::lexical_cast(text, v)) return "expected a number, got '" + text + "'";
+        return number_problem(v, rule);
+      },
+      rule.describe());
+}
+
+/// A whole-number option in [lo, hi], digits only (no sign, no exponent, no wrap-around).
+inline CLI::Validator whole_option(std::uint64_t lo,
+                                   std::uint64_t hi = std::numeric_limits<std::uint64_t>::max()) {
+  const std::string range =
+      "a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        const char* end = text.data() + text.size();
+        const auto r = std::from_chars(text.data(), end, v);
+        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == text.npos;
+        if (!digits || r.ec != std::errc{} || r.ptr != end || v < lo || v > hi)
+          return "expected " + range + ", got '" + text + "'";
+        return "";
+      },
+      range);
+}
+
+/// The ranges of int-typed options.
+inline constexpr std::uint64_t kIntMax = std::numeric_limits<int>::max();
+inline constexpr std::uint64_t kUnsignedMax = std::numeric_limits<unsigned>::max();
+
+}  // namespace rogue::examples

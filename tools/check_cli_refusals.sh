@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# CI check: the hostile inputs of issue 15, through the program, each refused before any work
+# with a message naming the flag, file or key (docs/reliability.md lists them). Every probe exits
+# within a second: a refusal comes from option parsing or file loading.
+#
+#   tools/check_cli_refusals.sh build/bin/rogue OUT_DIR
+set -uo pipefail
+bin=$1; out=$2
+rm -rf "$out"; mkdir -p "$out"
+failed=0
+# expect_refusal "MESSAGE PART" ARGS...: a non-zero exit and MESSAGE PART on stderr.
+expect_refusal() {
+  local want=$1; shift
+  local err rc
+  err=$(timeout 60 "$bin" "$@" 2>&1 >/dev/null); rc=$?
+  if [ "$rc" -eq 0 ] || [ "$rc" -eq 124 ] || ! grep -qF -- "$want" <<< "$err"; then
+    echo "check_cli_refusals: 'rogue $*' exited $rc, expected a refusal with: $want" >&2
+    echo "  got: $err" >&2
+    failed=1
+  fi
+}
+# Budgets: NaN is never "unlimited"; the blossom is a whole number.
+expect_refusal "--time: expected a number > 0 or inf, got nan" plan --time nan --iterations 10
+expect_refusal "--time: expected a number > 0, got nan" bench --time nan --out "$out/b.jsonl"
+expect_refusal "--blossom: expected a whole number in [0, 2147483647], got '-5'" plan --blossom -5
+expect_refusal "--iterations: expected a whole number" plan --iterations 0
+# Roadmap build knobs.
+for flag in --tmax --eps --control-period --spacing --z-spacing; do
+  expect_refusal "$flag: expected a number > 0, got nan" roadmap build $flag nan --out "$out/r.roadmap"
+done
+expect_refusal "--reach: expected a number > 0 or inf, got nan" roadmap build --reach nan --out "$out/r.roadmap"
+expect_refusal "spacing 1e-300 gives more than 1e9 milestones on one axis" roadmap build --spacing 1e-300 --out "$out/r.roadmap"
+expect_refusal "--headings: expected a whole number in [1, 2147483647], got '0'" roadmap build --headings 0 --out "$out/r.roadmap"
+# Silent accepts: a negative goal radius, seeds that wrapped around.
+expect_refusal "--goal-radius: expected a number > 0, got -1" plan --goal-radius -1
+expect_refusal "--goal-radius: expected a number > 0, got nan" plan --goal-radius nan
+expect_refusal "--goal-heading-weight: expected a number >= 0, got nan" plan --goal-heading-weight nan
+expect_refusal "--seed: expected a whole number in [0, 18446744073709551615], got '-1'" plan --seed -1
+expect_refusal "--seed: expected a whole number in [0, 18446744073709551615], got '18446744073709551616'" plan --seed 18446744073709551616
+expect_refusal "--seed: expected a whole number" train --seed 1e3 --out "$out/w.weights"
+expect_refusal "--lr: expected a number > 0, got nan" train --lr nan --out "$out/w.weights"
+expect_refusal "--tmax: expected a number > 0, got inf" controller eval --tmax inf
+# Files: duplicate keys, NUL bytes, deep nesting, a huge world (each names the file).
+printf 'eps: 0.3\neps: 0.7\n' > "$out/dup.yaml"
+cat "${ROGUE_SCENARIO:-$(dirname "$0")/../examples/scenarios/narrow.yaml}" >> "$out/dup.yaml"
+expect_refusal "dup.yaml: eps: expected each key once in a map, got it at lines 1 and 2" plan --scenario "$out/dup.yaml"
+printf 'name: x\0\n' > "$out/nul.yaml"
+expect_refusal "nul.yaml: a NUL byte at offset 7 (line 1)" plan --scenario "$out/nul.yaml"
+python3 -c "print('environment: ' + '[' * 5000 + ']' * 5000)" > "$out/deep.yaml"
+expect_refusal "deep.yaml: lists or maps nested deeper than 64 levels at line 1" plan --scenario "$out/deep.yaml"
+printf 'environment: {min: [-1e308, -1e308], max: [1e308, 1e308]}\nrobots:\n  - {type: treaded, start: [0, 0, 0], goal: [1, 0, 0]}\n' > "$out/huge.yaml"
+expect_refusal "huge.yaml: environment.min: expected coordinates within +-1e6 m, got (-1e+308, -1e+308)" plan --scenario "$out/huge.yaml"
+[ "$failed" -eq 0 ] || exit 1
+echo "check_cli_refusals: ok"
