@@ -5,7 +5,8 @@ set -euo pipefail
 packages=(g++ cmake make libeigen3-dev libboost-graph-dev doctest-dev libbenchmark-dev
           libnanoflann-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev python3-matplotlib python3-yaml python3-jsonschema clang-format
           libmujoco-dev libqhull-dev  # MuJoCo 2.2.2 for the optional adapter; its CMake config needs qhull
-          pkg-config dpkg-dev file)  # the rogue.pc and .deb tests: pkg-config, cpack's dpkg-shlibdeps and file
+          pkg-config dpkg-dev file  # the rogue.pc and .deb tests: pkg-config, cpack's dpkg-shlibdeps and file
+          clang-14 libclang-rt-14-dev)  # the clang++ 14 build and the libFuzzer harnesses (tests/fuzz/)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
