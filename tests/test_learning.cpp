@@ -238,10 +238,9 @@ TEST_CASE("policy file: declared sizes are checked against the bytes present bef
   for (int i = 0; i < 2000; ++i) w.u64(1024);
   const std::string image = w.seal();
   REQUIRE(image.size() < 40'000);
-  CHECK_THROWS_WITH_AS(
-      decode_policy(image, "huge.weights", {}),
-      "huge.weights: corrupt: parameter count 2098150400 does not fit in the file",
-      PolicyFileError);
+  CHECK_THROWS_WITH_AS(decode_policy(image, "huge.weights", {}),
+                       "huge.weights: corrupt: parameter count 2098150400 does not fit in the file",
+                       PolicyFileError);
 }
 
 TEST_CASE("policy controller: controls within bounds, and a size mismatch is refused") {
