@@ -15,11 +15,18 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DROGUE_SANITIZE=ON \
 cmake --build build-sanitize -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-sanitize -j"$jobs" --output-on-failure -E consumer
-# clang++ 14: every public header compiles on its own (portability: g++ accepts what clang does
-# not, e.g. sized deallocation), in a build directory of its own.
-cmake -S . -B build-clang -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DROGUE_BUILD_EXAMPLES=OFF -DROGUE_BUILD_BENCHMARKS=OFF
-cmake --build build-clang --target rogue_header_check -j"$jobs"
+# clang++ 14 compiles the library (portability: g++ 12 accepts what clang rejects, e.g. sized
+# deallocation without -fsized-deallocation): every public header in one translation unit, and
+# every library test file, which instantiates the templates (syntax and semantics only, no code:
+# ~1.5 min on 2 cores; the Release tests run with g++ only). Its directory shares nothing with g++.
+mkdir -p build-clang
+(cd include && find rogue -name '*.hpp' ! -path 'rogue/mujoco/*' | sort | sed 's|.*|#include <&>|') \
+  > build-clang/all_headers.cpp
+clang_check=(clang++-14 -std=c++20 -fsyntax-only -Wall -Wextra -Iinclude -Itests
+             -isystem /usr/include/eigen3 -DROGUE_TEST_DATA_DIR='"tests/data"'
+             -DROGUE_SCENARIO_DIR='"examples/scenarios"')
+{ echo build-clang/all_headers.cpp; ls tests/test_*.cpp | grep -v test_mujoco; } |
+  xargs -P"$jobs" -I{} "${clang_check[@]}" {}
 # The loaders under libFuzzer (clang++ 14, ASan + UBSan), a bounded time each; a crash fails.
 tests/fuzz/run_fuzz.sh "${ROGUE_FUZZ_SECONDS:-20}" build-fuzz
 echo "all tests passed (release, sanitizer and clang builds, fuzzing)"
