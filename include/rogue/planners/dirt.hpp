@@ -100,13 +100,19 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
           this->rng_, this->propagator_, node.pending);
       ++node.expansions;
       for (auto& c : node.pending) c.sort_key = this->problem_.heuristic(c.end);
-      // Best (smallest heuristic) last, so candidates are popped best first. A stable insertion
-      // sort (a blossom is a handful of candidates): std::stable_sort's temporary buffer ignores
-      // the alignment of candidates holding Eigen vectors (libstdc++ 12), which crashed under AVX.
+      // Best (smallest heuristic) last, so candidates are popped best first; ties keep their
+      // order. The indices are sorted, not the candidates: std::stable_sort's temporary buffer
+      // ignores the alignment of candidates holding Eigen vectors (libstdc++ 12, crashed under
+      // AVX), and an insertion sort took seconds on the 10^4 candidates a big blossom makes.
       auto& p = node.pending;
-      for (std::size_t i = 1; i < p.size(); ++i)
-        for (std::size_t j = i; j > 0 && p[j - 1].sort_key < p[j].sort_key; --j)
-          std::swap(p[j - 1], p[j]);
+      order_.resize(p.size());
+      for (std::size_t i = 0; i < p.size(); ++i) order_[i] = i;
+      std::stable_sort(order_.begin(), order_.end(), [&p](std::size_t a, std::size_t b) {
+        return p[a].sort_key > p[b].sort_key;
+      });
+      sorted_.clear();
+      for (const std::size_t i : order_) sorted_.push_back(std::move(p[i]));
+      p.swap(sorted_);
     }
     while (!this->nodes_[parent].pending.empty()) {
       CandidateType c = std::move(this->nodes_[parent].pending.back());
@@ -195,6 +201,8 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
   std::int32_t greedy_next_ = -1;
   std::vector<std::int32_t> region_holders_;
   std::vector<Neighbor> neighbor_copy_;
+  std::vector<std::size_t> order_;     ///< scratch of the candidate sort
+  std::vector<CandidateType> sorted_;  ///< scratch of the candidate sort
 };
 
 }  // namespace rogue
