@@ -25,18 +25,24 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def roadmap_stats(path):
-    """(milestones, rejected, edges, rollouts, dynamics_steps, controller_calls, seconds)."""
+    """(milestones, rejected, edges, rollouts, dynamics_steps, controller_calls, seconds); seconds
+    is None for version 2 files, which no longer store the build time (same roadmap, same bytes)."""
     with open(path, "rb") as f:
         data = f.read()
     if data[:8] != b"ROGUERMP":
         sys.exit(f"{path}: not a rogue roadmap file")
+    (version,) = struct.unpack_from("<I", data, 8)
+    if version not in (1, 2):
+        sys.exit(f"{path}: roadmap format version {version}, this script reads 1 and 2")
     pos = 24
     (entries,) = struct.unpack_from("<Q", data, pos)
     pos += 8
     for _ in range(2 * entries):
         (n,) = struct.unpack_from("<Q", data, pos)
         pos += 8 + n
-    return struct.unpack_from("<6Qd", data, pos)
+    if version == 1:
+        return struct.unpack_from("<6Qd", data, pos)
+    return struct.unpack_from("<6Q", data, pos) + (None,)
 
 
 def best_by(run, t):
@@ -111,7 +117,7 @@ def main():
              "| milestones | edges | rollouts | dynamics steps | build [s] |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for name, runs, sr, first, med, norm, st in rows:
-        build = (f"{st[0]} | {st[2]} | {st[3]} | {st[4]} | {st[6]:.2f}" if st else "- | - | - | - | -")
+        build = (f"{st[0]} | {st[2]} | {st[3]} | {st[4]} | {'-' if st[6] is None else f'{st[6]:.2f}'}" if st else "- | - | - | - | -")
         lines.append(f"| {name} | {runs} | {sr:.0f}% | {first:.4f} | {med:.1f} | {norm:.3f} | {build} |")
     tmp = a.out + ".tmp.md"
     with open(tmp, "w") as f:
