@@ -486,10 +486,12 @@ TEST_CASE("Builder: progress reports, cancellation and worker exceptions end cle
     CHECK(seen.back().total == r.num_milestones());
     CHECK(seen.back().edges == r.num_edges());
     const std::string text = log.str();
-    CHECK(text.find(std::to_string(r.num_milestones()) + "/" + std::to_string(r.num_milestones()) +
-                    " milestones, " + std::to_string(r.num_edges()) + " edges") !=
-          std::string::npos);
-    CHECK(text.find("done") != std::string::npos);
+    // The last line: all milestones done, with the rate, and the final edge count.
+    const std::string last = text.substr(text.rfind("roadmap: "));
+    CHECK(last.find(std::to_string(r.num_milestones()) + "/" + std::to_string(r.num_milestones()) +
+                    " milestones, ") != std::string::npos);
+    CHECK(last.find(" milestone/s, ") != std::string::npos);
+    CHECK(last.find(", done, " + std::to_string(r.num_edges()) + " edges") != std::string::npos);
   }
 
   SUBCASE("cancelled before the start") {

@@ -10,17 +10,20 @@ git ls-files '*.hpp' '*.cpp' | xargs clang-format --dry-run -Werror
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"
 ctest --test-dir build -j"$jobs" --output-on-failure
+# The OMPL adapter's tests run in the Release build only (under the sanitizers they passed when
+# written, and they would add ~2.5 min to CI).
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DROGUE_SANITIZE=ON \
-  -DROGUE_BUILD_EXAMPLES=OFF -DROGUE_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS="-O1"
+  -DROGUE_BUILD_EXAMPLES=OFF -DROGUE_BUILD_BENCHMARKS=OFF -DROGUE_WITH_OMPL=OFF -DCMAKE_CXX_FLAGS="-O1"
 cmake --build build-sanitize -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-sanitize -j"$jobs" --output-on-failure -E consumer
 # clang++ 14 compiles the library (portability: g++ 12 accepts what clang rejects, e.g. sized
 # deallocation without -fsized-deallocation): every public header in one translation unit, and
-# every library test file, which instantiates the templates (syntax and semantics only, no code:
+# every library test file, which instantiates the templates (syntax and semantics only, no code;
+# the optional MuJoCo and OMPL adapters need their own headers and are left out:
 # ~1.5 min on 2 cores; the Release tests run with g++ only). Its directory shares nothing with g++.
 mkdir -p build-clang
-(cd include && find rogue -name '*.hpp' ! -path 'rogue/mujoco/*' | sort | sed 's|.*|#include <&>|') \
+(cd include && find rogue -name '*.hpp' ! -path 'rogue/mujoco/*' ! -path 'rogue/ompl/*' | sort | sed 's|.*|#include <&>|') \
   > build-clang/all_headers.cpp
 clang_check=(clang++-14 -std=c++20 -fsyntax-only -Wall -Wextra -Iinclude -Itests
              -isystem /usr/include/eigen3 -DROGUE_TEST_DATA_DIR='"tests/data"'
