@@ -24,6 +24,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.dont_write_bytecode = True  # no tools/__pycache__
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_suite  # noqa: E402
+
 
 def roadmap_stats(path):
     """(milestones, rejected, edges, rollouts, dynamics_steps, controller_calls, seconds); seconds
@@ -79,9 +83,7 @@ def main():
                 k = (r["scenario"], r["system"], r["query"])
                 best[k] = min(best.get(k, float("inf")), r["cost"])
     budget = max(r.get("budget", 0) for _, runs in configs for r in runs)
-    # From 1 ms on a log axis: first plans come in milliseconds, which a 0.5 s grid would hide.
-    times = sorted({1e-3 * (budget / 1e-3) ** (k / 47) for k in range(48)} |
-                   {0.5 * i for i in range(1, int(round(budget / 0.5)) + 1)})
+    times = plot_suite.plot_times(budget)  # from 1 ms on a log axis, as the suite's figures
     fig, (top, bottom) = plt.subplots(1, 2, figsize=(12, 4.6))
     markers = "osD^vP*X"
     rows = []
