@@ -93,6 +93,26 @@ else()
   message(STATUS "rogue: OMPL not found, the OMPL adapter is skipped (apt-get install libompl-dev)")
 endif()
 
+# Optional: roadmap builds shared out over MPI ranks (include/rogue/mpi/), built when MPI (its C
+# API) is found (Debian: libopenmpi-dev openmpi-bin). A separate target, so that nobody links
+# MPI who does not ask for it.
+option(ROGUE_WITH_MPI "Build the MPI roadmap builder when MPI is found" ON)
+if(ROGUE_WITH_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only: MPI's C++ bindings are deprecated
+  find_package(MPI QUIET COMPONENTS CXX)
+endif()
+if(ROGUE_WITH_MPI AND MPI_CXX_FOUND)
+  add_library(rogue_mpi INTERFACE)
+  add_library(rogue::mpi ALIAS rogue_mpi)
+  target_link_libraries(rogue_mpi INTERFACE rogue MPI::MPI_CXX)
+  target_compile_definitions(rogue_mpi INTERFACE ROGUE_HAS_MPI=1)
+  set(ROGUE_HAS_MPI ON)
+  message(STATUS "rogue: MPI ${MPI_CXX_VERSION} found, building the MPI roadmap builder (rogue::mpi)")
+else()
+  set(ROGUE_HAS_MPI OFF)
+  message(STATUS "rogue: MPI not found, the MPI roadmap builder is skipped (apt-get install libopenmpi-dev openmpi-bin)")
+endif()
+
 # ---- install + export -------------------------------------------------------------------------
 install(DIRECTORY include/rogue DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS rogue EXPORT rogueTargets)
@@ -108,6 +128,11 @@ if(ROGUE_HAS_OMPL)
   set_target_properties(rogue_ompl PROPERTIES EXPORT_NAME ompl)
   install(TARGETS rogue_ompl EXPORT rogueOmplTargets)
   install(EXPORT rogueOmplTargets NAMESPACE rogue:: DESTINATION ${ROGUE_CMAKE_DIR})
+endif()
+if(ROGUE_HAS_MPI)
+  set_target_properties(rogue_mpi PROPERTIES EXPORT_NAME mpi)
+  install(TARGETS rogue_mpi EXPORT rogueMpiTargets)
+  install(EXPORT rogueMpiTargets NAMESPACE rogue:: DESTINATION ${ROGUE_CMAKE_DIR})
 endif()
 # pkg-config: relocatable (the prefix is found from the file's own place, ${pcfiledir}), in
 # share/ because the library is header-only; eigen3, yaml-cpp and nlohmann_json bring their flags.

@@ -8,10 +8,16 @@
 //     a simple test controller and with the pose-reaching controller, for 1 and 2 threads: build
 //     seconds, rollouts, dynamics steps/s.
 //
+//   - loading: decode_roadmap of a saved synthetic roadmap held in memory (every check, the
+//     milestones' KD-tree, the compressed-sparse-row graph), and the graph alone made from the
+//     edges, beside the same edges added one by one to a boost::adjacency_list (the layout roadmaps
+//     had before) as the baseline of the same run.
+//
 //   build/bin/bench_roadmap --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/dijkstra_shortest_paths_no_color_map.hpp>
 #include <boost/graph/reverse_graph.hpp>
 #include <cmath>
@@ -27,6 +33,7 @@
 #include "rogue/io/scenario_problem.hpp"
 #include "rogue/roadmap/builder.hpp"
 #include "rogue/roadmap/query.hpp"
+#include "rogue/roadmap/roadmap_io.hpp"
 #include "rogue/roadmap/wavefront.hpp"
 #include "rogue/systems/unicycle.hpp"
 
@@ -71,6 +78,7 @@ const Roadmap& synthetic(std::size_t n) {
     const int i = static_cast<int>(v) % side, j = static_cast<int>(v) / side;
     r.add_milestone(Config(i, j, rng.angle()));
   }
+  std::vector<rogue::RoadmapEdge> edges;
   for (std::size_t v = 0; v < n; ++v) {
     const int i = static_cast<int>(v) % side, j = static_cast<int>(v) / side;
     for (int dj = -2; dj <= 2; ++dj)
@@ -80,9 +88,10 @@ const Roadmap& synthetic(std::size_t n) {
         if (d2 == 0 || d2 > 5 || ti < 0 || tj < 0 || ti >= side) continue;
         const auto u = static_cast<std::size_t>(tj * side + ti);
         if (u >= n) continue;
-        r.add_edge(v, u, std::sqrt(static_cast<double>(d2)) * rng.uniform(1.0, 1.5));
+        edges.push_back({v, u, std::sqrt(static_cast<double>(d2)) * rng.uniform(1.0, 1.5)});
       }
   }
+  r.add_edges(edges);
   return r;
 }
 
@@ -133,6 +142,78 @@ BENCHMARK(BM_WavefrontBoost)
     ->Range(1000, 100000)
     ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oNLogN);
+
+/// The edges of a roadmap as a batch, in graph order.
+std::vector<rogue::RoadmapEdge> edges_of(const Roadmap& r) {
+  std::vector<rogue::RoadmapEdge> out;
+  out.reserve(r.num_edges());
+  for (std::size_t v = 0; v < r.num_milestones(); ++v)
+    for (auto [e, end] = boost::out_edges(v, r.graph()); e != end; ++e)
+      out.push_back({v, boost::target(*e, r.graph()), r.duration(*e)});
+  return out;
+}
+
+void BM_DecodeRoadmap(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Roadmap& r = synthetic(n);
+  const std::string image = rogue::detail::encode_roadmap(r);
+  for (auto _ : state) {
+    const auto back =
+        rogue::decode_roadmap<Config>(image, "bench.roadmap", {}, rogue::se2_metric(1.0, 0.5));
+    benchmark::DoNotOptimize(back.num_edges());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(image.size()));
+  state.counters["edges"] = static_cast<double>(r.num_edges());
+  state.counters["file_MB"] = static_cast<double>(image.size()) / 1e6;
+  state.SetComplexityN(static_cast<benchmark::IterationCount>(n));
+}
+BENCHMARK(BM_DecodeRoadmap)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN);
+
+/// The roadmap's graph from its edges: Roadmap::add_edges (compressed sparse rows).
+void BM_GraphFromEdges_Csr(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Roadmap& r = synthetic(n);
+  const auto edges = edges_of(r);
+  for (auto _ : state) {
+    Roadmap fresh(rogue::se2_metric(1.0, 0.5));
+    state.PauseTiming();  // the milestones' KD-tree is the same in both layouts
+    for (std::size_t v = 0; v < n; ++v) fresh.add_milestone(r.milestone(v));
+    state.ResumeTiming();
+    fresh.add_edges(edges);
+    benchmark::DoNotOptimize(fresh.num_edges());
+  }
+  state.counters["edges"] = static_cast<double>(r.num_edges());
+}
+BENCHMARK(BM_GraphFromEdges_Csr)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Unit(benchmark::kMillisecond);
+
+/// Baseline: the same edges into boost::adjacency_list<vecS, vecS, bidirectionalS> one by one.
+void BM_GraphFromEdges_AdjacencyList(benchmark::State& state) {
+  using List = boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS,
+                                     rogue::MilestoneProperties<Config>, rogue::EdgeProperties>;
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Roadmap& r = synthetic(n);
+  const auto edges = edges_of(r);
+  for (auto _ : state) {
+    List g(n);
+    for (std::size_t v = 0; v < n; ++v) g[v].q = r.milestone(v);
+    for (const auto& e : edges)
+      boost::add_edge(e.source, e.target, rogue::EdgeProperties{e.duration}, g);
+    benchmark::DoNotOptimize(boost::num_edges(g));
+  }
+  state.counters["edges"] = static_cast<double>(r.num_edges());
+}
+BENCHMARK(BM_GraphFromEdges_AdjacencyList)
+    ->RangeMultiplier(10)
+    ->Range(1000, 100000)
+    ->Unit(benchmark::kMillisecond);
 
 std::vector<Config> random_queries(std::size_t n, std::size_t count) {
   const double side = std::ceil(std::sqrt(static_cast<double>(n)));

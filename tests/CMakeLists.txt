@@ -29,7 +29,9 @@ foreach(src IN LISTS ROGUE_CLI_TEST_SOURCES)
   add_test(NAME cli_${unit} COMMAND rogue_cli_tests --source-file=*${unit}.cpp --no-version)
 endforeach()
 
-# Every public header compiles on its own: one generated translation unit per header.
+# Every public header compiles on its own: one generated translation unit per header. Compile-only,
+# so the sanitizer build skips it (sanitizers add nothing to a compile check; ~2 min of CI).
+if(NOT ROGUE_SANITIZE)
 file(GLOB_RECURSE ROGUE_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
      ${PROJECT_SOURCE_DIR}/include/rogue/*.hpp)
 if(NOT ROGUE_HAS_MUJOCO)
@@ -37,6 +39,9 @@ if(NOT ROGUE_HAS_MUJOCO)
 endif()
 if(NOT ROGUE_HAS_OMPL)
   list(FILTER ROGUE_PUBLIC_HEADERS EXCLUDE REGEX "^rogue/ompl/")
+endif()
+if(NOT ROGUE_HAS_MPI)
+  list(FILTER ROGUE_PUBLIC_HEADERS EXCLUDE REGEX "^rogue/mpi/")
 endif()
 set(ROGUE_HEADER_TUS)
 foreach(header IN LISTS ROGUE_PUBLIC_HEADERS)
@@ -53,7 +58,11 @@ endif()
 if(ROGUE_HAS_OMPL)
   target_link_libraries(rogue_header_check PRIVATE rogue::ompl)
 endif()
+if(ROGUE_HAS_MPI)
+  target_link_libraries(rogue_header_check PRIVATE rogue::mpi)
+endif()
 add_dependencies(rogue_tests rogue_header_check)
+endif()
 
 # The OMPL adapter's tests: a program of their own, so that the library tests build without OMPL.
 if(ROGUE_HAS_OMPL)
@@ -102,6 +111,12 @@ if(TARGET rogue_cli)
   add_test(NAME cli_refusals
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_cli_refusals.sh $<TARGET_FILE:rogue_cli>
             ${CMAKE_CURRENT_BINARY_DIR}/cli_refusals)
+  if(ROGUE_HAS_MPI)
+    add_test(NAME mpi_roadmap_build
+      COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_mpi_build.sh $<TARGET_FILE:rogue_cli>
+              ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/mpi_roadmap_build)
+    set_tests_properties(mpi_roadmap_build PROPERTIES TIMEOUT 300)
+  endif()
   add_test(NAME suite_quick
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_suite_quick.sh $<TARGET_FILE:rogue_cli>
             ${CMAKE_CURRENT_BINARY_DIR}/suite_quick)

@@ -169,6 +169,26 @@ TEST_CASE("a NaN time budget is refused, never taken for 'unlimited'") {
             .stats.iterations == 10);
 }
 
+TEST_CASE("preparation time is online time: charged to the next budget, counted in the record") {
+  Dirt<PlanarProblem<Unicycle>> planner(treaded_problem(0), {}, RandomExpansion{}, 1);
+  planner.count_preparation(100.0);
+  CHECK(planner.stats().seconds == 100.0);
+  // 100 s already spent leave nothing of a 50 s budget: not one iteration.
+  auto s = planner.solve({.seconds = 50, .iterations = 10});
+  CHECK(s.stats.iterations == 0);
+  CHECK(s.stats.preparation_seconds == 100.0);
+  CHECK(s.stats.seconds >= 100.0);
+  // The preparation is charged once: the next call has its whole budget.
+  s = planner.solve({.seconds = 50, .iterations = 10});
+  CHECK(s.stats.iterations == 10);
+  // The anytime record starts at the query's beginning.
+  s = planner.solve({.iterations = 20000, .stop_at_first_solution = true});
+  REQUIRE(s.solved);
+  CHECK(s.time_to_first_solution() >= 100.0);
+  CHECK_THROWS_AS(planner.count_preparation(std::nan("")), std::invalid_argument);
+  CHECK_THROWS_AS(planner.count_preparation(-1.0), std::invalid_argument);
+}
+
 TEST_CASE("a huge blossom stops with the budget instead of running past it") {
   // 10^6 random candidates at the first expansion would take some 5 * 10^6 dynamics steps and
   // hundreds of MB; the blossom checks the budget between candidates and ends at 2000 steps.

@@ -17,7 +17,10 @@
 
 #include "rogue/io/scenario_problem.hpp"
 #include "rogue/roadmap/builder.hpp"
+#include "rogue/roadmap/query.hpp"
 #include "rogue/roadmap/roadmap.hpp"
+#include "rogue/roadmap/roadmap_io.hpp"
+#include "rogue/roadmap/shards.hpp"
 #include "rogue/systems/car.hpp"
 #include "rogue/systems/unicycle.hpp"
 
@@ -121,13 +124,15 @@ Roadmap<Config, M> brute_force_roadmap(const S& system, const V& validity, C con
   Roadmap<Config, M> r(metric);
   for (const Config& q : milestones) r.add_milestone(q);
   StepPropagator<S, V> prop(system, validity);
+  std::vector<RoadmapEdge> edges;
   for (std::size_t i = 0; i < milestones.size(); ++i)
     for (std::size_t j = 0; j < milestones.size(); ++j) {
       if (i == j) continue;
       const auto res =
           prop.rollout(system.from_config(milestones[i]), controller, milestones[j], metric, p);
-      if (res.valid && res.reached) r.add_edge(i, j, res.duration);
+      if (res.valid && res.reached) edges.push_back({i, j, res.duration});
     }
+  r.add_edges(edges);
   return r;
 }
 
@@ -172,9 +177,11 @@ TEST_CASE("Roadmap: milestones, edges and the nearest-milestone lookup agree wit
   r.add_edge(1, 0, 0.0);
   r.add_edge(0, 2, 1.0);
   CHECK(r.num_edges() == 3);
-  CHECK(boost::out_degree(0, r.graph()) == 2);
-  CHECK(boost::in_degree(0, r.graph()) == 1);
-  auto [e, end] = boost::out_edges(0, r.graph());
+  // Vertices are std::size_t (Boost's CSR functions deduce the vertex type from both arguments).
+  const std::size_t v0 = 0;
+  CHECK(boost::out_degree(v0, r.graph()) == 2);
+  CHECK(boost::in_degree(v0, r.graph()) == 1);
+  auto [e, end] = boost::out_edges(v0, r.graph());
   CHECK(boost::target(*e, r.graph()) == 1);
   CHECK(r.duration(*e) == 2.5);
   CHECK(r.milestone(5) == qs[5]);
@@ -195,6 +202,56 @@ TEST_CASE("Roadmap: milestones, edges and the nearest-milestone lookup agree wit
   CHECK(out[0].id == 3);
   r.milestones_within(qs[3], 0.0, out);
   CHECK(out.size() == 1);
+}
+
+TEST_CASE(
+    "Roadmap::add_edges: batches keep out-edge order, in-edges match a scan, bad ones refused") {
+  Roadmap<Config> r;
+  for (int i = 0; i < 40; ++i) r.add_milestone(Config(i, 0, 0));
+  Rng rng(3);
+  std::vector<RoadmapEdge> all;
+  for (int batch = 0; batch < 3; ++batch) {  // batches, and single edges between them
+    std::vector<RoadmapEdge> b;
+    for (int k = 0; k < 150; ++k)
+      b.push_back({static_cast<std::size_t>(rng.uniform_int(0, 39)),
+                   static_cast<std::size_t>(rng.uniform_int(0, 39)), rng.uniform(0.0, 5.0)});
+    r.add_edges(b);
+    all.insert(all.end(), b.begin(), b.end());
+    const RoadmapEdge one{static_cast<std::size_t>(batch), 39, 0.25 * batch};
+    const auto e = r.add_edge(one.source, one.target, one.duration);
+    CHECK(boost::source(e, r.graph()) == one.source);
+    CHECK(r.duration(e) == one.duration);
+    all.push_back(one);
+  }
+  REQUIRE(r.num_edges() == all.size());
+  // Out-edges of each vertex: the edges with that source, in the order they were added.
+  for (std::size_t v = 0; v < 40; ++v) {
+    std::vector<std::pair<std::size_t, double>> expected, got;
+    for (const RoadmapEdge& e : all)
+      if (e.source == v) expected.emplace_back(e.target, e.duration);
+    for (auto [e, end] = boost::out_edges(v, r.graph()); e != end; ++e)
+      got.emplace_back(boost::target(*e, r.graph()), r.duration(*e));
+    CHECK(got == expected);
+    // In-edges: the same multiset as a scan, ordered by source.
+    std::vector<std::pair<std::size_t, double>> in_expected, in_got;
+    for (const RoadmapEdge& e : all)
+      if (e.target == v) in_expected.emplace_back(e.source, e.duration);
+    for (auto [e, end] = boost::in_edges(v, r.graph()); e != end; ++e)
+      in_got.emplace_back(boost::source(*e, r.graph()), r.duration(*e));
+    CHECK(std::is_sorted(in_got.begin(), in_got.end(),
+                         [](const auto& a, const auto& b) { return a.first < b.first; }));
+    std::sort(in_expected.begin(), in_expected.end());
+    std::sort(in_got.begin(), in_got.end());
+    CHECK(in_got == in_expected);
+  }
+  // A bad edge anywhere in a batch leaves the roadmap as it was.
+  const std::size_t before = r.num_edges();
+  CHECK_THROWS_AS(r.add_edges({{0, 1, 1.0}, {2, 40, 1.0}}), std::out_of_range);
+  CHECK_THROWS_AS(r.add_edges({{0, 1, 1.0}, {2, 3, -1.0}}), std::invalid_argument);
+  CHECK(r.num_edges() == before);
+  r.add_edges({});
+  CHECK(r.num_edges() == before);
+  CHECK(r.milestone(7) == Config(7, 0, 0));  // milestones survive the rebuilds
 }
 
 TEST_CASE("Roadmap refuses non-finite milestones, unknown vertices and bad durations") {
@@ -400,6 +457,54 @@ TEST_CASE("Builder: identical roadmaps with 1 and 2 threads on Narrow; sampled e
   }
   CHECK(edges_checked > 20);
   CHECK(non_edges_checked > 20);
+}
+
+TEST_CASE("Builder: a build in shards, merged, is the whole build byte for byte") {
+  const Unicycle sys(UnicycleParams::treaded());
+  const auto validity = narrow_validity(sys);
+  const TurnThenDrive controller{sys};
+  const MilestoneGrid<Config> grid = se2_grid({-10, -10}, {10, 10}, 2.0, 4);
+  RoadmapBuildParams params;
+  params.threads = 1;
+  const auto whole = build_roadmap(sys, validity, controller, sys.config_metric(), grid, params);
+  REQUIRE(whole.num_edges() > 100);
+  for (const std::size_t count : {1u, 2u, 3u, 7u}) {
+    CAPTURE(count);
+    std::vector<Roadmap<Config>> parts;
+    std::uint64_t edges = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+      params.shard = {k, count};
+      parts.push_back(build_roadmap(sys, validity, controller, sys.config_metric(), grid, params));
+      edges += parts.back().num_edges();
+      // A part has every milestone, and out-edges only from its own sources.
+      CHECK(parts.back().num_milestones() == whole.num_milestones());
+      for (std::size_t v = 0; v < whole.num_milestones(); ++v)
+        if (v % count != k) CHECK(boost::out_degree(v, parts.back().graph()) == 0);
+    }
+    CHECK(edges == whole.num_edges());
+    std::reverse(parts.begin(), parts.end());  // any order
+    const auto merged = merge_roadmap_shards(parts);
+    CHECK(same_graph(merged, whole));
+    CHECK(merged.stats().rollouts == whole.stats().rollouts);
+    CHECK(merged.stats().dynamics_steps == whole.stats().dynamics_steps);
+    CHECK(detail::encode_roadmap(merged) == detail::encode_roadmap(whole));
+  }
+  // Parts that do not belong together are refused by name.
+  params.shard = {0, 2};
+  const auto a = build_roadmap(sys, validity, controller, sys.config_metric(), grid, params);
+  CHECK_THROWS_WITH_AS(merge_roadmap_shards(std::vector<Roadmap<Config>>{a, a}),
+                       "merge_roadmap_shards: part 1 holds shard 0 as part 0 does",
+                       std::invalid_argument);
+  params.shard = {1, 2};
+  params.rollout.goal_radius = 0.4;  // another build: another fingerprint
+  const auto other = build_roadmap(sys, validity, controller, sys.config_metric(), grid, params);
+  CHECK_THROWS_WITH_AS(
+      merge_roadmap_shards(std::vector<Roadmap<Config>>{a, other}),
+      "merge_roadmap_shards: part 1 has another fingerprint than part 0: a part of another build",
+      std::invalid_argument);
+  params.shard = {2, 2};
+  CHECK_THROWS_AS(build_roadmap(sys, validity, controller, sys.config_metric(), grid, params),
+                  std::invalid_argument);
 }
 
 TEST_CASE("Builder: open world, reach-radius pruning finds the same edges as all pairs") {

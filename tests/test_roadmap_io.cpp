@@ -86,6 +86,32 @@ void reseal(std::string& image) {
 void put_u64(std::string& image, std::size_t at, std::uint64_t v) {
   for (std::size_t i = 0; i < 8; ++i) image[at + i] = static_cast<char>((v >> (8 * i)) & 0xFF);
 }
+void put_u32(std::string& image, std::size_t at, std::uint32_t v) {
+  for (std::size_t i = 0; i < 4; ++i) image[at + i] = static_cast<char>((v >> (8 * i)) & 0xFF);
+}
+/// The image of `r` in the layout of versions 1 and 2: edges as (u64 source, u64 target,
+/// f64 duration) triples; version 1 also stored the build time after the six counters.
+std::string encode_triples(const Roadmap<Config>& r, std::uint32_t version) {
+  detail::ByteWriter w;
+  w.header(RoadmapFormat::magic, version, 3);
+  w.fingerprint(r.fingerprint());
+  const RoadmapStats& st = r.stats();
+  for (const std::uint64_t v : {st.milestones, st.rejected_milestones, st.edges, st.rollouts,
+                                st.dynamics_steps, st.controller_calls})
+    w.u64(v);
+  if (version == 1) w.f64(st.seconds);
+  w.u64(r.num_milestones());
+  for (std::size_t v = 0; v < r.num_milestones(); ++v)
+    for (int a = 0; a < 3; ++a) w.f64(r.milestone(v)[a]);
+  w.u64(r.num_edges());
+  for (std::size_t v = 0; v < r.num_milestones(); ++v)
+    for (auto [e, end] = boost::out_edges(v, r.graph()); e != end; ++e) {
+      w.u64(v);
+      w.u64(boost::target(*e, r.graph()));
+      w.f64(r.duration(*e));
+    }
+  return w.seal();
+}
 /// Where the milestone block starts in an image (after header, fingerprint and statistics).
 std::size_t milestones_offset(const std::string& image) {
   detail::ByteReader r(image, RoadmapFormat::header_size);
@@ -168,7 +194,7 @@ TEST_CASE("Roadmap file: refused with a message that names the problem") {
     std::string s = image;
     s[8] = 7;
     write_bytes(p, s);
-    CHECK(contains(refusal(p), "unsupported format version 7 (this build reads versions 1 to 2)"));
+    CHECK(contains(refusal(p), "unsupported format version 7 (this build reads versions 1 to 3)"));
   }
   SUBCASE("dimension mismatch") {
     try {
@@ -239,7 +265,7 @@ TEST_CASE("Roadmap file: refused with a message that names the problem") {
   SUBCASE("an edge to a missing milestone") {
     std::string s = image;
     const std::size_t edges = milestones_offset(s) + 8 + 50 * 3 * 8;  // the edge count
-    put_u64(s, edges + 8 + 2 * 24 + 8, 50);                           // edge 2's target
+    put_u32(s, edges + 8 + 50 * 4 + 2 * 4, 50);                       // edge 2's target
     reseal(s);
     write_bytes(p, s);
     CHECK(contains(refusal(p),
@@ -249,7 +275,8 @@ TEST_CASE("Roadmap file: refused with a message that names the problem") {
   SUBCASE("a negative duration") {
     std::string s = image;
     const std::size_t edges = milestones_offset(s) + 8 + 50 * 3 * 8;
-    put_u64(s, edges + 8 + 3 * 24 + 16, std::bit_cast<std::uint64_t>(-1.0));
+    put_u64(s, edges + 8 + 50 * 4 + 300 * 4 + 3 * 8,  // edge 3's duration
+            std::bit_cast<std::uint64_t>(-1.0));
     reseal(s);
     write_bytes(p, s);
     CHECK(contains(refusal(p), "edge 3 (0 -> "));
@@ -258,10 +285,22 @@ TEST_CASE("Roadmap file: refused with a message that names the problem") {
   SUBCASE("a self-loop edge") {
     std::string s = image;
     const std::size_t edges = milestones_offset(s) + 8 + 50 * 3 * 8;
-    put_u64(s, edges + 8 + 2 * 24 + 8, 0);  // edge 2: 0 -> 0
+    put_u32(s, edges + 8 + 50 * 4 + 2 * 4, 0);  // edge 2: 0 -> 0
     reseal(s);
     write_bytes(p, s);
     CHECK(contains(refusal(p), "edge 2 (0 -> 0) is a self-loop: expected two milestones"));
+  }
+  SUBCASE("out-degrees that do not add up to the edge count") {
+    std::string s = image;
+    const std::size_t edges = milestones_offset(s) + 8 + 50 * 3 * 8;
+    put_u32(s, edges + 8 + 4, 5);  // milestone 1: 5 out-edges instead of 6
+    reseal(s);
+    write_bytes(p, s);
+    CHECK(contains(refusal(p), "corrupt: the out-degrees add up to 299, expected 300 edges"));
+    put_u32(s, edges + 8 + 4, 4000000000u);
+    reseal(s);
+    write_bytes(p, s);
+    CHECK(contains(refusal(p), "corrupt: the out-degrees add up to more than the 300 edges"));
   }
   SUBCASE("a milestone far outside any world") {
     std::string s = image;
@@ -298,19 +337,22 @@ TEST_CASE("Roadmap file: the same roadmap gives the same bytes, whatever its bui
   CHECK(detail::encode_roadmap(a) == detail::encode_roadmap(b));
 }
 
-TEST_CASE("Roadmap file: a version 1 file (with the build time) still loads") {
+TEST_CASE("Roadmap file: version 1 and 2 files (edges as triples) still load") {
   TempDir dir;
   const auto r = sample_roadmap();
-  std::string v1 = detail::encode_roadmap(r);
-  // Version 1 had an f64 build time after the six counters: insert one, fix version and size.
-  v1.insert(milestones_offset(v1), std::string(8, '\0'));
-  v1[8] = 1;
-  put_u64(v1, 16, v1.size());
-  reseal(v1);
-  const fs::path p = dir / "v1.roadmap";
-  write_bytes(p, v1);
-  const auto back = load_roadmap<Config>(p, narrow_fingerprint(), se2_metric(1.0, 0.5));
-  CHECK(same_graph(r, back));
-  CHECK(back.stats().rollouts == r.stats().rollouts);
-  CHECK(back.stats().seconds == 0);
+  for (const std::uint32_t version : {1u, 2u}) {
+    CAPTURE(version);
+    const fs::path p = dir / "old.roadmap";
+    write_bytes(p, encode_triples(r, version));
+    const auto back = load_roadmap<Config>(p, narrow_fingerprint(), se2_metric(1.0, 0.5));
+    CHECK(same_graph(r, back));
+    CHECK(back.stats().rollouts == r.stats().rollouts);
+    CHECK(back.stats().seconds == 0);
+    // Saved again, it is a version 3 file of half the edge bytes, with the same graph.
+    save_roadmap(dir / "new.roadmap", back);
+    const std::string v3 = read_bytes(dir / "new.roadmap");
+    CHECK(v3[8] == 3);
+    CHECK(v3.size() == encode_triples(r, 2).size() - r.num_edges() * 12 + r.num_milestones() * 4);
+    CHECK(same_graph(r, load_roadmap<Config>(dir / "new.roadmap", {}, se2_metric(1.0, 0.5))));
+  }
 }

@@ -62,6 +62,9 @@ TEST_CASE("DIRT-RoGuE (RogueTree) solves every Narrow query for several seeds wi
       REQUIRE(s.solved);
       CHECK(s.valid);
       CHECK(s.stats.controller_calls > 0);
+      // The query's connection and wavefront are online time, in the record and the first time.
+      CHECK(s.stats.preparation_seconds == planner.query().seconds);
+      CHECK(s.time_to_first_solution() >= planner.query().seconds);
       check_plan_independently(problem(q), s);
       CHECK(planner.expansion_strategy().guided_expansions() > 0);
     }

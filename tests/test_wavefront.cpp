@@ -67,11 +67,13 @@ Roadmap<Config> random_roadmap(Rng& rng, std::size_t n, std::size_t m) {
     r.add_milestone(Config(rng.uniform(0, 10), rng.uniform(0, 10), rng.angle()));
   // Vertices in the last fifth have no edges at all: unreachable, and unable to reach.
   const auto connected = static_cast<std::int64_t>(n - n / 5) - 1;
+  std::vector<RoadmapEdge> edges;
   for (std::size_t k = 0; k < m && connected > 0; ++k) {
     const auto u = static_cast<std::size_t>(rng.uniform_int(0, connected));
     const auto v = static_cast<std::size_t>(rng.uniform_int(0, connected));
-    r.add_edge(u, v, random_duration(rng));  // self-loops and parallel edges included
+    edges.push_back({u, v, random_duration(rng)});  // self-loops and parallel edges included
   }
+  r.add_edges(edges);
   return r;
 }
 
@@ -229,4 +231,22 @@ TEST_CASE("WavefrontGuide: the nearest milestone's successor is the local goal")
   CHECK_THROWS_AS((WavefrontGuide<Unicycle, WeightedMetric<3>>(sys, other)), std::invalid_argument);
   CHECK_THROWS_AS((WavefrontGuide<Unicycle, WeightedMetric<3>>(sys, nullptr)),
                   std::invalid_argument);
+}
+
+TEST_CASE(
+    "Wavefront work grows as (V + E) log V: each in-edge relaxed once, one push per lowering") {
+  // Counted, not timed: the relaxations are exactly the in-edges of the reachable milestones, and
+  // every heap insertion but the goal's lowered a cost, so the heap holds at most E + 1 entries.
+  Rng rng(21);
+  for (const std::size_t n : {100u, 1000u, 10000u}) {
+    CAPTURE(n);
+    const auto r = random_roadmap(rng, n, 8 * n);
+    const Wavefront w = compute_wavefront(r, 0);
+    std::size_t in_edges_of_reached = 0;
+    for (std::size_t v = 0; v < n; ++v)
+      if (w.reachable(v)) in_edges_of_reached += boost::in_degree(v, r.graph());
+    CHECK(w.relaxations == in_edges_of_reached);
+    CHECK(w.heap_pushes <= w.relaxations + 1);
+    CHECK(w.heap_pushes >= 1);
+  }
 }

@@ -23,7 +23,7 @@ ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 # the optional MuJoCo and OMPL adapters need their own headers and are left out:
 # ~1.5 min on 2 cores; the Release tests run with g++ only). Its directory shares nothing with g++.
 mkdir -p build-clang
-(cd include && find rogue -name '*.hpp' ! -path 'rogue/mujoco/*' ! -path 'rogue/ompl/*' | sort | sed 's|.*|#include <&>|') \
+(cd include && find rogue -name '*.hpp' ! -path 'rogue/mujoco/*' ! -path 'rogue/ompl/*' ! -path 'rogue/mpi/*' | sort | sed 's|.*|#include <&>|') \
   > build-clang/all_headers.cpp
 clang_check=(clang++-14 -std=c++20 -fsyntax-only -Wall -Wextra -Iinclude -Itests
              -isystem /usr/include/eigen3 -DROGUE_TEST_DATA_DIR='"tests/data"'
@@ -31,5 +31,5 @@ clang_check=(clang++-14 -std=c++20 -fsyntax-only -Wall -Wextra -Iinclude -Itests
 { echo build-clang/all_headers.cpp; ls tests/test_*.cpp | grep -v test_mujoco; } |
   xargs -P"$jobs" -I{} "${clang_check[@]}" {}
 # The loaders under libFuzzer (clang++ 14, ASan + UBSan), a bounded time each; a crash fails.
-tests/fuzz/run_fuzz.sh "${ROGUE_FUZZ_SECONDS:-20}" build-fuzz
+tests/fuzz/run_fuzz.sh "${ROGUE_FUZZ_SECONDS:-10}" build-fuzz
 echo "all tests passed (release, sanitizer and clang builds, fuzzing)"

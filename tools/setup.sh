@@ -6,6 +6,7 @@ packages=(g++ cmake make libeigen3-dev libboost-graph-dev doctest-dev libbenchma
           libnanoflann-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev python3-matplotlib python3-yaml python3-jsonschema clang-format
           libmujoco-dev libqhull-dev  # MuJoCo 2.2.2 for the optional adapter; its CMake config needs qhull
           libompl-dev  # OMPL 1.5.2 for the optional rogue::ompl adapter
+          libopenmpi-dev openmpi-bin  # Open MPI 4.1 for the optional rogue::mpi roadmap builder
           pkg-config dpkg-dev file  # the rogue.pc and .deb tests: pkg-config, cpack's dpkg-shlibdeps and file
           clang-14 libclang-rt-14-dev  # the clang++ 14 build and the libFuzzer harnesses (tests/fuzz/)
           librsvg2-bin)  # rsvg-convert: PNGs of the SVG pictures (docs, the demo_pictures test)

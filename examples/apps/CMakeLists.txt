@@ -6,6 +6,9 @@ add_executable(rogue_cli rogue_main.cpp)
 set_target_properties(rogue_cli PROPERTIES OUTPUT_NAME rogue)
 target_link_libraries(rogue_cli PRIVATE rogue_examples CLI11::CLI11 nlohmann_json::nlohmann_json
                       Threads::Threads)
+if(ROGUE_HAS_MPI)  # `mpirun -np N rogue roadmap build ...`
+  target_link_libraries(rogue_cli PRIVATE rogue::mpi)
+endif()
 
 # The program and the data it reads, laid out as examples/planning/data_dirs.hpp looks for them
 # next to the executable: bin/rogue, share/rogue/{scenarios,controllers,tools,systems}. The MuJoCo

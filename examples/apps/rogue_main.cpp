@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "option_checks.hpp"
+#include "planning/mpi_roadmap.hpp"
 #include "planning/naive.hpp"
 #include "planning/run.hpp"
 #include "planning/suite.hpp"
@@ -98,11 +99,44 @@ std::shared_ptr<const ex::PlanarRoadmap> roadmap_for(const rogue::Scenario& sc,
                      cfg.system.c_str(), cfg.controller.c_str(),
                      path.empty() ? "" : (", saving to " + path).c_str());
       const bool existed = !path.empty() && std::filesystem::exists(path);
+      const auto t0 = std::chrono::steady_clock::now();
       auto roadmap = ex::load_or_build_roadmap(path, sc, s, c, cfg.roadmap);
       if (!path.empty() && !existed) ex::report_written(path);
+      if (existed)  // loading is online time for a one-shot query: say what it cost
+        std::fprintf(stderr, "loaded %s (%zu milestones, %zu edges, %.1f MB) in %.3g s\n",
+                     path.c_str(), roadmap->num_milestones(), roadmap->num_edges(),
+                     static_cast<double>(std::filesystem::file_size(path)) / 1e6,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       return roadmap;
     });
   });
+}
+
+/// The roadmap build of `rogue roadmap build`: in this process, or shared out over MPI ranks when
+/// started by mpirun (nullopt on the ranks other than 0).
+template <class S, class C>
+std::optional<ex::PlanarRoadmap> build_for_command(const rogue::Scenario& sc, const S& s,
+                                                   const C& c, const ex::RoadmapOptions& o) {
+  if (!ex::launched_as_mpi_ranks()) return ex::build_planar_roadmap(sc, s, c, o);
+#if ROGUE_HAS_MPI
+  MPI_Init(nullptr, nullptr);
+  const auto [rank, size] = rogue::mpi::rank_and_size(MPI_COMM_WORLD);
+  std::optional<ex::PlanarRoadmap> roadmap;
+  try {
+    if (rank == 0) std::fprintf(stderr, "building over %d MPI ranks\n", size);
+    roadmap = ex::build_planar_roadmap_mpi(MPI_COMM_WORLD, sc, s, c, o);
+  } catch (const std::exception& e) {
+    // The other ranks wait for this one: end them all, so that no file is written.
+    std::fprintf(stderr, "rogue: rank %d of %d: %s\n", rank, size, e.what());
+    MPI_Abort(MPI_COMM_WORLD, 2);
+  }
+  MPI_Finalize();
+  return roadmap;
+#else
+  throw std::runtime_error(
+      "started as one of several MPI ranks, but this rogue was built without MPI: every rank "
+      "would build the whole roadmap (install libopenmpi-dev and rebuild, or run it alone)");
+#endif
 }
 
 int roadmap_build_command(const std::string& scenario, ex::RunConfig cfg, const std::string& out) {
@@ -110,7 +144,9 @@ int roadmap_build_command(const std::string& scenario, ex::RunConfig cfg, const 
   cfg.roadmap = ex::for_scenario(cfg.roadmap, sc, cfg.system);
   ex::with_system(cfg.system, sc, [&](const auto& s) {
     ex::with_controller(cfg.controller, s, [&](const auto& c) {
-      const auto roadmap = ex::build_planar_roadmap(sc, s, c, cfg.roadmap);
+      const auto built = build_for_command(sc, s, c, cfg.roadmap);
+      if (!built) return;  // another MPI rank writes the file
+      const auto& roadmap = *built;
       if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty())
         std::filesystem::create_directories(dir);
       rogue::save_roadmap(out, roadmap);

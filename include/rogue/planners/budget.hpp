@@ -37,7 +37,8 @@ struct PlannerStats {
   std::uint64_t shortcuts_accepted = 0;  ///< ... and kept
   std::uint64_t improvement_controller_calls = 0;  ///< controller calls made by shortcuts
   std::uint64_t improvements_rejected = 0;  ///< improved plans that failed re-propagation: a bug
-  double seconds = 0.0;
+  double seconds = 0.0;                     ///< online time: preparation and every solve() call
+  double preparation_seconds = 0.0;         ///< of `seconds`, the query's preparation (RogueTree)
 };
 
 /// One entry of the anytime record: written each time the best solution improves.

@@ -123,9 +123,14 @@ class RogueTree {
             RogueTreeParams params = {}, std::uint64_t seed = 1, ImproverType improver = {})
       : query_(prepare(problem, controller, std::move(roadmap), params)),
         planner_(make_planner(std::move(problem), std::move(controller), query_, params, seed,
-                              std::move(improver))) {}
+                              std::move(improver))) {
+    planner_.count_preparation(query_->seconds);
+  }
 
   /// Grows the tree until the budget is spent; returns the best plan so far, re-propagated.
+  /// The query's preparation is online time: the first call's wall-clock budget is charged with
+  /// it, and the solution's stats.seconds and anytime record (time_to_first_solution) include it
+  /// (stats.preparation_seconds says how much it was).
   SolutionType solve(const Budget& budget) { return planner_.solve(budget); }
 
   /// The prepared query: overlay, wavefront, connection costs, preparation time.

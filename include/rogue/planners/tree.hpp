@@ -19,6 +19,7 @@
 #include <limits>
 #include <optional>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "rogue/core/finite.hpp"
@@ -94,6 +95,18 @@ class TreePlannerBase {
   const ExpansionType& expansion_strategy() const { return expansion_; }
   const ImproverType& improver() const { return improver_; }
   bool has_solution() const { return best_goal_ >= 0; }
+
+  /// Counts `seconds` spent preparing this query before the tree grew (RogueTree's connection and
+  /// wavefront) as online time, the way a user waiting for a plan sees it: stats().seconds and
+  /// the anytime record (hence time_to_first_solution) include it, and the next solve()'s
+  /// wall-clock budget is charged with it. Throws std::invalid_argument unless finite and >= 0.
+  void count_preparation(double seconds) {
+    checked(seconds, kNonNegative, "preparation seconds");
+    elapsed_ += seconds;
+    uncharged_preparation_ += seconds;
+    stats_.preparation_seconds += seconds;
+    stats_.seconds = elapsed_;
+  }
   double best_cost() const {
     return has_solution() ? nodes_[best_goal_].cost : std::numeric_limits<double>::infinity();
   }
@@ -183,6 +196,18 @@ class TreePlannerBase {
   template <class Iterate, class OnNewBest>
   SolutionType run(const Budget& budget, Iterate&& iterate, OnNewBest&& on_new_best) {
     checked(budget.seconds, kNonNegativeOrUnlimited, "Budget.seconds");  // NaN would never stop
+    Budget charged = budget;  // the preparation not yet charged to a budget is spent time
+    charged.seconds -= std::exchange(uncharged_preparation_, 0.0);
+    return run_charged(charged, std::forward<Iterate>(iterate),
+                       std::forward<OnNewBest>(on_new_best));
+  }
+  template <class Iterate>
+  SolutionType run(const Budget& budget, Iterate&& iterate) {
+    return run(budget, std::forward<Iterate>(iterate), [] {});
+  }
+
+  template <class Iterate, class OnNewBest>
+  SolutionType run_charged(const Budget& budget, Iterate&& iterate, OnNewBest&& on_new_best) {
     const Stopwatch clock;
     const auto it0 = stats_.iterations;
     const auto steps0 = propagator_.dynamics_steps();
@@ -199,10 +224,6 @@ class TreePlannerBase {
     sync_stats(clock.seconds());
     elapsed_ = stats_.seconds;
     return make_solution();
-  }
-  template <class Iterate>
-  SolutionType run(const Budget& budget, Iterate&& iterate) {
-    return run(budget, std::forward<Iterate>(iterate), [] {});
   }
 
   /// One improvement round on the best plan when the policy asks for one; true when it made the
@@ -303,7 +324,8 @@ class TreePlannerBase {
   std::int32_t improved_goal_ = -1;  ///< the best goal node of the last improvement round
   std::int32_t closest_node_ = 0;
   double closest_distance_ = std::numeric_limits<double>::infinity();
-  double elapsed_ = 0.0;  ///< seconds spent in earlier solve() calls
+  double elapsed_ = 0.0;                ///< seconds spent in preparation and earlier solve() calls
+  double uncharged_preparation_ = 0.0;  ///< preparation seconds no solve() budget has paid yet
   std::vector<CandidateType> scratch_;
   std::vector<Neighbor> neighbors_;
   BlossomStop blossom_stop_;  ///< the running solve()'s budget, for the expansions' blossoms

@@ -20,14 +20,8 @@
 ///   `*cancel` stops the build at the next rollout and build_roadmap throws BuildCancelled once
 ///   every thread has joined. A worker's exception stops the others and is rethrown the same way.
 ///
-/// Query connection (RoGuE-Tree, step 3): connect_goal adds qG to a QueryGraph overlay with edges
-/// from the roadmap milestones whose rollouts reach it; connect_start adds M(x0) with edges to the
-/// milestones (roadmap and overlay) that rollouts from the real start state x0 reach. The roadmap
-/// is never modified (see QueryGraph in roadmap.hpp); compute_wavefront(roadmap, overlay, goal)
-/// takes the overlay into account. Both run on the calling thread: a query tries only the few
-/// hundred milestones within the reach radius of one configuration. Connect the goal first:
-/// connect_start also tries the overlay's goal (a direct start -> goal edge). The cheaper
-/// alternative is stand_in_milestone: the nearest roadmap milestone stands in for start or goal.
+/// A query's start and goal join the roadmap the same way, by rollouts: connect_goal and
+/// connect_start in roadmap/query.hpp.
 
 #include <algorithm>
 #include <atomic>
@@ -70,6 +64,12 @@ struct BuildProgress {
   double eta = std::numeric_limits<double>::quiet_NaN();  ///< s; NaN until a milestone is done
 };
 
+/// One part of a build shared out over processes: the sources i with i % count == index.
+struct RoadmapShard {
+  std::size_t index = 0;
+  std::size_t count = 1;  ///< 1: the whole build
+};
+
 /// Runtime knobs of build_roadmap and of the query connection functions.
 struct RoadmapBuildParams {
   /// control_period (1 s), max_duration = T_max (10 s), goal_radius = eps (0.5).
@@ -88,6 +88,12 @@ struct RoadmapBuildParams {
   double progress_interval = 0.5;
   /// When set and it becomes true, the build stops and throws BuildCancelled.
   std::atomic<bool>* cancel = nullptr;
+  /// Build only this shard's out-edges (every milestone is still there), e.g. one MPI rank's
+  /// part (rogue/mpi/roadmap_build.hpp); merge_roadmap_shards (roadmap/shards.hpp) joins the
+  /// parts into exactly the roadmap a whole build makes. Interleaved rather than in blocks, so
+  /// that each part gets its share of the world's cluttered and open regions. Not in the
+  /// fingerprint: the joined result does not depend on it.
+  RoadmapShard shard{};
 };
 
 /// Thrown by build_roadmap when `*params.cancel` became true; no roadmap is returned.
@@ -227,6 +233,11 @@ void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, 
   const auto t0 = Clock::now();
   const std::size_t n = roadmap.num_milestones();
   const double radius = reach_radius(system, roadmap.metric(), params);
+  const RoadmapShard shard = params.shard;
+  if (shard.count == 0 || shard.index >= shard.count)
+    throw std::invalid_argument("build_roadmap: shard " + std::to_string(shard.index) + " of " +
+                                std::to_string(shard.count) + ", expected index < count");
+  const std::size_t sources = n > shard.index ? (n - shard.index - 1) / shard.count + 1 : 0;
 
   // Candidate targets come from a position-only tree: the reach bound is in position.
   KdTree<Eigen::Vector2d, EuclideanMetric<2>> positions;
@@ -249,8 +260,8 @@ void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, 
   };
   const bool reporting = params.progress || params.on_progress;
   auto report = [&](std::size_t done, double elapsed) {
-    BuildProgress p{done, n, edges.load(), rollouts.load(), elapsed};
-    if (done > 0) p.eta = elapsed * static_cast<double>(n - done) / static_cast<double>(done);
+    BuildProgress p{done, sources, edges.load(), rollouts.load(), elapsed};
+    if (done > 0) p.eta = elapsed * static_cast<double>(sources - done) / static_cast<double>(done);
     if (params.progress) *params.progress << detail::describe_progress(p) << '\n' << std::flush;
     if (params.on_progress) params.on_progress(p);
   };
@@ -262,11 +273,12 @@ void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, 
       if (done < total) report(done, elapsed);  // the final report follows the edges below
     };
   auto result = parallel_for(
-      n, options,
+      sources, options,
       [&] {
         return Worker{{system, validity}, controller, {}, {}};
       },
-      [&](Worker& w, std::size_t i, const ParallelStop& stop) {
+      [&](Worker& w, std::size_t k, const ParallelStop& stop) {
+        const std::size_t i = shard.index + k * shard.count;
         const auto& qi = roadmap.milestone(i);
         const auto x = system.from_config(qi);
         positions.within(Eigen::Vector2d(qi[0], qi[1]), radius, w.near);
@@ -287,10 +299,17 @@ void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, 
       });
   if (result.cancelled || (params.cancel && params.cancel->load()))
     throw BuildCancelled("build_roadmap: cancelled after " + std::to_string(result.done) + " of " +
-                         std::to_string(n) + " milestones");
+                         std::to_string(sources) + " milestones");
 
-  for (std::size_t i = 0; i < n; ++i)
-    for (const Found& f : found[i]) roadmap.add_edge(i, f.target, f.duration);
+  std::vector<RoadmapEdge> batch;
+  std::size_t total = 0;
+  for (const auto& f : found) total += f.size();
+  batch.reserve(total);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const Found& f : found[i]) batch.push_back(RoadmapEdge{i, f.target, f.duration});
+    std::vector<Found>().swap(found[i]);  // freed as it is copied: a site's roadmap is large
+  }
+  roadmap.add_edges(batch);
 
   RoadmapStats& st = roadmap.stats();
   st.milestones = n;
@@ -302,7 +321,7 @@ void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, 
     st.controller_calls += w.cost.controller_calls;
   }
   st.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (reporting) report(n, st.seconds);
+  if (reporting) report(sources, st.seconds);
 }
 
 template <class S, class V, class Config>
@@ -365,77 +384,6 @@ Roadmap<ConfigOf<S>, Metric> build_roadmap(const S& system, const V& validity, c
   roadmap.stats().rejected_milestones = rejected;
   roadmap.fingerprint() = roadmap_fingerprint(system, metric, grid, params, extra_milestones);
   return roadmap;
-}
-
-/// Adds qG to `overlay` with an edge from every roadmap milestone whose rollout (from rest at the
-/// milestone, same controller, rollout parameters and metric as the build) reaches B(qG, eps)
-/// without collision; the roadmap is not modified. Only milestones within the reach radius of qG
-/// are tried. Returns the new vertex and the cost.
-template <class Propagation = state_check, System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
-          class Metric>
-QueryConnection connect_goal(const Roadmap<ConfigOf<S>, Metric>& roadmap,
-                             QueryGraph<ConfigOf<S>>& overlay, const S& system, const V& validity,
-                             C& controller, const ConfigOf<S>& goal,
-                             const RoadmapBuildParams& params = {}) {
-  if (overlay.base_milestones() != roadmap.num_milestones())
-    throw std::invalid_argument("connect_goal: the overlay was made for another roadmap");
-  QueryConnection c;
-  c.vertex = overlay.add_milestone(goal);
-  const double radius = reach_radius(system, roadmap.metric(), params);
-  const double radius2 = radius * radius;
-  typename Propagation::template type<S, V> propagator(system, validity);
-  for (std::size_t i = 0; i < roadmap.num_milestones(); ++i) {
-    const auto& qi = roadmap.milestone(i);
-    if (!(detail::squared_position_distance(qi, goal) <= radius2)) continue;
-    if (const auto d = detail::try_edge(propagator, controller, system.from_config(qi), goal,
-                                        roadmap.metric(), params.rollout, c)) {
-      overlay.add_edge(i, c.vertex, *d);
-      ++c.edges;
-    }
-  }
-  return c;
-}
-
-/// Adds M(x0) to `overlay` with an edge to every milestone (roadmap milestones, then the overlay's
-/// own, e.g. a goal added before) whose ball B(q, eps) a rollout from the real start state x0
-/// reaches without collision; the roadmap is not modified. x0 need not be at rest: the reach
-/// radius bounds any motion. Returns the new vertex and the cost.
-template <class Propagation = state_check, System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
-          class Metric>
-QueryConnection connect_start(const Roadmap<ConfigOf<S>, Metric>& roadmap,
-                              QueryGraph<ConfigOf<S>>& overlay, const S& system, const V& validity,
-                              C& controller, const StateOf<S>& x0,
-                              const RoadmapBuildParams& params = {}) {
-  if (overlay.base_milestones() != roadmap.num_milestones())
-    throw std::invalid_argument("connect_start: the overlay was made for another roadmap");
-  QueryConnection c;
-  const ConfigOf<S> q0 = system.to_config(x0);
-  c.vertex = overlay.add_milestone(q0);
-  const double radius = reach_radius(system, roadmap.metric(), params);
-  const double radius2 = radius * radius;
-  typename Propagation::template type<S, V> propagator(system, validity);
-  for (std::size_t j = 0; j < c.vertex; ++j) {
-    const auto& qj = milestone(roadmap, overlay, j);
-    if (!(detail::squared_position_distance(q0, qj) <= radius2)) continue;
-    if (const auto d =
-            detail::try_edge(propagator, controller, x0, qj, roadmap.metric(), params.rollout, c)) {
-      overlay.add_edge(c.vertex, j, *d);
-      ++c.edges;
-    }
-  }
-  return c;
-}
-
-/// The "nearest milestone as stand-in" alternative to connect_start and connect_goal: the
-/// roadmap milestone nearest to q under the roadmap's metric answers for q (no rollouts, no
-/// overlay; the wavefront is then computed from the goal's stand-in, so the roadmap leads to within
-/// the grid resolution of qG rather than into its eps-ball). Throws std::invalid_argument when the
-/// roadmap is empty.
-template <class Config, class Metric>
-std::size_t stand_in_milestone(const Roadmap<Config, Metric>& roadmap, const Config& q) {
-  const auto n = roadmap.nearest_milestone(q);
-  if (!n) throw std::invalid_argument("stand_in_milestone: the roadmap is empty");
-  return n->id;
 }
 
 }  // namespace rogue

@@ -4,6 +4,15 @@
 /// goal added to an overlay, the wavefront toward the goal, and the guide that hands the RoGuE
 /// expansion its local goals.
 ///
+/// Query connection (RoGuE-Tree, step 3): connect_goal adds qG to a QueryGraph overlay with edges
+/// from the roadmap milestones whose rollouts reach it; connect_start adds M(x0) with edges to the
+/// milestones (roadmap and overlay) that rollouts from the real start state x0 reach. The roadmap
+/// is never modified (see QueryGraph in roadmap.hpp); compute_wavefront(roadmap, overlay, goal)
+/// takes the overlay into account. Both run on the calling thread: a query tries only the few
+/// hundred milestones within the reach radius of one configuration. Connect the goal first:
+/// connect_start also tries the overlay's goal (a direct start -> goal edge). The cheaper
+/// alternative is stand_in_milestone: the nearest roadmap milestone stands in for start or goal.
+///
 /// Ownership: a RoadmapQuery holds the roadmap by shared_ptr to const and owns its overlay and
 /// wavefront; a WavefrontGuide holds the query by shared_ptr to const. Nothing refers to data the
 /// caller must keep alive, copies of a guide share one query read-only, and any number of queries
@@ -22,6 +31,77 @@
 #include "rogue/roadmap/wavefront.hpp"
 
 namespace rogue {
+
+/// Adds qG to `overlay` with an edge from every roadmap milestone whose rollout (from rest at the
+/// milestone, same controller, rollout parameters and metric as the build) reaches B(qG, eps)
+/// without collision; the roadmap is not modified. Only milestones within the reach radius of qG
+/// are tried. Returns the new vertex and the cost.
+template <class Propagation = state_check, System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
+          class Metric>
+QueryConnection connect_goal(const Roadmap<ConfigOf<S>, Metric>& roadmap,
+                             QueryGraph<ConfigOf<S>>& overlay, const S& system, const V& validity,
+                             C& controller, const ConfigOf<S>& goal,
+                             const RoadmapBuildParams& params = {}) {
+  if (overlay.base_milestones() != roadmap.num_milestones())
+    throw std::invalid_argument("connect_goal: the overlay was made for another roadmap");
+  QueryConnection c;
+  c.vertex = overlay.add_milestone(goal);
+  const double radius = reach_radius(system, roadmap.metric(), params);
+  const double radius2 = radius * radius;
+  typename Propagation::template type<S, V> propagator(system, validity);
+  for (std::size_t i = 0; i < roadmap.num_milestones(); ++i) {
+    const auto& qi = roadmap.milestone(i);
+    if (!(detail::squared_position_distance(qi, goal) <= radius2)) continue;
+    if (const auto d = detail::try_edge(propagator, controller, system.from_config(qi), goal,
+                                        roadmap.metric(), params.rollout, c)) {
+      overlay.add_edge(i, c.vertex, *d);
+      ++c.edges;
+    }
+  }
+  return c;
+}
+
+/// Adds M(x0) to `overlay` with an edge to every milestone (roadmap milestones, then the overlay's
+/// own, e.g. a goal added before) whose ball B(q, eps) a rollout from the real start state x0
+/// reaches without collision; the roadmap is not modified. x0 need not be at rest: the reach
+/// radius bounds any motion. Returns the new vertex and the cost.
+template <class Propagation = state_check, System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
+          class Metric>
+QueryConnection connect_start(const Roadmap<ConfigOf<S>, Metric>& roadmap,
+                              QueryGraph<ConfigOf<S>>& overlay, const S& system, const V& validity,
+                              C& controller, const StateOf<S>& x0,
+                              const RoadmapBuildParams& params = {}) {
+  if (overlay.base_milestones() != roadmap.num_milestones())
+    throw std::invalid_argument("connect_start: the overlay was made for another roadmap");
+  QueryConnection c;
+  const ConfigOf<S> q0 = system.to_config(x0);
+  c.vertex = overlay.add_milestone(q0);
+  const double radius = reach_radius(system, roadmap.metric(), params);
+  const double radius2 = radius * radius;
+  typename Propagation::template type<S, V> propagator(system, validity);
+  for (std::size_t j = 0; j < c.vertex; ++j) {
+    const auto& qj = milestone(roadmap, overlay, j);
+    if (!(detail::squared_position_distance(q0, qj) <= radius2)) continue;
+    if (const auto d =
+            detail::try_edge(propagator, controller, x0, qj, roadmap.metric(), params.rollout, c)) {
+      overlay.add_edge(c.vertex, j, *d);
+      ++c.edges;
+    }
+  }
+  return c;
+}
+
+/// The "nearest milestone as stand-in" alternative to connect_start and connect_goal: the
+/// roadmap milestone nearest to q under the roadmap's metric answers for q (no rollouts, no
+/// overlay; the wavefront is then computed from the goal's stand-in, so the roadmap leads to within
+/// the grid resolution of qG rather than into its eps-ball). Throws std::invalid_argument when the
+/// roadmap is empty.
+template <class Config, class Metric>
+std::size_t stand_in_milestone(const Roadmap<Config, Metric>& roadmap, const Config& q) {
+  const auto n = roadmap.nearest_milestone(q);
+  if (!n) throw std::invalid_argument("stand_in_milestone: the roadmap is empty");
+  return n->id;
+}
 
 /// How a query's start and goal join the roadmap.
 enum class QueryConnect {

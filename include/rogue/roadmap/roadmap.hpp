@@ -5,9 +5,17 @@
 /// Milestones are configurations; a directed edge q_i -> q_j says that the controller, started at
 /// rest at q_i, brought the robot into the ball B(q_j, eps) without collision, and its `duration`
 /// is that rollout's duration in seconds. Chained edges are not dynamically feasible (each ends
-/// near, not at, its target): these are the gaps. The graph is a boost::adjacency_list<vecS, vecS,
-/// bidirectionalS> with bundled properties, so every Boost.Graph algorithm runs on `graph()`; the
-/// backward wavefront needs the in-edges, hence bidirectional.
+/// near, not at, its target): these are the gaps. The graph is a
+/// boost::compressed_sparse_row_graph<bidirectionalS> with bundled properties, so every
+/// Boost.Graph algorithm runs on `graph()`; the backward wavefront needs the in-edges, hence
+/// bidirectional.
+///
+/// Why compressed sparse rows: a roadmap is built once and then only read, and it is large (a
+/// site's roadmap has millions of edges). An adjacency list allocates a node per edge and a vector
+/// per vertex and direction; the CSR graph holds the edges in a few contiguous arrays (about 32
+/// bytes an edge with its in-edge index), so it is made from a file in a few linear passes, with
+/// no allocation per edge. The price: edges are added in batches (add_edges), each batch rebuilding
+/// the arrays in O(V + E), which is what the builder and the loader do once.
 ///
 /// Besides the graph a Roadmap holds:
 /// - a KD-tree over the milestones under the roadmap's configuration metric, kept in step with the
@@ -23,7 +31,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <bit>
-#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/graph_traits.hpp>
 #include <cassert>
 #include <charconv>
@@ -72,10 +80,19 @@ struct EdgeProperties {
   double duration = 0.0;
 };
 
-/// The Boost.Graph type of a roadmap over Config.
+/// An edge for Roadmap::add_edges: source -> target, the rollout's duration in seconds.
+struct RoadmapEdge {
+  std::size_t source = 0;
+  std::size_t target = 0;
+  double duration = 0.0;
+};
+
+/// The Boost.Graph type of a roadmap over Config: compressed sparse rows with in-edges. Out-edges
+/// of a vertex keep the order they were added in; in-edges are ordered by source, then by that.
 template <class Config>
-using RoadmapGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::bidirectionalS,
-                                           MilestoneProperties<Config>, EdgeProperties>;
+using RoadmapGraph =
+    boost::compressed_sparse_row_graph<boost::bidirectionalS, MilestoneProperties<Config>,
+                                       EdgeProperties>;
 
 namespace detail {
 
@@ -137,30 +154,57 @@ class Roadmap {
       throw std::invalid_argument("Roadmap::add_milestone: milestone " +
                                   std::to_string(num_milestones()) + " " +
                                   detail::format_values(q) + " is not finite");
-    // add_vertex(property, g) would first look the property up for named graphs (a no-op here
-    // that trips GCC's -Wmaybe-uninitialized under sanitizers); set the bundle afterwards.
-    const Vertex v = boost::add_vertex(graph_);
-    graph_[v].q = q;
+    const Vertex v = boost::add_vertex(graph_, MilestoneProperties<Config>{q});
     [[maybe_unused]] const std::size_t id = index_.insert(q);
     // The lookup returns tree ids as vertices: both count from 0 in insertion order.
     assert(id == v);
     return v;
   }
 
-  /// Adds the edge u -> v with a rollout duration in seconds. Throws std::out_of_range for a
-  /// vertex that is not a milestone and std::invalid_argument for a duration that is negative or
-  /// not finite (the wavefront's Dijkstra needs non-negative weights). Parallel edges are allowed.
-  Edge add_edge(Vertex u, Vertex v, double duration) {
+  /// Adds the edges, each after the out-edges its source already has, in the order given.
+  /// O(V + E) for the whole batch: add many edges at once rather than one by one. Throws, before
+  /// changing anything, std::out_of_range for a vertex that is not a milestone and
+  /// std::invalid_argument for a duration that is negative or not finite (the wavefront's
+  /// Dijkstra needs non-negative weights). Parallel edges and self-loops are allowed.
+  void add_edges(const std::vector<RoadmapEdge>& more) {
     const std::size_t n = num_milestones();
-    if (u >= n || v >= n)
-      throw std::out_of_range("Roadmap::add_edge: edge " + std::to_string(u) + " -> " +
-                              std::to_string(v) + " but the roadmap has " + std::to_string(n) +
-                              " milestones");
-    if (!(duration >= 0.0) || !std::isfinite(duration))
-      throw std::invalid_argument("Roadmap::add_edge: duration of " + std::to_string(u) + " -> " +
-                                  std::to_string(v) + " must be finite and >= 0, got " +
-                                  detail::format_double(duration));
-    return boost::add_edge(u, v, EdgeProperties{duration}, graph_).first;
+    for (const RoadmapEdge& e : more) {
+      if (e.source >= n || e.target >= n)
+        throw std::out_of_range("Roadmap::add_edge: edge " + std::to_string(e.source) + " -> " +
+                                std::to_string(e.target) + " but the roadmap has " +
+                                std::to_string(n) + " milestones");
+      if (!(e.duration >= 0.0) || !std::isfinite(e.duration))
+        throw std::invalid_argument("Roadmap::add_edge: duration of " + std::to_string(e.source) +
+                                    " -> " + std::to_string(e.target) +
+                                    " must be finite and >= 0, got " +
+                                    detail::format_double(e.duration));
+    }
+    if (more.empty()) return;
+    std::vector<std::pair<std::size_t, std::size_t>> ends;
+    std::vector<EdgeProperties> properties;
+    ends.reserve(num_edges() + more.size());
+    properties.reserve(num_edges() + more.size());
+    for (std::size_t v = 0; v < n; ++v)
+      for (auto [e, end] = boost::out_edges(v, graph_); e != end; ++e) {
+        ends.emplace_back(v, boost::target(*e, graph_));
+        properties.push_back(graph_[*e]);
+      }
+    for (const RoadmapEdge& e : more) {
+      ends.emplace_back(e.source, e.target);
+      properties.push_back(EdgeProperties{e.duration});
+    }
+    // The counting sort by source keeps the given order within a source (out-edge order).
+    Graph rebuilt(boost::edges_are_unsorted_multi_pass, ends.begin(), ends.end(),
+                  properties.begin(), n);
+    for (std::size_t v = 0; v < n; ++v) rebuilt[v] = graph_[v];
+    graph_ = std::move(rebuilt);
+  }
+  /// Adds the edge u -> v with a rollout duration in seconds: add_edges with one edge, so
+  /// O(V + E); see there for the errors.
+  Edge add_edge(Vertex u, Vertex v, double duration) {
+    add_edges({RoadmapEdge{u, v, duration}});
+    auto [first, end] = boost::out_edges(u, graph_);
+    return *(first + (boost::out_degree(u, graph_) - 1));
   }
 
   std::size_t num_milestones() const { return boost::num_vertices(graph_); }

@@ -3,28 +3,33 @@
 /// Saving a roadmap once and loading it in many planning runs, refusing any file that is not
 /// exactly what the run asks for.
 ///
-/// File format, version 2. All integers are unsigned little-endian, all reals IEEE-754 binary64
+/// File format, version 3. All integers are unsigned little-endian, all reals IEEE-754 binary64
 /// stored as the little-endian bytes of their bit pattern, so files are byte-identical across
 /// machines and values round-trip exactly.
 ///
 ///     offset  size  field
 ///     0       8     magic "ROGUERMP"
-///     8       4     format version (2)
+///     8       4     format version (3)
 ///     12      4     configuration dimension D
 ///     16      8     file size in bytes, checksum included
 ///     24            fingerprint: u64 entry count, then per entry u64 key length, key bytes,
 ///                   u64 value length, value bytes
 ///                   statistics: u64 milestones, rejected_milestones, edges, rollouts,
 ///                   dynamics_steps, controller_calls
-///                   milestones: u64 count n, then n x D f64
-///                   edges: u64 count m, then m x (u64 source, u64 target, f64 duration), grouped
-///                   by source in increasing order, each source's out-edges in graph order
+///                   milestones: u64 count n (< 2^32), then n x D f64
+///                   edges, as compressed sparse rows: u64 count m, then n x u32 out-degree
+///                   (summing to m), then m x u32 target, then m x f64 duration; sources in
+///                   increasing order, each source's out-edges in graph order
 ///     size-8  8     checksum: 64-bit FNV-1a of every byte before it
 ///
+/// Why rows: the edges are stored as the graph holds them, 12 bytes an edge (versions 1 and 2
+/// spent 24 on (u64 source, u64 target, f64 duration) triples), and loading is one pass over
+/// each array.
+///
 /// Two builds of the same roadmap give the same bytes, so files can be compared and cached by
-/// them: nothing that depends on the run (the build's wall-clock time) is stored. Version 1 files,
-/// which stored it (f64 seconds after the statistics), still load; a loaded roadmap's
-/// stats().seconds is 0.
+/// them: nothing that depends on the run (the build's wall-clock time) is stored. Older files
+/// still load: version 2 (edges as triples) and version 1 (also the build time, f64 seconds after
+/// the statistics); a loaded roadmap's stats().seconds is 0.
 ///
 /// save_roadmap writes to a temporary file beside the target and renames it over the target, so a
 /// reader sees the old file or the new one, never half of one (rename is atomic on POSIX within a
@@ -59,8 +64,6 @@
 #include <utility>
 #include <vector>
 
-#include <boost/graph/adjacency_list.hpp>
-
 #include "rogue/io/binary_file.hpp"
 #include "rogue/roadmap/roadmap.hpp"
 
@@ -76,7 +79,7 @@ class RoadmapFileError : public FileError {
 /// The roadmap file format's identification and layout constants.
 struct RoadmapFormat {
   static constexpr std::string_view magic{"ROGUERMP", 8};
-  static constexpr std::uint32_t version = 2;
+  static constexpr std::uint32_t version = 3;
   static constexpr std::uint32_t oldest_version = 1;  ///< also stored the build time
   static constexpr std::size_t header_size = 24;      ///< magic, version, dimension, file size
 };
@@ -94,17 +97,21 @@ std::string encode_roadmap(const Roadmap<Config, Metric>& roadmap) {
   for (const std::uint64_t v : {s.milestones, s.rejected_milestones, s.edges, s.rollouts,
                                 s.dynamics_steps, s.controller_calls})
     w.u64(v);
-  w.u64(roadmap.num_milestones());
-  for (std::size_t v = 0; v < roadmap.num_milestones(); ++v)
+  const std::size_t n = roadmap.num_milestones();
+  if (n > std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("save_roadmap: " + std::to_string(n) +
+                                " milestones; the file format holds fewer than 2^32");
+  w.u64(n);
+  for (std::size_t v = 0; v < n; ++v)
     for (int a = 0; a < dim; ++a) w.f64(roadmap.milestone(v)[a]);
   w.u64(roadmap.num_edges());
   const auto& g = roadmap.graph();
-  for (std::size_t v = 0; v < roadmap.num_milestones(); ++v)
-    for (auto [e, end] = boost::out_edges(v, g); e != end; ++e) {
-      w.u64(v);
-      w.u64(boost::target(*e, g));
-      w.f64(g[*e].duration);
-    }
+  for (std::size_t v = 0; v < n; ++v) w.u32(static_cast<std::uint32_t>(boost::out_degree(v, g)));
+  for (std::size_t v = 0; v < n; ++v)
+    for (auto [e, end] = boost::out_edges(v, g); e != end; ++e)
+      w.u32(static_cast<std::uint32_t>(boost::target(*e, g)));
+  for (std::size_t v = 0; v < n; ++v)
+    for (auto [e, end] = boost::out_edges(v, g); e != end; ++e) w.f64(g[*e].duration);
   return w.seal();
 }
 
@@ -188,10 +195,33 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
       roadmap.add_milestone(q);
     }
     const std::uint64_t m = r.u64();
-    r.need_items(m, 24, "edge");
+    r.need_items(m, version >= 3 ? 12 : 24, "edge");
+    std::vector<RoadmapEdge> edges(static_cast<std::size_t>(m));
+    if (version >= 3) {  // rows: degrees, then targets, then durations
+      r.need_items(n, 4, "out-degree");
+      std::uint64_t k = 0;
+      for (std::uint64_t v = 0; v < n; ++v) {
+        const std::uint32_t degree = r.u32();
+        if (degree > m - k)
+          throw std::runtime_error("corrupt: the out-degrees add up to more than the " +
+                                   std::to_string(m) + " edges");
+        for (std::uint32_t i = 0; i < degree; ++i) edges[k++].source = v;
+      }
+      if (k != m)
+        throw std::runtime_error("corrupt: the out-degrees add up to " + std::to_string(k) +
+                                 ", expected " + std::to_string(m) + " edges");
+      for (RoadmapEdge& e : edges) e.target = r.u32();
+      for (RoadmapEdge& e : edges) e.duration = r.f64();
+    } else {  // triples
+      for (RoadmapEdge& e : edges) {
+        e.source = r.u64();
+        e.target = r.u64();
+        e.duration = r.f64();
+      }
+    }
     for (std::uint64_t k = 0; k < m; ++k) {
-      const std::uint64_t s = r.u64(), t = r.u64();
-      const double d = r.f64();
+      const std::uint64_t s = edges[k].source, t = edges[k].target;
+      const double d = edges[k].duration;
       if (s >= n || t >= n)
         throw std::runtime_error("edge " + std::to_string(k) + " (" + std::to_string(s) + " -> " +
                                  std::to_string(t) + ") refers to a missing milestone: " +
@@ -203,8 +233,8 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
         throw std::runtime_error("edge " + std::to_string(k) + " (" + std::to_string(s) + " -> " +
                                  std::to_string(t) + ") has duration " + detail::format_double(d) +
                                  ", expected finite and >= 0");
-      roadmap.add_edge(static_cast<std::size_t>(s), static_cast<std::size_t>(t), d);
     }
+    roadmap.add_edges(edges);
     if (r.position() != body.size())
       throw std::runtime_error("corrupt: " + std::to_string(body.size() - r.position()) +
                                " unread bytes before the checksum");

@@ -28,7 +28,7 @@
 #include <utility>
 #include <vector>
 
-#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
 
 #include "rogue/roadmap/roadmap.hpp"
 
@@ -45,6 +45,11 @@ struct Wavefront {
   std::vector<double> cost_to_go;
   /// The out-neighbour attaining cost_to_go, or none (unreachable, and the goal itself).
   std::vector<std::int64_t> successor;
+  /// The search's work, counted so that tests can check its O((V + E) log V) bound without a
+  /// clock: edges relaxed (each in-edge of a settled milestone once, so at most E plus the
+  /// overlay's) and heap insertions (at most one per relaxation that lowered a cost, plus one).
+  std::size_t relaxations = 0;
+  std::size_t heap_pushes = 0;
 
   std::size_t size() const { return cost_to_go.size(); }
   bool reachable(std::size_t v) const {
@@ -94,13 +99,16 @@ Wavefront backward_dijkstra(const Roadmap<Config, Metric>& roadmap,
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
   w.cost_to_go[goal] = 0.0;
   heap.emplace(0.0, goal);
+  w.heap_pushes = 1;
   const auto& g = roadmap.graph();
   auto relax = [&](std::size_t from, std::size_t to, double duration, double cost_to) {
+    ++w.relaxations;
     const double c = duration + cost_to;
     if (c < w.cost_to_go[from]) {
       w.cost_to_go[from] = c;
       w.successor[from] = static_cast<std::int64_t>(to);
       heap.emplace(c, from);
+      ++w.heap_pushes;
     }
   };
   while (!heap.empty()) {
