@@ -56,7 +56,10 @@ TEST_CASE("StateGoal: inside means close in every state component, velocities in
   CHECK(g.describe().find("(1, 2, 0, 0, 0)") != std::string::npos);
   CHECK_THROWS_AS(AtRest(State::Constant(NAN), treaded().state_metric(), 0.3, 1.5),
                   std::invalid_argument);
-  CHECK_THROWS_AS(AtRest(State::Zero(), treaded().state_metric(), 0.0, 1.5), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(AtRest(State::Zero(), treaded().state_metric(), 0.0, 1.5),
+                       "StateGoal: tolerance: expected a number > 0, got 0", std::invalid_argument);
+  CHECK_THROWS_WITH_AS(AtRest(State::Zero(), treaded().state_metric(), 0.3, NAN),
+                       "StateGoal: rate: expected a number > 0, got nan", std::invalid_argument);
 }
 
 TEST_CASE("GoalSet: inside one member is inside; distance and heuristic are the members' minimum") {

@@ -196,9 +196,21 @@ TEST_CASE("a start in collision or a NaN start is refused with a clear message")
   auto problem = treaded_problem(0);
   problem.start[0] = -6.0;  // inside the first wall
   CHECK_THROWS_WITH_AS(Dirt<PlanarProblem<Unicycle>>{problem},
-                       doctest::Contains("problem.start is in collision"), std::invalid_argument);
+                       doctest::Contains("Problem.start is in collision"), std::invalid_argument);
   problem.start[0] = std::nan("");
-  CHECK_THROWS_WITH_AS(Rrt<PlanarProblem<Unicycle>>{problem}, doctest::Contains("NaN"),
+  CHECK_THROWS_WITH_AS(Rrt<PlanarProblem<Unicycle>>{problem},
+                       doctest::Contains("Problem.start: expected finite numbers, got (nan, "),
+                       std::invalid_argument);
+  // Every number of a problem goes through NumberRule: the field, the rule and the value.
+  problem = treaded_problem(0);
+  problem.goal_radius = -1;
+  CHECK_THROWS_WITH_AS(Dirt<PlanarProblem<Unicycle>>{problem},
+                       "Problem.goal_radius: expected a number > 0, got -1", std::invalid_argument);
+  problem = treaded_problem(0);
+  problem.sample_upper[1] = problem.sample_lower[1] - 1;
+  CHECK_THROWS_WITH_AS(Dirt<PlanarProblem<Unicycle>>{problem},
+                       doctest::Contains("Problem.sample_upper[1] (>= sample_lower): expected a "
+                                         "number >= "),
                        std::invalid_argument);
 }
 

@@ -201,6 +201,26 @@ TEST_CASE("pose_reaching: parameters are validated and described") {
   bad([](PoseReachingParams& p) { p.lookahead = -1; });
   bad([](PoseReachingParams& p) { p.reverse_hysteresis = 2.0; });
   bad([](PoseReachingParams& p) { p.k_alpha = std::nan(""); });
+  // The messages name the field, the rule and the value (NumberRule, core/finite.hpp).
+  auto message = [&](auto change) {
+    PoseReachingParams p;
+    change(p);
+    try {
+      PoseReaching c(s, p);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK(message([](PoseReachingParams& p) { p.k_beta = 0; }) ==
+        "PoseReachingParams.k_beta: expected a number < 0, got 0");
+  CHECK(message([](PoseReachingParams& p) { p.k_alpha = 0.5; }) ==
+        "PoseReachingParams.k_alpha (> k_rho): expected a number > 0.7, got 0.5");
+  CHECK(
+      message([](PoseReachingParams& p) { p.reverse_hysteresis = 2.0; }) ==
+      "PoseReachingParams.reverse_hysteresis: expected a number in [0, 1.5707963267948966), got 2");
+  CHECK(message([](PoseReachingParams& p) { p.lookahead = std::nan(""); }) ==
+        "PoseReachingParams.lookahead: expected a number >= 0, got nan");
 
   const PoseReaching c(s);
   CHECK(PoseReaching<Unicycle>::name() == "pose_reaching");

@@ -160,7 +160,7 @@ TEST_CASE("RogueTree refuses what cannot work, and says what") {
   in_wall.start[0] = narrow().world.boxes().front().center.x();
   in_wall.start[1] = narrow().world.boxes().front().center.y();
   CHECK_THROWS_WITH_AS((RogueTree<P, Pose>(in_wall, Pose(treaded()), roadmap())),
-                       doctest::Contains("problem.start is in collision"), std::invalid_argument);
+                       doctest::Contains("Problem.start is in collision"), std::invalid_argument);
 }
 
 TEST_CASE("guided DIRT needs far fewer iterations than DIRT-Random on the hardest query") {

@@ -50,6 +50,9 @@ python3 -c "print('environment: ' + '[' * 5000 + ']' * 5000)" > "$out/deep.yaml"
 expect_refusal "deep.yaml: lists or maps nested deeper than 64 levels at line 1" plan --scenario "$out/deep.yaml"
 printf 'environment: {min: [-1e308, -1e308], max: [1e308, 1e308]}\nrobots:\n  - {type: treaded, start: [0, 0, 0], goal: [1, 0, 0]}\n' > "$out/huge.yaml"
 expect_refusal "huge.yaml: environment.min: expected coordinates within +-1e6 m, got (-1e+308, -1e+308)" plan --scenario "$out/huge.yaml"
+# A scenario's roadmap: map, by key path (roadmap build reads it before any work).
+{ cat "${ROGUE_SCENARIO:-$(dirname "$0")/../examples/scenarios/narrow.yaml}"; printf 'roadmap: {eps: nan}\n'; } > "$out/rm.yaml"
+expect_refusal "rm.yaml: roadmap.eps: expected a number > 0, got nan" roadmap build --scenario "$out/rm.yaml" --out "$out/r.roadmap"
 # A budget is obeyed: a blossom of 10^9 with 0.2 s ends (it ran past 15 s, then sorted 10^4
 # candidates in quadratic time). The 60 s bound only catches a hang, it measures nothing.
 if ! timeout 60 "$bin" plan --blossom 1000000000 --time 0.2 > "$out/blossom.log" 2>&1; then

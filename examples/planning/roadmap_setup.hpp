@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -25,37 +26,64 @@ namespace rogue::examples {
 
 using PlanarRoadmap = Roadmap<Eigen::Vector3d, WeightedMetric<3>>;
 
+/// The scenario file's `roadmap:` map over `d`, e.g. `roadmap: {spacing: 2}` for a large scene.
+/// Each value goes through the rule of its command-line flag (NumberRule, core/finite.hpp); a
+/// wrong one, or a key that names nothing, is a ScenarioError naming the file and the key path:
+/// "narrow.yaml: roadmap.eps: expected a number > 0, got nan (line 3)".
+inline RoadmapOptions read_scenario_roadmap(const std::string& file, RoadmapOptions d) {
+  const YAML::Node root = detail::parse_yaml(detail::read_text_file(file, "scenario"), file);
+  const YAML::Node r = detail::ScenarioReader::child(root, "roadmap");
+  if (!r.IsDefined()) return d;
+  const detail::ScenarioReader reader(file);
+  reader.expect_map(r, "roadmap", "a map of roadmap options, e.g. {spacing: 2}");
+  const struct {
+    const char* key;
+    double* field;
+    NumberRule rule;
+  } numbers[] = {{"spacing", &d.spacing, kPositive},
+                 {"tmax", &d.t_max, kPositive},
+                 {"eps", &d.eps, kPositive},
+                 {"control_period", &d.control_period, kPositive},
+                 {"reach_radius", &d.reach_radius, kPositiveOrUnlimited},
+                 {"z_spacing", &d.z_spacing, kPositive}};
+  std::string known = "headings";
+  for (const auto& n : numbers) known += std::string(", ") + n.key;
+  for (const auto& kv : r) {
+    const std::string key = kv.first.Scalar(), path = "roadmap." + key;
+    if (key == "headings") {
+      // A whole number, checked as text: 2.5 or 1e9 is refused rather than cut.
+      const std::string text = kv.second.IsScalar() ? kv.second.Scalar() : "";
+      const bool digits = !text.empty() && text.size() <= 10 &&
+                          text.find_first_not_of("0123456789") == std::string::npos;
+      const long long v = digits ? std::stoll(text) : 0;
+      if (v < 1 || v > std::numeric_limits<int>::max())
+        reader.fail(
+            kv.second, path,
+            "a whole number in [1, " + std::to_string(std::numeric_limits<int>::max()) + "]",
+            detail::ScenarioReader::describe(kv.second));
+      d.headings = static_cast<int>(v);
+      continue;
+    }
+    bool found = false;
+    for (const auto& n : numbers)
+      if (key == n.key) {
+        *n.field = reader.number(kv.second, path, n.rule);
+        found = true;
+      }
+    if (!found) reader.fail(kv.first, path, "one of the roadmap keys " + known, "'" + key + "'");
+  }
+  return d;
+}
+
 /// The options a system and scenario call for: the robot's defaults (its description's
 /// `defaults` in systems/robots.hpp), then the scenario file's `roadmap:` map
-/// (e.g. `roadmap: {spacing: 2}` for a large scene), then whatever the user set, which wins.
+/// (read_scenario_roadmap), then whatever the user set, which wins.
 inline RoadmapOptions for_scenario(RoadmapOptions o, const Scenario& sc,
                                    const std::string& system) {
   RoadmapOptions d =
       with_robot(system, [](auto robot) { return roadmap_options(decltype(robot)::defaults); });
-  if (!sc.file.empty() && std::filesystem::is_regular_file(sc.file)) {
-    const YAML::Node root = YAML::LoadFile(sc.file);
-    if (const YAML::Node r = root["roadmap"]; r && r.IsMap()) {
-      auto read = [&](const char* key, double& field) {
-        if (!r[key]) return;
-        try {
-          field = r[key].as<double>();
-        } catch (const YAML::Exception&) {
-          throw ScenarioError(sc.file, std::string("roadmap.") + key, "expected a number");
-        }
-        if (!(field > 0) || !std::isfinite(field))
-          throw ScenarioError(sc.file, std::string("roadmap.") + key, "expected a number > 0");
-      };
-      read("spacing", d.spacing);
-      read("tmax", d.t_max);
-      read("eps", d.eps);
-      read("control_period", d.control_period);
-      read("reach_radius", d.reach_radius);
-      read("z_spacing", d.z_spacing);
-      double headings = d.headings;
-      read("headings", headings);
-      d.headings = static_cast<int>(headings);
-    }
-  }
+  if (!sc.file.empty() && std::filesystem::is_regular_file(sc.file))
+    d = read_scenario_roadmap(sc.file, d);
   if (!(o.given & RoadmapOptions::kSpacing)) o.spacing = d.spacing;
   if (!(o.given & RoadmapOptions::kHeadings)) o.headings = d.headings;
   if (!(o.given & RoadmapOptions::kTmax)) o.t_max = d.t_max;

@@ -57,6 +57,7 @@
 
 #include "rogue/concepts/controller.hpp"
 #include "rogue/core/angles.hpp"
+#include "rogue/core/finite.hpp"
 #include "rogue/systems/car.hpp"
 #include "rogue/systems/unicycle.hpp"
 
@@ -100,25 +101,21 @@ struct PoseReachingParams {
     return p;
   }
 
-  /// Throws std::invalid_argument naming the first parameter out of range.
+  /// Throws std::invalid_argument naming the first parameter out of range
+  /// ("PoseReachingParams.k_rho: expected a number > 0, got 0").
   void validate() const {
-    auto finite = [](double v) { return std::isfinite(v); };
-    if (!(k_rho > 0) || !finite(k_rho))
-      throw std::invalid_argument("pose_reaching: k_rho must be finite and > 0");
-    if (!(k_beta < 0) || !finite(k_beta))
-      throw std::invalid_argument("pose_reaching: k_beta must be finite and < 0");
-    if (!(k_alpha > k_rho) || !finite(k_alpha))
-      throw std::invalid_argument("pose_reaching: k_alpha must be finite and > k_rho");
-    if (!(reverse_hysteresis >= 0) || !(reverse_hysteresis < std::numbers::pi / 2))
-      throw std::invalid_argument("pose_reaching: reverse_hysteresis must be in [0, pi/2)");
-    if (!(tracking_period > 0) || !finite(tracking_period))
-      throw std::invalid_argument("pose_reaching: tracking_period must be finite and > 0");
-    if (!(lookahead >= 0) || !finite(lookahead))
-      throw std::invalid_argument("pose_reaching: lookahead must be finite and >= 0");
-    if (!(blend_radius >= 0) || !finite(blend_radius))
-      throw std::invalid_argument("pose_reaching: blend_radius must be finite and >= 0");
-    if (!(steering_slowdown >= 0) || !finite(steering_slowdown))
-      throw std::invalid_argument("pose_reaching: steering_slowdown must be finite and >= 0");
+    auto check = [](double v, const NumberRule& rule, const char* field) {
+      checked(v, rule, std::string("PoseReachingParams.") + field);
+    };
+    check(k_rho, kPositive, "k_rho");
+    check(k_beta, {.max = 0, .max_exclusive = true}, "k_beta");
+    check(k_alpha, {.min = k_rho, .min_exclusive = true}, "k_alpha (> k_rho)");
+    check(reverse_hysteresis, {.min = 0, .max = std::numbers::pi / 2, .max_exclusive = true},
+          "reverse_hysteresis");
+    check(tracking_period, kPositive, "tracking_period");
+    check(lookahead, kNonNegative, "lookahead");
+    check(blend_radius, kNonNegative, "blend_radius");
+    check(steering_slowdown, kNonNegative, "steering_slowdown");
   }
 };
 

@@ -79,20 +79,8 @@ class Fnv1a {
   std::uint64_t h_ = offset_basis;
 };
 
-namespace detail {
-
-// format_double (the shortest text that reads back as the same double) is in core/finite.hpp.
-
-/// "(a, b, c)" with format_double.
-template <class V>
-std::string format_values(const V& v) {
-  std::string s = "(";
-  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(v.size()); ++i)
-    s += (i ? ", " : "") + format_double(static_cast<double>(v[i]));
-  return s + ")";
-}
-
-}  // namespace detail
+// detail::format_double (the shortest text that reads back as the same double) and
+// detail::format_values ("(a, b, c)") are in core/finite.hpp.
 
 /// What a roadmap was built for: an ordered list of key=value text pairs (scenario name, world
 /// hash, system and its parameters, controller and its parameters, eps, T_max, grid, ...). The

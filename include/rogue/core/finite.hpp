@@ -5,6 +5,8 @@
 /// - all_finite(v): no NaN and no infinity in a vector (an Eigen vector or any range of numbers);
 /// - NumberRule: what a number may be (a range, whether infinity means "no limit"); NaN is never
 ///   admitted, so NaN can never mean "unlimited";
+/// - checked_finite(v, name): v when every element is finite, else std::invalid_argument
+///   "<name>: expected finite numbers, got (1, nan)";
 /// - number_problem(v, rule): "" or "expected a number > 0, got nan";
 /// - checked(v, rule, name): v, or std::invalid_argument "<name>: expected ..., got ...", where
 ///   name is what the user wrote (a flag, a file key) or the library field;
@@ -28,6 +30,15 @@ inline std::string format_double(double v) {
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
 }
+
+/// "(a, b, c)" with format_double.
+template <class V>
+std::string format_values(const V& v) {
+  std::string s = "(";
+  for (decltype(v.size()) i = 0; i < v.size(); ++i)
+    s += (i ? ", " : "") + format_double(static_cast<double>(v[i]));
+  return s + ")";
+}
 }  // namespace detail
 
 template <class V>
@@ -43,30 +54,32 @@ bool all_finite(const V& v) {
   }
 }
 
-/// The numbers an option or field admits: min <= v <= max (min < v with min_exclusive), finite
-/// unless allow_infinity (then +inf passes when max is +inf: "no limit"). NaN never passes.
+/// The numbers an option or field admits: min <= v <= max (min < v with min_exclusive, v < max
+/// with max_exclusive), finite unless allow_infinity (then +inf passes when max is +inf: "no
+/// limit"). NaN never passes.
 struct NumberRule {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;
   bool allow_infinity = false;
+  bool max_exclusive = false;
 
   bool admits(double v) const {
     if (std::isnan(v)) return false;
     if (std::isinf(v)) return allow_infinity && v > 0 && std::isinf(max);
-    return (min_exclusive ? v > min : v >= min) && v <= max;
+    return (min_exclusive ? v > min : v >= min) && (max_exclusive ? v < max : v <= max);
   }
-  /// "a number > 0", "a number in [0, 1]", "a number >= 0 or inf".
+  /// "a number > 0", "a number in [0, 1]", "a number in [0, 1.5)", "a number >= 0 or inf".
   std::string describe() const {
     const bool low = std::isfinite(min), high = std::isfinite(max);
     std::string s = "a number";
     if (low && high)
       s += std::string(" in ") + (min_exclusive ? "(" : "[") + detail::format_double(min) + ", " +
-           detail::format_double(max) + "]";
+           detail::format_double(max) + (max_exclusive ? ")" : "]");
     else if (low)
       s += (min_exclusive ? " > " : " >= ") + detail::format_double(min);
     else if (high)
-      s += " <= " + detail::format_double(max);
+      s += (max_exclusive ? " < " : " <= ") + detail::format_double(max);
     if (allow_infinity && !high) s += " or inf";
     return s;
   }
@@ -96,6 +109,16 @@ inline std::string number_problem(double v, const NumberRule& rule) {
 inline double checked(double v, const NumberRule& rule, std::string_view name) {
   if (const std::string p = number_problem(v, rule); !p.empty())
     throw std::invalid_argument(std::string(name) + ": " + p);
+  return v;
+}
+
+/// v when every element of it is finite; else throws
+/// std::invalid_argument("<name>: expected finite numbers, got (1, nan)").
+template <class V>
+const V& checked_finite(const V& v, std::string_view name) {
+  if (!all_finite(v))
+    throw std::invalid_argument(std::string(name) + ": expected finite numbers, got " +
+                                detail::format_values(v));
   return v;
 }
 

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "rogue/core/fingerprint.hpp"
+#include "rogue/core/finite.hpp"
 #include "rogue/environment/geometry.hpp"
 #include "rogue/environment/planar_world.hpp"
 #include "rogue/io/scenario_types.hpp"
@@ -96,6 +98,22 @@ class ScenarioReader {
       fail(n, key, "a finite number", describe(n));
     }
     if (!std::isfinite(v)) fail(n, key, "a finite number", n.Scalar());
+    return v;
+  }
+
+  /// A number `rule` admits, e.g. "roadmap.eps: expected a number > 0, got nan (line 3)". nan
+  /// and inf (with or without YAML's leading dot) read as themselves, so that the message says
+  /// what is wrong with them rather than that they are not numbers.
+  double number(const YAML::Node& n, const std::string& key, const NumberRule& rule) const {
+    if (!n.IsScalar()) fail(n, key, rule.describe(), describe(n));
+    double v = 0.0;
+    if (!YAML::convert<double>::decode(n, v)) {
+      const std::string& s = n.Scalar();
+      const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+      if (r.ec != std::errc{} || r.ptr != s.data() + s.size())
+        fail(n, key, rule.describe(), describe(n));
+    }
+    if (!rule.admits(v)) fail(n, key, rule.describe(), format_double(v));
     return v;
   }
 

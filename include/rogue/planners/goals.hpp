@@ -31,11 +31,9 @@ class StateGoal {
   /// Throws std::invalid_argument for a non-finite state, tolerance <= 0 or rate <= 0.
   StateGoal(State state, Metric metric, double tolerance, double rate)
       : state_(std::move(state)), metric_(std::move(metric)), tolerance_(tolerance), rate_(rate) {
-    if (!all_finite(state_)) throw std::invalid_argument("StateGoal: state is not finite");
-    if (!(tolerance_ > 0) || !std::isfinite(tolerance_))
-      throw std::invalid_argument("StateGoal: tolerance must be finite and > 0");
-    if (!(rate_ > 0) || !std::isfinite(rate_))
-      throw std::invalid_argument("StateGoal: rate must be finite and > 0");
+    checked_finite(state_, "StateGoal: state");
+    checked(tolerance_, kPositive, "StateGoal: tolerance");
+    checked(rate_, kPositive, "StateGoal: rate");
   }
   bool contains(const State& x) const { return distance(x) < tolerance_; }
   double distance(const State& x) const { return metric_.distance(x, state_); }

@@ -20,6 +20,7 @@
 #include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
 #include "rogue/core/fingerprint.hpp"
+#include "rogue/core/finite.hpp"
 #include "rogue/core/random.hpp"
 
 namespace rogue {
@@ -94,29 +95,24 @@ struct Problem {
   }
   State sample_state(Rng& rng) const { return system.sample_state(sample_config(rng), rng); }
 
-  /// Throws std::invalid_argument naming the offending field. Planners call it once.
+  /// Throws std::invalid_argument naming the offending field ("Problem.goal_radius: expected a
+  /// number > 0, got nan"). Planners call it once.
   void check() const {
-    auto finite = [](const auto& v) {
-      for (int i = 0; i < v.size(); ++i)
-        if (!std::isfinite(v[i])) return false;
-      return true;
-    };
-    if (!finite(start)) throw std::invalid_argument("problem.start contains NaN or infinity");
-    if (!finite(goal)) throw std::invalid_argument("problem.goal contains NaN or infinity");
-    if (!has_goal_region && (!(goal_radius > 0) || !std::isfinite(goal_radius)))
-      throw std::invalid_argument("problem.goal_radius must be finite and > 0");
-    if (!has_goal_region && (!(heuristic_speed > 0) || !std::isfinite(heuristic_speed)))
-      throw std::invalid_argument("problem.heuristic_speed must be finite and > 0");
-    if (!finite(sample_lower) || !finite(sample_upper))
-      throw std::invalid_argument("problem.sample_lower/upper must be finite");
+    checked_finite(start, "Problem.start");
+    checked_finite(goal, "Problem.goal");
+    if (!has_goal_region) {
+      checked(goal_radius, kPositive, "Problem.goal_radius");
+      checked(heuristic_speed, kPositive, "Problem.heuristic_speed");
+    }
+    checked_finite(sample_lower, "Problem.sample_lower");
+    checked_finite(sample_upper, "Problem.sample_upper");
     for (int i = 0; i < sample_lower.size(); ++i)
-      if (!(sample_lower[i] <= sample_upper[i]))
-        throw std::invalid_argument("problem.sample_lower[" + std::to_string(i) +
-                                    "] must be <= sample_upper");
+      checked(sample_upper[i], {.min = sample_lower[i]},
+              "Problem.sample_upper[" + std::to_string(i) + "] (>= sample_lower)");
     if (!state_admissible(system, start))
-      throw std::invalid_argument("problem.start is outside the system's state (velocity) bounds");
+      throw std::invalid_argument("Problem.start is outside the system's state (velocity) bounds");
     if (!validity.is_valid(start))
-      throw std::invalid_argument("problem.start is in collision or outside the world bounds");
+      throw std::invalid_argument("Problem.start is in collision or outside the world bounds");
   }
 };
 
