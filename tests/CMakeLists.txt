@@ -102,6 +102,12 @@ if(TARGET rogue_cli)
   add_test(NAME cli_refusals
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_cli_refusals.sh $<TARGET_FILE:rogue_cli>
             ${CMAKE_CURRENT_BINARY_DIR}/cli_refusals)
+  # Long work killed with SIGKILL at seeded moments, then resumed: no half-written file, the
+  # resumed results equal an uninterrupted run's (roadmap build, train, bench; ~1 min).
+  add_test(NAME kill_resume
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_kill_resume.py
+            $<TARGET_FILE:rogue_cli> ${CMAKE_CURRENT_BINARY_DIR}/kill_resume)
+  set_tests_properties(kill_resume PROPERTIES TIMEOUT 300)
   add_test(NAME suite_quick
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_suite_quick.sh $<TARGET_FILE:rogue_cli>
             ${CMAKE_CURRENT_BINARY_DIR}/suite_quick)

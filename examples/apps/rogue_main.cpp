@@ -268,7 +268,8 @@ struct TrainOptions {
   std::string system = "treaded";
   std::string out;
   std::string checkpoint;  ///< default: <out>.ckpt, removed when training completes
-  std::string curve;       ///< default: <out>.curve.csv
+  std::uint64_t checkpoint_every = rogue::HerTrainParams{}.checkpoint_every;
+  std::string curve;  ///< default: <out>.curve.csv
   std::vector<int> hidden{64, 64};
   std::uint64_t decisions = 200'000;
   std::uint64_t seed = 1;
@@ -325,6 +326,7 @@ int train_command(const TrainOptions& o) {
                                .eval_every = o.eval_every,
                                .eval_episodes = o.eval_episodes,
                                .checkpoint = ckpt,
+                               .checkpoint_every = o.checkpoint_every,
                                .progress = true,
                                .cancel = &g_interrupted};
       if (std::filesystem::exists(ckpt))
@@ -589,6 +591,10 @@ int main(int argc, char** argv) {
   train->add_option("--eval-episodes", train_opt.eval_episodes, "goals per evaluation")
       ->check(whole_option(1, ex::kIntMax));
   train->add_option("--checkpoint", train_opt.checkpoint, "checkpoint file (default <out>.ckpt)");
+  train
+      ->add_option("--checkpoint-every", train_opt.checkpoint_every,
+                   "decisions between checkpoints (default 25000)")
+      ->check(whole_option(1));
   train->add_option("--curve", train_opt.curve, "learning curve CSV (default <out>.curve.csv)");
   train->add_option("--tmax", train_opt.task.max_duration, "T_max of an episode, s")
       ->check(number_option(rogue::kPositive));
