@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds and runs the whole test suite twice: an optimised build (with examples, benchmarks and the
-# consumer tests) and a build with AddressSanitizer + UndefinedBehaviorSanitizer; then compiles the
-# public headers with clang++ 14 and fuzzes the file loaders (tests/fuzz/run_fuzz.sh).
+# consumer tests) and a build with AddressSanitizer + UndefinedBehaviorSanitizer; runs the
+# program's threaded work under ThreadSanitizer; then compiles the public headers with clang++ 14
+# and fuzzes the file loaders (tests/fuzz/run_fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -17,6 +18,17 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DROGUE_SANITIZE=ON \
 cmake --build build-sanitize -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-sanitize -j"$jobs" --output-on-failure -E consumer
+# ThreadSanitizer (g++): the multi-threaded roadmap builder and the suite runner's parallel runs,
+# through the program: a roadmap built with 2 threads, then a small bench with 2 jobs (whose own
+# roadmap build also uses 2 threads). Its own folder, the program alone, without the optional
+# adapters; -g1 (line tables, enough for the reports) compiles in 2/3 of -g's time. Any report
+# fails the job (halt_on_error, exit code 66). ~2 min on 2 cores (docs/reliability.md).
+cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+  -DCMAKE_CXX_FLAGS=-fsanitize=thread -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread \
+  -DROGUE_BUILD_TESTS=OFF -DROGUE_BUILD_BENCHMARKS=OFF -DROGUE_WITH_OMPL=OFF \
+  -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON
+cmake --build build-tsan -j"$jobs" --target rogue_cli
+tools/check_threads_tsan.sh build-tsan/bin/rogue build-tsan/runs
 # clang++ 14 compiles the library (portability: g++ 12 accepts what clang rejects, e.g. sized
 # deallocation without -fsized-deallocation): every public header in one translation unit, and
 # every library test file, which instantiates the templates (syntax and semantics only, no code;
@@ -32,4 +44,4 @@ clang_check=(clang++-14 -std=c++20 -fsyntax-only -Wall -Wextra -Iinclude -Itests
   xargs -P"$jobs" -I{} "${clang_check[@]}" {}
 # The loaders under libFuzzer (clang++ 14, ASan + UBSan), a bounded time each; a crash fails.
 tests/fuzz/run_fuzz.sh "${ROGUE_FUZZ_SECONDS:-20}" build-fuzz
-echo "all tests passed (release, sanitizer and clang builds, fuzzing)"
+echo "all tests passed (release, sanitizer, thread sanitizer and clang builds, fuzzing)"
