@@ -44,4 +44,4 @@ clang_check=(clang++-14 -std=c++20 -fsyntax-only -Wall -Wextra -Iinclude -Itests
   xargs -P"$jobs" -I{} "${clang_check[@]}" {}
 # The loaders under libFuzzer (clang++ 14, ASan + UBSan), a bounded time each; a crash fails.
 tests/fuzz/run_fuzz.sh "${ROGUE_FUZZ_SECONDS:-20}" build-fuzz
-echo "all tests passed (release, sanitizer, thread sanitizer and clang builds, fuzzing)"
+echo "all tests passed (release, sanitizer and clang builds, fuzzing)"
