@@ -6,18 +6,25 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
+# Where CI's time goes: each stage's end, from the start, on stderr.
+stage() { echo "run_tests: $1 done after $((SECONDS / 60)) min $((SECONDS % 60)) s" >&2; }
 # Formatting first: it takes a second and a mismatch is cheaper to see before a long build.
 git ls-files '*.hpp' '*.cpp' | xargs clang-format --dry-run -Werror
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"
+stage "release build"
 ctest --test-dir build -j"$jobs" --output-on-failure
+stage "release tests"
 # The OMPL adapter's tests run in the Release build only (under the sanitizers they passed when
 # written, and they would add ~2.5 min to CI).
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DROGUE_SANITIZE=ON \
-  -DROGUE_BUILD_EXAMPLES=OFF -DROGUE_BUILD_BENCHMARKS=OFF -DROGUE_WITH_OMPL=OFF -DCMAKE_CXX_FLAGS="-O1"
+  -DROGUE_BUILD_EXAMPLES=OFF -DROGUE_BUILD_BENCHMARKS=OFF -DROGUE_WITH_OMPL=OFF -DROGUE_WITH_MPI=OFF \
+  -DCMAKE_CXX_FLAGS="-O1"
 cmake --build build-sanitize -j"$jobs"
+stage "sanitizer build"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-sanitize -j"$jobs" --output-on-failure -E consumer
+stage "sanitizer tests"
 # ThreadSanitizer (g++): the multi-threaded roadmap builder and the suite runner's parallel runs,
 # through the program: a roadmap built with 2 threads, then a small bench with 2 jobs (whose own
 # roadmap build also uses 2 threads). Its own folder, the program alone, without the optional
@@ -25,10 +32,11 @@ ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 # fails the job (halt_on_error, exit code 66). ~2 min on 2 cores (docs/reliability.md).
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
   -DCMAKE_CXX_FLAGS=-fsanitize=thread -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread \
-  -DROGUE_BUILD_TESTS=OFF -DROGUE_BUILD_BENCHMARKS=OFF -DROGUE_WITH_OMPL=OFF \
+  -DROGUE_BUILD_TESTS=OFF -DROGUE_BUILD_BENCHMARKS=OFF -DROGUE_WITH_OMPL=OFF -DROGUE_WITH_MPI=OFF \
   -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON
 cmake --build build-tsan -j"$jobs" --target rogue_cli
 tools/check_threads_tsan.sh build-tsan/bin/rogue build-tsan/runs
+stage "thread sanitizer"
 # clang++ 14 compiles the library (portability: g++ 12 accepts what clang rejects, e.g. sized
 # deallocation without -fsized-deallocation): every public header in one translation unit, and
 # every library test file, which instantiates the templates (syntax and semantics only, no code;
@@ -42,6 +50,8 @@ clang_check=(clang++-14 -std=c++20 -fsyntax-only -Wall -Wextra -Iinclude -Itests
              -DROGUE_SCENARIO_DIR='"examples/scenarios"')
 { echo build-clang/all_headers.cpp; ls tests/test_*.cpp | grep -v test_mujoco; } |
   xargs -P"$jobs" -I{} "${clang_check[@]}" {}
+stage "clang++ check"
 # The loaders under libFuzzer (clang++ 14, ASan + UBSan), a bounded time each; a crash fails.
 tests/fuzz/run_fuzz.sh "${ROGUE_FUZZ_SECONDS:-10}" build-fuzz
+stage "fuzzing"
 echo "all tests passed (release, sanitizer and clang builds, fuzzing)"

@@ -228,7 +228,19 @@ inline std::string read_whole_file(const std::filesystem::path& path, std::strin
     throw std::runtime_error("is a directory, not a " + std::string(kind) + " file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot be opened for reading");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // One read of the whole file (a character iterator was a tenth of a small query's time).
+  std::string data;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size < data.max_size()) {
+    data.resize(static_cast<std::size_t>(size));
+    in.read(data.data(), static_cast<std::streamsize>(size));
+    data.resize(static_cast<std::size_t>(in.gcount()));  // a file that shrank meanwhile
+  }
+  if (!in.eof()) {  // the size was not known, or the file grew: read what is left
+    char buffer[65536];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
+      data.append(buffer, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) throw std::runtime_error("read error");
   return data;
 }

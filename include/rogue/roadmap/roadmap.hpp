@@ -33,6 +33,7 @@
 #include <bit>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/graph_traits.hpp>
+#include <boost/iterator/transform_iterator.hpp>
 #include <cassert>
 #include <charconv>
 #include <cmath>
@@ -180,24 +181,17 @@ class Roadmap {
                                     detail::format_double(e.duration));
     }
     if (more.empty()) return;
-    std::vector<std::pair<std::size_t, std::size_t>> ends;
-    std::vector<EdgeProperties> properties;
-    ends.reserve(num_edges() + more.size());
-    properties.reserve(num_edges() + more.size());
-    for (std::size_t v = 0; v < n; ++v)
-      for (auto [e, end] = boost::out_edges(v, graph_); e != end; ++e) {
-        ends.emplace_back(v, boost::target(*e, graph_));
-        properties.push_back(graph_[*e]);
-      }
-    for (const RoadmapEdge& e : more) {
-      ends.emplace_back(e.source, e.target);
-      properties.push_back(EdgeProperties{e.duration});
+    if (num_edges() == 0) {  // the builder's and the loader's case: no copy of the batch
+      rebuild(more);
+      return;
     }
-    // The counting sort by source keeps the given order within a source (out-edge order).
-    Graph rebuilt(boost::edges_are_unsorted_multi_pass, ends.begin(), ends.end(),
-                  properties.begin(), n);
-    for (std::size_t v = 0; v < n; ++v) rebuilt[v] = graph_[v];
-    graph_ = std::move(rebuilt);
+    std::vector<RoadmapEdge> all;
+    all.reserve(num_edges() + more.size());
+    for (std::size_t v = 0; v < n; ++v)
+      for (auto [e, end] = boost::out_edges(v, graph_); e != end; ++e)
+        all.push_back({v, boost::target(*e, graph_), graph_[*e].duration});
+    all.insert(all.end(), more.begin(), more.end());
+    rebuild(all);
   }
   /// Adds the edge u -> v with a rollout duration in seconds: add_edges with one edge, so
   /// O(V + E); see there for the errors.
@@ -236,6 +230,21 @@ class Roadmap {
   const Fingerprint& fingerprint() const { return fingerprint_; }
 
  private:
+  /// The graph with the same milestones and exactly `edges`, read in place through iterators.
+  /// The counting sort by source keeps the given order within a source (out-edge order).
+  void rebuild(const std::vector<RoadmapEdge>& edges) {
+    auto ends = [](const RoadmapEdge& e) {
+      return std::pair<std::size_t, std::size_t>(e.source, e.target);
+    };
+    auto property = [](const RoadmapEdge& e) { return EdgeProperties{e.duration}; };
+    Graph rebuilt(boost::edges_are_unsorted_multi_pass,
+                  boost::make_transform_iterator(edges.begin(), ends),
+                  boost::make_transform_iterator(edges.end(), ends),
+                  boost::make_transform_iterator(edges.begin(), property), num_milestones());
+    for (std::size_t v = 0; v < num_milestones(); ++v) rebuilt[v] = graph_[v];
+    graph_ = std::move(rebuilt);
+  }
+
   Graph graph_;
   Metric metric_;
   KdTree<Config, Metric> index_;
