@@ -40,6 +40,12 @@ expect_refusal "--seed: expected a whole number in [0, 18446744073709551615], go
 expect_refusal "--seed: expected a whole number" train --seed 1e3 --out "$out/w.weights"
 expect_refusal "--lr: expected a number > 0, got nan" train --lr nan --out "$out/w.weights"
 expect_refusal "--tmax: expected a number > 0, got inf" controller eval --tmax inf
+# World generation: sizes, counts and robots outside what the generator makes.
+expect_refusal "--size: expected a number in [20, 500], got 10" world generate --size 10 --out "$out/w.yaml"
+expect_refusal "--height: expected a number in [20, 500], got nan" world generate --height nan --out "$out/w.yaml"
+expect_refusal "--queries: expected a whole number in [1, 10000], got '0'" world generate --queries 0 --out "$out/w.yaml"
+expect_refusal "--kind: park not in {warehouse,campus}" world generate --kind park --out "$out/w.yaml"
+expect_refusal "--robot: expected a planar-world robot" world generate --robot x2 --out "$out/w.yaml"
 # Files: duplicate keys, NUL bytes, deep nesting, a huge world (each names the file).
 printf 'eps: 0.3\neps: 0.7\n' > "$out/dup.yaml"
 cat "${ROGUE_SCENARIO:-$(dirname "$0")/../examples/scenarios/narrow.yaml}" >> "$out/dup.yaml"

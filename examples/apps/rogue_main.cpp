@@ -6,6 +6,7 @@
 //   rogue train --system treaded --out examples/controllers/treaded.weights
 //   rogue controller eval --system treaded --controller learned
 //   rogue demo
+//   rogue world generate --kind warehouse --size 200 --seed 1 --queries 4 --out site.yaml
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -25,6 +26,7 @@
 #include "planning/naive.hpp"
 #include "planning/run.hpp"
 #include "planning/suite.hpp"
+#include "planning/world_command.hpp"
 #include "rogue/core/parallel_for.hpp"
 #include "rogue/core/progress.hpp"
 #include "rogue/learning/sac_her.hpp"
@@ -668,6 +670,9 @@ int main(int argc, char** argv) {
   naive->add_option("--roadmap-dir", naive_opt.roadmap_dir, "where roadmaps are cached");
   add_roadmap_options(*naive, naive_opt.roadmap);
 
+  ex::WorldGenerateOptions world_opt;
+  auto* world_generate = ex::add_world_generate(app, world_opt);
+
   CLI11_PARSE(app, argc, argv);
   try {
     // Plan, demo and roadmap build use the scenario file's robot (robots[0].type); --system
@@ -704,6 +709,7 @@ int main(int argc, char** argv) {
     if (*bench) return bench_command(bench_opt, bench_quick);
     if (*naive) return naive_command(naive_opt);
     if (*eval) return controller_eval_command(eval_opt);
+    if (*world_generate) return ex::world_generate_command(world_opt);
   } catch (const std::exception& e) {
     std::cerr << "rogue: error: " << e.what() << '\n';
     return 2;

@@ -26,6 +26,7 @@
 #include "rogue/core/fingerprint.hpp"
 #include "rogue/environment/geometry.hpp"
 #include "rogue/environment/planar_world.hpp"
+#include "rogue/io/obstacle_lines.hpp"
 #include "rogue/io/scenario_types.hpp"
 
 namespace rogue {
@@ -36,6 +37,10 @@ namespace detail {
 class ScenarioReader {
  public:
   explicit ScenarioReader(std::string file) : file_(std::move(file)) {}
+
+  /// The obstacles, already read by take_obstacle_lines: environment.obstacles is then the empty
+  /// list that took their place.
+  void use_obstacles(std::vector<Box> boxes) { prepared_ = std::move(boxes); }
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& expected,
                          const std::string& got) const {
@@ -142,7 +147,9 @@ class ScenarioReader {
 
     std::vector<Box> boxes;
     const YAML::Node obstacles = child(env, "obstacles");
-    if (obstacles.IsDefined() && !obstacles.IsNull()) {
+    if (prepared_) {
+      boxes = *prepared_;
+    } else if (obstacles.IsDefined() && !obstacles.IsNull()) {
       const std::string okey = key + ".obstacles";
       if (!obstacles.IsSequence())
         fail(obstacles, okey, "a list of obstacles", describe(obstacles));
@@ -239,6 +246,7 @@ class ScenarioReader {
 
  private:
   std::string file_;
+  std::optional<std::vector<Box>> prepared_;
 };
 
 /// Deepest nesting of flow collections ([ and {) a file may have: our files need 4, and yaml-cpp
@@ -349,9 +357,23 @@ inline std::string read_text_file(const std::string& path, const std::string& wh
 /// Parses scenario text; `file_label` names it in messages and in Scenario::file (and gives the
 /// default name). Throws ScenarioError.
 inline Scenario parse_scenario(const std::string& yaml_text, const std::string& file_label) {
-  const YAML::Node root = detail::parse_yaml(yaml_text, file_label);
+  detail::ScenarioReader reader(file_label);
+  YAML::Node root;
+  bool parsed = false;
+  // Long obstacle lists in write_scenario's one-line form skip yaml-cpp (obstacle_lines.hpp),
+  // provided yaml-cpp then finds the empty list left in their place where it was put.
+  if (std::optional<detail::ObstacleLines> lines = detail::take_obstacle_lines(yaml_text)) {
+    root = detail::parse_yaml(lines->text, file_label);
+    using R = detail::ScenarioReader;
+    const YAML::Node env = root.IsMap() ? R::child(root, "environment") : YAML::Node();
+    const YAML::Node list = env.IsMap() ? R::child(env, "obstacles") : YAML::Node();
+    parsed =
+        list.IsSequence() && list.size() == 0 && list.Mark().line == static_cast<int>(lines->line);
+    if (parsed) reader.use_obstacles(std::move(lines->boxes));
+  }
+  if (!parsed) root = detail::parse_yaml(yaml_text, file_label);
   try {
-    return detail::ScenarioReader(file_label).scenario(root);
+    return reader.scenario(root);
   } catch (const YAML::Exception& e) {
     // The reader checks node types before it converts, so this is a safety net, not a path.
     throw ScenarioError(file_label, "", std::string("cannot read the YAML: ") + e.what());
