@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "rogue/concepts/validity.hpp"
@@ -232,6 +233,57 @@ TEST_CASE("PlanarWorld::is_free agrees with a naive loop: 100 random boxes (grid
   CHECK(mismatches == 0);
   CHECK(free > 2000);
   CHECK(free < 38000);
+}
+
+TEST_CASE("PlanarWorld::is_free agrees with a naive loop: thousands of tiny, huge and far boxes") {
+  // Worlds of every shape the grid meets: elongated, clustered, square; boxes from 1 mm to walls
+  // of kilometres (those covering more than 256 cells are kept out of the grid), boxes far outside
+  // the world, and footprints from 2 cm to 20 m.
+  struct Case {
+    Eigen::Vector2d lo, hi;
+    double spread;  // boxes' centres in [lo, lo + spread (hi - lo)]
+  };
+  const Case cases[] = {
+      {{-150, -100}, {150, 100}, 1.0}, {{0, 0}, {1000, 20}, 1.0}, {{-50, -50}, {50, 50}, 0.1}};
+  const Footprint footprints[] = {Footprint::disc(0.02), Footprint::rectangle(0.9, 0.6),
+                                  Footprint::disc(5.0), Footprint::rectangle(20.0, 0.1)};
+  Rng rng(2024);
+  for (const Case& c : cases) {
+    std::vector<Box> boxes;
+    const Eigen::Vector2d span = c.hi - c.lo;
+    for (int i = 0; i < 4000; ++i) {
+      const double kind = rng.uniform01();
+      Eigen::Vector2d size;
+      if (kind < 0.3)  // tiny
+        size = {rng.uniform(0.001, 0.05), rng.uniform(0.001, 0.05)};
+      else if (kind < 0.99)  // crates and shelves
+        size = {rng.uniform(0.2, 3.0), rng.uniform(0.2, 3.0)};
+      else  // walls from 20 m to 2 km long, along x or y
+        size = {rng.uniform(20.0, 2000.0), rng.uniform(0.05, 0.5)};
+      if (kind >= 0.99 && rng.uniform01() < 0.5) std::swap(size.x(), size.y());
+      const Eigen::Vector2d centre(c.lo.x() + c.spread * span.x() * rng.uniform01(),
+                                   c.lo.y() + c.spread * span.y() * rng.uniform01());
+      boxes.push_back(Box{centre, size});
+    }
+    boxes.push_back(Box{{1e9, -1e9}, {1.0, 1.0}});   // far outside
+    boxes.push_back(Box{{-3e5, 0.0}, {1e3, 1e3}});   // outside, in the border cells' rows
+    boxes.push_back(Box{{0.0, 0.0}, {1e7, 0.004}});  // a sliver across the world
+    const PlanarWorld world(c.lo, c.hi, boxes);
+    REQUIRE(world.uses_grid());
+    int free = 0, mismatches = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const Footprint& f = footprints[i % 4];
+      const Pose2 p{c.lo.x() - 1 + (span.x() + 2) * rng.uniform01(),
+                    c.lo.y() - 1 + (span.y() + 2) * rng.uniform01(), rng.uniform(-4, 4)};
+      const bool expected = naive_free(world, f, p);
+      free += expected ? 1 : 0;
+      if (world.is_free(f, p) != expected) ++mismatches;
+    }
+    INFO("world " << span.x() << " x " << span.y() << ", spread " << c.spread);
+    CHECK(mismatches == 0);
+    CHECK(free > 200);
+    CHECK(free < 19800);
+  }
 }
 
 TEST_CASE("PlanarWorld::is_free agrees with a naive loop: few boxes (linear scan)") {

@@ -8,7 +8,8 @@
 /// (one sin/cos), rejects by the world bounds, then tests only the boxes whose bounding box meets
 /// the footprint's tight bounding box, which rejects almost every box with four comparisons before
 /// the exact test. Worlds with many boxes add a uniform grid broad phase so that the cost of a
-/// query depends on the boxes near the pose, not on how many there are.
+/// query depends on the boxes near the pose, not on how many there are (bench_collision: from 10
+/// to 10^6 boxes at constant density).
 ///
 /// A PlanarWorld is immutable after construction (the broad phase is built once), so const access
 /// from many threads needs no locks. PlanarValidity shares one world between its copies.
@@ -19,6 +20,7 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -64,19 +66,17 @@ class PlanarWorld {
   bool is_free(const Footprint& footprint, const Pose2& pose) const {
     const detail::PlacedFootprint f(footprint, pose);
     if (!f.inside(min_.x(), min_.y(), max_.x(), max_.y())) return false;
-    if (!uses_grid()) {
-      for (const Aabb& b : aabbs_)
-        if (f.overlaps(b.lx, b.ly, b.hx, b.hy)) return false;
-      return true;
-    }
+    // Without a grid every box is in unsorted_; with one, only the boxes too large for it.
+    for (const Aabb& b : unsorted_)
+      if (f.overlaps(b.lx, b.ly, b.hx, b.hy)) return false;
+    if (!uses_grid()) return true;
     const int i0 = cell_x(f.x - f.ex), i1 = cell_x(f.x + f.ex);
     const int j0 = cell_y(f.y - f.ey), j1 = cell_y(f.y + f.ey);
     for (int j = j0; j <= j1; ++j) {
       for (int i = i0; i <= i1; ++i) {
-        const std::size_t cell = static_cast<std::size_t>(j) * nx_ + static_cast<std::size_t>(i);
+        const std::size_t cell = cell_of(i, j);
         for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-          const std::uint32_t id = cell_items_[k];
-          const Aabb& b = aabbs_[id];
+          const Aabb& b = cell_items_[k];
           // A box spanning several visited cells is tested once: in the first visited cell it
           // covers (the lowest column and row of the overlap of the two cell ranges).
           if (i != std::max(i0, b.i0) || j != std::max(j0, b.j0)) continue;
@@ -91,15 +91,18 @@ class PlanarWorld {
   /// diagnostics: a plain scan, not meant for the hot path.
   std::optional<std::size_t> first_collision(const Footprint& footprint, const Pose2& pose) const {
     const detail::PlacedFootprint f(footprint, pose);
-    for (std::size_t k = 0; k < aabbs_.size(); ++k)
-      if (f.overlaps(aabbs_[k].lx, aabbs_[k].ly, aabbs_[k].hx, aabbs_[k].hy)) return k;
+    for (std::size_t k = 0; k < boxes_.size(); ++k) {
+      const Eigen::Vector2d lo = boxes_[k].lo(), hi = boxes_[k].hi();
+      if (f.overlaps(lo.x(), lo.y(), hi.x(), hi.y())) return k;
+    }
     return std::nullopt;
   }
 
  private:
+  // A box as its corners, with the first grid column and row it covers (grid worlds only).
   struct Aabb {
     double lx, ly, hx, hy;
-    int i0, j0;  // first grid column and row the box covers (grid worlds only)
+    int i0, j0;
   };
 
   PlanarWorld(const Eigen::Vector2d& min, const Eigen::Vector2d& max, std::vector<Box> boxes,
@@ -118,42 +121,81 @@ class PlanarWorld {
                                       " must have a finite centre and a finite positive size");
       }
     }
-    aabbs_.reserve(boxes_.size());
-    for (const Box& b : boxes_) {
-      const Eigen::Vector2d lo = b.lo(), hi = b.hi();
-      aabbs_.push_back({lo.x(), lo.y(), hi.x(), hi.y(), 0, 0});
+    if (boxes_.size() >= grid_threshold) {
+      build_grid();
+    } else {
+      for (const Box& b : boxes_) unsorted_.push_back(corners(b));
     }
-    if (boxes_.size() >= grid_threshold) build_grid();
   }
 
-  // Cells are roughly square, about one box per cell on average, at most 256 per axis.
+  static Aabb corners(const Box& b) {
+    const Eigen::Vector2d lo = b.lo(), hi = b.hi();
+    return {lo.x(), lo.y(), hi.x(), hi.y(), 0, 0};
+  }
+
+  // Cells are roughly square with about one box per cell on average, so a footprint of a box's
+  // size visits a few cells holding a few boxes whatever the number of boxes; at most kMaxCells
+  // of them (16 MB of offsets). Each cell holds copies of its boxes' corners, contiguous, so a
+  // query reads one or two cache lines per cell rather than one per box. A box that would cover
+  // more than kMaxCellsPerBox cells (a wall across much of the world) is kept apart in unsorted_
+  // and tested by every query instead: copied into each of its cells, a few such boxes would
+  // outweigh all the others.
+  static constexpr std::size_t kMaxCells = std::size_t{1} << 22;
+  static constexpr std::size_t kMaxCellsPerBox = 256;
+
   void build_grid() {
     const double w = max_.x() - min_.x(), h = max_.y() - min_.y();
-    const double side = std::sqrt(w * h / static_cast<double>(boxes_.size()));
-    nx_ = std::clamp(static_cast<int>(std::ceil(w / side)), 1, 256);
-    ny_ = std::clamp(static_cast<int>(std::ceil(h / side)), 1, 256);
+    const double n = static_cast<double>(std::min(boxes_.size(), kMaxCells));
+    const double side = std::sqrt(w * h / n);
+    const double fx = std::clamp(std::ceil(w / side), 1.0, n);
+    const double fy = std::clamp(std::ceil(h / side), 1.0, std::floor(kMaxCells / fx));
+    nx_ = static_cast<int>(fx);
+    ny_ = static_cast<int>(fy);
     inv_cell_w_ = nx_ / w;
     inv_cell_h_ = ny_ / h;
     const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
 
     // Counting sort into a compressed row layout: cell c holds items [start[c], start[c + 1]).
-    std::vector<std::uint32_t> count(cells + 1, 0);
-    auto for_each_cell = [&](Aabb& b, auto&& visit) {
+    struct Cover {
+      Aabb box;
+      int i1, j1;
+      bool large;
+    };
+    std::vector<Cover> cover;
+    cover.reserve(boxes_.size());
+    std::vector<std::uint64_t> count(cells + 1, 0);
+    for (const Box& box : boxes_) {
+      Aabb b = corners(box);
       b.i0 = cell_x(b.lx);
       b.j0 = cell_y(b.ly);
       const int i1 = cell_x(b.hx), j1 = cell_y(b.hy);
+      const bool large =
+          static_cast<std::size_t>(i1 - b.i0 + 1) * static_cast<std::size_t>(j1 - b.j0 + 1) >
+          kMaxCellsPerBox;
+      cover.push_back({b, i1, j1, large});
+      if (large) {
+        unsorted_.push_back(b);
+        continue;
+      }
       for (int j = b.j0; j <= j1; ++j)
-        for (int i = b.i0; i <= i1; ++i)
-          visit(static_cast<std::size_t>(j) * nx_ + static_cast<std::size_t>(i));
-    };
-    for (Aabb& b : aabbs_) for_each_cell(b, [&](std::size_t c) { ++count[c + 1]; });
+        for (int i = b.i0; i <= i1; ++i) ++count[cell_of(i, j) + 1];
+    }
     for (std::size_t c = 0; c < cells; ++c) count[c + 1] += count[c];
-    cell_start_ = count;
+    if (count[cells] > std::numeric_limits<std::uint32_t>::max())
+      throw std::length_error("PlanarWorld: too many boxes for the grid broad phase");
+    cell_start_.assign(count.begin(), count.end());
     cell_items_.resize(count[cells]);
-    for (std::size_t k = 0; k < aabbs_.size(); ++k)
-      for_each_cell(aabbs_[k], [&](std::size_t c) {
-        cell_items_[count[c]++] = static_cast<std::uint32_t>(k);
-      });
+    std::vector<std::uint32_t> next(cell_start_.begin(), cell_start_.end() - 1);
+    for (const Cover& c : cover) {
+      if (c.large) continue;
+      for (int j = c.box.j0; j <= c.j1; ++j)
+        for (int i = c.box.i0; i <= c.i1; ++i) cell_items_[next[cell_of(i, j)]++] = c.box;
+    }
+  }
+
+  std::size_t cell_of(int i, int j) const {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) +
+           static_cast<std::size_t>(i);
   }
 
   // Monotone in v and clamped to the grid: every box and query goes through the same map, which is
@@ -169,11 +211,11 @@ class PlanarWorld {
 
   Eigen::Vector2d min_, max_;
   std::vector<Box> boxes_;
-  std::vector<Aabb> aabbs_;  // boxes_ as corners, the form the tests read
+  std::vector<Aabb> unsorted_;  // every box without a grid; the boxes too large for it with one
   int nx_ = 0, ny_ = 0;
   double inv_cell_w_ = 0.0, inv_cell_h_ = 0.0;
   std::vector<std::uint32_t> cell_start_;  // empty when the world does not use the grid
-  std::vector<std::uint32_t> cell_items_;
+  std::vector<Aabb> cell_items_;           // each cell's boxes, cell after cell
 };
 
 /// The ValidityChecker for a system moving in a PlanarWorld: a state is valid when all its
