@@ -102,7 +102,9 @@ TEST_CASE(
       "  - {type: box, center: [-3, 4.0], size: [2., 1E+1]}\n",
       "environment:\n  min: [0, 0]\n  max: [10, 10]\n  obstacles:\n"
       "    - {type: box, center: [1.5,2], size: [0.25, 1e-3]}\n"
-      "    - type: box\n      center: [-3, 4.0]\n      size: [2., 1E+1]\n"};
+      "    - type: box\n      center: [-3, 4.0]\n      size: [2., 1E+1]\n",
+      // A line of one space after the list: shorter than the indent it is compared with.
+      lines + " \n"};
   for (const std::string& v : variants) {
     INFO(v);
     CHECK_FALSE(detail::take_obstacle_lines(v + robots).has_value());

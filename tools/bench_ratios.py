@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Google Benchmark JSON as a Markdown table: each benchmark family (the name before the first
-"/") with its CPU time per iteration (robust to other load on the machine) and its ratio to the family's first row (the baseline of the
-same run).
+"/") with its CPU time per iteration (CPU time is less disturbed by other load on the machine),
+its ratio to the family's first row (the baseline of the same run), and, for benchmarks that
+count items (boxes built or loaded), the time per item.
 
     build/bin/bench_collision --benchmark_format=json > collision.json
     tools/python.sh tools/bench_ratios.py collision.json
@@ -22,14 +23,15 @@ def human(seconds):
 def main(path):
     with open(path) as f:
         runs = [b for b in json.load(f)["benchmarks"] if b.get("run_type", "iteration") == "iteration"]
-    print("| benchmark | argument | time | ratio to the first |")
-    print("|---|---:|---:|---:|")
+    print("| benchmark | argument | time | ratio to the first | per item |")
+    print("|---|---:|---:|---:|---:|")
     first = {}
     for b in runs:
         family, _, arg = b["name"].partition("/")
         t = b["cpu_time"] * UNIT[b["time_unit"]]
         base = first.setdefault(family, t)
-        print(f"| {family} | {arg} | {human(t)} | {t / base:.2f} |")
+        per_item = human(1.0 / b["items_per_second"]) if "items_per_second" in b else ""
+        print(f"| {family} | {arg} | {human(t)} | {t / base:.2f} | {per_item} |")
 
 
 if __name__ == "__main__":

@@ -9,12 +9,16 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "controllers/learned.hpp"
 #include "planning/roadmap_options.hpp"
 #include "planning/setup.hpp"
 #include "rogue/controllers/pose_reaching.hpp"
+#include "rogue/io/obstacle_lines.hpp"
+#include "rogue/io/scenario_reader.hpp"
 #include "rogue/roadmap/builder.hpp"
 #include "rogue/roadmap/query.hpp"
 #include "rogue/roadmap/roadmap.hpp"
@@ -33,7 +37,12 @@ inline RoadmapOptions for_scenario(RoadmapOptions o, const Scenario& sc,
   RoadmapOptions d =
       with_robot(system, [](auto robot) { return roadmap_options(decltype(robot)::defaults); });
   if (!sc.file.empty() && std::filesystem::is_regular_file(sc.file)) {
-    const YAML::Node root = YAML::LoadFile(sc.file);
+    // Only the `roadmap:` map is read here: a long obstacle list is blanked first, as the
+    // scenario reader does (obstacle_lines.hpp), rather than parsed again by yaml-cpp.
+    std::string text = detail::read_text_file(sc.file, "scenario");
+    if (std::optional<detail::ObstacleLines> lines = detail::take_obstacle_lines(text))
+      text = std::move(lines->text);
+    const YAML::Node root = YAML::Load(text);
     if (const YAML::Node r = root["roadmap"]; r && r.IsMap()) {
       auto read = [&](const char* key, double& field) {
         if (!r[key]) return;

@@ -5,8 +5,8 @@
 /// (our own Rng, no platform-dependent distributions).
 ///
 /// The world is [0, width] x [0, height]; its bounds are the outer walls. Box corners and query
-/// positions are whole millimetres. Dimensions follow
-/// common practice for indoor vehicles and small campuses:
+/// positions are whole millimetres. Dimensions follow common practice for indoor vehicles and
+/// small campuses:
 ///
 /// Warehouse (racks in rows along y, docks along the south wall y = 0):
 /// - racks: back-to-back pairs, each rack 1.0-1.2 m deep, so a pair is one box 2.0-2.4 m deep;
@@ -21,8 +21,9 @@
 ///
 /// Campus (blocks of buildings on a street grid):
 /// - streets 2.5-8 m wide (a twelfth of the site's short side, so 8 m from 96 m up), one along
-///   every wall and one between neighbouring blocks; blocks 30-60 m on a side (smaller on sites
-///   too small for two such blocks);
+///   every wall and one between neighbouring blocks; blocks of a size drawn per site in 30-60 m,
+///   each street between them moved by up to a fifth of a block (at least two blocks a side, so
+///   small sites have small blocks);
 /// - each block is cut into buildings by corridors 3-5 m wide that run right through it (so every
 ///   corridor ends in a street); buildings are at least 5 m on a side, set back 0-1.5 m from the
 ///   block edge, and some are L-shaped (a notch of at least 3 x 3 m open to the outside);

@@ -111,6 +111,7 @@ inline std::optional<ObstacleLines> take_obstacle_lines(const std::string& text)
     const std::string_view line(text.data() + pos, end - pos);
     if (!line.empty() && line.substr(0, 3) != "   " && line.substr(0, 4) != "  - ") {
       // The list ends only at the next key (of environment or of the file), not at a comment.
+      if (line[0] == ' ' && line.substr(0, 2) != "  ") return std::nullopt;
       const std::string_view rest = line.substr(line[0] == ' ' ? 2 : 0);
       if (rest.empty() || rest[0] == ' ' || rest[0] == '#' || rest[0] == '-' || rest[0] == '\t')
         return std::nullopt;
