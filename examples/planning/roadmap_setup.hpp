@@ -10,12 +10,16 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "controllers/learned.hpp"
 #include "planning/roadmap_options.hpp"
 #include "planning/setup.hpp"
 #include "rogue/controllers/pose_reaching.hpp"
+#include "rogue/io/obstacle_lines.hpp"
+#include "rogue/io/scenario_reader.hpp"
 #include "rogue/roadmap/builder.hpp"
 #include "rogue/roadmap/query.hpp"
 #include "rogue/roadmap/roadmap.hpp"
@@ -31,7 +35,12 @@ using PlanarRoadmap = Roadmap<Eigen::Vector3d, WeightedMetric<3>>;
 /// wrong one, or a key that names nothing, is a ScenarioError naming the file and the key path:
 /// "narrow.yaml: roadmap.eps: expected a number > 0, got nan (line 3)".
 inline RoadmapOptions read_scenario_roadmap(const std::string& file, RoadmapOptions d) {
-  const YAML::Node root = detail::parse_yaml(detail::read_text_file(file, "scenario"), file);
+  // Only the `roadmap:` map is read here: a long obstacle list is blanked first, as the scenario
+  // reader does (obstacle_lines.hpp), rather than parsed again by yaml-cpp.
+  std::string text = detail::read_text_file(file, "scenario");
+  if (std::optional<detail::ObstacleLines> lines = detail::take_obstacle_lines(text))
+    text = std::move(lines->text);
+  const YAML::Node root = detail::parse_yaml(text, file);
   const YAML::Node r = detail::ScenarioReader::child(root, "roadmap");
   if (!r.IsDefined()) return d;
   const detail::ScenarioReader reader(file);
