@@ -37,10 +37,10 @@ using PlanarRoadmap = Roadmap<Eigen::Vector3d, WeightedMetric<3>>;
 inline RoadmapOptions read_scenario_roadmap(const std::string& file, RoadmapOptions d) {
   // Only the `roadmap:` map is read here: a long obstacle list is blanked first, as the scenario
   // reader does (obstacle_lines.hpp), rather than parsed again by yaml-cpp.
-  std::string text = detail::read_text_file(file, "scenario");
-  if (std::optional<detail::ObstacleLines> lines = detail::take_obstacle_lines(text))
-    text = std::move(lines->text);
-  const YAML::Node root = detail::parse_yaml(text, file);
+  std::string contents = detail::read_text_file(file, "scenario");
+  if (std::optional<detail::ObstacleLines> lines = detail::take_obstacle_lines(contents))
+    contents = std::move(lines->text);
+  const YAML::Node root = detail::parse_yaml(contents, file);
   const YAML::Node r = detail::ScenarioReader::child(root, "roadmap");
   if (!r.IsDefined()) return d;
   const detail::ScenarioReader reader(file);
