@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include "planar_test_helpers.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -25,17 +27,7 @@ namespace {
 const std::string scenario_dir = ROGUE_SCENARIO_DIR;
 const std::string data_dir = std::string(ROGUE_TEST_DATA_DIR) + "/scenarios";
 
-// A second-order unicycle's shape: state (x, y, heading, speed, turn rate), config (x, y, heading).
-struct ScenarioTestSystem {
-  using State = Eigen::Matrix<double, 5, 1>;
-  using Config = Eigen::Vector3d;
-  Config to_config(const State& x) const { return x.head<3>(); }
-  State from_config(const Config& q) const {
-    State x = State::Zero();
-    x.head<3>() = q;
-    return x;
-  }
-};
+using ScenarioTestSystem = rogue::test::PlanarTestSystem;
 
 std::string error_of(auto&& f) {
   try {

@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include "planar_test_helpers.hpp"
+
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -15,14 +17,7 @@ using namespace rogue;
 
 namespace {
 
-bool same_world(const PlanarWorld& a, const PlanarWorld& b) {
-  if (a.min() != b.min() || a.max() != b.max() || a.boxes().size() != b.boxes().size())
-    return false;
-  for (std::size_t k = 0; k < a.boxes().size(); ++k)
-    if (a.boxes()[k].center != b.boxes()[k].center || a.boxes()[k].size != b.boxes()[k].size)
-      return false;
-  return true;
-}
+using rogue::test::same_world;
 
 std::string error_of(const std::string& text) {
   try {

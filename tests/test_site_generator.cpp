@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include "planar_test_helpers.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -16,25 +18,9 @@ using rogue::test::DiscGrid;
 
 namespace {
 
-struct SiteTestSystem {
-  using State = Eigen::Matrix<double, 5, 1>;
-  using Config = Eigen::Vector3d;
-  Config to_config(const State& x) const { return x.head<3>(); }
-  State from_config(const Config& q) const {
-    State x = State::Zero();
-    x.head<3>() = q;
-    return x;
-  }
-};
+using SiteTestSystem = rogue::test::PlanarTestSystem;
 
-bool same_world(const PlanarWorld& a, const PlanarWorld& b) {
-  if (a.min() != b.min() || a.max() != b.max() || a.boxes().size() != b.boxes().size())
-    return false;
-  for (std::size_t k = 0; k < a.boxes().size(); ++k)
-    if (a.boxes()[k].center != b.boxes()[k].center || a.boxes()[k].size != b.boxes()[k].size)
-      return false;
-  return true;
-}
+using rogue::test::same_world;
 
 // The smallest gap between two boxes that do not touch (infinity when all touch or overlap), and
 // the smallest gap between a box and a wall it does not touch: what decides whether a disc of
