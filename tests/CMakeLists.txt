@@ -104,6 +104,9 @@ if(TARGET rogue_cli)
   add_test(NAME cli_dynobench
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_cli_dynobench.sh $<TARGET_FILE:rogue_cli>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_dynobench)
+  add_test(NAME roadmap_update
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_roadmap_update.sh $<TARGET_FILE:rogue_cli>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/roadmap_update)
   add_test(NAME demo_pictures
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_demo_pictures.sh $<TARGET_FILE:rogue_cli>
             ${CMAKE_CURRENT_BINARY_DIR}/demo_pictures)

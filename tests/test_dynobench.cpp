@@ -10,6 +10,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rogue/controllers/pose_reaching.hpp"
@@ -461,4 +462,81 @@ TEST_CASE("a planner ends inside Dynobench's full-state goal on an easy problem"
     const auto r = check_dynobench_trajectory(model(), sc, 0, to_dynobench_trajectory(sol));
     CHECK_MESSAGE(r.feasible(), r.str());
   }
+}
+
+TEST_CASE(
+    "goal_leg: the controller's last leg reaches Dynobench's goal where single decisions "
+    "need thousands of iterations") {
+  // The easy problem above. With goal_leg, the root's first expansion aims the controller at the
+  // goal pose decision after decision until it is inside the 0.03 region: one candidate, several
+  // segments. Without it each decision is one candidate (1663 to 2801 iterations above).
+  const Scenario sc = parse_scenario(
+      "environment: {min: [0, 0], max: [6, 6]}\n"
+      "robots: [{type: unicycle2_v0, start: [1, 1, 0, 0, 0], goal: [1.3, 1, 0, 0, 0]}]\n",
+      "easy.yaml");
+  const DynobenchProblem problem = dynobench_problem(sc, 0, model());
+  using E = RogueExpansion<PoseReaching<Unicycle>, GoalGuide>;
+  for (std::uint64_t seed : {1u, 3u, 4u}) {
+    CAPTURE(seed);
+    auto solve = [&](double goal_leg) {
+      Dirt<DynobenchProblem, expansion<E>> planner(
+          problem, {.blossom = 1},
+          E(PoseReaching<Unicycle>(problem.system), GoalGuide{problem.goal},
+            {.control_period = 1.0, .goal_leg = goal_leg}),
+          seed);
+      auto sol = planner.solve({.iterations = 20000, .stop_at_first_solution = true});
+      return std::pair(sol, planner.expansion_strategy().goal_legs());
+    };
+    const auto [leg, legs] = solve(10.0);
+    const auto [single, no_legs] = solve(0.0);
+    REQUIRE(leg.solved);
+    REQUIRE(single.solved);
+    CHECK(legs >= 1);
+    CHECK(no_legs == 0);
+    CHECK(leg.stats.iterations * 20 < single.stats.iterations);
+    check_plan_independently(problem, leg);
+    CHECK(leg.goal_distance < 0.03);
+    const auto r = check_dynobench_trajectory(model(), sc, 0, to_dynobench_trajectory(leg));
+    CHECK_MESSAGE(r.feasible(), r.str());
+  }
+}
+
+TEST_CASE("goal_leg: a leg never lasts longer than asked, and stops before a collision") {
+  // A wall between start and goal: the leg toward the goal must stop short of it (its valid
+  // prefix is kept) and no leg may exceed goal_leg seconds. Every edge is replayed from its
+  // parent with the system and the validity checker directly.
+  const Scenario sc = parse_scenario(
+      "environment: {min: [0, 0], max: [6, 6], obstacles: [{type: box, center: [2, 1], size: "
+      "[0.2, 1.6]}]}\n"
+      "robots: [{type: unicycle2_v0, start: [1, 1, 0, 0, 0], goal: [3, 1, 0, 0, 0]}]\n",
+      "wall.yaml");
+  const DynobenchProblem problem = dynobench_problem(sc, 0, model());
+  using E = RogueExpansion<PoseReaching<Unicycle>, GoalGuide>;
+  Dirt<DynobenchProblem, expansion<E>> planner(
+      problem, {.blossom = 1},
+      E(PoseReaching<Unicycle>(problem.system), GoalGuide{problem.goal},
+        {.control_period = 1.0, .goal_leg = 4.0}),
+      2);
+  const auto sol = planner.solve({.iterations = 300});
+  CHECK(planner.expansion_strategy().goal_legs() >= 1);
+  const auto& nodes = planner.nodes();
+  int stopped_short = 0;  // legs of several decisions that ended before 4 s outside the goal
+  for (const auto& n : nodes) {
+    if (n.parent < 0) continue;
+    auto x = nodes[n.parent].state;
+    int steps = 0;
+    for (const auto& seg : n.edge) {
+      REQUIRE(problem.system.control_in_bounds(seg.control));
+      for (int k = 0; k < seg.steps; ++k) {
+        x = problem.system.step(x, seg.control, problem.system.time_step());
+        REQUIRE(problem.validity.is_valid(x));
+      }
+      steps += seg.steps;
+    }
+    CHECK(problem.system.state_metric().distance(x, n.state) <= kReplayTolerance);
+    CHECK(steps * problem.system.time_step() <= 4.0 + 1e-9);
+    if (n.edge.size() > 1 && steps < 40 && !problem.in_goal(n.state)) ++stopped_short;
+  }
+  CHECK(stopped_short >= 1);
+  if (sol.solved) check_plan_independently(problem, sol);
 }

@@ -33,6 +33,8 @@ expect_refusal "spacing 1e-300 gives more than 1e9 milestones on one axis" roadm
 expect_refusal "--headings: expected a whole number in [1, 2147483647], got '0'" roadmap build --headings 0 --out "$out/r.roadmap"
 # Silent accepts: a negative goal radius, seeds that wrapped around.
 expect_refusal "--goal-radius: expected a number > 0, got -1" plan --goal-radius -1
+expect_refusal "--goal-leg: expected a number >= 0, got -1" plan --goal-leg -1
+expect_refusal "--goal-leg: expected a number >= 0, got nan" plan --goal-leg nan
 expect_refusal "--goal-radius: expected a number > 0, got nan" plan --goal-radius nan
 expect_refusal "--goal-heading-weight: expected a number >= 0, got nan" plan --goal-heading-weight nan
 expect_refusal "--seed: expected a whole number in [0, 18446744073709551615], got '-1'" plan --seed -1

@@ -5,15 +5,17 @@
 # docs/dynobench.md (tools/dynobench_table.py).
 #
 # Usage: tools/run_dynobench.sh ROGUE_BINARY OUT_DIR [SEEDS (10)] [BUDGET_S (120)] [EXPANSION (rogue)]
-#                              [IMPROVE (the program's default; shortcut or none)]
+#                              [IMPROVE (the program's default; shortcut or none)] [GOAL_LEG_S (0)]
 # e.g.   tools/run_dynobench.sh build/bin/rogue out/dynobench 10 120
-# With IMPROVE given, runs are named ..._<expansion>_<improve>_seed<s> and the table is that arm's.
+# With IMPROVE given, runs are named ..._<expansion>_<improve>_seed<s> and the table is that arm's;
+# with GOAL_LEG_S > 0 (rogue plan --goal-leg), ..._leg<GOAL_LEG_S>_seed<s>.
 # Runs are resumable: a run whose record exists is not redone.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-rogue=$1 out=$2 seeds=${3:-10} budget=${4:-120} expansion=${5:-rogue} improve=${6:-}
+rogue=$1 out=$2 seeds=${3:-10} budget=${4:-120} expansion=${5:-rogue} improve=${6:-} goal_leg=${7:-0}
 arm=$expansion improve_flag=()
 if [ -n "$improve" ]; then arm=${expansion}_$improve improve_flag=(--improve "$improve"); fi
+if [ "$goal_leg" != 0 ]; then arm=${arm}_leg$goal_leg improve_flag+=(--goal-leg "$goal_leg"); fi
 envs=$here/../examples/scenarios/dynobench
 mkdir -p "$out"
 problems=(bugtrap_0 kink_0 parallelpark_0)

@@ -25,6 +25,7 @@
 #include "option_checks.hpp"
 #include "planning/mpi_roadmap.hpp"
 #include "planning/naive.hpp"
+#include "planning/roadmap_update.hpp"
 #include "planning/run.hpp"
 #include "planning/suite.hpp"
 #include "planning/world_command.hpp"
@@ -167,6 +168,35 @@ int roadmap_build_command(const std::string& scenario, ex::RunConfig cfg, const 
   return 0;
 }
 
+int roadmap_update_command(const std::string& scenario, const std::string& before_scenario,
+                           const std::string& from, ex::RunConfig cfg, const std::string& out) {
+  const auto after = load(scenario);
+  const auto before = load(before_scenario);
+  // Each scenario's own `roadmap:` settings: the file is checked against the first, and
+  // update_roadmap refuses settings that differ between them, naming the first that does.
+  const ex::RoadmapOptions built_with = ex::for_scenario(cfg.roadmap, before, cfg.system);
+  cfg.roadmap = ex::for_scenario(cfg.roadmap, after, cfg.system);
+  ex::with_system(cfg.system, after, [&](const auto& s) {
+    ex::with_controller(cfg.controller, s, [&](const auto& c) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto update =
+          ex::update_planar_roadmap(before, after, from, s, c, built_with, cfg.roadmap);
+      if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty())
+        std::filesystem::create_directories(dir);
+      rogue::save_roadmap(out, update.roadmap);
+      ex::report_written(out);
+      const auto& st = update.roadmap.stats();
+      std::printf(
+          "%s: %llu milestones, %llu edges, %zu milestones redone (%llu rollouts), %.2f s\n",
+          after.name.c_str(), static_cast<unsigned long long>(st.milestones),
+          static_cast<unsigned long long>(st.edges), update.sources_redone,
+          static_cast<unsigned long long>(st.rollouts),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    });
+  });
+  return 0;
+}
+
 void add_common_options(CLI::App& app, ex::RunConfig& cfg) {
   app.add_option("--controller", cfg.controller,
                  std::string("controller for rlg and rogue: ") + ex::controller_names());
@@ -178,6 +208,10 @@ void add_common_options(CLI::App& app, ex::RunConfig& cfg) {
   app.add_option("--improve", cfg.improve,
                  std::string("plan improvement between growth phases: ") + ex::improve_names())
       ->check(CLI::IsMember({"shortcut", "none"}));
+  app.add_option("--goal-leg", cfg.goal_leg,
+                 "s; rogue expansion: a node whose milestone leads straight to the goal hands the "
+                 "controller the goal for up to this long (0: one decision, the paper's)")
+      ->check(number_option(rogue::kNonNegative));
   app.add_option("--goal-radius", cfg.goal.radius, "goal radius (default: the scenario's eps)")
       ->check(number_option(rogue::kPositive));
   app.add_option("--goal-heading-weight", cfg.goal.heading_weight,
@@ -607,6 +641,20 @@ int main(int argc, char** argv) {
                     std::string("controller: ") + ex::controller_names());
   build->add_option("--out", build_out, "roadmap file to write")->required();
   add_roadmap_options(*build, build_cfg.roadmap);
+  std::string update_from_scenario, update_from;
+  auto* update = roadmap_cmd->add_subcommand(
+      "update",
+      "update a scenario's roadmap to a changed scenario (obstacles added, moved, removed)");
+  update->add_option("--scenario", build_scenario, "the changed scenario (file or name)")
+      ->required();
+  update->add_option("--before", update_from_scenario, "the scenario the roadmap was built for")
+      ->required();
+  update->add_option("--roadmap", update_from, "the roadmap file built for --before")->required();
+  update->add_option("--system", build_cfg.system, std::string("vehicle: ") + ex::system_names());
+  update->add_option("--controller", build_cfg.controller,
+                     std::string("controller: ") + ex::controller_names());
+  update->add_option("--out", build_out, "roadmap file to write")->required();
+  add_roadmap_options(*update, build_cfg.roadmap);
 
   TrainOptions train_opt;
   auto* train = app.add_subcommand("train", "train a goal-reaching policy with SAC + HER");
@@ -746,6 +794,9 @@ int main(int argc, char** argv) {
     if (*check)
       return check_command(check_scenario, check_plan, check_query, check_system, check_model);
     if (*build) return roadmap_build_command(build_scenario, build_cfg, build_out);
+    if (*update)
+      return roadmap_update_command(build_scenario, update_from_scenario, update_from, build_cfg,
+                                    build_out);
     if (*demo) return demo_command(demo_scenario, demo_cfg, demo_seeds, demo_out);
     if (*train) return train_command(train_opt);
     if (*bench) return bench_command(bench_opt, bench_quick);

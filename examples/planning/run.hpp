@@ -47,7 +47,8 @@ struct RunConfig {
   /// > 0: Dynobench's goal, the full state (at rest) within this distance in the model's weighted
   /// state distance, instead of `goal`.
   double goal_state_tolerance = 0.0;
-  std::string model;  ///< Dynobench model file (default: found by dynobench_model_path)
+  std::string model;      ///< Dynobench model file (default: found by dynobench_model_path)
+  double goal_leg = 0.0;  ///< s; RogueTreeParams::goal_leg (the rogue expansion only)
 };
 
 inline const char* planner_names() {
@@ -121,7 +122,7 @@ void with_configured_planner(const RunConfig& cfg, const P& problem,
     with_controller(cfg.controller, problem.system, [&](const auto& c) {
       using C = std::decay_t<decltype(c)>;
       using I = ImproverOf<typename P::SystemType>;
-      RogueTreeParams params{.connection = build_params(cfg.roadmap)};
+      RogueTreeParams params{.connection = build_params(cfg.roadmap), .goal_leg = cfg.goal_leg};
       if (cfg.blossom > 0) params.dirt.blossom = params.rrt.blossom = cfg.blossom;
       auto run = [&](auto& planner) { f(planner, &planner.query()); };
       if (cfg.planner == "dirt") {
@@ -197,6 +198,7 @@ inline RunRecord run_query(const Scenario& sc, const RunConfig& cfg,
         out.expansion = cfg.expansion;
         out.controller = cfg.expansion == "random" ? std::string("none") : cfg.controller;
         out.improve = cfg.improve;
+        out.goal_leg = cfg.expansion == "rogue" ? cfg.goal_leg : 0.0;
         out.seed = cfg.seed;
         out.goal_test = goal_test;
         out.set_outcome(s);

@@ -9,7 +9,13 @@
 ///   node's nearest milestone, or a random configuration where no successor exists; every LATER
 ///   expansion of that node applies a random control, which keeps DIRT probabilistically complete
 ///   and asymptotically optimal. Its guidance (the roadmap cost-to-go) drives DIRT's greedy
-///   descent.
+///   descent. With `goal_leg` > 0, a first expansion whose local goal is the query's goal itself
+///   (the node's nearest milestone leads straight to it) hands the controller the goal
+///   decision after decision, for up to `goal_leg` seconds, as one candidate that ends where it
+///   enters the goal region: the last leg is the controller's, not sampling's, which matters for
+///   small goal regions over the full state (arriving at rest, Dynobench's goal). The guide
+///   answers with problem.goal itself only when the goal was connected by rollouts
+///   (QueryConnect::rollouts); with stand-in milestones no leg is made.
 ///
 /// In both, the controller is queried once per candidate and its control held for
 /// `control_period` (the duration the controller was trained with), so a tree edge is one
@@ -17,6 +23,7 @@
 /// that enters the goal region stops there. A controller that returns a control outside the
 /// system's bounds is a programming error and raises std::logic_error.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -26,6 +33,7 @@
 #include <vector>
 
 #include "rogue/concepts/controller.hpp"
+#include "rogue/core/finite.hpp"
 #include "rogue/expansions/expansion.hpp"
 #include "rogue/expansions/random.hpp"
 
@@ -33,6 +41,8 @@ namespace rogue {
 
 struct ControllerExpansionParams {
   double control_period = 1.0;  ///< s, how long each controller decision is held
+  /// s; > 0: RoGuE's last leg (see above) lasts up to this long; 0: one decision, as the paper.
+  double goal_leg = 0.0;
 };
 
 /// The guide RogueExpansion consults: `g.local_goal(x)` -> std::optional<Config> (the successor
@@ -59,6 +69,34 @@ void controller_candidate(const P& problem, const typename P::State& x, const ty
   const auto r =
       propagator.apply_until(x, u, period_steps, [&](const auto& y) { return problem.in_goal(y); });
   append_candidate(out, u, r);
+}
+
+/// Aims the controller at q decision after decision, for at most `max_steps` steps, as ONE
+/// candidate that stops when it enters the goal region. A decision that would collide (or leave
+/// the state bounds) ends the leg before it; the leg is invalid only when its first decision is.
+template <class P, class Prop, class C>
+void controller_leg(const P& problem, const typename P::State& x, const typename P::Config& q,
+                    C& controller, int period_steps, int max_steps, Prop& propagator,
+                    std::uint64_t& calls,
+                    std::vector<Candidate<typename P::State, typename P::Control>>& out) {
+  auto& c = out.emplace_back();
+  c.end = x;
+  while (c.steps < max_steps) {
+    const typename P::Control u = controller.control(c.end, q);
+    ++calls;
+    if (!problem.system.control_in_bounds(u))
+      throw std::logic_error(std::string(problem.system.name()) +
+                             ": the controller returned a control outside the bounds");
+    const auto r = propagator.apply_until(c.end, u, std::min(period_steps, max_steps - c.steps),
+                                          [&](const auto& y) { return problem.in_goal(y); });
+    if (!r.valid || r.steps == 0) break;
+    c.end = r.end;
+    c.segments.push_back({u, r.steps});
+    c.steps += r.steps;
+    c.duration += r.duration;
+    if (problem.in_goal(c.end)) break;
+  }
+  c.valid = c.steps > 0;
 }
 
 inline int period_steps(double control_period, double dt) {
@@ -95,9 +133,12 @@ class RlgExpansion {
 template <class C, class G>
 class RogueExpansion {
  public:
+  /// Throws std::invalid_argument for a goal_leg that is not finite and >= 0.
   RogueExpansion(C controller, G guide, ControllerExpansionParams p = {},
                  RandomExpansionParams random = {})
-      : controller_(std::move(controller)), guide_(std::move(guide)), p_(p), random_(random) {}
+      : controller_(std::move(controller)), guide_(std::move(guide)), p_(p), random_(random) {
+    checked(p_.goal_leg, kNonNegative, "ControllerExpansionParams.goal_leg");
+  }
 
   template <class P, class Prop>
   void expand(const P& problem, const ExpansionRequest<typename P::State>& req, Rng& rng,
@@ -113,6 +154,15 @@ class RogueExpansion {
     const std::optional<typename P::Config> successor = guide_.local_goal(req.state);
     if (successor) ++guided_;
     const typename P::Config q = successor ? *successor : problem.sample_config(rng);
+    // The guide answers with the goal's own configuration when x's milestone leads to the goal.
+    if (p_.goal_leg > 0 && successor && *successor == problem.goal) {
+      ++goal_legs_;
+      const double leg_steps = std::min(p_.goal_leg / problem.system.time_step(), 1e9);
+      const int max_steps = std::max(steps, static_cast<int>(std::lround(leg_steps)));
+      detail::controller_leg(problem, req.state, q, controller_, steps, max_steps, propagator,
+                             calls_, out);
+      return;
+    }
     detail::controller_candidate(problem, req.state, q, controller_, steps, propagator, calls_,
                                  out);
   }
@@ -124,7 +174,10 @@ class RogueExpansion {
   std::uint64_t controller_calls() const { return calls_; }
   /// First expansions that had a roadmap successor (the rest used a random local goal).
   std::uint64_t guided_expansions() const { return guided_; }
+  /// First expansions that were a last leg to the goal (goal_leg > 0).
+  std::uint64_t goal_legs() const { return goal_legs_; }
   const G& guide() const { return guide_; }
+  const ControllerExpansionParams& params() const { return p_; }
 
  private:
   C controller_;
@@ -133,6 +186,7 @@ class RogueExpansion {
   RandomExpansion random_;
   std::uint64_t calls_ = 0;
   std::uint64_t guided_ = 0;
+  std::uint64_t goal_legs_ = 0;
 };
 
 }  // namespace rogue

@@ -44,6 +44,7 @@ struct RunRecord {
   std::string expansion;
   std::string controller;        ///< "none" for the random expansion
   std::string improve = "none";  ///< plan improvement: none | shortcut
+  double goal_leg = 0.0;  ///< s: RoGuE's last leg to the goal (RogueTreeParams::goal_leg); 0 off
   std::uint64_t seed = 0;
   std::string goal_test;
   std::optional<double> budget;  ///< s; the suite records it
@@ -128,6 +129,7 @@ inline nlohmann::json to_json(const RunRecord& r) {
                       {"shortcut_attempts", r.shortcut_attempts},
                       {"shortcuts_accepted", r.shortcuts_accepted}};
   if (r.budget) j["budget"] = *r.budget;
+  if (r.goal_leg > 0) j["goal_leg"] = r.goal_leg;
   if (const auto& c = r.query_connection)
     j["query_connection"] = {{"start_edges", c->start_edges},
                              {"goal_edges", c->goal_edges},
@@ -174,6 +176,12 @@ inline RunRecord run_record_from_json(const nlohmann::json& j) {
   get("expansion", r.expansion);
   r.controller = j.value("controller", std::string(r.expansion == "random" ? "none" : "pose"));
   r.improve = j.value("improve", std::string("none"));  // records from before the option
+  if (j.contains("goal_leg")) {
+    if (!j["goal_leg"].is_number() || !(j["goal_leg"].get<double>() >= 0))
+      throw std::runtime_error("run record: goal_leg: expected a number >= 0, got " +
+                               j["goal_leg"].dump());
+    r.goal_leg = j["goal_leg"].get<double>();
+  }
   get("seed", r.seed);
   get("goal_test", r.goal_test);
   get("solved", r.solved);

@@ -40,6 +40,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "rogue/core/finite.hpp"
 #include "rogue/expansions/controller_expansions.hpp"
 #include "rogue/planners/dirt.hpp"
 #include "rogue/planners/rrt.hpp"
@@ -89,6 +90,10 @@ struct RogueTreeParams {
   RoadmapBuildParams connection{};
   QueryConnect connect = QueryConnect::rollouts;
   RandomExpansionParams random{};  ///< the random controls of a node's later expansions
+  /// s; > 0: a node whose milestone leads straight to the goal hands the controller the goal for
+  /// up to this long in one candidate (ControllerExpansionParams::goal_leg); 0: the paper's
+  /// single decision. Worth it for small goal regions over the full state (docs/dynobench.md).
+  double goal_leg = 0.0;
   DirtParams dirt{.blossom = 1, .pruning = false};
   RrtParams rrt{};
 };
@@ -166,6 +171,7 @@ class RogueTree {
                                               std::shared_ptr<const RoadmapType> roadmap,
                                               const RogueTreeParams& params) {
     problem.check();
+    checked(params.goal_leg, kNonNegative, "RogueTreeParams.goal_leg");
     if (!roadmap || roadmap->empty())
       throw std::invalid_argument("RogueTree: the roadmap has no milestones");
     check_connection(*roadmap, params.connection.rollout);
@@ -179,8 +185,10 @@ class RogueTree {
                                   const RogueTreeParams& params, std::uint64_t seed,
                                   ImproverType improver) {
     Guide guide(problem.system, query);
-    ExpansionType e(std::move(controller), std::move(guide),
-                    {.control_period = params.connection.rollout.control_period}, params.random);
+    ExpansionType e(
+        std::move(controller), std::move(guide),
+        {.control_period = params.connection.rollout.control_period, .goal_leg = params.goal_leg},
+        params.random);
     if constexpr (std::is_same_v<typename Opts::Algorithm, dirt>)
       return TreePlanner(std::move(problem), params.dirt, std::move(e), seed, std::move(improver));
     else

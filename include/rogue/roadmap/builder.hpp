@@ -224,20 +224,26 @@ std::optional<double> try_edge(Prop& propagator, C& controller, const State& x, 
   return std::nullopt;
 }
 
-/// Edges of every source milestone to the targets within the reach radius, in parallel; the
-/// roadmap's milestones are already in place.
+/// An out-edge found by a rollout (or kept from an earlier build, see update_roadmap).
+struct FoundEdge {
+  std::size_t target;
+  double duration;
+};
+
+/// Edges of the milestones in `source_ids` (ascending) to the targets within the reach radius,
+/// in parallel, added to the roadmap together with `found[i]` of every other source i (edges
+/// known already, targets ascending); the roadmap's milestones are already in place.
 template <class Propagation, class S, class V, class C, class Metric>
-void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, const V& validity,
-                        const C& controller, const RoadmapBuildParams& params) {
+void connect_sources(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, const V& validity,
+                     const C& controller, const RoadmapBuildParams& params,
+                     const std::vector<std::size_t>& source_ids,
+                     std::vector<std::vector<FoundEdge>> found) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const std::size_t n = roadmap.num_milestones();
   const double radius = reach_radius(system, roadmap.metric(), params);
-  const RoadmapShard shard = params.shard;
-  if (shard.count == 0 || shard.index >= shard.count)
-    throw std::invalid_argument("build_roadmap: shard " + std::to_string(shard.index) + " of " +
-                                std::to_string(shard.count) + ", expected index < count");
-  const std::size_t sources = n > shard.index ? (n - shard.index - 1) / shard.count + 1 : 0;
+  const std::size_t sources = source_ids.size();
+  found.resize(n);
 
   // Candidate targets come from a position-only tree: the reach bound is in position.
   KdTree<Eigen::Vector2d, EuclideanMetric<2>> positions;
@@ -245,11 +251,6 @@ void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, 
   for (std::size_t v = 0; v < n; ++v)
     positions.insert(Eigen::Vector2d(roadmap.milestone(v)[0], roadmap.milestone(v)[1]));
 
-  struct Found {
-    std::size_t target;
-    double duration;
-  };
-  std::vector<std::vector<Found>> found(n);
   std::atomic<std::uint64_t> edges{0}, rollouts{0};
   // Each worker: its own propagator and controller copy, and what its rollouts cost.
   struct Worker {
@@ -278,7 +279,7 @@ void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, 
         return Worker{{system, validity}, controller, {}, {}};
       },
       [&](Worker& w, std::size_t k, const ParallelStop& stop) {
-        const std::size_t i = shard.index + k * shard.count;
+        const std::size_t i = source_ids[k];
         const auto& qi = roadmap.milestone(i);
         const auto x = system.from_config(qi);
         positions.within(Eigen::Vector2d(qi[0], qi[1]), radius, w.near);
@@ -290,7 +291,7 @@ void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, 
           if (stop.requested()) return;
           if (const auto d = try_edge(w.propagator, w.controller, x, roadmap.milestone(nb.id),
                                       roadmap.metric(), params.rollout, w.cost))
-            found[i].push_back(Found{nb.id, *d});
+            found[i].push_back(FoundEdge{nb.id, *d});
         }
         // The shared progress counters move once per source, not per rollout, so that the
         // workers do not fight over their cache line.
@@ -306,8 +307,8 @@ void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, 
   for (const auto& f : found) total += f.size();
   batch.reserve(total);
   for (std::size_t i = 0; i < n; ++i) {
-    for (const Found& f : found[i]) batch.push_back(RoadmapEdge{i, f.target, f.duration});
-    std::vector<Found>().swap(found[i]);  // freed as it is copied: a site's roadmap is large
+    for (const FoundEdge& f : found[i]) batch.push_back(RoadmapEdge{i, f.target, f.duration});
+    std::vector<FoundEdge>().swap(found[i]);  // freed as it is copied: a site's roadmap is large
   }
   roadmap.add_edges(batch);
 
@@ -322,6 +323,20 @@ void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, 
   }
   st.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   if (reporting) report(sources, st.seconds);
+}
+
+/// Edges of every source milestone of the build's shard (all of them for a whole build).
+template <class Propagation, class S, class V, class C, class Metric>
+void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, const V& validity,
+                        const C& controller, const RoadmapBuildParams& params) {
+  const RoadmapShard shard = params.shard;
+  if (shard.count == 0 || shard.index >= shard.count)
+    throw std::invalid_argument("build_roadmap: shard " + std::to_string(shard.index) + " of " +
+                                std::to_string(shard.count) + ", expected index < count");
+  std::vector<std::size_t> sources;
+  for (std::size_t i = shard.index; i < roadmap.num_milestones(); i += shard.count)
+    sources.push_back(i);
+  connect_sources<Propagation>(roadmap, system, validity, controller, params, sources, {});
 }
 
 template <class S, class V, class Config>
