@@ -16,6 +16,8 @@ def main(source, cx, cy, w, h, out):
     queries = list(sc.get("queries") or []) + list(sc.get("robots") or [])
     for q in queries:
         for key in ("start", "goal"):
+            if key not in q:  # a robot entry without its own query
+                continue
             x, y = q[key][0], q[key][1]
             if abs(x - cx) <= w / 2 + 1 and abs(y - cy) <= h / 2 + 1:
                 sys.exit(f"add_box: the box comes within 1 m of a query's {key} ({x}, {y})")
