@@ -31,14 +31,14 @@ import plot_suite  # noqa: E402
 
 def roadmap_stats(path):
     """(milestones, rejected, edges, rollouts, dynamics_steps, controller_calls, seconds); seconds
-    is None for version 2 files, which no longer store the build time (same roadmap, same bytes)."""
+    is None for version 2 and 3 files, which no longer store the build time (same roadmap, same bytes)."""
     with open(path, "rb") as f:
         data = f.read()
     if data[:8] != b"ROGUERMP":
         sys.exit(f"{path}: not a rogue roadmap file")
     (version,) = struct.unpack_from("<I", data, 8)
-    if version not in (1, 2):
-        sys.exit(f"{path}: roadmap format version {version}, this script reads 1 and 2")
+    if version not in (1, 2, 3):  # 3 changed the edges' layout only, after the statistics
+        sys.exit(f"{path}: roadmap format version {version}, this script reads 1 to 3")
     pos = 24
     (entries,) = struct.unpack_from("<Q", data, pos)
     pos += 8
