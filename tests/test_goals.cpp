@@ -106,3 +106,24 @@ TEST_CASE("RogueTree with a set of goals ends in one of them") {
   CHECK((problem.goal_region.members()[0].contains(end) ||
          problem.goal_region.members()[1].contains(end)));
 }
+
+TEST_CASE("RogueTree with goal_leg: the leg is RogueTree's too, and its plans are checked") {
+  // The full-state goal of query 1, RogueTreeParams::goal_leg = T_max: legs are made, and the
+  // plan replays into the goal region independently.
+  const auto problem = with_region(1, at_rest(1));
+  RogueTreeParams params;
+  params.goal_leg = 10.0;
+  RogueTree<decltype(problem), PoseReaching<Unicycle>> planner(
+      problem, PoseReaching<Unicycle>(treaded()), roadmap(), params, 2);
+  const auto s = planner.solve({.iterations = 60000, .stop_at_first_solution = true});
+  REQUIRE(s.solved);
+  CHECK(s.valid);
+  check_plan_independently(problem, s);
+  CHECK(planner.expansion_strategy().goal_legs() >= 1);
+  CHECK(planner.expansion_strategy().params().goal_leg == 10.0);
+  params.goal_leg = -1.0;
+  CHECK_THROWS_WITH_AS((RogueTree<decltype(problem), PoseReaching<Unicycle>>(
+                           problem, PoseReaching<Unicycle>(treaded()), roadmap(), params, 2)),
+                       "RogueTreeParams.goal_leg: expected a number >= 0, got -1",
+                       std::invalid_argument);
+}
