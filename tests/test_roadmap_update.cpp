@@ -10,6 +10,7 @@
 #include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/environment/planar_world.hpp"
 #include "rogue/roadmap/builder.hpp"
+#include "rogue/roadmap/sparse.hpp"
 #include "rogue/roadmap/update.hpp"
 #include "rogue/systems/unicycle.hpp"
 
@@ -163,4 +164,10 @@ TEST_CASE("update_roadmap refuses a roadmap of other settings, and says which") 
       update_roadmap(old, vehicle(), validity(boxes), PoseReaching<Unicycle>(vehicle()), grid(), {},
                      -1.0, params(), extras),
       "update_roadmap: margin: expected a number >= 0, got -1", std::invalid_argument);
+  CHECK_THROWS_WITH_AS(
+      update_roadmap(sparsify_roadmap(old, 1.5), vehicle(), validity(boxes),
+                     PoseReaching<Unicycle>(vehicle()), grid(), {}, 0.4, params(), extras),
+      "update_roadmap: the roadmap was thinned (sparsify_roadmap): update the dense roadmap, "
+      "then thin the result",
+      std::invalid_argument);
 }

@@ -34,6 +34,8 @@ expect_refusal "--headings: expected a whole number in [1, 2147483647], got '0'"
 # Silent accepts: a negative goal radius, seeds that wrapped around.
 expect_refusal "--goal-radius: expected a number > 0, got -1" plan --goal-radius -1
 expect_refusal "--goal-leg: expected a number >= 0, got -1" plan --goal-leg -1
+expect_refusal "--sparse: expected 0 (dense) or a stretch >= 1, got 0.5" roadmap build --sparse 0.5 --out "$out/r.roadmap"
+expect_refusal "--sparse: expected 0 (dense) or a stretch >= 1, got nan" roadmap build --sparse nan --out "$out/r.roadmap"
 expect_refusal "--goal-leg: expected a number >= 0, got nan" plan --goal-leg nan
 expect_refusal "--goal-radius: expected a number > 0, got nan" plan --goal-radius nan
 expect_refusal "--goal-heading-weight: expected a number >= 0, got nan" plan --goal-heading-weight nan

@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -85,6 +86,17 @@ void add_roadmap_options(CLI::App& app, ex::RoadmapOptions& o) {
   app.add_option("--z-spacing", o.z_spacing, "height between a flying robot's milestone levels, m")
       ->check(number_option(rogue::kPositive))
       ->each(mark(ex::RoadmapOptions::kZSpacing));
+  app.add_option("--sparse", o.sparse,
+                 "thin the roadmap: keep an edge only if no kept path is within this factor of "
+                 "it (every cost-to-go within the factor; 0: dense)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            double v = 0;
+            if (!CLI::detail::lexical_cast(text, v) || !(v == 0 || (v >= 1 && std::isfinite(v))))
+              return "expected 0 (dense) or a stretch >= 1, got " + text;
+            return "";
+          },
+          "0 or >= 1"));
   app.add_option("--threads", o.threads, "roadmap build threads (0: all cores)")
       ->check(whole_option(0, ex::kUnsignedMax));
 }

@@ -32,6 +32,7 @@ std::optional<PlanarRoadmap> build_planar_roadmap_mpi(MPI_Comm comm, const Scena
       rogue::mpi::build_roadmap(comm, s, validity_for(sc, s), controller, roadmap_metric(s, o),
                                 grid_for(sc, s, o), build_params(o));
   if (!roadmap) return std::nullopt;
+  if (o.sparse > 0) roadmap = sparsify(*roadmap, o);
   const Fingerprint expected = expected_fingerprint(sc, s, controller, o);
   for (const auto& [k, v] : expected.entries()) roadmap->fingerprint().set(k, v);
   return roadmap;

@@ -18,6 +18,9 @@ struct RoadmapOptions {
   /// Pairs further apart than this (position, m) are not tried; <= 0: the exact bound from the
   /// system's max speed and T_max (every pair that could connect).
   double reach_radius = 0.0;
+  /// 0: the dense roadmap; >= 1: thinned by rogue::sparsify_roadmap with this stretch (every
+  /// cost-to-go within stretch x the dense one's).
+  double sparse = 0.0;
   unsigned threads = 0;  ///< 0: all cores
   bool progress = true;  ///< progress lines on stderr
 

@@ -24,6 +24,7 @@
 #include "rogue/roadmap/query.hpp"
 #include "rogue/roadmap/roadmap.hpp"
 #include "rogue/roadmap/roadmap_io.hpp"
+#include "rogue/roadmap/sparse.hpp"
 #include "rogue/roadmap/wavefront.hpp"
 
 namespace rogue::examples {
@@ -186,11 +187,21 @@ Fingerprint expected_fingerprint(const Scenario& sc, const S& s, const C& contro
                                  const RoadmapOptions& o) {
   Fingerprint fp =
       roadmap_fingerprint(s, roadmap_metric(s, o), grid_for(sc, s, o), build_params(o));
+  if (o.sparse > 0) fp.set("sparse_stretch", o.sparse);
   fp.set("scenario", sc.name);
   fp.set("world", world_hash(sc.world));
   fp.set("system_params", s.describe());
   fp.set("controller", controller.describe());
   return fp;
+}
+
+/// The roadmap thinned with stretch o.sparse, the edges kept said on stderr.
+inline PlanarRoadmap sparsify(const PlanarRoadmap& dense, const RoadmapOptions& o) {
+  PlanarRoadmap sparse = sparsify_roadmap(dense, o.sparse);
+  if (o.progress)
+    std::cerr << "roadmap: sparse (stretch " << o.sparse << "): " << sparse.num_edges() << " of "
+              << dense.num_edges() << " edges kept\n";
+  return sparse;
 }
 
 template <class S, class C>
@@ -199,6 +210,7 @@ PlanarRoadmap build_planar_roadmap(const Scenario& sc, const S& s, const C& cont
   const auto validity = validity_for(sc, s);
   auto roadmap = build_roadmap(s, validity, controller, roadmap_metric(s, o), grid_for(sc, s, o),
                                build_params(o));
+  if (o.sparse > 0) roadmap = sparsify(roadmap, o);
   const Fingerprint expected = expected_fingerprint(sc, s, controller, o);
   for (const auto& [k, v] : expected.entries()) roadmap.fingerprint().set(k, v);
   return roadmap;

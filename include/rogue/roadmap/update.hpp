@@ -90,7 +90,8 @@ bool same_bits(const Config& a, const Config& b) {
 /// world's; `margin` bounds how far the robot's footprint reaches from its position (its bounding
 /// radius, Footprint::bounding_radius()). Throws std::invalid_argument when `old` was not built
 /// with this grid, these parameters and extra milestones (its fingerprint says), for a sharded
-/// `params`, or a margin that is not finite and >= 0; BuildCancelled when cancelled.
+/// `params`, a thinned roadmap (sparsify_roadmap), or a margin that is not finite and >= 0;
+/// BuildCancelled when cancelled.
 template <class Propagation = state_check, System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
           AxisDecomposableDistance<ConfigOf<S>> Metric>
 RoadmapUpdate<ConfigOf<S>, Metric> update_roadmap(
@@ -102,6 +103,10 @@ RoadmapUpdate<ConfigOf<S>, Metric> update_roadmap(
   checked(margin, kNonNegative, "update_roadmap: margin");
   if (params.shard.count != 1)
     throw std::invalid_argument("update_roadmap: a sharded update is not supported");
+  if (old.fingerprint().find("sparse_stretch"))
+    throw std::invalid_argument(
+        "update_roadmap: the roadmap was thinned (sparsify_roadmap): update the dense roadmap, "
+        "then thin the result");
   const Fingerprint expected =
       roadmap_fingerprint(system, old.metric(), grid, params, extra_milestones);
   for (const auto& [key, value] : expected.entries()) {
