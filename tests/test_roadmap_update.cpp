@@ -50,22 +50,9 @@ Roadmap<Eigen::Vector3d> build(const std::vector<Box>& boxes, double eps = 0.5) 
                        se2_metric(1.0, 0.5), grid(), params(eps), extras);
 }
 
-/// The oracle: same milestones (bit for bit), same edges in the same order, same fingerprint.
+/// The oracle: same milestones, same edges in the same order (same_graph), same fingerprint.
 void check_same(const Roadmap<Eigen::Vector3d>& got, const Roadmap<Eigen::Vector3d>& want) {
-  REQUIRE(got.num_milestones() == want.num_milestones());
-  for (std::size_t v = 0; v < want.num_milestones(); ++v)
-    REQUIRE((got.milestone(v).array() == want.milestone(v).array()).all());
-  REQUIRE(got.num_edges() == want.num_edges());
-  const auto& a = got.graph();
-  const auto& b = want.graph();
-  for (std::size_t v = 0; v < want.num_milestones(); ++v) {
-    REQUIRE(boost::out_degree(v, a) == boost::out_degree(v, b));
-    auto [ea, enda] = boost::out_edges(v, a);
-    for (auto [eb, endb] = boost::out_edges(v, b); eb != endb; ++eb, ++ea) {
-      CHECK(boost::target(*ea, a) == boost::target(*eb, b));
-      CHECK(a[*ea].duration == b[*eb].duration);
-    }
-  }
+  REQUIRE(same_graph(got, want));
   CHECK(got.fingerprint() == want.fingerprint());
   CHECK(got.stats().milestones == want.stats().milestones);
   CHECK(got.stats().rejected_milestones == want.stats().rejected_milestones);

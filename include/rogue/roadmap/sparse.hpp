@@ -82,16 +82,16 @@ Roadmap<Config, Metric> sparsify_roadmap(const Roadmap<Config, Metric>& dense, d
     }
     return false;
   };
-  std::vector<RoadmapEdge> keep;
-  for (const RoadmapEdge& e : edges) {
-    if (has_path_within(e.source, e.target, stretch * e.duration)) continue;
-    kept[e.source].push_back({e.target, e.duration});
-    keep.push_back(e);
-  }
+  for (const RoadmapEdge& e : edges)
+    if (!has_path_within(e.source, e.target, stretch * e.duration))
+      kept[e.source].push_back({e.target, e.duration});
   // Each source's out-edges in target order, as the builder makes them.
-  std::sort(keep.begin(), keep.end(), [](const RoadmapEdge& a, const RoadmapEdge& b) {
-    return a.source != b.source ? a.source < b.source : a.target < b.target;
-  });
+  std::vector<RoadmapEdge> keep;
+  for (std::size_t u = 0; u < n; ++u) {
+    std::sort(kept[u].begin(), kept[u].end(),
+              [](const Out& a, const Out& b) { return a.target < b.target; });
+    for (const Out& o : kept[u]) keep.push_back({u, o.target, o.duration});
+  }
 
   Roadmap<Config, Metric> sparse(dense.metric());
   for (std::size_t v = 0; v < n; ++v) sparse.add_milestone(dense.milestone(v));

@@ -25,7 +25,6 @@
 /// and not the other (a moved box is both its old and its new place).
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -75,13 +74,6 @@ inline double distance_to_box(double x, double y, const Box& b) {
   return std::hypot(dx, dy);
 }
 
-template <class Config>
-bool same_bits(const Config& a, const Config& b) {
-  for (int k = 0; k < Config::RowsAtCompileTime; ++k)
-    if (std::bit_cast<std::uint64_t>(a[k]) != std::bit_cast<std::uint64_t>(b[k])) return false;
-  return true;
-}
-
 }  // namespace detail
 
 /// The roadmap build_roadmap(system, validity, controller, old.metric(), grid, params,
@@ -127,7 +119,7 @@ RoadmapUpdate<ConfigOf<S>, Metric> update_roadmap(
   std::uint64_t rejected = 0;
   std::size_t p = 0;
   for (const Config& q : grid_configurations(grid)) {
-    const bool was = p < old_grid && detail::same_bits(old.milestone(p), q);
+    const bool was = p < old_grid && old.milestone(p) == q;
     if (validity.is_valid(system.from_config(q))) {
       if (was) new_of_old[p] = old_of_new.size();
       old_of_new.push_back(was ? p : npos);
