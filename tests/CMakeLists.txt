@@ -107,6 +107,9 @@ if(TARGET rogue_cli)
   add_test(NAME roadmap_update
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_roadmap_update.sh $<TARGET_FILE:rogue_cli>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/roadmap_update)
+  add_test(NAME baselines
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_baselines.sh $<TARGET_FILE:rogue_cli>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/baselines)
   add_test(NAME demo_pictures
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_demo_pictures.sh $<TARGET_FILE:rogue_cli>
             ${CMAKE_CURRENT_BINARY_DIR}/demo_pictures)

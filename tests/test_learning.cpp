@@ -14,9 +14,11 @@
 #include "rogue/concepts/system.hpp"
 #include "rogue/controllers/mlp.hpp"
 #include "rogue/controllers/policy.hpp"
+#include "rogue/core/propagator.hpp"
 #include "rogue/learning/goal_task.hpp"
 #include "rogue/learning/sac.hpp"
 #include "rogue/learning/sac_her.hpp"
+#include "rogue/learning/scene_task.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 
 using namespace rogue;
@@ -343,4 +345,143 @@ TEST_CASE("sac+her: a run resumed from its checkpoint ends exactly as the uninte
                     point_sac(), point_task(), other, PointGoals{})),
       doctest::Contains("train.seed=7, asked for train.seed=8"), CheckpointError);
   std::filesystem::remove(ckpt);
+}
+
+// ---- training in a scene: the learned baselines (SAC+HER and H-SAC+HER in the planning scene) --
+
+namespace {
+
+/// A 6 m x 6 m room with one wall, x in [-0.25, 0.25], from the floor up to y = 1 (a 2 m gap
+/// above it): the query from (-2, -1) to (2, -1) must go around the wall's end.
+struct WallRoom {
+  bool is_valid(const PointMass::State& x) const {
+    if (std::abs(x[0]) > 3 || std::abs(x[1]) > 3) return false;
+    return !(std::abs(x[0]) < 0.25 + 0.1 && x[1] < 1.0 + 0.1);
+  }
+};
+
+/// Drives straight at the goal: the point mass's "controller trained in the empty world".
+struct StraightAtGoal {
+  PointMass::Control control(const PointMass::State& x, const PointMass::Config& q) const {
+    const Eigen::Vector2d v_wanted = (q - x.head<2>()).cwiseMax(-1.0).cwiseMin(1.0);
+    return (4.0 * (v_wanted - x.tail<2>())).cwiseMax(-1.0).cwiseMin(1.0);
+  }
+};
+
+/// Records every local goal it is handed, relative to the state it was handed at.
+struct RecordingController {
+  std::vector<Eigen::Vector2d>* offsets;
+  PointMass::Control control(const PointMass::State& x, const PointMass::Config& q) const {
+    offsets->push_back(q - x.head<2>());
+    return StraightAtGoal{}.control(x, q);
+  }
+};
+
+const std::pair<PointMass::State, PointMass::Config> kAroundTheWall{PointMass::State(-2, -1, 0, 0),
+                                                                    PointMass::Config(2, -1)};
+
+using RoomObservation = SceneObservation<PointMass, PointObservation, false>;
+using RoomSampler = SceneGoalSampler<PointMass, WallRoom>;
+
+RoomObservation room_observation() {
+  return RoomObservation(PointMass{}, PointObservation{}, Eigen::Vector3d(-3, -3, -1),
+                         Eigen::Vector3d(3, 3, 1));
+}
+RoomSampler room_sampler() {
+  return RoomSampler(WallRoom{}, PointMass::Config(-3, -3), PointMass::Config(3, 3),
+                     {kAroundTheWall}, -1, {.query_share = 0.5, .query_radius = 0.5});
+}
+/// Wider networks and a longer horizon than the point mass's goal task: the way round is ~8 s.
+SacParams room_sac() {
+  SacParams s = point_sac();
+  s.hidden = {64, 64};
+  s.gamma = 0.95;
+  return s;
+}
+GoalTaskParams room_task() {
+  GoalTaskParams t = point_task();
+  t.max_duration = 15.0;
+  return t;
+}
+Policy room_policy(Eigen::Vector2d low, Eigen::Vector2d high) {
+  Policy p = point_policy_template();
+  p.obs_offset = Eigen::VectorXd::Zero(4);
+  p = scene_policy_template(p, RoomObservation::extra);
+  p.action_low = low;
+  p.action_high = high;
+  return p;
+}
+
+/// Re-propagates a plan from x0 with the planners' propagator in the room: true when every step
+/// is valid and it ends in the goal ball.
+template <class Plan>
+bool replays_into_goal(const Plan& plan, const PointMass::State& x0, const PointMass::Config& g,
+                       double radius) {
+  StepPropagator<PointMass, WallRoom> prop(PointMass{}, WallRoom{});
+  PointMass::State x = x0;
+  for (const auto& seg : plan) {
+    const auto r = prop.apply(x, seg.control, seg.steps);
+    if (!r.valid) return false;
+    x = r.end;
+  }
+  return (x.head<2>() - g).norm() < radius;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "scene training: SAC+HER in a room learns to go around the wall the empty-world "
+    "controller hits; its plan replays valid into the goal") {
+  using Trainer = HerTrainer<PointMass, RoomObservation, WeightedMetric<2>, RoomSampler,
+                             DirectControl, WallRoom>;
+  const HerTrainParams tp = point_training(25000);
+  const SacParams sp = room_sac();
+  Trainer trainer(PointMass{}, room_observation(), WeightedMetric<2>(),
+                  room_policy(Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1)), sp, room_task(), tp,
+                  room_sampler(), DirectControl{}, WallRoom{});
+  // The controller of the empty world, on the same query in the same room: it drives into the
+  // wall (the oracle that the query needs the scene).
+  GoalEnvironment<PointMass, WeightedMetric<2>, DirectControl, WallRoom> env(
+      PointMass{}, WeightedMetric<2>(), room_task(), DirectControl{}, WallRoom{});
+  const auto straight = env.drive(kAroundTheWall.first, kAroundTheWall.second,
+                                  [](const PointMass::State& x, const PointMass::Config& q) {
+                                    return Eigen::VectorXd(StraightAtGoal{}.control(x, q));
+                                  });
+  CHECK(straight.failed);
+  CHECK_FALSE(straight.reached);
+  CHECK(trainer.evaluate(0, 0).success_rate() == 0.0);
+
+  CHECK(trainer.train());
+  CHECK(trainer.engine_steps() >= 12000);  // every decision is at least one step
+  const auto e = trainer.drive(trainer.policy(), kAroundTheWall.first, kAroundTheWall.second);
+  MESSAGE("room, SAC+HER: reached " << e.reached << " in " << e.duration << " s, "
+                                    << trainer.engine_steps() << " training steps");
+  CHECK(e.reached);
+  CHECK(trainer.evaluate(0, 0).success_rate() == 1.0);
+  CHECK(replays_into_goal(e.plan, kAroundTheWall.first, kAroundTheWall.second, 0.3));
+}
+
+TEST_CASE(
+    "scene training: H-SAC+HER hands the controller local goals inside the action box and "
+    "learns the way around the wall; its plan replays valid into the goal") {
+  std::vector<Eigen::Vector2d> offsets;
+  using Act = LocalGoalControl<RecordingController>;
+  using Trainer =
+      HerTrainer<PointMass, RoomObservation, WeightedMetric<2>, RoomSampler, Act, WallRoom>;
+  const Eigen::Vector2d range(1.5, 1.5);
+  const HerTrainParams tp = point_training(20000);
+  const SacParams sp = room_sac();
+  Trainer trainer(PointMass{}, room_observation(), WeightedMetric<2>(), room_policy(-range, range),
+                  sp, room_task(), tp, room_sampler(), Act{RecordingController{&offsets}, -1},
+                  WallRoom{});
+  CHECK(trainer.train());
+  REQUIRE(offsets.size() >= 8000);
+  double widest = 0;
+  for (const auto& o : offsets) widest = std::max(widest, o.cwiseAbs().maxCoeff());
+  CHECK(widest <= 1.5 + 1e-9);
+  CHECK(widest > 1.0);  // the box is used, not collapsed to the origin
+  const auto e = trainer.drive(trainer.policy(), kAroundTheWall.first, kAroundTheWall.second);
+  MESSAGE("room, H-SAC+HER: reached " << e.reached << " in " << e.duration << " s");
+  CHECK(e.reached);
+  CHECK(replays_into_goal(e.plan, kAroundTheWall.first, kAroundTheWall.second, 0.3));
 }

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "option_checks.hpp"
+#include "planning/baseline.hpp"
 #include "planning/mpi_roadmap.hpp"
 #include "planning/naive.hpp"
 #include "planning/roadmap_update.hpp"
@@ -455,6 +456,43 @@ int train_command(const TrainOptions& o) {
   });
 }
 
+int baseline_command(ex::BaselineOptions o) {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  o.cancel = &g_interrupted;
+  const auto sc = load(o.scenario_name);
+  const ex::BaselineSummary s = ex::baseline_command(sc, o);
+  if (s.interrupted) {
+    std::fprintf(stderr,
+                 "baseline: interrupted; checkpoint %s.ckpt (run the same command to "
+                 "resume)\n",
+                 o.out.c_str());
+    return 130;
+  }
+  std::printf("%s on %s: %d of %d queries reached", o.kind.c_str(), sc.name.c_str(), s.reached,
+              s.queries);
+  if (o.load.empty() && s.best_success == 0)
+    std::printf("; trained with %llu engine calls, never reached a query at an evaluation",
+                static_cast<unsigned long long>(s.training_steps));
+  else if (o.load.empty())
+    std::printf(
+        "; trained with %llu engine calls, best success %.0f%% first reached after %llu "
+        "(%s)",
+        static_cast<unsigned long long>(s.training_steps), 100 * s.best_success,
+        static_cast<unsigned long long>(s.plateau_steps),
+        s.still_improving ? "at the last evaluation: still improving at the cap"
+                          : "stopped improving there");
+  std::printf("\n");
+  if (s.bugs) {
+    std::fprintf(stderr,
+                 "BUG: %d plans reached the goal in training's environment but failed "
+                 "re-propagation\n",
+                 s.bugs);
+    return 3;
+  }
+  return 0;
+}
+
 struct EvalOptions {
   std::string system = "treaded";
   std::string controller = "learned";
@@ -701,6 +739,38 @@ int main(int argc, char** argv) {
   train->add_option("--eps", train_opt.task.goal_radius, "goal radius")
       ->check(number_option(rogue::kPositive));
 
+  ex::BaselineOptions base_opt;
+  auto* baseline = app.add_subcommand(
+      "baseline",
+      "the paper's learned baselines: train a policy in the scene, then drive its "
+      "queries with it alone");
+  baseline->add_option("kind", base_opt.kind, std::string("baseline: ") + ex::baseline_names())
+      ->required()
+      ->check(CLI::IsMember({"sac-her", "h-sac-her"}));
+  baseline->add_option("--scenario", base_opt.scenario_name, "scenario (file or name)")->required();
+  baseline->add_option("--out", base_opt.out,
+                       "weights file to train (also <out>.ckpt while training, <out>.curve.csv)");
+  baseline->add_option("--load", base_opt.load, "a trained weights file: run the queries only");
+  baseline->add_option("--controller", base_opt.controller,
+                       std::string("h-sac-her's low-level controller: ") + ex::controller_names());
+  baseline->add_option("--decisions", base_opt.decisions, "training decisions in all")
+      ->check(whole_option(1));
+  baseline->add_option("--eval-every", base_opt.eval_every, "decisions between evaluations")
+      ->check(whole_option(1));
+  baseline->add_option("--hidden", base_opt.hidden, "hidden layer widths, e.g. 64,64")
+      ->delimiter(',')
+      ->check(whole_option(1, 4096));
+  baseline->add_option("--seed", base_opt.seed, "random seed")->check(whole_option(0));
+  baseline->add_option("--gamma", base_opt.gamma, "discount")
+      ->check(number_option({.min = 0, .max = 0.9999}));
+  baseline->add_option("--batch", base_opt.batch, "batch size")
+      ->check(whole_option(1, ex::kIntMax));
+  baseline
+      ->add_option("--tmax", base_opt.tmax,
+                   "s, longest episode and drive (default 6x the robot's T_max)")
+      ->check(number_option(rogue::kPositive));
+  baseline->add_option("--records", base_opt.records, "append the queries' run records (JSONL)");
+
   EvalOptions eval_opt;
   auto* controller_cmd = app.add_subcommand("controller", "evaluate goal-reaching controllers");
   controller_cmd->require_subcommand(1);
@@ -815,6 +885,7 @@ int main(int argc, char** argv) {
     if (*naive) return naive_command(naive_opt);
     if (*eval) return controller_eval_command(eval_opt);
     if (*world_generate) return ex::world_generate_command(world_opt);
+    if (*baseline) return baseline_command(base_opt);
   } catch (const std::exception& e) {
     std::cerr << "rogue: error: " << e.what() << '\n';
     return 2;

@@ -90,6 +90,12 @@ struct SpatialGoalSampler {
   }
 };
 
+/// Samplers that name their evaluation episodes (a scene's queries) are judged on those.
+template <class Sampler, class State, class Config>
+concept EvaluationEpisodes = requires(const Sampler& s) {
+  { s.evaluation_episodes() } -> std::convertible_to<std::vector<std::pair<State, Config>>>;
+};
+
 /// How a controller did on the goal task.
 struct ControllerEvaluation {
   int episodes = 0;
@@ -97,6 +103,19 @@ struct ControllerEvaluation {
   double median_time_to_reach = std::numeric_limits<double>::quiet_NaN();  ///< over reached, s
   double success_rate() const { return episodes ? static_cast<double>(reached) / episodes : 0.0; }
 };
+
+/// The evaluation of `episodes` runs, `times` holding the durations of those that reached.
+inline ControllerEvaluation evaluation_of(int episodes, std::vector<double> times) {
+  ControllerEvaluation e;
+  e.episodes = episodes;
+  e.reached = static_cast<int>(times.size());
+  if (!times.empty()) {
+    std::sort(times.begin(), times.end());
+    const std::size_t n = times.size();
+    e.median_time_to_reach = n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
+  }
+  return e;
+}
 
 /// Runs `controller` from `episodes` sampled starts toward their goals through StepPropagator's
 /// rollout (exactly how the roadmap builder and the RoGuE expansion run it), in an empty world.
@@ -108,23 +127,13 @@ evaluate_controller(const S& system, C controller, const Metric& metric, const G
                     int episodes, std::uint64_t seed, const Sampler& sampler = {}) {
   typename Propagation::template type<S, EmptyWorld> prop(system, EmptyWorld{});
   Rng rng(seed);
-  ControllerEvaluation e;
   std::vector<double> times;
   for (int i = 0; i < episodes; ++i) {
     const auto [x0, goal] = sampler.sample(system, task, rng);
     const auto r = prop.rollout(x0, controller, goal, metric, task.rollout());
-    ++e.episodes;
-    if (r.reached) {
-      ++e.reached;
-      times.push_back(r.duration);
-    }
+    if (r.reached) times.push_back(r.duration);
   }
-  if (!times.empty()) {
-    std::sort(times.begin(), times.end());
-    const std::size_t n = times.size();
-    e.median_time_to_reach = n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
-  }
-  return e;
+  return evaluation_of(episodes, std::move(times));
 }
 
 }  // namespace rogue

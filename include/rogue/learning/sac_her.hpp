@@ -2,18 +2,23 @@
 /// \file
 /// Training a goal-reaching policy with SAC and Hindsight Experience Replay, for any System.
 ///
-/// The task (learning/goal_task.hpp): start at rest, a sampled goal, an empty world. Each
-/// decision holds one control for `control_period`; the transition ends early when the robot
+/// The task (learning/goal_task.hpp): start at rest, a sampled goal, by default an empty world.
+/// Each decision holds one control for `control_period`; the transition ends early when the robot
 /// enters B(goal, eps), which ends the episode (a true terminal: the reward is 0 there and -1 for
 /// every other decision); otherwise the episode is cut after T_max (not terminal). This is
 /// exactly how StepPropagator's rollout runs a controller, so what is trained is what the roadmap
 /// builder and the RoGuE expansion use.
 ///
+/// In a scene (learning/goal_environment.hpp, learning/scene_task.hpp) an invalid state ends the
+/// episode as a failure: a terminal with reward -1 / (1 - gamma), the return of never arriving,
+/// whatever the goal. With LocalGoalControl the action is a local goal for another controller:
+/// the hierarchical policy. Every dynamics step is counted (engine_steps(), the learning curve).
+///
 /// HER, "future" strategy (Andrychowicz et al. 2017): a sampled transition keeps its goal with
 /// probability 1 / (k + 1); otherwise its goal becomes the configuration reached at the end of a
 /// uniformly chosen transition at or after it in the same episode, and reward and terminal flag
 /// are recomputed for that goal from the transition's end state. The replay buffer keeps every
-/// transition of the run (runs are at most a few hundred thousand decisions).
+/// transition of the run (some 150 bytes each for a planar robot).
 ///
 /// Reproducible: one seed drives the goals, the exploration and the batches, evaluation draws
 /// its goals from a separate fixed stream, and a run resumed from a checkpoint continues exactly
@@ -41,6 +46,7 @@
 #include "rogue/core/fingerprint.hpp"
 #include "rogue/core/random.hpp"
 #include "rogue/io/binary_file.hpp"
+#include "rogue/learning/goal_environment.hpp"
 #include "rogue/learning/goal_task.hpp"
 #include "rogue/learning/sac.hpp"
 #include "rogue/learning/training_record.hpp"
@@ -63,26 +69,28 @@ struct HerTrainParams {
   const std::atomic<bool>* cancel = nullptr;  ///< stops between episodes, after a checkpoint
 };
 
-template <System S, GoalObservation<S> O, class Metric, class Sampler = PlanarGoalSampler>
+template <System S, GoalObservation<S> O, class Metric, class Sampler = PlanarGoalSampler,
+          class Act = DirectControl, class V = EmptyWorld>
 requires Distance<Metric, typename S::Config>
 class HerTrainer {
  public:
   using State = typename S::State;
   using Config = typename S::Config;
+  using Environment = GoalEnvironment<S, Metric, Act, V>;
+  using Episode = typename Environment::Episode;
 
   /// `policy` supplies the observation normalisation, the action box and the fingerprint; its
-  /// network is replaced by the trained actor.
+  /// network is replaced by the trained actor. `act` and `validity`: see goal_environment.hpp.
   HerTrainer(S system, O observation, Metric metric, Policy policy, SacParams sac,
-             GoalTaskParams task, HerTrainParams train, Sampler sampler = {})
-      : system_(std::move(system)),
+             GoalTaskParams task, HerTrainParams train, Sampler sampler = {}, Act act = {},
+             V validity = {})
+      : env_(std::move(system), std::move(metric), task, std::move(act), std::move(validity)),
         observation_(std::move(observation)),
-        metric_(std::move(metric)),
         template_(std::move(policy)),
         task_(task),
         p_(std::move(train)),
-        sampler_(sampler),
+        sampler_(std::move(sampler)),
         rng_(p_.seed) {
-    task_.validate();
     if (p_.batch_size < 1 || p_.relabel_k < 0 || p_.updates_per_decision < 0)
       throw std::invalid_argument("HerTrainer: batch_size >= 1, relabel_k >= 0, updates >= 0");
     const int m = static_cast<int>(template_.action_low.size());
@@ -162,61 +170,80 @@ class HerTrainer {
     p.fingerprint.set("trained_decisions", decisions_);
     return p;
   }
-  PolicyController<S, O> controller() const {
-    return PolicyController<S, O>(system_, observation_, policy());
+  PolicyController<S, O> controller() const requires std::same_as<Act, DirectControl> {
+    return PolicyController<S, O>(env_.system(), observation_, policy());
   }
 
-  /// The deterministic policy on `episodes` goals drawn from `seed`.
+  /// The deterministic policy on the sampler's evaluation episodes when it names them, else on
+  /// `episodes` goals drawn from `seed`. In the empty world with direct control this is
+  /// evaluate_controller (the controller evaluation of `rogue controller eval`).
   ControllerEvaluation evaluate(int episodes, std::uint64_t seed) const {
-    return evaluate_controller(system_, controller(), metric_, task_, episodes, seed, sampler_);
+    constexpr bool named = EvaluationEpisodes<Sampler, State, Config>;
+    if constexpr (!named && std::is_same_v<Act, DirectControl> && std::is_same_v<V, EmptyWorld>) {
+      return evaluate_controller(env_.system(), controller(), env_.metric(), task_, episodes, seed,
+                                 sampler_);
+    } else {
+      std::vector<std::pair<State, Config>> tasks;
+      if constexpr (named) {
+        tasks = sampler_.evaluation_episodes();
+      } else {
+        Rng rng(seed);
+        for (int i = 0; i < episodes; ++i)
+          tasks.push_back(sampler_.sample(env_.system(), task_, rng));
+      }
+      const Policy pol = policy();
+      std::vector<double> times;
+      for (const auto& [x0, g] : tasks)
+        if (const Episode r = drive(pol, x0, g); r.reached) times.push_back(r.duration);
+      return evaluation_of(static_cast<int>(tasks.size()), std::move(times));
+    }
+  }
+
+  /// The deterministic policy `pol` (policy() or a loaded one) from x0 toward g, as trained.
+  Episode drive(const Policy& pol, const State& x0, const Config& g) const {
+    Environment env = env_;  // its action map may hold a stateful controller
+    return env.drive(x0, g, [&](const State& x, const Config& q) {
+      return Eigen::VectorXd(pol.act(observation_.observe(x, q)));
+    });
   }
 
   const std::vector<LearningCurvePoint>& curve() const { return curve_; }
   std::uint64_t decisions() const { return decisions_; }
   std::uint64_t episodes() const { return episodes_; }
+  /// Dynamics steps (engine calls) of training so far, evaluations not included.
+  std::uint64_t engine_steps() const { return engine_steps_; }
   const SacAgent& agent() const { return agent_; }
 
  private:
-  struct Transition {
-    State from, to;
-    Config goal;
-    Eigen::VectorXf action;         ///< in [-1, 1]
-    std::uint64_t episode_end = 0;  ///< one past the episode's last transition
-  };
+  using Transition = HerTransition<State, Config>;
 
   static std::uint64_t next_multiple(std::uint64_t v, std::uint64_t every) {
     return every ? (v / every + 1) * every : std::numeric_limits<std::uint64_t>::max();
   }
 
-  bool in_goal(const State& x, const Config& g) const {
-    return metric_.distance(system_.to_config(x), g) < task_.goal_radius;
-  }
+  bool in_goal(const State& x, const Config& g) const { return env_.in_goal(x, g); }
   Eigen::VectorXf normalised_observation(const State& x, const Config& g) const {
     return Eigen::VectorXf(template_.normalise(observation_.observe(x, g)));
   }
 
   void run_episode() {
-    auto [x, goal] = sampler_.sample(system_, task_, rng_);
-    const double dt = system_.time_step();
-    const int period = std::max(1, static_cast<int>(std::lround(task_.control_period / dt)));
+    auto [x, goal] = sampler_.sample(env_.system(), task_, rng_);
     const int m = agent_.action_size();
     std::vector<Transition> episode;
-    bool reached = in_goal(x, goal);
-    for (int t = 0; t < task_.horizon() && !reached; ++t) {
+    bool reached = in_goal(x, goal), failed = false;
+    for (int t = 0; t < task_.horizon() && !reached && !failed; ++t) {
       Eigen::VectorXf a(m);
       if (decisions_ < p_.random_decisions) {
         for (int i = 0; i < m; ++i) a[i] = static_cast<float>(rng_.uniform(-1.0, 1.0));
       } else {
         a = agent_.sample_action(normalised_observation(x, goal), rng_);
       }
-      const auto u = policy_control(system_, template_.scale_action(a));
-      State y = x;
-      for (int k = 0; k < period && !reached; ++k) {
-        y = system_.step(y, u, dt);
-        reached = in_goal(y, goal);
-      }
-      episode.push_back({x, y, goal, a, 0});
-      x = y;
+      const auto d = env_.decide(x, goal, Eigen::VectorXd(template_.scale_action(a)));
+      engine_steps_ += static_cast<std::uint64_t>(d.steps);
+      reached = d.reached;
+      failed = d.failed;
+      episode.push_back({x, d.end, goal, a, 0, failed});
+      x = d.end;
       ++decisions_;
       if (decisions_ > p_.random_decisions &&
           buffer_.size() + episode.size() >= static_cast<std::size_t>(p_.batch_size))
@@ -244,6 +271,7 @@ class HerTrainer {
     b.reward.resize(n);
     b.done.resize(n);
     const double keep = 1.0 / (p_.relabel_k + 1.0);
+    const auto failure_reward = static_cast<float>(-1.0 / (1.0 - agent_.params().gamma));
     for (int j = 0; j < n; ++j) {
       const auto i = static_cast<std::size_t>(
           rng_.uniform_int(0, static_cast<std::int64_t>(buffer_.size()) - 1));
@@ -252,13 +280,13 @@ class HerTrainer {
       if (rng_.uniform01() >= keep) {
         const auto f = static_cast<std::size_t>(rng_.uniform_int(
             static_cast<std::int64_t>(i), static_cast<std::int64_t>(tr.episode_end) - 1));
-        g = system_.to_config(buffer_[f].to);
+        g = env_.system().to_config(buffer_[f].to);
       }
-      const bool done = in_goal(tr.to, g);
+      const bool done = tr.failed || in_goal(tr.to, g);
       b.obs.col(j) = template_.normalise(observation_.observe(tr.from, g));
       b.next_obs.col(j) = template_.normalise(observation_.observe(tr.to, g));
       b.action.col(j) = tr.action;
-      b.reward[j] = done ? 0.0f : -1.0f;
+      b.reward[j] = tr.failed ? failure_reward : done ? 0.0f : -1.0f;
       b.done[j] = done ? 1.0f : 0.0f;
     }
     const SacLosses l = agent_.update(b, rng_);
@@ -274,6 +302,7 @@ class HerTrainer {
     c.decisions = decisions_;
     c.episodes = episodes_;
     c.updates = agent_.updates();
+    c.engine_steps = engine_steps_;
     double s = 0;
     for (int r : recent_) s += r;
     c.train_success = recent_.empty() ? 0.0 : s / static_cast<double>(recent_.size());
@@ -305,7 +334,7 @@ class HerTrainer {
 
   // ---- checkpoints ------------------------------------------------------------------------
   static constexpr std::string_view kMagic{"ROGUESAC", 8};
-  static constexpr std::uint32_t kVersion = 1;
+  static constexpr std::uint32_t kVersion = 2;  ///< 2: engine steps, failed transitions
 
   /// What a checkpoint must match to be resumed: the policy fingerprint plus the training setup.
   Fingerprint checkpoint_fingerprint() const {
@@ -337,20 +366,13 @@ class HerTrainer {
     w.u64(decisions_);
     w.u64(episodes_);
     w.u64(agent_.updates());
+    w.u64(engine_steps_);
     w.text(rng_.save_state());
     detail::write_agent(w, agent_);
     w.u64(recent_.size());
     for (int r : recent_) w.u32(static_cast<std::uint32_t>(r));
     detail::write_curve(w, curve_);
-    w.u64(buffer_.size());
-    for (const Transition& t : buffer_) {
-      for (Eigen::Index i = 0; i < t.from.size(); ++i) w.f64(t.from[i]);
-      for (Eigen::Index i = 0; i < t.to.size(); ++i) w.f64(t.to[i]);
-      for (Eigen::Index i = 0; i < t.goal.size(); ++i) w.f64(t.goal[i]);
-      for (Eigen::Index i = 0; i < t.action.size(); ++i)
-        w.u32(std::bit_cast<std::uint32_t>(t.action[i]));
-      w.u64(t.episode_end);
-    }
+    detail::write_transitions(w, buffer_);
     const std::string image = w.seal();
     try {
       detail::write_file_atomically(p_.checkpoint, image);
@@ -391,6 +413,7 @@ class HerTrainer {
       decisions_ = r.u64();
       episodes_ = r.u64();
       const std::uint64_t updates = r.u64();
+      engine_steps_ = r.u64();
       rng_.restore_state(r.text("the generator state"));
       detail::read_agent(r, agent_);
       agent_.update_count() = updates;
@@ -399,35 +422,15 @@ class HerTrainer {
       r.need_items(nr, 4, "recent episode");
       for (std::uint64_t i = 0; i < nr; ++i) recent_.push_back(static_cast<int>(r.u32()));
       curve_ = detail::read_curve(r);
-      buffer_.clear();
-      const std::uint64_t nb = r.u64();
-      const int m = agent_.action_size();
-      const std::size_t item = 8 * static_cast<std::size_t>(2 * State().size() + Config().size()) +
-                               4 * static_cast<std::size_t>(m) + 8;
-      r.need_items(nb, item, "transition");
-      buffer_.reserve(static_cast<std::size_t>(nb));
-      for (std::uint64_t k = 0; k < nb; ++k) {
-        Transition t;
-        for (Eigen::Index i = 0; i < t.from.size(); ++i) t.from[i] = r.f64();
-        for (Eigen::Index i = 0; i < t.to.size(); ++i) t.to[i] = r.f64();
-        for (Eigen::Index i = 0; i < t.goal.size(); ++i) t.goal[i] = r.f64();
-        t.action.resize(m);
-        for (int i = 0; i < m; ++i) t.action[i] = std::bit_cast<float>(r.u32());
-        t.episode_end = r.u64();
-        if (t.episode_end <= k || t.episode_end > nb)
-          throw std::runtime_error("corrupt: transition " + std::to_string(k) +
-                                   " has a bad episode end");
-        buffer_.push_back(std::move(t));
-      }
+      buffer_ = detail::read_transitions<State, Config>(r, agent_.action_size());
       if (r.position() != body.size()) throw std::runtime_error("corrupt: unread bytes");
     } catch (const std::exception& e) {
       throw fail(e.what());
     }
   }
 
-  S system_;
+  Environment env_;
   O observation_;
-  Metric metric_;
   Policy template_;
   GoalTaskParams task_;
   HerTrainParams p_;
@@ -437,7 +440,7 @@ class HerTrainer {
   std::vector<Transition> buffer_;
   std::deque<int> recent_;
   std::vector<LearningCurvePoint> curve_;
-  std::uint64_t decisions_ = 0, episodes_ = 0;
+  std::uint64_t decisions_ = 0, episodes_ = 0, engine_steps_ = 0;
   std::pair<std::uint64_t, double> rate_from_{};  ///< (decisions, s) the training rate counts from
   SacLosses loss_sum_;
   std::uint64_t loss_count_ = 0;

@@ -31,6 +31,7 @@ struct LearningCurvePoint {
   double critic_loss = 0.0, actor_loss = 0.0, alpha = 0.0, entropy = 0.0;
   double seconds = 0.0;  ///< wall-clock since the start of training (this process and before)
   double decisions_per_second = 0.0;
+  std::uint64_t engine_steps = 0;  ///< dynamics steps (engine calls) of training so far
 };
 
 /// Writes the curve as CSV (atomic).
@@ -38,15 +39,15 @@ inline void write_learning_curve_csv(const std::filesystem::path& path,
                                      const std::vector<LearningCurvePoint>& curve) {
   std::string s =
       "decisions,episodes,updates,train_success,eval_success,eval_median_time,critic_loss,"
-      "actor_loss,alpha,entropy,seconds,decisions_per_second\n";
+      "actor_loss,alpha,entropy,seconds,decisions_per_second,engine_steps\n";
   char buf[512];
   for (const auto& c : curve) {
-    std::snprintf(buf, sizeof buf, "%llu,%llu,%llu,%.4f,%.4f,%.3f,%.6g,%.6g,%.6g,%.6g,%.2f,%.1f\n",
-                  static_cast<unsigned long long>(c.decisions),
-                  static_cast<unsigned long long>(c.episodes),
-                  static_cast<unsigned long long>(c.updates), c.train_success, c.eval_success,
-                  c.eval_median_time, c.critic_loss, c.actor_loss, c.alpha, c.entropy, c.seconds,
-                  c.decisions_per_second);
+    std::snprintf(
+        buf, sizeof buf, "%llu,%llu,%llu,%.4f,%.4f,%.3f,%.6g,%.6g,%.6g,%.6g,%.2f,%.1f,%llu\n",
+        static_cast<unsigned long long>(c.decisions), static_cast<unsigned long long>(c.episodes),
+        static_cast<unsigned long long>(c.updates), c.train_success, c.eval_success,
+        c.eval_median_time, c.critic_loss, c.actor_loss, c.alpha, c.entropy, c.seconds,
+        c.decisions_per_second, static_cast<unsigned long long>(c.engine_steps));
     s += buf;
   }
   detail::write_file_atomically(path, s);
@@ -75,6 +76,16 @@ inline std::string describe_training_progress(const LearningCurvePoint& c,
     std::snprintf(tail, sizeof tail, ", train success %.1f%%", 100 * c.train_success);
   return line + tail;
 }
+
+/// One decision in a SAC + HER replay buffer.
+template <class State, class Config>
+struct HerTransition {
+  State from, to;
+  Config goal;
+  Eigen::VectorXf action;         ///< in [-1, 1]
+  std::uint64_t episode_end = 0;  ///< one past the episode's last transition
+  bool failed = false;            ///< ended in an invalid state
+};
 
 /// A checkpoint that cannot be used. what() reads "<path>: <problem>".
 class CheckpointError : public FileError {
@@ -128,7 +139,7 @@ inline void read_agent(ByteReader& r, SacAgent& a) {
 }
 
 /// Bytes of one curve point in a checkpoint.
-inline constexpr std::size_t kCurvePointBytes = 3 * 8 + 9 * 8;
+inline constexpr std::size_t kCurvePointBytes = 4 * 8 + 9 * 8;
 
 inline void write_curve(ByteWriter& w, const std::vector<LearningCurvePoint>& curve) {
   w.u64(curve.size());
@@ -136,6 +147,7 @@ inline void write_curve(ByteWriter& w, const std::vector<LearningCurvePoint>& cu
     w.u64(c.decisions);
     w.u64(c.episodes);
     w.u64(c.updates);
+    w.u64(c.engine_steps);
     for (double v : {c.train_success, c.eval_success, c.eval_median_time, c.critic_loss,
                      c.actor_loss, c.alpha, c.entropy, c.seconds, c.decisions_per_second})
       w.f64(v);
@@ -150,12 +162,53 @@ inline std::vector<LearningCurvePoint> read_curve(ByteReader& r) {
     c.decisions = r.u64();
     c.episodes = r.u64();
     c.updates = r.u64();
+    c.engine_steps = r.u64();
     for (double* v : {&c.train_success, &c.eval_success, &c.eval_median_time, &c.critic_loss,
                       &c.actor_loss, &c.alpha, &c.entropy, &c.seconds, &c.decisions_per_second})
       *v = r.f64();
     curve.push_back(c);
   }
   return curve;
+}
+
+template <class State, class Config>
+void write_transitions(ByteWriter& w, const std::vector<HerTransition<State, Config>>& buffer) {
+  w.u64(buffer.size());
+  for (const auto& t : buffer) {
+    for (Eigen::Index i = 0; i < t.from.size(); ++i) w.f64(t.from[i]);
+    for (Eigen::Index i = 0; i < t.to.size(); ++i) w.f64(t.to[i]);
+    for (Eigen::Index i = 0; i < t.goal.size(); ++i) w.f64(t.goal[i]);
+    for (Eigen::Index i = 0; i < t.action.size(); ++i)
+      w.u32(std::bit_cast<std::uint32_t>(t.action[i]));
+    w.u64(t.episode_end);
+    w.u32(t.failed ? 1 : 0);
+  }
+}
+/// Reads what write_transitions wrote, with `actions` entries per action; throws
+/// std::runtime_error on a size that the bytes cannot hold or a bad episode end.
+template <class State, class Config>
+std::vector<HerTransition<State, Config>> read_transitions(ByteReader& r, int actions) {
+  std::vector<HerTransition<State, Config>> buffer;
+  const std::uint64_t n = r.u64();
+  const std::size_t item = 8 * static_cast<std::size_t>(2 * State().size() + Config().size()) +
+                           4 * static_cast<std::size_t>(actions) + 8 + 4;
+  r.need_items(n, item, "transition");
+  buffer.reserve(static_cast<std::size_t>(n));
+  for (std::uint64_t k = 0; k < n; ++k) {
+    HerTransition<State, Config> t;
+    for (Eigen::Index i = 0; i < t.from.size(); ++i) t.from[i] = r.f64();
+    for (Eigen::Index i = 0; i < t.to.size(); ++i) t.to[i] = r.f64();
+    for (Eigen::Index i = 0; i < t.goal.size(); ++i) t.goal[i] = r.f64();
+    t.action.resize(actions);
+    for (int i = 0; i < actions; ++i) t.action[i] = std::bit_cast<float>(r.u32());
+    t.episode_end = r.u64();
+    t.failed = r.u32() != 0;
+    if (t.episode_end <= k || t.episode_end > n)
+      throw std::runtime_error("corrupt: transition " + std::to_string(k) +
+                               " has a bad episode end");
+    buffer.push_back(std::move(t));
+  }
+  return buffer;
 }
 
 }  // namespace detail

@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""Draws the learned baselines' learning curves (`rogue baseline ... --out W` writes W.curve.csv):
+success on the scene's queries of the deterministic policy against training engine calls, one
+panel per scene, with RoGuE's offline engine calls as a vertical line when given.
+
+    tools/python.sh tools/plot_baselines.py OUT.png SCENE:CURVE.csv=label [...] [--rogue SCENE=CALLS ...]
+"""
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows or "engine_steps" not in rows[0]:
+        sys.exit(f"{path}: no rows with an engine_steps column (not written by rogue baseline?)")
+    return [float(r["engine_steps"]) for r in rows], [100 * float(r["eval_success"]) for r in rows]
+
+
+def main(argv):
+    args = argv[1:]
+    if len(args) < 2:
+        sys.exit(__doc__)
+    out, rogue, curves = args[0], {}, {}
+    i = 1
+    while i < len(args):
+        if args[i] == "--rogue":
+            scene, _, calls = args[i + 1].partition("=")
+            rogue[scene] = float(calls)
+            i += 2
+            continue
+        scene, _, rest = args[i].partition(":")
+        path, _, label = rest.partition("=")
+        curves.setdefault(scene, []).append((path, label or os.path.basename(path)))
+        i += 1
+    scenes = list(curves)
+    fig, axes = plt.subplots(1, len(scenes), figsize=(5.5 * len(scenes), 4), squeeze=False)
+    for ax, scene in zip(axes[0], scenes):
+        for path, label in curves[scene]:
+            x, y = read(path)
+            ax.plot([v / 1e6 for v in x], y, marker=".", label=label)
+        if scene in rogue:
+            ax.axvline(rogue[scene] / 1e6, color="k", ls="--", lw=1, label="RoGuE offline")
+        ax.set_title(scene)
+        ax.set_xlabel("training engine calls [M]")
+        ax.set_ylabel("queries reached [%]")
+        ax.set_ylim(-3, 103)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    tmp = out + ".tmp.png"
+    fig.savefig(tmp, dpi=110)
+    os.replace(tmp, out)
+    print(f"wrote {out}")
+
+
+if __name__ == "__main__":
+    main(sys.argv)
