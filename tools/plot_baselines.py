@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Draws the learned baselines' learning curves (`rogue baseline ... --out W` writes W.curve.csv):
-success on the scene's queries of the deterministic policy against training engine calls, one
-panel per scene, with RoGuE's offline engine calls as a vertical line when given.
+success on the scene's queries of the deterministic policy (solid) and of the last 100 training
+episodes (dotted) against training engine calls, one panel per scene, with RoGuE's offline engine calls as a vertical line when given.
 
     tools/python.sh tools/plot_baselines.py OUT.png SCENE:CURVE.csv=label [...] [--rogue SCENE=CALLS ...]
 """
@@ -20,7 +20,8 @@ def read(path):
         rows = list(csv.DictReader(f))
     if not rows or "engine_steps" not in rows[0]:
         sys.exit(f"{path}: no rows with an engine_steps column (not written by rogue baseline?)")
-    return [float(r["engine_steps"]) for r in rows], [100 * float(r["eval_success"]) for r in rows]
+    return ([float(r["engine_steps"]) for r in rows], [100 * float(r["eval_success"]) for r in rows],
+            [100 * float(r["train_success"]) for r in rows])
 
 
 def main(argv):
@@ -43,13 +44,15 @@ def main(argv):
     fig, axes = plt.subplots(1, len(scenes), figsize=(5.5 * len(scenes), 4), squeeze=False)
     for ax, scene in zip(axes[0], scenes):
         for path, label in curves[scene]:
-            x, y = read(path)
-            ax.plot([v / 1e6 for v in x], y, marker=".", label=label)
+            x, y, train = read(path)
+            line = ax.plot([v / 1e6 for v in x], y, marker=".", label=f"{label}: the queries")[0]
+            ax.plot([v / 1e6 for v in x], train, ":", color=line.get_color(),
+                    label=f"{label}: last 100 training episodes")
         if scene in rogue:
             ax.axvline(rogue[scene] / 1e6, color="k", ls="--", lw=1, label="RoGuE offline")
         ax.set_title(scene)
         ax.set_xlabel("training engine calls [M]")
-        ax.set_ylabel("queries reached [%]")
+        ax.set_ylabel("reached [%]")
         ax.set_ylim(-3, 103)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)

@@ -111,7 +111,8 @@ auto with_baseline_trainer(const Scenario& sc, const S& system, const BaselineOp
   task.goal_radius = sc.eps;
   // The empty-world observation scales goal offsets by max_distance: the scene's size here.
   task.min_distance = 0;
-  task.max_distance = (upper - lower).head < planar ? 2 : 3 > ().norm();
+  constexpr int position_dims = planar ? 2 : 3;
+  task.max_distance = (upper - lower).head<position_dims>().norm();
   Policy pol = scene_policy_template(policy_template(system, task), O::extra);
   pol.action_low = std::move(action_low);
   pol.action_high = std::move(action_high);
