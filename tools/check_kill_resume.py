@@ -121,9 +121,9 @@ def check_roadmap(rogue, out, rng):
 
 def check_train(rogue, out, rng):
     def args(weights):
-        return [rogue, "train", "--system", "treaded", "--decisions", "6000", "--hidden", "16,16",
-                "--batch", "32", "--eval-every", "3000", "--eval-episodes", "5",
-                "--checkpoint-every", "500", "--seed", "3", "--out", weights]
+        return [rogue, "train", "--system", "treaded", "--decisions", "30000", "--hidden", "16,16",
+                "--batch", "32", "--eval-every", "10000", "--eval-episodes", "5",
+                "--checkpoint-every", "2000", "--seed", "3", "--out", weights]
     ref_path = os.path.join(out, "train_ref.weights")
     # Training ends when it writes its learning curve (then come the picture and an evaluation).
     seconds, _ = run(args(ref_path), os.path.join(out, "train_ref.log"), ref_path + ".curve.csv")
@@ -135,8 +135,10 @@ def check_train(rogue, out, rng):
     left = {"checkpoint": False}
 
     def after_kill(text, killed):
-        # The checkpoint the previous kill left must have been resumed from by this run.
-        if left["checkpoint"] and "train: resuming from" not in text:
+        # The checkpoint the previous kill left must have been resumed from by this run, unless
+        # the kill came before the program said anything (still starting up: a kill in the first
+        # few milliseconds of a short reference run); the next run must resume from it then.
+        if left["checkpoint"] and text.strip() and "train: resuming from" not in text:
             fail("train: a checkpoint was left but the next run did not resume from it")
         same_or_absent(path, reference, "train")
         left["checkpoint"] = os.path.exists(ckpt)
