@@ -88,9 +88,19 @@ inline void find_plateau(const std::vector<LearningCurvePoint>& curve, BaselineS
   s.best_success = std::max(s.best_success, 0.0);
 }
 
-template <class S, class Act, class F>
-auto with_baseline_trainer(const Scenario& sc, const S& system, const BaselineOptions& o, Act act,
-                           Eigen::VectorXd action_low, Eigen::VectorXd action_high, F&& f) {
+/// The problem of every query of the scenario, with its eps as the goal radius.
+template <class S>
+auto query_problems(const Scenario& sc, const S& system) {
+  std::vector<decltype(make_problem(sc, 0, system))> problems;
+  for (std::size_t i = 0; i < sc.queries.size(); ++i)
+    problems.push_back(make_problem(sc, i, system, GoalTest{.radius = sc.eps}));
+  return problems;
+}
+
+template <class S, class P, class Act, class F>
+auto with_baseline_trainer(const Scenario& sc, const S& system, const std::vector<P>& problems,
+                           const BaselineOptions& o, Act act, Eigen::VectorXd action_low,
+                           Eigen::VectorXd action_high, F&& f) {
   using R = RobotOf<S>;
   constexpr bool planar = !std::is_same_v<typename R::GoalSampler, SpatialGoalSampler>;
   using O = SceneObservation<S, typename ObservationFor<S>::type, planar>;
@@ -99,13 +109,10 @@ auto with_baseline_trainer(const Scenario& sc, const S& system, const BaselineOp
   using Sampler = SceneGoalSampler<S, V>;
   using Trainer = HerTrainer<S, O, Metric, Sampler, Act, V>;
 
-  const auto first = make_problem(sc, 0, system, GoalTest{.radius = sc.eps});
+  const P& first = problems.front();
   const Eigen::Vector3d lower = first.sample_lower, upper = first.sample_upper;
   std::vector<std::pair<typename S::State, typename S::Config>> queries;
-  for (std::size_t i = 0; i < sc.queries.size(); ++i) {
-    const auto p = make_problem(sc, i, system, GoalTest{.radius = sc.eps});
-    queries.emplace_back(p.start, p.goal);
-  }
+  for (const P& p : problems) queries.emplace_back(p.start, p.goal);
   GoalTaskParams task = goal_task(R::defaults);
   task.max_duration = o.tmax > 0 ? o.tmax : 6 * R::defaults.t_max;
   task.goal_radius = sc.eps;
@@ -158,6 +165,7 @@ inline BaselineSummary baseline_command(const Scenario& sc, const BaselineOption
   with_system(system_name, sc, [&](const auto& system) {
     using S = std::decay_t<decltype(system)>;
     using R = RobotOf<S>;
+    const auto problems = query_problems(sc, system);
     auto run = [&](auto& trainer, const Policy& tmpl) {
       Policy policy;
       if (o.load.empty()) {
@@ -182,8 +190,8 @@ inline BaselineSummary baseline_command(const Scenario& sc, const BaselineOption
                                       .observation_size = static_cast<int>(tmpl.obs_offset.size()),
                                       .action_size = static_cast<int>(tmpl.action_low.size())});
       }
-      for (std::size_t i = 0; i < sc.queries.size(); ++i) {
-        const auto problem = make_problem(sc, i, system, GoalTest{.radius = sc.eps});
+      for (std::size_t i = 0; i < problems.size(); ++i) {
+        const auto& problem = problems[i];
         const auto t0 = std::chrono::steady_clock::now();
         const auto e = trainer.drive(policy, problem.start, problem.goal);
         const double seconds =
@@ -223,14 +231,15 @@ inline BaselineSummary baseline_command(const Scenario& sc, const BaselineOption
     };
     if (o.kind == "sac-her") {
       Policy base = policy_template(system, goal_task(R::defaults));
-      with_baseline_trainer(sc, system, o, DirectControl{}, base.action_low, base.action_high, run);
+      with_baseline_trainer(sc, system, problems, o, DirectControl{}, base.action_low,
+                            base.action_high, run);
     } else {
       with_controller(o.controller, system, [&](const auto& c) {
         constexpr bool planar = !std::is_same_v<typename R::GoalSampler, SpatialGoalSampler>;
         const double r = R::defaults.max_goal_distance;
         Eigen::VectorXd high = Eigen::VectorXd::Constant(3, r);
         if (planar) high[2] = std::numbers::pi;
-        with_baseline_trainer(sc, system, o,
+        with_baseline_trainer(sc, system, problems, o,
                               LocalGoalControl<std::decay_t<decltype(c)>>{c, planar ? 2 : -1},
                               -high, high, run);
       });
