@@ -190,6 +190,8 @@ if(ROGUE_SANITIZE)
   target_compile_options(rogue_project_options INTERFACE -fsanitize=address,undefined
     -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(rogue_project_options INTERFACE -fsanitize=address,undefined)
+  # Tests that learn run a short training under the sanitizers (10x slower), see test_learning.cpp.
+  target_compile_definitions(rogue_project_options INTERFACE ROGUE_SANITIZED=1)
 endif()
 
 # The python3 the rogue program's plotting tools run with: ROGUE_PYTHON if given, else the first

@@ -351,6 +351,18 @@ TEST_CASE("sac+her: a run resumed from its checkpoint ends exactly as the uninte
 
 namespace {
 
+// Under the sanitizers the room trainings run the same code for a tenth of the decisions and
+// check what does not need learning (bounds, valid replays, the step count); the learning itself
+// (reaching the goal round the wall) is checked in the optimised builds.
+#ifdef ROGUE_SANITIZED
+constexpr bool kLearns = false;
+#else
+constexpr bool kLearns = true;
+#endif
+constexpr std::uint64_t room_decisions(std::uint64_t full) {
+  return kLearns ? full : full / 10;
+}
+
 /// A 6 m x 6 m room with one wall, x in [-0.25, 0.25], from the floor up to y = 1 (a 2 m gap
 /// above it): the query from (-2, -1) to (2, -1) must go around the wall's end.
 struct WallRoom {
@@ -413,7 +425,7 @@ Policy room_policy(Eigen::Vector2d low, Eigen::Vector2d high) {
 }
 
 /// Re-propagates a plan from x0 with the planners' propagator in the room: true when every step
-/// is valid and it ends in the goal ball.
+/// is valid and (when radius > 0) it ends in the goal ball.
 template <class Plan>
 bool replays_into_goal(const Plan& plan, const PointMass::State& x0, const PointMass::Config& g,
                        double radius) {
@@ -424,7 +436,7 @@ bool replays_into_goal(const Plan& plan, const PointMass::State& x0, const Point
     if (!r.valid) return false;
     x = r.end;
   }
-  return (x.head<2>() - g).norm() < radius;
+  return radius <= 0 || (x.head<2>() - g).norm() < radius;
 }
 
 }  // namespace
@@ -434,7 +446,7 @@ TEST_CASE(
     "controller hits; its plan replays valid into the goal") {
   using Trainer = HerTrainer<PointMass, RoomObservation, WeightedMetric<2>, RoomSampler,
                              DirectControl, WallRoom>;
-  const HerTrainParams tp = point_training(25000);
+  const HerTrainParams tp = point_training(room_decisions(25000));
   const SacParams sp = room_sac();
   Trainer trainer(PointMass{}, room_observation(), WeightedMetric<2>(),
                   room_policy(Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1)), sp, room_task(), tp,
@@ -452,13 +464,16 @@ TEST_CASE(
   CHECK(trainer.evaluate(0, 0).success_rate() == 0.0);
 
   CHECK(trainer.train());
-  CHECK(trainer.engine_steps() >= 12000);  // every decision is at least one step
+  CHECK(trainer.engine_steps() >= tp.decisions);  // every decision is at least one step
   const auto e = trainer.drive(trainer.policy(), kAroundTheWall.first, kAroundTheWall.second);
   MESSAGE("room, SAC+HER: reached " << e.reached << " in " << e.duration << " s, "
                                     << trainer.engine_steps() << " training steps");
-  CHECK(e.reached);
-  CHECK(trainer.evaluate(0, 0).success_rate() == 1.0);
-  CHECK(replays_into_goal(e.plan, kAroundTheWall.first, kAroundTheWall.second, 0.3));
+  CHECK(replays_into_goal(e.plan, kAroundTheWall.first, kAroundTheWall.second, 0));
+  if (kLearns) {
+    CHECK(e.reached);
+    CHECK(trainer.evaluate(0, 0).success_rate() == 1.0);
+    CHECK(replays_into_goal(e.plan, kAroundTheWall.first, kAroundTheWall.second, 0.3));
+  }
 }
 
 TEST_CASE(
@@ -469,19 +484,22 @@ TEST_CASE(
   using Trainer =
       HerTrainer<PointMass, RoomObservation, WeightedMetric<2>, RoomSampler, Act, WallRoom>;
   const Eigen::Vector2d range(1.5, 1.5);
-  const HerTrainParams tp = point_training(20000);
+  const HerTrainParams tp = point_training(room_decisions(20000));
   const SacParams sp = room_sac();
   Trainer trainer(PointMass{}, room_observation(), WeightedMetric<2>(), room_policy(-range, range),
                   sp, room_task(), tp, room_sampler(), Act{RecordingController{&offsets}, -1},
                   WallRoom{});
   CHECK(trainer.train());
-  REQUIRE(offsets.size() >= 8000);
+  REQUIRE(offsets.size() >= tp.decisions);
   double widest = 0;
   for (const auto& o : offsets) widest = std::max(widest, o.cwiseAbs().maxCoeff());
   CHECK(widest <= 1.5 + 1e-9);
   CHECK(widest > 1.0);  // the box is used, not collapsed to the origin
   const auto e = trainer.drive(trainer.policy(), kAroundTheWall.first, kAroundTheWall.second);
   MESSAGE("room, H-SAC+HER: reached " << e.reached << " in " << e.duration << " s");
-  CHECK(e.reached);
-  CHECK(replays_into_goal(e.plan, kAroundTheWall.first, kAroundTheWall.second, 0.3));
+  CHECK(replays_into_goal(e.plan, kAroundTheWall.first, kAroundTheWall.second, 0));
+  if (kLearns) {
+    CHECK(e.reached);
+    CHECK(replays_into_goal(e.plan, kAroundTheWall.first, kAroundTheWall.second, 0.3));
+  }
 }

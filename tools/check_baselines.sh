@@ -3,7 +3,8 @@
 # writes its weights, its learning curve (success on the queries against engine calls) and one
 # run record per query, every record re-validated (a plan that reaches the goal but fails
 # re-propagation exits 3); the weights load again with --load and give the same records; an
-# interrupted run resumes from its checkpoint; a weights file of the other baseline is refused.
+# interrupted run resumes from its checkpoint; a weights file of the other baseline, or of the same
+# scene name with a wall moved, is refused.
 # Usage: check_baselines.sh ROGUE_BINARY SOURCE_DIR WORK_DIR
 set -euo pipefail
 rogue=$1 src=$2 work=$3
@@ -40,6 +41,16 @@ rc=$?
 set -e
 [ "$rc" -eq 2 ] || fail "h-sac-her weights accepted as sac-her's (exit $rc)"
 [[ $out == *h-sac-her.weights:* ]] || fail "unexpected refusal: $out"
+echo "refused: $out"
+# The same scene name with one wall moved: its world differs, so the policy is refused.
+sed 's/center: \[6, 3.0\], size: \[2, 10\]/center: [6, 3.5], size: [2, 9]/' "$narrow" >"$work/narrow_moved.yaml"
+! cmp -s "$narrow" "$work/narrow_moved.yaml" || fail "the wall was not moved"
+set +e
+out=$("$rogue" baseline sac-her --scenario "$work/narrow_moved.yaml" --load "$work/sac-her.weights" --tmax 20 2>&1)
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || fail "weights trained in narrow accepted in an edited narrow (exit $rc)"
+[[ $out == *world* ]] || fail "the refusal does not name the world: $out"
 echo "refused: $out"
 # Interrupted (SIGINT) during training: it leaves a checkpoint, and the same command resumes from
 # it and finishes (that a resumed run equals the straight one is tests/test_learning.cpp's).

@@ -128,6 +128,9 @@ auto with_baseline_trainer(const Scenario& sc, const S& system, const std::vecto
   task.describe(pol.fingerprint);  // a loaded policy must have been trained for this task
   pol.fingerprint.set("baseline", o.kind);
   pol.fingerprint.set("scene", sc.name);
+  // The scene's content, not only its name: an edited scene must not load an old policy.
+  pol.fingerprint.set("world", world_hash(sc.world));
+  pol.fingerprint.set("system_params", system.describe());
   if (o.kind == "h-sac-her") pol.fingerprint.set("low_level_controller", o.controller);
   SacParams sac{.hidden = o.hidden, .gamma = o.gamma};
   HerTrainParams hp{.decisions = o.decisions,
@@ -223,9 +226,11 @@ inline BaselineSummary baseline_command(const Scenario& sc, const BaselineOption
         summary.reached += s.solved && s.valid;
         summary.bugs += s.solved && !s.valid;
         if (!o.records.empty()) AppendOnlyLines(o.records).append(to_json(r).dump());
-        std::printf("query %zu: %s%s, %llu engine calls, re-propagation: %s\n", i,
-                    s.solved ? "reached the goal, cost " : "not reached",
-                    s.solved ? (detail::format_double(s.cost) + " s").c_str() : "",
+        if (s.solved)
+          std::printf("query %zu: reached the goal, cost %.2f s", i, s.cost);
+        else
+          std::printf("query %zu: not reached", i);
+        std::printf(", %llu engine calls, re-propagation: %s\n",
                     static_cast<unsigned long long>(e.steps), s.validation_message.c_str());
       }
     };
