@@ -220,7 +220,7 @@ void add_common_options(CLI::App& app, ex::RunConfig& cfg) {
       ->check(whole_option(0, ex::kIntMax));
   app.add_option("--improve", cfg.improve,
                  std::string("plan improvement between growth phases: ") + ex::improve_names())
-      ->check(CLI::IsMember({"shortcut", "none"}));
+      ->check(CLI::IsMember({"shortcut", "optimize", "both", "none"}));
   app.add_option("--goal-leg", cfg.goal_leg,
                  "s; rogue expansion: a node whose milestone leads straight to the goal hands the "
                  "controller the goal for up to this long (0: one decision, the paper's)")
@@ -804,7 +804,7 @@ int main(int argc, char** argv) {
       ->add_option("--improve", bench_opt.improve,
                    std::string("plan improvements, run side by side: ") + ex::improve_names())
       ->delimiter(',')
-      ->check(CLI::IsMember({"shortcut", "none"}));
+      ->check(CLI::IsMember({"shortcut", "optimize", "both", "none"}));
   auto* bench_queries =
       bench->add_option("--queries", bench_opt.queries, "query indices (default: all)")
           ->delimiter(',')

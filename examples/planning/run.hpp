@@ -25,6 +25,7 @@
 #include "rogue/planners/rogue_tree.hpp"
 #include "rogue/planners/rrt.hpp"
 #include "rogue/planners/shortcut.hpp"
+#include "rogue/planners/trajectory_optimization.hpp"
 
 namespace rogue::examples {
 
@@ -33,7 +34,8 @@ struct RunConfig {
   std::string planner = "dirt";      ///< dirt | rrt
   std::string expansion = "random";  ///< random | rlg | rogue
   std::string controller = "pose";   ///< the controller RLG and RoGuE hand local goals to
-  /// Plan improvement between growth phases: shortcut (with the system's pose controller) | none.
+  /// Plan improvement between growth phases: shortcut (with the system's pose controller) |
+  /// optimize (local trajectory optimisation) | both (in turn) | none.
   std::string improve = "shortcut";
   RoadmapOptions roadmap;  ///< how the roadmap is (or was) built
   std::uint64_t seed = 1;
@@ -58,21 +60,43 @@ inline const char* expansion_names() {
   return "random, rlg, rogue";
 }
 inline const char* improve_names() {
-  return "shortcut, none";
+  return "shortcut, optimize, both, none";
 }
 
 /// The plan improver of every planner the program runs: shortcutting with the system's pose
-/// controller, with no attempts for `--improve none` (exactly the planner without the option, see
-/// tests/test_shortcut.cpp), so both choices share one instantiation of each planner.
+/// controller and, for the analytic systems (FiniteDifferentiable, not the MuJoCo robots), local
+/// trajectory optimisation in turn; each part the choice leaves out
+/// gets no attempts, so `--improve none` is exactly the planner without the option (see
+/// tests/test_shortcut.cpp) and every choice shares one instantiation of each planner.
 template <class S>
 auto make_improver(const std::string& improve, const S& s) {
   using C = decltype(RobotOf<S>::pose_controller(s));
-  if (improve == "shortcut") return ControllerShortcut<C>(RobotOf<S>::pose_controller(s));
-  if (improve == "none")
-    return ControllerShortcut<C>(RobotOf<S>::pose_controller(s),
-                                 {.attempts_on_solution = 0, .attempts_periodic = 0});
-  throw std::invalid_argument("--improve: unknown plan improvement '" + improve +
-                              "' (expected one of: " + improve_names() + ")");
+  const bool known =
+      improve == "shortcut" || improve == "optimize" || improve == "both" || improve == "none";
+  if (!known)
+    throw std::invalid_argument("--improve: unknown plan improvement '" + improve +
+                                "' (expected one of: " + improve_names() + ")");
+  const bool cut = improve == "shortcut" || improve == "both";
+  const bool opt = improve == "optimize" || improve == "both";
+  ControllerShortcut<C> shortcut(
+      RobotOf<S>::pose_controller(s),
+      cut ? ShortcutParams{} : ShortcutParams{.attempts_on_solution = 0, .attempts_periodic = 0});
+  // The MuJoCo robots' states are fixed-size vectors too, but their finite differences cost
+  // 2 (n_x + n_u) engine steps per plan step and iteration, and a round does not stop at the
+  // planner's budget: a 10 s friction run took over 100 s. They keep to shortcuts here.
+  if constexpr (FiniteDifferentiable<S> && !RobotOf<S>::mujoco_scene) {
+    TrajectoryOptimizer<S> optimizer(
+        s, opt ? TrajectoryOptimizationParams{}
+               : TrajectoryOptimizationParams{.rounds_on_solution = 0, .rounds_periodic = 0});
+    return ImproveInTurn<ControllerShortcut<C>, TrajectoryOptimizer<S>>(std::move(shortcut),
+                                                                        std::move(optimizer));
+  } else {
+    if (opt)
+      throw std::invalid_argument("--improve " + improve + ": " + std::string(s.name()) +
+                                  " is simulated by MuJoCo, whose finite differences are too "
+                                  "costly for the trajectory optimiser; use --improve shortcut");
+    return shortcut;
+  }
 }
 template <class S>
 using ImproverOf = decltype(make_improver(std::string(), std::declval<const S&>()));

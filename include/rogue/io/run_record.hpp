@@ -67,6 +67,9 @@ struct RunRecord {
   std::uint64_t nodes_alive = 0;
   std::uint64_t shortcut_attempts = 0;
   std::uint64_t shortcuts_accepted = 0;
+  std::uint64_t optimization_rounds = 0;     ///< trajectory optimisation rounds ...
+  std::uint64_t optimizations_accepted = 0;  ///< ... and those kept
+  std::uint64_t derivative_steps = 0;  ///< the optimiser's system.step calls outside the propagator
   std::optional<QueryConnectionRecord> query_connection;
   std::vector<Improvement> anytime;
   /// The plan itself (rogue::plan_to_json, docs/plan.schema.json), when it was asked for.
@@ -90,6 +93,9 @@ struct RunRecord {
     nodes_alive = s.stats.nodes_alive;
     shortcut_attempts = s.stats.shortcut_attempts;
     shortcuts_accepted = s.stats.shortcuts_accepted;
+    optimization_rounds = s.stats.optimization_rounds;
+    optimizations_accepted = s.stats.optimizations_accepted;
+    derivative_steps = s.stats.improvement_derivative_steps;
     anytime = s.improvements;
   }
 };
@@ -127,7 +133,10 @@ inline nlohmann::json to_json(const RunRecord& r) {
                       {"nodes", r.nodes},
                       {"nodes_alive", r.nodes_alive},
                       {"shortcut_attempts", r.shortcut_attempts},
-                      {"shortcuts_accepted", r.shortcuts_accepted}};
+                      {"shortcuts_accepted", r.shortcuts_accepted},
+                      {"optimization_rounds", r.optimization_rounds},
+                      {"optimizations_accepted", r.optimizations_accepted},
+                      {"derivative_steps", r.derivative_steps}};
   if (r.budget) j["budget"] = *r.budget;
   if (r.goal_leg > 0) j["goal_leg"] = r.goal_leg;
   if (const auto& c = r.query_connection)
@@ -202,6 +211,9 @@ inline RunRecord run_record_from_json(const nlohmann::json& j) {
     }
     r.shortcut_attempts = j.value("shortcut_attempts", std::uint64_t{0});
     r.shortcuts_accepted = j.value("shortcuts_accepted", std::uint64_t{0});
+    r.optimization_rounds = j.value("optimization_rounds", std::uint64_t{0});
+    r.optimizations_accepted = j.value("optimizations_accepted", std::uint64_t{0});
+    r.derivative_steps = j.value("derivative_steps", std::uint64_t{0});
     for (const auto& a : j.value("anytime", nlohmann::json::array()))
       r.anytime.push_back({a.at("seconds").get<double>(), a.at("iterations").get<std::uint64_t>(),
                            a.at("dynamics_steps").get<std::uint64_t>(),

@@ -36,9 +36,14 @@ struct PlannerStats {
   std::uint64_t shortcut_attempts = 0;   ///< plan improvement (improve<...>): shortcuts tried
   std::uint64_t shortcuts_accepted = 0;  ///< ... and kept
   std::uint64_t improvement_controller_calls = 0;  ///< controller calls made by shortcuts
-  std::uint64_t improvements_rejected = 0;  ///< improved plans that failed re-propagation: a bug
-  double seconds = 0.0;                     ///< online time: preparation and every solve() call
-  double preparation_seconds = 0.0;         ///< of `seconds`, the query's preparation (RogueTree)
+  std::uint64_t improvements_rejected = 0;   ///< improved plans that failed re-propagation: a bug
+  std::uint64_t optimization_rounds = 0;     ///< trajectory optimisation (TrajectoryOptimizer) ...
+  std::uint64_t optimizations_accepted = 0;  ///< ... rounds, and those that made the plan shorter
+  /// system.step calls of the trajectory optimiser outside the propagator (finite differences,
+  /// expanding a plan to its steps): not in dynamics_steps.
+  std::uint64_t improvement_derivative_steps = 0;
+  double seconds = 0.0;              ///< online time: preparation and every solve() call
+  double preparation_seconds = 0.0;  ///< of `seconds`, the query's preparation (RogueTree)
 };
 
 /// One entry of the anytime record: written each time the best solution improves.

@@ -86,6 +86,8 @@ class Car {
     return n;
   }
 
+  /// The heading (state component 2) is an angle: differences of states wrap there.
+  static constexpr std::array<int, 1> angle_components() { return {2}; }
   Config to_config(const State& x) const { return Config(x[0], x[1], x[2]); }
   State from_config(const Config& q) const {
     State x;

@@ -149,6 +149,8 @@ class Unicycle {
     return n;
   }
 
+  /// The heading (state component 2) is an angle: differences of states wrap there.
+  static constexpr std::array<int, 1> angle_components() { return {2}; }
   Config to_config(const State& x) const { return Config(x[0], x[1], x[2]); }
   State from_config(const Config& q) const {
     State x;
@@ -174,6 +176,19 @@ class Unicycle {
     const double half = 0.5 * p_.track_width * u[1];
     return std::abs(u[0] - half) <= p_.max_wheel_accel + tol &&
            std::abs(u[0] + half) <= p_.max_wheel_accel + tol;
+  }
+  /// The control nearest u (componentwise) that keeps the next state within the velocity bounds
+  /// too, under `constrain` with body limits (the trajectory optimiser's projection); otherwise
+  /// clamp_control(u).
+  Control admissible_control(const State& x, const Control& u) const {
+    if (!constrained() || p_.limits != UnicycleParams::LimitModel::body) return clamp_control(u);
+    const double dt = p_.time_step;
+    auto within = [&](double a, double vel, double vmax, double amax) {
+      const double lo = std::max(-amax, (-vmax - vel) / dt), hi = std::min(amax, (vmax - vel) / dt);
+      return lo <= hi ? std::clamp(a, lo, hi) : std::clamp(a, -amax, amax);
+    };
+    return Control(within(u[0], x[3], p_.max_speed, p_.max_accel),
+                   within(u[1], x[4], p_.max_turn_rate, p_.max_turn_accel));
   }
   /// Projects a control onto the admissible set (controllers use it to respect the bounds).
   Control clamp_control(const Control& u) const {
