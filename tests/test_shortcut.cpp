@@ -191,6 +191,38 @@ TEST_CASE("shortcut: with zero attempts the planner is exactly the planner witho
   CHECK(b.stats.shortcut_attempts == 0);
 }
 
+namespace {
+/// An improver whose rounds draw random numbers and keep nothing.
+struct FutileImprover {
+  int* rounds;
+  int attempts(bool, std::uint64_t) const { return 3; }
+  template <class ProblemT, class PropagatorT, class Path>
+  bool improve(const ProblemT&, PropagatorT&, Rng& rng, Path&, int attempts, PlannerStats&) {
+    for (int i = 0; i < attempts; ++i) rng.uniform01();
+    ++*rounds;
+    return false;
+  }
+};
+}  // namespace
+
+TEST_CASE(
+    "improvement: rounds that keep nothing leave the tree as without the option (the improver "
+    "has its own random generator)") {
+  const auto problem = planar_problem(narrow(), 2, treaded(), {.radius = 0.5});
+  Dirt<P> plain(problem, {}, RandomExpansion{}, 1);
+  const auto a = plain.solve({.iterations = 8000});
+  int rounds = 0;
+  Dirt<P, improve<FutileImprover>> futile(problem, {}, RandomExpansion{}, 1,
+                                          FutileImprover{&rounds});
+  const auto b = futile.solve({.iterations = 8000});
+  REQUIRE(a.solved);
+  CHECK(rounds > 100);
+  CHECK(a.stats.nodes_added == b.stats.nodes_added);
+  CHECK(a.stats.dynamics_steps == b.stats.dynamics_steps);
+  CHECK(a.cost == b.cost);
+  CHECK(a.improvements.size() == b.improvements.size());
+}
+
 TEST_CASE("shortcut: DIRT and RRT with shortcutting return valid plans no costlier than without") {
   // Same seed, same iteration cap. Not a guarantee for every seed: a shorter plan tightens DIRT's
   // branch and bound and its branch joins the tree, so the two trees grow apart after the first

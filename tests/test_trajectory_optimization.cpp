@@ -155,7 +155,7 @@ TEST_CASE(
   const int slow = path.total_steps();
   REQUIRE(slow * 0.1 > 1.5 * 2 * std::sqrt(kDistance));  // the warm start is far from optimal
   StepPropagator<Line, EmptyWorld> prop(Line{}, EmptyWorld{});
-  TrajectoryOptimizer<Line> opt(Line{}, {.iterations = 50});
+  TrajectoryOptimizer<Line> opt(Line{}, {.iterations = 200});
   Rng rng(1);
   PlannerStats stats;
   for (int round = 0; round < 60; ++round) {

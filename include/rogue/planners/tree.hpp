@@ -85,7 +85,8 @@ class TreePlannerBase {
         propagator_(problem_.system, problem_.validity),
         metric_(problem_.system.state_metric()),
         nn_(metric_),
-        rng_(seed) {
+        rng_(seed),
+        improver_rng_(improver_seed(seed)) {
     add_node(problem_.start, -1, {}, 0.0);
   }
 
@@ -236,7 +237,8 @@ class TreePlannerBase {
     PlanPath<State, Control> path;
     std::vector<std::int32_t> owners;
     best_path(path, owners);
-    if (!improver_.improve(problem_, propagator_, rng_, path, attempts, stats_)) return false;
+    if (!improver_.improve(problem_, propagator_, improver_rng_, path, attempts, stats_))
+      return false;
     // Returned only when re-propagated valid: checked before the tree adopts it, with a fresh
     // propagator, exactly as make_solution checks what it returns.
     SolutionType check;
@@ -317,6 +319,16 @@ class TreePlannerBase {
   StateMetric metric_;
   Nn nn_;
   Rng rng_;
+  /// The improver's own generator: a round that keeps nothing leaves the tree's random sequence,
+  /// hence the tree, exactly as without the option.
+  Rng improver_rng_;
+  /// A seed for improver_rng_ unrelated to the tree's (a SplitMix64 step of the planner's seed).
+  static std::uint64_t improver_seed(std::uint64_t seed) {
+    std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
   std::vector<Node> nodes_;
   PlannerStats stats_;
   std::vector<Improvement> improvements_;
