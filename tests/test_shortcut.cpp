@@ -3,6 +3,7 @@
 // loop. Seeded and capped by iterations.
 #include <doctest/doctest.h>
 
+#include "improvement_test_helpers.hpp"
 #include "narrow_fixture.hpp"
 #include "plan_check.hpp"
 
@@ -22,68 +23,8 @@ using namespace rogue;
 
 namespace {
 
-using Pose = PoseReaching<Unicycle>;
+using namespace rogue::test;
 using Shortcut = ControllerShortcut<Pose>;
-using P = PlanarProblem<Unicycle>;
-using Path = PlanPath<Unicycle::State, Unicycle::Control>;
-
-Unicycle treaded() {
-  return Unicycle(UnicycleParams::treaded());
-}
-
-/// A 12 x 8 m world around the origin, with the given boxes.
-P world_problem(std::vector<Box> boxes, const Eigen::Vector2d& goal) {
-  const Unicycle s = treaded();
-  const Eigen::Vector2d lo(-2, -4), hi(10, 4);
-  PlanarValidity<Unicycle> validity(PlanarWorld(lo, hi, std::move(boxes)), footprint_of(s), s);
-  return P{.system = s,
-           .validity = validity,
-           .goal_metric = se2_metric(1.0, 0.0),
-           .start = s.from_config({0, 0, 0}),
-           .goal = {goal.x(), goal.y(), 0},
-           .goal_radius = 0.5,
-           .sample_lower = {lo.x(), lo.y(), -M_PI},
-           .sample_upper = {hi.x(), hi.y(), M_PI},
-           .heuristic_speed = s.max_speed()};
-}
-
-/// The plan that drives the pose controller through `waypoints` (each within 0.3 m) and then into
-/// the problem's goal region, with its boundary states, as a planner would hand it over.
-Path waypoint_plan(const P& problem, const std::vector<Eigen::Vector3d>& waypoints) {
-  StepPropagator<Unicycle, PlanarValidity<Unicycle>> prop(problem.system, problem.validity);
-  Pose pose(problem.system);
-  Path path;
-  path.states.push_back(problem.start);
-  path.steps.push_back(0);
-  auto follow = [&](const Eigen::Vector3d& q, double radius) {
-    std::vector<Unicycle::State> traj;
-    const auto r = prop.rollout(
-        path.states.back(), pose, q, problem.system.config_metric(),
-        {.control_period = 0.5, .max_duration = 30, .goal_radius = radius},
-        [&](const Unicycle::State& x) { return radius == 0 && problem.in_goal(x); }, &traj);
-    REQUIRE(r.valid);
-    int k = 0;
-    for (const auto& [u, steps] : r.segments) {
-      k += steps;
-      path.push({u, steps}, traj[static_cast<std::size_t>(k) - 1]);
-    }
-  };
-  for (const auto& q : waypoints) follow(q, 0.3);
-  follow(problem.goal, 0.0);  // radius 0: only the goal region stops it
-  REQUIRE(problem.in_goal(path.states.back()));
-  path.unchanged_prefix = path.segments.size();
-  return path;
-}
-
-/// The path as a planner's solution, re-propagated and checked by the library's validation.
-Solution<Unicycle::State, Unicycle::Control> as_solution(const P& problem, const Path& path) {
-  Solution<Unicycle::State, Unicycle::Control> s;
-  s.solved = true;
-  s.plan = path.segments;
-  s.cost = path.total_steps() * problem.system.time_step();
-  validate_solution(problem, path.states.back(), s);
-  return s;
-}
 
 }  // namespace
 

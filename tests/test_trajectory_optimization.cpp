@@ -3,6 +3,7 @@
 // detour around a wall, and inside the planners' anytime loop. Seeded and capped by iterations.
 #include <doctest/doctest.h>
 
+#include "improvement_test_helpers.hpp"
 #include "plan_check.hpp"
 
 #include <cmath>
@@ -21,6 +22,7 @@
 #include "rogue/systems/unicycle.hpp"
 
 using namespace rogue;
+using namespace rogue::test;
 
 namespace {
 
@@ -85,66 +87,6 @@ PlanPath<Line::State, Line::Control> slow_line_plan(const LineProblem& problem) 
   return path;
 }
 
-using P = PlanarProblem<Unicycle>;
-using Path = PlanPath<Unicycle::State, Unicycle::Control>;
-using Pose = PoseReaching<Unicycle>;
-
-/// The 12 x 8 m world of the shortcut tests with a wall at x = 4 (y in [-2.5, 2.5]).
-P wall_problem() {
-  const Unicycle s(UnicycleParams::treaded());
-  const Eigen::Vector2d lo(-2, -4), hi(10, 4);
-  PlanarValidity<Unicycle> validity(PlanarWorld(lo, hi, {Box{{4, 0}, {0.4, 5}}}), footprint_of(s),
-                                    s);
-  return P{.system = s,
-           .validity = validity,
-           .goal_metric = se2_metric(1.0, 0.0),
-           .start = s.from_config({0, 0, 0}),
-           .goal = {8, 0, 0},
-           .goal_radius = 0.5,
-           .sample_lower = {lo.x(), lo.y(), -M_PI},
-           .sample_upper = {hi.x(), hi.y(), M_PI},
-           .heuristic_speed = s.max_speed()};
-}
-
-/// The pose controller through waypoints, then into the goal region: a valid, roundabout plan.
-Path detour_plan(const P& problem) {
-  StepPropagator<Unicycle, PlanarValidity<Unicycle>> prop(problem.system, problem.validity);
-  Pose pose(problem.system);
-  Path path;
-  path.states.push_back(problem.start);
-  path.steps.push_back(0);
-  auto follow = [&](const Eigen::Vector3d& q, double radius) {
-    std::vector<Unicycle::State> traj;
-    const auto r = prop.rollout(
-        path.states.back(), pose, q, problem.system.config_metric(),
-        {.control_period = 0.5, .max_duration = 30, .goal_radius = radius},
-        [&](const Unicycle::State& x) { return radius == 0 && problem.in_goal(x); }, &traj);
-    REQUIRE(r.valid);
-    int k = 0;
-    for (const auto& [u, steps] : r.segments) {
-      k += steps;
-      path.push({u, steps}, traj[static_cast<std::size_t>(k) - 1]);
-    }
-  };
-  for (const Eigen::Vector3d& q : {Eigen::Vector3d(1, -3.2, 1), Eigen::Vector3d(3, 3.2, 0),
-                                   Eigen::Vector3d(6, 3.2, 0), Eigen::Vector3d(6, -2, 0)})
-    follow(q, 0.3);
-  follow(problem.goal, 0.0);
-  REQUIRE(problem.in_goal(path.states.back()));
-  path.unchanged_prefix = path.segments.size();
-  return path;
-}
-
-template <class Problem, class PathT>
-auto as_solution(const Problem& problem, const PathT& path) {
-  Solution<typename Problem::State, typename Problem::Control> s;
-  s.solved = true;
-  s.plan = path.segments;
-  s.cost = path.total_steps() * problem.system.time_step();
-  validate_solution(problem, path.states.back(), s);
-  return s;
-}
-
 }  // namespace
 
 TEST_CASE(
@@ -181,8 +123,9 @@ TEST_CASE(
 }
 
 TEST_CASE("trajectory optimisation: a detour round a wall gets shorter and never invalid (seeds)") {
-  const P problem = wall_problem();
-  const Path detour = detour_plan(problem);
+  // The 12 x 8 m world with a wall at x = 4 (y in [-2.5, 2.5]) and a roundabout plan past it.
+  const P problem = world_problem({Box{{4, 0}, {0.4, 5}}}, {8, 0});
+  const Path detour = waypoint_plan(problem, {{1, -3.2, 1}, {3, 3.2, 0}, {6, 3.2, 0}, {6, -2, 0}});
   StepPropagator<Unicycle, PlanarValidity<Unicycle>> prop(problem.system, problem.validity);
   for (const double shrink : {0.05, 0.1, 0.2, 0.3}) {
     CAPTURE(shrink);
