@@ -13,8 +13,10 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
+#include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/io/scenario_problem.hpp"
 #include "rogue/roadmap/builder.hpp"
 #include "rogue/roadmap/query.hpp"
@@ -457,6 +459,66 @@ TEST_CASE("Builder: identical roadmaps with 1 and 2 threads on Narrow; sampled e
   }
   CHECK(edges_checked > 20);
   CHECK(non_edges_checked > 20);
+}
+
+/// The system without its travel bound: the builder then tries every pair within max_speed x T_max
+/// (+ eps) and runs every rollout to its end.
+template <class S>
+struct WithoutTravelBound : S {
+  explicit WithoutTravelBound(const S& s) : S(s) {}
+  double max_travel_from_rest(double) const = delete;
+};
+static_assert(HasTravelBound<Unicycle> && !HasTravelBound<WithoutTravelBound<Unicycle>>);
+
+TEST_CASE("Builder: the travel bound and the stop of doomed rollouts drop no edge (Narrow)") {
+  // The oracle is the same build without the bound: same edges and durations, same query
+  // connections, and strictly less work with it. Both reference vehicles, the pose controller,
+  // the left half of Narrow (walls, the gap) on a 1 m grid.
+  auto compare = [](const auto& sys) {
+    using S = std::decay_t<decltype(sys)>;
+    const WithoutTravelBound<S> plain(sys);
+    const auto world = std::make_shared<const PlanarWorld>(narrow().world);
+    const PlanarValidity<S> validity(world, footprint_of(sys), sys);
+    const PlanarValidity<WithoutTravelBound<S>> plain_validity(world, footprint_of(sys), plain);
+    const PoseReaching<S> controller(sys);
+    const MilestoneGrid<Config> grid = se2_grid({-10, -10}, {1, 10}, 1.0, 4);
+    const RoadmapBuildParams params{.threads = 2};
+    const auto with = build_roadmap(sys, validity, controller, sys.config_metric(), grid, params);
+    const auto without =
+        build_roadmap(plain, plain_validity, controller, sys.config_metric(), grid, params);
+    REQUIRE(with.num_edges() > 1000);
+    CHECK(same_graph(with, without));
+    CHECK(reach_radius(sys, sys.config_metric(), params) <
+          reach_radius(plain, sys.config_metric(), params));
+    CHECK(with.stats().rollouts < without.stats().rollouts);
+    CHECK(with.stats().dynamics_steps < without.stats().dynamics_steps);
+    MESSAGE(sys.name(), ": ", with.num_edges(), " edges from ", with.stats().rollouts, " of ",
+            without.stats().rollouts, " rollouts, ", with.stats().dynamics_steps, " of ",
+            without.stats().dynamics_steps, " steps");
+    // A query's start (moving) and goal connect to the same milestones with the same durations.
+    auto x0 = sys.from_config(Config(-8.5, -3.2, 0.4));
+    x0[4] = 0.05;  // a little motion: the unicycle's turn rate, the car's speed
+    for (const Config& goal : {Config(-3.0, 6.5, 2.0), Config(-7.2, 1.1, -1.0)}) {
+      QueryGraph<Config> a(with), b(without);
+      PoseReaching<S> ca(sys), cb(sys);
+      const auto ga = connect_goal(with, a, sys, validity, ca, goal, params);
+      const auto gb = connect_goal(without, b, plain, plain_validity, cb, goal, params);
+      const auto sa = connect_start(with, a, sys, validity, ca, x0, params);
+      const auto sb = connect_start(without, b, plain, plain_validity, cb, x0, params);
+      CHECK(ga.edges == gb.edges);
+      CHECK(sa.edges == sb.edges);
+      CHECK(ga.edges + sa.edges > 0);
+      CHECK(ga.dynamics_steps + sa.dynamics_steps < gb.dynamics_steps + sb.dynamics_steps);
+      REQUIRE(a.edges().size() == b.edges().size());
+      for (std::size_t k = 0; k < a.edges().size(); ++k) {
+        CHECK(a.edges()[k].source == b.edges()[k].source);
+        CHECK(a.edges()[k].target == b.edges()[k].target);
+        CHECK(a.edges()[k].duration == b.edges()[k].duration);
+      }
+    }
+  };
+  compare(Unicycle(UnicycleParams::treaded()));
+  compare(Car{});
 }
 
 TEST_CASE("Builder: a build in shards, merged, is the whole build byte for byte") {

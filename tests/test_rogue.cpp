@@ -5,6 +5,7 @@
 #include "narrow_fixture.hpp"
 #include "plan_check.hpp"
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -146,6 +147,43 @@ TEST_CASE("RogueTree with stand-in milestones: no connection rollouts, still gui
   const auto s = planner.solve({.iterations = 30000, .stop_at_first_solution = true});
   REQUIRE(s.solved);
   check_plan_independently(problem(4), s);
+}
+
+TEST_CASE(
+    "DIRT's front selection: valid plans, first plans in fewer iterations, bad shares refused") {
+  // Every Narrow query, three seeds, capped by iterations: with half the selections taking the
+  // node nearest the goal along the roadmap, every plan re-propagates valid into the goal and the
+  // first plans come in fewer iterations in total than with DIRT's sampling alone (measured: about
+  // half as many).
+  std::uint64_t plain = 0, front = 0;
+  const std::uint64_t cap = 30000;
+  for (std::size_t q = 0; q < narrow().queries.size(); ++q)
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      CAPTURE(q);
+      CAPTURE(seed);
+      RogueTreeParams with_front;
+      with_front.dirt.front_share = 0.5;
+      RogueTree<P, Pose> a(problem(q), Pose(treaded()), roadmap(), with_front, seed);
+      RogueTree<P, Pose> b(problem(q), Pose(treaded()), roadmap(), {}, seed);
+      const auto sa = a.solve({.iterations = cap, .stop_at_first_solution = true});
+      const auto sb = b.solve({.iterations = cap, .stop_at_first_solution = true});
+      REQUIRE(sa.solved);
+      check_plan_independently(problem(q), sa);
+      front += sa.improvements.front().iterations;
+      plain += sb.solved ? sb.improvements.front().iterations : cap;
+    }
+  MESSAGE("iterations to the first plans: ", front, " with front selection, ", plain, " without");
+  CHECK(front < plain);
+  for (const double bad : {-0.1, 1.5, std::nan("")}) {
+    RogueTreeParams p;
+    p.dirt.front_share = bad;
+    CHECK_THROWS_WITH_AS((RogueTree<P, Pose>(problem(0), Pose(treaded()), roadmap(), p)),
+                         doctest::Contains("DirtParams.front_share"), std::invalid_argument);
+  }
+  RogueTreeParams negative;
+  negative.dirt.front_penalty = -1.0;
+  CHECK_THROWS_WITH_AS((RogueTree<P, Pose>(problem(0), Pose(treaded()), roadmap(), negative)),
+                       doctest::Contains("DirtParams.front_penalty"), std::invalid_argument);
 }
 
 TEST_CASE("RogueTree refuses what cannot work, and says what") {

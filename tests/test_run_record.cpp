@@ -31,7 +31,8 @@ RunRecord sample() {
   r.controller_calls = 321;
   r.nodes = 400;
   r.nodes_alive = 380;
-  r.query_connection = QueryConnectionRecord{52, 95, 32169, 50.7, 0.08};
+  r.query_connection = QueryConnectionRecord{52, 95, 32169, 50.7, 0.08, 0.05};
+  r.front_share = 0.5;
   r.anytime = {{0.0123, 200, 5000, 60.0}, {1.5, 9000, 80000, 45.300000000000004}};
   return r;
 }
@@ -52,11 +53,21 @@ TEST_CASE("run record: JSON and back gives the same record, every field") {
   CHECK(b.goal_distance == a.goal_distance);
   CHECK(b.nodes_alive == a.nodes_alive);
   CHECK(b.query_connection == a.query_connection);
+  CHECK(b.front_share == 0.5);
   REQUIRE(b.anytime.size() == 2);
   CHECK(b.anytime[1].cost == a.anytime[1].cost);
   CHECK(b.anytime[1].dynamics_steps == 80000);
   CHECK_FALSE(b.plan);
   CHECK_FALSE(j.contains("plan"));  // only when asked for
+  // Off is absent (the records of runs without front selection are what they were), and a share
+  // outside [0, 1] is refused by name.
+  RunRecord off = sample();
+  off.front_share = 0.0;
+  CHECK_FALSE(to_json(off).contains("front_share"));
+  auto bad = to_json(a);
+  bad["front_share"] = 2;
+  CHECK_THROWS_WITH_AS(run_record_from_json(bad), doctest::Contains("front_share"),
+                       std::runtime_error);
 }
 
 TEST_CASE(

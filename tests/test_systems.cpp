@@ -1,7 +1,9 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 
 #include "rogue/systems/car.hpp"
 #include "rogue/systems/unicycle.hpp"
@@ -117,4 +119,57 @@ TEST_CASE("bad system parameters are refused with the parameter's name") {
   CarParams c;
   c.wheelbase = std::nan("");
   CHECK_THROWS_WITH_AS(Car{c}, doctest::Contains("wheelbase"), std::invalid_argument);
+}
+
+TEST_CASE("max_travel_from_rest: full forward acceleration from rest reaches it exactly") {
+  // The bound is the farthest the vehicles can go: driving straight at full acceleration from rest
+  // (speed ramps up by a dt a step, then holds at the top speed) covers exactly that distance
+  // after every number of steps, on both sides of the ramp's end.
+  struct Case {
+    const char* name;
+    double accel, speed;
+  };
+  // u is projected onto what keeps the next state admissible (unicycle2 constrains its speed).
+  auto drive = [](const auto& s, const auto& u, double accel, double speed) {
+    const double dt = s.time_step();
+    auto x = s.from_config(typename std::decay_t<decltype(s)>::Config(1, 2, 0.3));
+    double v = 0, travelled = 0;  // the closed form, step by step
+    for (int k = 1; k <= 150; ++k) {
+      if constexpr (requires { s.admissible_control(x, u); })
+        x = s.step(x, s.admissible_control(x, u), dt);
+      else
+        x = s.step(x, u, dt);
+      REQUIRE(state_admissible(s, x));
+      travelled += v * dt;
+      v = std::min(speed, v + accel * dt);
+      const double got = std::hypot(x[0] - 1, x[1] - 2);
+      REQUIRE(got == doctest::Approx(travelled).epsilon(1e-12));
+      REQUIRE(s.max_travel_from_rest(k * dt) == doctest::Approx(got).epsilon(1e-12));
+      // Between two steps the bound is the next step's.
+      REQUIRE(s.max_travel_from_rest((k - 0.5) * dt) == s.max_travel_from_rest(k * dt));
+    }
+  };
+  const Unicycle treaded(UnicycleParams::treaded()), unicycle2(UnicycleParams::unicycle2());
+  drive(treaded, Unicycle::Control(0.2, 0.0), 0.2, 0.7);      // wheels: 0.2 m/s^2, 0.7 m/s
+  drive(unicycle2, Unicycle::Control(0.25, 0.0), 0.25, 0.5);  // body: 0.25 m/s^2, 0.5 m/s
+  const Car car;
+  drive(car, Car::Control(0.0, 0.2), 0.2, 0.7);
+  CHECK(treaded.max_travel_from_rest(0.0) == 0.0);
+  // 10 s from rest: 100 steps, the speed before step k is 0.02 k up to k = 35, then 0.7 m/s:
+  // 1.26 m + 64 x 0.07 m = 5.74 m, not 0.7 x 10 = 7 m.
+  CHECK(treaded.max_travel_from_rest(10.0) == doctest::Approx(5.74).epsilon(1e-12));
+}
+
+// A system whose declared travel bound is too small: the kit must catch it.
+struct OptimisticCar : Unicycle {
+  OptimisticCar() : Unicycle(UnicycleParams::treaded()) {}
+  std::string_view name() const { return "optimistic"; }
+  double max_travel_from_rest(double t) const { return 0.5 * Unicycle::max_travel_from_rest(t); }
+};
+
+TEST_CASE("conformance kit: a travel bound the motion exceeds is reported") {
+  const auto report = check_system(OptimisticCar{}, {.trials = 20});
+  REQUIRE_FALSE(report.ok());
+  CHECK(report.str().find("more than max_travel_from_rest(") != std::string::npos);
+  MESSAGE(report.failures[0]);
 }

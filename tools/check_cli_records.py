@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Runs the `rogue plan` commands of tests/cli/records/runs.txt and compares each run's record
 with the one stored beside it, field by field, leaving out wall-clock times (seconds,
-time_to_first, anytime[].seconds). Each run is capped by iterations, so everything else is
+time_to_first, wavefront_seconds, anytime[].seconds). Each run is capped by iterations, so everything else is
 exact: a difference means the CLI's results changed.
 
 usage: check_cli_records.py ROGUE_BINARY [--update]
@@ -12,7 +12,7 @@ import subprocess
 import sys
 
 RECORDS = pathlib.Path(__file__).resolve().parent.parent / "tests" / "cli" / "records"
-TIMES = {"seconds", "time_to_first"}
+TIMES = {"seconds", "time_to_first", "wavefront_seconds"}
 
 
 def comparable(value):

@@ -225,6 +225,11 @@ void add_common_options(CLI::App& app, ex::RunConfig& cfg) {
                  "s; rogue expansion: a node whose milestone leads straight to the goal hands the "
                  "controller the goal for up to this long (0: one decision, the paper's)")
       ->check(number_option(rogue::kNonNegative));
+  app.add_option("--front", cfg.front_share,
+                 "DIRT with the rogue expansion: share of the selections that take the tree's node "
+                 "nearest the goal along the roadmap (its cost-to-go plus 1 s per try it had) "
+                 "instead of sampling; 0: DIRT's sampling alone, the paper's")
+      ->check(number_option({.min = 0.0, .max = 1.0}));
   app.add_option("--goal-radius", cfg.goal.radius, "goal radius (default: the scenario's eps)")
       ->check(number_option(rogue::kPositive));
   app.add_option("--goal-heading-weight", cfg.goal.heading_weight,
@@ -821,6 +826,10 @@ int main(int argc, char** argv) {
       ->add_option("--blossom", bench_opt.blossom,
                    "candidates at a node's first expansion (0: DIRT 5 with random and rlg, else 1)")
       ->check(whole_option(0, ex::kIntMax));
+  bench
+      ->add_option("--front", bench_opt.front_share,
+                   "DIRT with the rogue expansion: share of front selections (as for plan)")
+      ->check(number_option({.min = 0.0, .max = 1.0}));
   bench->add_option("--out", bench_opt.out, "results file (JSONL, appended; resumed)");
   bench->add_option("--roadmap-dir", bench_opt.roadmap_dir, "where roadmaps are cached");
   // --quick picks its own scenarios, queries, seeds and budget: asking for both is an error, not

@@ -49,8 +49,9 @@ struct RunConfig {
   /// > 0: Dynobench's goal, the full state (at rest) within this distance in the model's weighted
   /// state distance, instead of `goal`.
   double goal_state_tolerance = 0.0;
-  std::string model;      ///< Dynobench model file (default: found by dynobench_model_path)
-  double goal_leg = 0.0;  ///< s; RogueTreeParams::goal_leg (the rogue expansion only)
+  std::string model;         ///< Dynobench model file (default: found by dynobench_model_path)
+  double goal_leg = 0.0;     ///< s; RogueTreeParams::goal_leg (the rogue expansion only)
+  double front_share = 0.0;  ///< DirtParams::front_share of DIRT with the rogue expansion
 };
 
 inline const char* planner_names() {
@@ -147,6 +148,7 @@ void with_configured_planner(const RunConfig& cfg, const P& problem,
       using C = std::decay_t<decltype(c)>;
       using I = ImproverOf<typename P::SystemType>;
       RogueTreeParams params{.connection = build_params(cfg.roadmap), .goal_leg = cfg.goal_leg};
+      params.dirt.front_share = cfg.front_share;
       if (cfg.blossom > 0) params.dirt.blossom = params.rrt.blossom = cfg.blossom;
       auto run = [&](auto& planner) { f(planner, &planner.query()); };
       if (cfg.planner == "dirt") {
@@ -223,15 +225,19 @@ inline RunRecord run_query(const Scenario& sc, const RunConfig& cfg,
         out.controller = cfg.expansion == "random" ? std::string("none") : cfg.controller;
         out.improve = cfg.improve;
         out.goal_leg = cfg.expansion == "rogue" ? cfg.goal_leg : 0.0;
+        out.front_share = cfg.expansion == "rogue" && cfg.planner == "dirt" ? cfg.front_share : 0.0;
         out.seed = cfg.seed;
         out.goal_test = goal_test;
         out.set_outcome(s);
         if (cfg.record_plan) out.plan = plan_to_json(system, s, goal_test, {sc.name, cfg.query});
         if (guide)
           out.query_connection =
-              QueryConnectionRecord{guide->start.edges, guide->goal.edges,
+              QueryConnectionRecord{guide->start.edges,
+                                    guide->goal.edges,
                                     guide->start.dynamics_steps + guide->goal.dynamics_steps,
-                                    guide->start_cost_to_go(), guide->seconds};
+                                    guide->start_cost_to_go(),
+                                    guide->seconds,
+                                    guide->wavefront_seconds};
         if (!cfg.svg.empty()) {
           auto canvas = scene_canvas(sc, system);
           if (roadmap && cfg.expansion == "rogue")

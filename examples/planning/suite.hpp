@@ -44,7 +44,8 @@ struct SuiteOptions {
   std::string out = "out/suite.jsonl";
   std::string roadmap_dir = "out/roadmaps";
   RoadmapOptions roadmap;
-  int blossom = 0;  ///< 0: the planner's default (DIRT 5 with Random and RLG, 1 otherwise)
+  int blossom = 0;           ///< 0: the planner's default (DIRT 5 with Random and RLG, 1 otherwise)
+  double front_share = 0.0;  ///< DIRT-RoGuE's front selection share (DirtParams::front_share)
 };
 
 /// One run of the suite.
@@ -55,16 +56,22 @@ struct SuiteRun {
   std::string key() const {
     return run_key(scenario, cfg.system, cfg.planner, cfg.expansion,
                    cfg.expansion == "random" ? "none" : cfg.controller, cfg.improve, cfg.query,
-                   cfg.seed, cfg.budget.seconds);
+                   cfg.seed, cfg.budget.seconds, front_share());
   }
-  /// A run without improvement keeps the key it had before the option existed.
+  /// The front selection share this run uses (DIRT with the rogue expansion only).
+  double front_share() const {
+    return cfg.expansion == "rogue" && cfg.planner == "dirt" ? cfg.front_share : 0.0;
+  }
+  /// A run without improvement (or front selection) keeps the key it had before the option.
   static std::string run_key(const std::string& scenario, const std::string& system,
                              const std::string& planner, const std::string& expansion,
                              const std::string& controller, const std::string& improve,
-                             std::size_t query, std::uint64_t seed, double budget) {
+                             std::size_t query, std::uint64_t seed, double budget,
+                             double front_share) {
     return scenario + "/" + system + "/" + planner + "-" + expansion +
-           (improve == "none" ? "" : "+" + improve) + "/" + controller + "/q" +
-           std::to_string(query) + "/s" + std::to_string(seed) + "/" +
+           (improve == "none" ? "" : "+" + improve) +
+           (front_share > 0 ? "+front" + detail::format_double(front_share) : "") + "/" +
+           controller + "/q" + std::to_string(query) + "/s" + std::to_string(seed) + "/" +
            detail::format_double(budget) + "s";
   }
 };
@@ -78,7 +85,7 @@ inline std::set<std::string> finished_runs(const std::string& path) {
     const RunRecord r = run_record_from_json(line);
     if (!r.budget) throw std::runtime_error("a result line without a budget");
     done.insert(SuiteRun::run_key(r.scenario, r.system, r.planner, r.expansion, r.controller,
-                                  r.improve, r.query, r.seed, *r.budget));
+                                  r.improve, r.query, r.seed, *r.budget, r.front_share));
   });
   return done;
 }
@@ -121,6 +128,7 @@ inline std::vector<SuiteRun> suite_runs(const SuiteOptions& o,
                 r.cfg.controller = o.controller;
                 r.cfg.roadmap = roadmap;
                 r.cfg.blossom = o.blossom;
+                r.cfg.front_share = o.front_share;
                 r.cfg.query = q;
                 r.cfg.seed = static_cast<std::uint64_t>(s);
                 r.cfg.budget = Budget{.seconds = o.budget};

@@ -28,7 +28,15 @@
 ///   (velocity bounds as constraints, e.g. Dynobench's unicycle2). StepPropagator refuses such a
 ///   state like a collision, and Problem::check refuses such a start; state_admissible(s, x) is
 ///   true for systems without it.
+/// - `s.max_travel_from_rest(t)` -> double: a hard bound on the position distance (config metric
+///   units) covered within t seconds from rest, which also declares max_speed() a hard bound on
+///   every step's motion (the planar vehicles; not a physics engine, whose speed has no hard
+///   limit). The roadmap builder then tries fewer pairs and stops rollouts that can no longer
+///   arrive in time (roadmap/builder.hpp); max_travel_from_rest(s, t) is max_speed() x t for
+///   systems without it.
 
+#include <algorithm>
+#include <cmath>
 #include <concepts>
 #include <string_view>
 
@@ -93,6 +101,34 @@ bool state_admissible(const S& s, const typename S::State& x) {
     return s.state_in_bounds(x);
   else
     return true;
+}
+
+template <class S>
+concept HasTravelBound = requires(const S& s, double t) {
+  { s.max_travel_from_rest(t) } -> std::convertible_to<double>;
+};
+
+/// s.max_travel_from_rest(t) when the system has it, else s.max_speed() x t.
+template <class S>
+double max_travel_from_rest(const S& s, double t) {
+  if constexpr (HasTravelBound<S>)
+    return static_cast<double>(s.max_travel_from_rest(t));
+  else
+    return static_cast<double>(s.max_speed()) * t;
+}
+
+/// The longest distance covered within t seconds by a discrete-time system that starts at rest,
+/// whose speed changes by at most max_accel x dt a step and never exceeds max_speed, and whose
+/// position moves each step by dt times the speed it had before the step (explicit Euler): the
+/// speed before step k is at most min(max_speed, k max_accel dt). Steps are counted up, so a t
+/// between two steps gets the longer bound.
+inline double euler_travel_from_rest(double max_speed, double max_accel, double dt, double t) {
+  if (!(t > 0)) return 0.0;
+  const double steps = std::ceil(t / dt - 1e-9);
+  // Steps 0..m ramp up (speed k a dt before step k), the remaining ones run at max_speed.
+  const double m = std::min(steps - 1.0, std::floor(max_speed / (max_accel * dt)));
+  const double ramp = max_accel * dt * dt * m * (m + 1.0) / 2.0;
+  return ramp + (steps - 1.0 - m) * max_speed * dt;
 }
 
 template <System S>

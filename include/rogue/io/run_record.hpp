@@ -29,7 +29,8 @@ struct QueryConnectionRecord {
   std::uint64_t goal_edges = 0;
   std::uint64_t dynamics_steps = 0;  ///< of the connection rollouts
   double start_cost_to_go = std::numeric_limits<double>::infinity();  ///< s
-  double seconds = 0.0;  ///< connection and wavefront, wall clock
+  double seconds = 0.0;            ///< connection and wavefront, wall clock
+  double wavefront_seconds = 0.0;  ///< of which the wavefront (the rest: connection rollouts)
   friend bool operator==(const QueryConnectionRecord&, const QueryConnectionRecord&) = default;
 };
 
@@ -44,7 +45,8 @@ struct RunRecord {
   std::string expansion;
   std::string controller;        ///< "none" for the random expansion
   std::string improve = "none";  ///< plan improvement: none | shortcut
-  double goal_leg = 0.0;  ///< s: RoGuE's last leg to the goal (RogueTreeParams::goal_leg); 0 off
+  double goal_leg = 0.0;     ///< s: RoGuE's last leg to the goal (RogueTreeParams::goal_leg); 0 off
+  double front_share = 0.0;  ///< DIRT's front selection share (DirtParams::front_share); 0 off
   std::uint64_t seed = 0;
   std::string goal_test;
   std::optional<double> budget;  ///< s; the suite records it
@@ -139,12 +141,14 @@ inline nlohmann::json to_json(const RunRecord& r) {
                       {"derivative_steps", r.derivative_steps}};
   if (r.budget) j["budget"] = *r.budget;
   if (r.goal_leg > 0) j["goal_leg"] = r.goal_leg;
+  if (r.front_share > 0) j["front_share"] = r.front_share;
   if (const auto& c = r.query_connection)
     j["query_connection"] = {{"start_edges", c->start_edges},
                              {"goal_edges", c->goal_edges},
                              {"dynamics_steps", c->dynamics_steps},
                              {"start_cost_to_go", detail::number_or_null(c->start_cost_to_go)},
-                             {"seconds", c->seconds}};
+                             {"seconds", c->seconds},
+                             {"wavefront_seconds", c->wavefront_seconds}};
   j["anytime"] = nlohmann::json::array();
   for (const auto& a : r.anytime)
     j["anytime"].push_back({{"seconds", a.seconds},
@@ -191,6 +195,13 @@ inline RunRecord run_record_from_json(const nlohmann::json& j) {
                                j["goal_leg"].dump());
     r.goal_leg = j["goal_leg"].get<double>();
   }
+  if (j.contains("front_share")) {
+    const auto& f = j["front_share"];
+    if (!f.is_number() || !(f.get<double>() >= 0 && f.get<double>() <= 1))
+      throw std::runtime_error("run record: front_share: expected a number in [0, 1], got " +
+                               f.dump());
+    r.front_share = f.get<double>();
+  }
   get("seed", r.seed);
   get("goal_test", r.goal_test);
   get("solved", r.solved);
@@ -204,10 +215,12 @@ inline RunRecord run_record_from_json(const nlohmann::json& j) {
     r.goal_distance = number_or_inf(field("goal_distance"));
     if (j.contains("query_connection")) {
       const auto& c = j["query_connection"];
-      r.query_connection = QueryConnectionRecord{
-          c.at("start_edges").get<std::uint64_t>(), c.at("goal_edges").get<std::uint64_t>(),
-          c.at("dynamics_steps").get<std::uint64_t>(), number_or_inf(c.at("start_cost_to_go")),
-          c.value("seconds", 0.0)};
+      r.query_connection = QueryConnectionRecord{c.at("start_edges").get<std::uint64_t>(),
+                                                 c.at("goal_edges").get<std::uint64_t>(),
+                                                 c.at("dynamics_steps").get<std::uint64_t>(),
+                                                 number_or_inf(c.at("start_cost_to_go")),
+                                                 c.value("seconds", 0.0),
+                                                 c.value("wavefront_seconds", 0.0)};
     }
     r.shortcut_attempts = j.value("shortcut_attempts", std::uint64_t{0});
     r.shortcuts_accepted = j.value("shortcuts_accepted", std::uint64_t{0});

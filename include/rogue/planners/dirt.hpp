@@ -16,6 +16,16 @@
 /// or whose expansion guidance (RoGuE's roadmap cost-to-go), is better than its parent's is
 /// expanded next (greedy descent).
 ///
+/// Front selection (`front_share` > 0, for guided expansions): a descent stops where a child fails
+/// to improve (a collision, a decision that keeps the same nearest milestone), and the node it
+/// stopped at is then seldom drawn again, since sampling picks nodes by the volume they own: in a
+/// site of 200 x 200 m the time to a first plan grew with the world, not with the plan. So a share
+/// of the selections instead takes the selectable node of least guidance plus `front_penalty` per
+/// expansion it already had: the front of the search toward the goal, which gives way to the next
+/// best after a few fruitless tries (RoGuE's later expansions of a node are random controls). The
+/// other selections sample as DIRT does, which keeps every region reachable. A lazy min-heap (keys
+/// only grow) makes a front selection O(log n).
+///
 /// Usage:
 ///   rogue::Dirt<MyProblem> planner(problem, {.blossom = 5}, rogue::RandomExpansion{}, seed);
 ///   auto solution = planner.solve({.seconds = 10});  // call again to continue (anytime)
@@ -25,10 +35,14 @@
 ///       problem, {}, {}, seed, rogue::ControllerShortcut<C>(controller));
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
+#include <queue>
 #include <utility>
+#include <vector>
 
+#include "rogue/core/finite.hpp"
 #include "rogue/planners/tree.hpp"
 
 namespace rogue {
@@ -36,6 +50,13 @@ namespace rogue {
 struct DirtParams {
   int blossom = 5;      ///< candidates generated at a node's first expansion
   bool pruning = true;  ///< remove dominated nodes and candidates
+  /// Front selection (for guided expansions, e.g. RoGuE's; see above): this share of the
+  /// selections that follow no greedy descent takes the node of least guidance + front_penalty x
+  /// its expansions instead of sampling; 0: DIRT's sampling only. In [0, 1].
+  double front_share = 0.0;
+  /// s of guidance each expansion adds to a node's front key (>= 0): a node whose tries lead
+  /// nowhere gives way to the next best after a few.
+  double front_penalty = 1.0;
 };
 
 template <class ProblemT, class... Options>
@@ -56,6 +77,8 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
                 std::uint64_t seed = 1, ImproverType improver = {})
       : Base(std::move(problem), std::move(expansion), seed, std::move(improver)), params_(params) {
     if (params_.blossom < 1) throw std::invalid_argument("DirtParams.blossom must be >= 1");
+    checked(params_.front_share, {.min = 0.0, .max = 1.0}, "DirtParams.front_share");
+    checked(params_.front_penalty, kNonNegative, "DirtParams.front_penalty");
   }
 
   /// Grows the tree until the budget is spent; returns the best plan so far, re-propagated.
@@ -84,7 +107,35 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
         this->rng_.uniform_int(0, static_cast<std::int64_t>(region_holders_.size()) - 1))];
   }
 
+  /// The selectable node of least guidance + penalty x expansions (see DirtParams::front_share);
+  /// -1 when none has a finite guidance.
+  std::int32_t select_front() {
+    auto& nodes = this->nodes_;
+    // Nodes join the queue here, however they were added (the tree, or a plan improvement).
+    for (; queued_ < nodes.size(); ++queued_)
+      if (std::isfinite(nodes[queued_].guidance))
+        front_.emplace(nodes[queued_].guidance, static_cast<std::int32_t>(queued_));
+    while (!front_.empty()) {
+      const auto [key, i] = front_.top();
+      const auto& n = nodes[i];
+      if (!n.selectable || n.deleted) {
+        front_.pop();
+        continue;
+      }
+      const double now = n.guidance + params_.front_penalty * n.expansions;
+      if (now != key) {  // expanded since it was queued: its key has grown
+        front_.pop();
+        front_.emplace(now, i);
+        continue;
+      }
+      return i;
+    }
+    return -1;
+  }
+
   std::int32_t select() {
+    if (params_.front_share > 0 && this->rng_.uniform01() < params_.front_share)
+      if (const std::int32_t i = select_front(); i >= 0) return i;
     const State sample = this->problem_.sample_state(this->rng_);
     if (const std::int32_t i = pick_dominating(sample); i >= 0) return i;
     const auto nearest = this->nn_.nearest(sample);
@@ -206,6 +257,9 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
 
   DirtParams params_;
   std::int32_t greedy_next_ = -1;
+  using FrontEntry = std::pair<double, std::int32_t>;
+  std::priority_queue<FrontEntry, std::vector<FrontEntry>, std::greater<>> front_;
+  std::size_t queued_ = 0;  ///< nodes below this id are in front_
   std::vector<std::int32_t> region_holders_;
   std::vector<Neighbor> neighbor_copy_;
   std::vector<std::size_t> order_;     ///< scratch of the candidate sort

@@ -7,11 +7,11 @@
 ///   kept only when `validity.is_valid(system.from_config(q))`, then the caller's extra milestones
 ///   (query starts and goals, say) in the order given; or an explicit list. Axes 0 and 1 are
 ///   positions: the reach radius that prunes pairs is measured in them.
-/// - Edges: q_i -> q_j exists when the propagator's rollout (of the Propagation strategy, default
-///   state_check: StepPropagator) from `system.from_config(q_i)` toward
-///   q_j with the controller, RolloutParams{control_period, max_duration = T_max, goal_radius =
-///   eps} and the metric reaches B(q_j, eps) without collision; its duration is the rollout's.
-///   Only pairs whose positions are within the reach radius are tried (see reach_radius()).
+/// - Edges: q_i -> q_j exists when the propagator's rollout (default state_check) from
+///   `system.from_config(q_i)` toward q_j with the controller, RolloutParams{control_period,
+///   max_duration = T_max, goal_radius = eps} and the metric reaches B(q_j, eps) without
+///   collision; its duration is the rollout's. Only pairs within the reach radius are tried
+///   (reach_radius()), and a rollout that can no longer arrive in time stops (try_edge).
 /// - Threads: sources are shared out dynamically by parallel_for, each worker with its own
 ///   propagator and controller copy. Results are inserted source by source, targets ascending, so
 ///   the roadmap is identical for any thread count, provided the controller's output depends only
@@ -37,6 +37,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -138,30 +139,49 @@ inline std::string describe_progress(const BuildProgress& p) {
          std::to_string(p.edges) + " edges";
 }
 
+/// The metric's smaller position weight (1 for a metric without weights()): a configuration
+/// distance below eps implies a position distance below eps / w.
+template <class Metric>
+double position_weight(const Metric& metric) {
+  if constexpr (requires { metric.weights(); })
+    return std::min(metric.weights()[0], metric.weights()[1]);
+  else
+    return 1.0;
+}
+
+/// T_max rounded to whole integration steps, as the rollout counts it.
+template <class S>
+double rollout_seconds(const S& system, const RolloutParams& p) {
+  const double dt = system.time_step();
+  return static_cast<double>(std::lround(p.max_duration / dt)) * dt;
+}
+
+/// A reach bound from a travel bound: travel + eps / w, infinite for a zero position weight.
+template <class Metric>
+double reach_from_travel(const Metric& metric, const RoadmapBuildParams& params, double travel) {
+  const double w = position_weight(metric);
+  if (!(w > 0)) return std::numeric_limits<double>::infinity();
+  return (travel + params.rollout.goal_radius / w) * (1.0 + 1e-9);  // rounding must not drop a pair
+}
+
 }  // namespace detail
 
-/// The position distance beyond which a rollout of at most T_max cannot reach B(q_j, eps), and
-/// hence no edge can exist, so the builder does not try the pair. Why: a rollout lasts at most
-/// round(T_max / dt) steps of dt; during it the position moves at most system.max_speed() per
-/// second (max_speed bounds the speed in position units); it ends with metric distance below eps to
-/// q_j, and the metric's position term alone is at least w |p - p_j| (w = the smaller position
-/// weight of a WeightedMetric, 1 for a metric without weights()), so |p_end - p_j| < eps / w. By
-/// the triangle inequality |p_i - p_j| < max_speed * T + eps / w. A zero position weight gives an
-/// infinite radius: every pair is tried. A positive `params.reach_radius` overrides the bound.
-/// Every build and query connection asks for it first: it refuses NaN and non-positive knobs.
+/// The position distance beyond which a rollout from rest of at most T_max cannot reach
+/// B(q_j, eps), so the builder does not try the pair. Why: within T = round(T_max / dt) steps the
+/// position moves at most max_travel_from_rest(system, T) (the planar vehicles' speed and
+/// acceleration bound, else max_speed() x T); the rollout ends with metric distance below eps,
+/// whose position term alone is at least w |p - p_j| (w: the smaller position weight, 1 without
+/// weights()), so |p_end - p_j| < eps / w, and |p_i - p_j| < travel + eps / w. A zero position
+/// weight gives an infinite radius. A positive `params.reach_radius` overrides the bound. Every
+/// build and query connection asks for it first: it refuses NaN and non-positive knobs.
 template <System S, class Metric>
 double reach_radius(const S& system, const Metric& metric, const RoadmapBuildParams& params) {
   params.rollout.validate("RoadmapBuildParams.rollout");
   checked(params.reach_radius, {.allow_infinity = true}, "RoadmapBuildParams.reach_radius");
   if (params.reach_radius > 0) return params.reach_radius;
-  const double dt = system.time_step();
-  const double t_max = static_cast<double>(std::lround(params.rollout.max_duration / dt)) * dt;
-  double w = 1.0;
-  if constexpr (requires { metric.weights(); })
-    w = std::min(metric.weights()[0], metric.weights()[1]);
-  if (!(w > 0)) return std::numeric_limits<double>::infinity();
-  const double r = static_cast<double>(system.max_speed()) * t_max + params.rollout.goal_radius / w;
-  return r * (1.0 + 1e-9);  // rounding in the rollout's positions must not drop a boundary pair
+  return detail::reach_from_travel(
+      metric, params,
+      max_travel_from_rest(system, detail::rollout_seconds(system, params.rollout)));
 }
 
 namespace detail {
@@ -210,13 +230,38 @@ Fingerprint roadmap_fingerprint(const S& system, const Metric& metric,
 
 namespace detail {
 
-/// The rollout that decides one edge.
+/// The rollout that decides one edge. For a system with hard motion bounds (HasTravelBound) it
+/// also stops, unreached, once it can no longer arrive in time: at position distance d from q
+/// after k of N steps, arriving needs d - eps / w <= max_speed x (N - k) dt. That never drops an
+/// edge, so the roadmap is the same; it saves the doomed rollouts' remaining steps.
 template <class Prop, class C, class Metric, class State, class Config>
 std::optional<double> try_edge(Prop& propagator, C& controller, const State& x, const Config& q,
                                const Metric& metric, const RolloutParams& p,
                                QueryConnection& cost) {
   const std::uint64_t steps_before = propagator.dynamics_steps();
-  const auto r = propagator.rollout(x, controller, q, metric, p);
+  const auto& system = propagator.system();
+  using S = std::decay_t<decltype(system)>;
+  auto rollout = [&] {
+    if constexpr (HasTravelBound<S>) {
+      const double dt = system.time_step();
+      const double w = position_weight(metric);
+      const double steps = static_cast<double>(std::lround(p.max_duration / dt));
+      const double speed_step = static_cast<double>(system.max_speed()) * dt;
+      // A relative margin (and the eps / w slack) keeps rounding from stopping a rollout that
+      // would arrive exactly at the bound.
+      const double slack = w > 0 ? p.goal_radius / w : std::numeric_limits<double>::infinity();
+      double k = 0;
+      return propagator.rollout(x, controller, q, metric, p, [&](const State& y) {
+        ++k;
+        const auto c = system.to_config(y);
+        const double d = std::sqrt(squared_position_distance(c, q));
+        return d - slack > (steps - k) * speed_step * (1.0 + 1e-9) + 1e-9;
+      });
+    } else {
+      return propagator.rollout(x, controller, q, metric, p);
+    }
+  };
+  const auto r = rollout();
   ++cost.rollouts;
   cost.controller_calls += static_cast<std::uint64_t>(r.controller_calls);
   cost.dynamics_steps += propagator.dynamics_steps() - steps_before;

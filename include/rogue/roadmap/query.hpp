@@ -76,7 +76,12 @@ QueryConnection connect_start(const Roadmap<ConfigOf<S>, Metric>& roadmap,
   QueryConnection c;
   const ConfigOf<S> q0 = system.to_config(x0);
   c.vertex = overlay.add_milestone(q0);
-  const double radius = reach_radius(system, roadmap.metric(), params);
+  // x0 may be moving: its bound is max_speed x T, not the travel from rest.
+  double radius = reach_radius(system, roadmap.metric(), params);
+  if (!(params.reach_radius > 0))
+    radius = detail::reach_from_travel(
+        roadmap.metric(), params,
+        static_cast<double>(system.max_speed()) * detail::rollout_seconds(system, params.rollout));
   const double radius2 = radius * radius;
   typename Propagation::template type<S, V> propagator(system, validity);
   for (std::size_t j = 0; j < c.vertex; ++j) {
@@ -118,6 +123,7 @@ struct RoadmapQuery {
   QueryConnection start;  ///< start.vertex: the start's milestone (overlay, or its stand-in)
   QueryConnection goal;   ///< goal.vertex: the goal's milestone
   double seconds = 0.0;   ///< wall-clock time of the connection and the wavefront
+  double wavefront_seconds = 0.0;  ///< of which the wavefront
 
   /// The configuration of milestone v of roadmap + overlay.
   const Config& milestone(std::size_t v) const { return rogue::milestone(*roadmap, overlay, v); }
@@ -152,8 +158,11 @@ std::shared_ptr<const RoadmapQuery<ConfigOf<S>, Metric>> prepare_query(
     q->goal.vertex = stand_in_milestone(*q->roadmap, goal);
     q->start.vertex = stand_in_milestone(*q->roadmap, system.to_config(start));
   }
+  const auto t1 = std::chrono::steady_clock::now();
   q->wavefront = compute_wavefront(*q->roadmap, q->overlay, q->goal.vertex);
-  q->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto t2 = std::chrono::steady_clock::now();
+  q->seconds = std::chrono::duration<double>(t2 - t0).count();
+  q->wavefront_seconds = std::chrono::duration<double>(t2 - t1).count();
   return q;
 }
 

@@ -4,12 +4,13 @@
 /// only the rollouts the change can affect.
 ///
 /// Why it is exact: an edge's rollout starts at rest at its source milestone p_i and lasts at
-/// most T_max, so the robot's position stays within max_speed * T_max of p_i and its footprint
+/// most T_max, so the robot's position stays within max_travel_from_rest(system, T_max) of p_i
+/// (max_speed * T_max without the system's own bound) and its footprint
 /// within that plus the footprint's bounding radius (`margin`): if no changed box comes that
 /// close, every rollout from i sees the same world step for step and ends the same way. The
 /// targets a source tries are the milestones within the reach radius of p_i (reach_radius()), and
 /// a milestone that appeared or disappeared lies within `margin` of a changed box. So a source
-/// farther than max(max_speed * T_max, reach radius) + margin from every changed box tries the
+/// farther than max(that travel, reach radius) + margin from every changed box tries the
 /// same targets with the same rollouts, and keeps its out-edges; the others are redone.
 /// update_roadmap therefore returns the milestones, the edges (in the same order) and the
 /// fingerprint that build_roadmap gives in the new world; only
@@ -138,9 +139,8 @@ RoadmapUpdate<ConfigOf<S>, Metric> update_roadmap(
   }
 
   // Sources that a change can reach are redone; the others keep their (renumbered) edges.
-  const double dt = system.time_step();
-  const double t_max = static_cast<double>(std::lround(params.rollout.max_duration / dt)) * dt;
-  const double motion = static_cast<double>(system.max_speed()) * t_max;
+  const double motion =
+      max_travel_from_rest(system, detail::rollout_seconds(system, params.rollout));
   const double reach =
       (std::max(motion, reach_radius(system, old.metric(), params)) + margin) * (1.0 + 1e-9);
   const std::size_t n = roadmap.num_milestones();

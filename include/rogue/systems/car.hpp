@@ -116,6 +116,11 @@ class Car {
   }
 
   double max_speed() const { return std::max(p_.max_speed, -p_.min_speed); }
+  /// The farthest the position moves within t seconds from rest (explicit Euler, speed within
+  /// [min_speed, max_speed], its change a step at most max_accel dt): the roadmap's reach bound.
+  double max_travel_from_rest(double t) const {
+    return euler_travel_from_rest(max_speed(), p_.max_accel, p_.time_step, t);
+  }
   double max_turn_rate() const { return max_speed() * std::tan(p_.max_steering) / p_.wheelbase; }
 
   /// Tree metric: position in m, heading 0.5 m/rad, steering 0.3 m/rad, speed 1 s.

@@ -219,6 +219,14 @@ class Unicycle {
   double max_speed() const {
     return p_.limits == UnicycleParams::LimitModel::body ? p_.max_speed : p_.max_wheel_speed;
   }
+  /// The farthest the position moves within t seconds from rest (explicit Euler, the forward
+  /// speed's change a step bounded by the body's or a wheel's acceleration, its value by
+  /// max_speed(), saturated or constrained alike): the roadmap builder's reach bound.
+  double max_travel_from_rest(double t) const {
+    const bool body = p_.limits == UnicycleParams::LimitModel::body;
+    return euler_travel_from_rest(max_speed(), body ? p_.max_accel : p_.max_wheel_accel,
+                                  p_.time_step, t);
+  }
   /// Largest turn rate, rad/s.
   double max_turn_rate() const {
     return p_.limits == UnicycleParams::LimitModel::body

@@ -75,7 +75,9 @@ inline std::string law_number(double d) {
 
 /// Checks: step with zero duration is the identity; step is deterministic; sampled controls are in
 /// bounds; sampled states map back to their configuration; M(M^-1(q)) = q; both metrics are
-/// non-negative, symmetric and zero on equal points; states stay finite over random steps.
+/// non-negative, symmetric and zero on equal points; states stay finite over random steps; for a
+/// system with max_travel_from_rest, random motions from rest stay within it and every step within
+/// max_speed() dt.
 template <System S>
 ConformanceReport check_system(const S& s, ConformanceParams p = {}) {
   ConformanceReport r;
@@ -136,6 +138,40 @@ ConformanceReport check_system(const S& s, ConformanceParams p = {}) {
       fail(t, "state became non-finite after 50 random steps: from x = " + law_values(x) +
                   ", got " + law_values(y) + " (" + std::to_string(finite_steps) +
                   " steps stayed finite)");
+  }
+  if constexpr (HasTravelBound<S>) {
+    // The hard motion bounds the roadmap builder prunes with: from rest under random held
+    // controls, the position never gets farther than max_travel_from_rest(k dt) after k steps,
+    // and no step moves it more than max_speed() dt.
+    const double dt = s.time_step();
+    for (int t = 0; t < p.trials; ++t) {
+      const auto q = detail::random_vector(like, rng, p.config_extent);
+      auto x = s.from_config(q);
+      auto u = s.sample_control(rng);
+      for (int k = 1; k <= 100; ++k) {
+        if (rng.uniform01() < 0.2) u = s.sample_control(rng);
+        const auto before = s.to_config(x);
+        x = s.step(x, u, dt);
+        if (!state_admissible(s, x)) break;  // the propagator would stop here
+        const auto c = s.to_config(x);
+        const double step = std::hypot(c[0] - before[0], c[1] - before[1]);
+        const double travel = std::hypot(c[0] - q[0], c[1] - q[1]);
+        const double bound = s.max_travel_from_rest(k * dt);
+        if (step > s.max_speed() * dt * (1 + 1e-9) + 1e-12) {
+          fail(t, "a step moved the position " + law_number(step) +
+                      ", more than max_speed() dt = " + law_number(s.max_speed() * dt) + ": from " +
+                      law_values(before) + ", u = " + law_values(u));
+          break;
+        }
+        if (travel > bound * (1 + 1e-9) + 1e-12) {
+          fail(t, "from rest at " + law_values(q) + ", " + std::to_string(k) +
+                      " steps moved the position " + law_number(travel) +
+                      ", more than max_travel_from_rest(" + detail::format_double(k * dt) +
+                      ") = " + law_number(bound));
+          break;
+        }
+      }
+    }
   }
   if (!(s.time_step() > 0))
     r.failures.push_back("time_step() must be > 0, got " + detail::format_double(s.time_step()));

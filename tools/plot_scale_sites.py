@@ -1,0 +1,96 @@
+"""Figure and table of tools/run_scale_sites.sh: time to a first plan against the plan's length
+and against the warehouse's size, dense and sparse roadmaps, with and without front selection.
+
+    tools/python.sh tools/plot_scale_sites.py out/scale_sites docs/figures/scale_sites.png
+
+Prints a Markdown table per size and roadmap: milestones, edges, build wall time and peak memory,
+file size, load, preparation (median), and for each front share the first plans (median and
+worst, the preparation included) and their median cost. Every plan must have passed re-validation
+(the program's `valid`); a run that did not is reported and fails the script.
+"""
+import json
+import os
+import re
+import statistics
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def build_info(out, size, kind):
+    text = open(os.path.join(out, f"build_{size}_{kind}.txt")).read()
+    m = re.search(r"(\d+) milestones .*?, (\d+) edges", text)
+    t = re.search(r"([0-9.]+) s wall, (\d+) KB peak", text)
+    file_mb = os.path.getsize(os.path.join(out, f"{kind}_{size}.roadmap")) / 1e6
+    return int(m.group(1)), int(m.group(2)), float(t.group(1)), int(t.group(2)) / 1e3, file_mb
+
+
+def main(out, figure):
+    runs = [json.loads(line) for line in open(os.path.join(out, "runs.jsonl"))]
+    bad = [r for r in runs if not (r["solved"] and r["valid"])]
+    for r in bad:
+        print(f"unsolved or invalid: {r['size']} m {r['roadmap']} front {r.get('front_share', 0)}"
+              f" query {r['query']} seed {r['seed']}", file=sys.stderr)
+    sizes = sorted({r["size"] for r in runs})
+    print("| warehouse | roadmap | milestones | edges | build (2 threads) | peak memory | file |"
+          " load | preparation | first plan, sampling only | first plan, front 0.5 |"
+          " cost, sampling only | cost, front 0.5 |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for size in sizes:
+        for kind in ("dense", "sparse"):
+            sel = [r for r in runs if r["size"] == size and r["roadmap"] == kind and r["solved"]]
+            if not sel:
+                continue
+            ms, es, wall, peak, mb = build_info(out, size, kind)
+            prep = statistics.median(r["query_connection"]["seconds"] for r in sel)
+            load = statistics.median(r["load_seconds"] for r in sel)
+            cells = []
+            costs = []
+            for front in (0, 0.5):
+                f = [r for r in sel if r.get("front_share", 0) == front]
+                firsts = [r["time_to_first"] for r in f]
+                cells.append(f"{1e3 * statistics.median(firsts):.0f} ms"
+                             f" (worst {1e3 * max(firsts):.0f}, {len(f)} runs)")
+                costs.append(f"{statistics.median(r['cost'] for r in f):.0f} s")
+            print(f"| {size} x {size} m | {kind} | {ms} | {es} | {wall:.0f} s | {peak:.0f} MB |"
+                  f" {mb:.1f} MB | {1e3 * load:.0f} ms | {1e3 * prep:.0f} ms | {cells[0]} |"
+                  f" {cells[1]} | {costs[0]} | {costs[1]} |")
+
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+    markers = {s: m for s, m in zip(sizes, "os^Dv")}
+    for front, colour in ((0, "tab:red"), (0.5, "tab:blue")):
+        for size in sizes:
+            sel = [r for r in runs if r["size"] == size and r["solved"]
+                   and r.get("front_share", 0) == front]
+            a.scatter([r["cost"] for r in sel], [r["time_to_first"] for r in sel], s=14,
+                      marker=markers[size], color=colour, alpha=0.7,
+                      label=f"{size} m, " + ("front 0.5" if front else "sampling only"))
+        for kind, style in (("dense", "--"), ("sparse", "-")):
+            med = []
+            for size in sizes:
+                sel = [r["time_to_first"] for r in runs if r["size"] == size and r["solved"]
+                       and r["roadmap"] == kind and r.get("front_share", 0) == front]
+                med.append(statistics.median(sel) if sel else float("nan"))
+            b.plot(sizes, med, style, marker="o", color=colour,
+                   label=f"{kind}, " + ("front 0.5" if front else "sampling only"))
+    a.set_xscale("log")
+    a.set_yscale("log")
+    a.set_xlabel("first plan's duration, s")
+    a.set_ylabel("time to the first plan, s (preparation included)")
+    a.legend(fontsize=7)
+    b.set_yscale("log")
+    b.set_xlabel("warehouse side, m")
+    b.set_ylabel("median time to the first plan, s")
+    b.legend(fontsize=7)
+    fig.suptitle("DIRT-RoGuE in generated warehouses (treaded, pose controller)")
+    fig.tight_layout()
+    fig.savefig(figure, dpi=120)
+    print(f"wrote {figure}", file=sys.stderr)
+    sys.exit(1 if bad else 0)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])
