@@ -1,23 +1,25 @@
 #!/usr/bin/env bash
 # Site-sized warehouses against their size: for each size, generates the warehouse (seed 1, four
-# far-apart queries), builds its roadmap dense and thinned (--sparse 1.5) with 2 threads, then
+# far-apart queries, the robot SYSTEM: treaded or car), builds its roadmap dense and thinned
+# (--sparse 1.5) with 2 threads, then
 # plans every query with DIRT-RoGuE for each seed, with DIRT's sampling alone (--front 0) and with
 # half the selections at the front (--front 0.5), stopping at the first plan. Writes, under OUT:
 #   warehouse_S.yaml, dense_S.roadmap, sparse_S.roadmap, build_S_{dense,sparse}.txt (the build's
 #   summary line, then /usr/bin/time's "wall s, peak KB"), and runs.jsonl (one run record a line,
-#   with "size", "roadmap" and "load_seconds" added).
-# Long: about 6 minutes for 50 100 200 on a 2-core machine (the 200 m builds are most of it).
+#   with "size", "roadmap" and "load_seconds" added). Roadmaps already there are reused.
+# Long: about 10 minutes for 50 100 200 on a 2-core machine (the 200 m builds are most of it).
 # Progress goes to stderr. Plot with tools/plot_scale_sites.py OUT/runs.jsonl OUT_FIGURE.
 #
-#   tools/run_scale_sites.sh build/bin/rogue out/scale_sites "50 100 200" 3
+#   tools/run_scale_sites.sh build/bin/rogue out/scale_sites "50 100 200" 3 treaded
 set -euo pipefail
-rogue=$1 out=$2 sizes=${3:-"50 100 200"} seeds=${4:-3}
+rogue=$1 out=$2 sizes=${3:-"50 100 200"} seeds=${4:-3} system=${5:-treaded}
 mkdir -p "$out"
 runs=$out/runs.jsonl
 : > "$runs.tmp"
 for size in $sizes; do
   sc=$out/warehouse_$size.yaml
-  "$rogue" world generate --kind warehouse --size "$size" --seed 1 --queries 4 --out "$sc" >&2
+  "$rogue" world generate --kind warehouse --size "$size" --seed 1 --queries 4 \
+    --robot "$system" --out "$sc" >&2
   for kind in dense sparse; do
     rm_file=$out/${kind}_$size.roadmap
     sparse_flag=()
