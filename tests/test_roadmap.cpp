@@ -256,6 +256,50 @@ TEST_CASE(
   CHECK(r.milestone(7) == Config(7, 0, 0));  // milestones survive the rebuilds
 }
 
+TEST_CASE("Roadmap::assign_edges: rows give the graph add_edges gives; bad rows refused") {
+  Rng rng(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    Roadmap<Config> a, b;
+    const auto n = static_cast<std::size_t>(rng.uniform_int(1, 50));
+    for (std::size_t i = 0; i < n; ++i) {
+      a.add_milestone(Config(static_cast<double>(i), 1, 0));
+      b.add_milestone(Config(static_cast<double>(i), 1, 0));
+    }
+    std::vector<RoadmapEdge> rows;
+    for (std::size_t u = 0; u < n; ++u)
+      for (auto k = rng.uniform_int(0, 6); k > 0; --k)
+        rows.push_back(
+            {u, static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(n) - 1)),
+             rng.uniform(0.0, 9.0)});
+    a.add_edges(rows);
+    b.assign_edges(
+        rows.size(), [&](std::size_t k) { return rows[k].source; },
+        [&](std::size_t k) { return rows[k].target; },
+        [&](std::size_t k) { return rows[k].duration; });
+    CHECK(same_graph(a, b));
+    // In-edges too (the wavefront's side).
+    for (std::size_t v = 0; v < n; ++v)
+      CHECK(boost::in_degree(v, a.graph()) == boost::in_degree(v, b.graph()));
+  }
+  Roadmap<Config> r;
+  for (int i = 0; i < 3; ++i) r.add_milestone(Config(i, 0, 0));
+  const std::vector<RoadmapEdge> decreasing{{1, 2, 1.0}, {0, 1, 1.0}}, missing{{0, 3, 1.0}},
+      negative{{0, 1, -1.0}};
+  auto assign = [&](const std::vector<RoadmapEdge>& e) {
+    r.assign_edges(
+        e.size(), [&](std::size_t k) { return e[k].source; },
+        [&](std::size_t k) { return e[k].target; }, [&](std::size_t k) { return e[k].duration; });
+  };
+  CHECK_THROWS_AS(assign(decreasing), std::logic_error);
+  CHECK_THROWS_AS(assign(missing), std::out_of_range);
+  CHECK_THROWS_AS(assign(negative), std::invalid_argument);
+  CHECK(r.num_edges() == 0);
+  assign({{0, 1, 1.0}});
+  CHECK(r.num_edges() == 1);
+  CHECK_THROWS_WITH_AS(assign({{1, 2, 1.0}}), doctest::Contains("has edges already"),
+                       std::logic_error);
+}
+
 TEST_CASE("Roadmap refuses non-finite milestones, unknown vertices and bad durations") {
   Roadmap<Config> r;
   CHECK_FALSE(r.nearest_milestone(Config::Zero()));

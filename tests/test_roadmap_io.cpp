@@ -319,6 +319,35 @@ TEST_CASE("Roadmap file: refused with a message that names the problem") {
   }
 }
 
+TEST_CASE("Roadmap file: a large file is checksummed beside its decoding, with the same verdicts") {
+  // Images of 8 MB and more are checksummed on a second thread while they are decoded: an intact
+  // one loads equal, and a damaged one is refused as damaged even where the damage also breaks
+  // its structure (out-degrees that no longer add up), as when the checksum came first.
+  Roadmap<Config> r(se2_metric(1.0, 0.5));
+  for (int i = 0; i < 1000; ++i) r.add_milestone(Config(i % 40, i / 40, 0));
+  std::vector<RoadmapEdge> edges;
+  for (std::size_t u = 0; u < 1000; ++u)
+    for (std::size_t k = 1; k <= 720; ++k)
+      edges.push_back({u, (u + k) % 1000, 0.1 * static_cast<double>(k)});
+  r.add_edges(edges);
+  TempDir dir;
+  const fs::path good = dir / "large.roadmap";
+  save_roadmap(good, r);
+  const std::string image = read_bytes(good);
+  REQUIRE(image.size() >= (std::size_t{8} << 20));
+  const auto back = load_roadmap<Config>(good, {}, se2_metric(1.0, 0.5));
+  CHECK(same_graph(back, r));
+  const std::size_t degrees = milestones_offset(image) + 8 + 1000 * 3 * 8 + 8;
+  std::string s = image;
+  put_u32(s, degrees + 4 * 500, 5000);  // the out-degrees now add up to more than the edges
+  const fs::path p = dir / "damaged.roadmap";
+  write_bytes(p, s);
+  CHECK(contains(refusal(p), "corrupt: checksum mismatch"));
+  reseal(s);  // the same damage behind a right checksum: the structure's own message
+  write_bytes(p, s);
+  CHECK(contains(refusal(p), "corrupt: the out-degrees add up to more than"));
+}
+
 TEST_CASE("Roadmap file: a failed save leaves the old file in place") {
   TempDir dir;
   const fs::path p = dir / "r.roadmap";

@@ -4,15 +4,18 @@
 /// byte writing and bounds-checked reading, the FNV-1a checksum, and the atomic write (a temporary
 /// file beside the target, then a rename over it, so a reader never sees half a file).
 
+#include <algorithm>
 #include <atomic>
 #include <bit>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -51,12 +54,10 @@ inline std::uint64_t checksum_of(std::string_view data) {
 class ByteWriter {
  public:
   void bytes(std::string_view s) { out_.append(s); }
-  void u32(std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) out_.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
-  }
-  void u64(std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) out_.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
-  }
+  void u32(std::uint32_t v) { little_endian(v); }
+  void u64(std::uint64_t v) { little_endian(v); }
+  /// Room for `bytes` more without reallocation (a large image's edges are millions of fields).
+  void reserve(std::size_t bytes) { out_.reserve(out_.size() + bytes); }
   void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
   void text(std::string_view s) {
     u64(s.size());
@@ -90,6 +91,12 @@ class ByteWriter {
   static constexpr std::size_t size_offset = 16;  ///< where header() puts the file size
 
  private:
+  template <class T>
+  void little_endian(T v) {
+    char b[sizeof(T)];
+    for (std::size_t i = 0; i < sizeof(T); ++i) b[i] = static_cast<char>((v >> (8 * i)) & 0xFF);
+    out_.append(b, sizeof(T));  // one append, not a push_back per byte
+  }
   std::string out_;
 };
 
@@ -128,6 +135,13 @@ class ByteReader {
                                " does not fit in the file");
   }
   std::size_t position() const { return pos_; }
+  /// Skips `count` items of `item_size` bytes (checked like need_items); returns where they start.
+  std::size_t skip_items(std::uint64_t count, std::size_t item_size, const char* what) {
+    need_items(count, item_size, what);
+    const std::size_t start = pos_;
+    pos_ += static_cast<std::size_t>(count) * item_size;
+    return start;
+  }
 
  private:
   void need(std::uint64_t n, const char* what) const {
@@ -154,6 +168,23 @@ inline std::uint64_t read_le64(std::string_view data, std::size_t pos) {
   return v;
 }
 
+/// The little-endian unsigned integer of sizeof(T) bytes at `p` (one load where the machine is
+/// little-endian, as every machine rogue runs on is; byte by byte elsewhere). For arrays read
+/// element by element in a large file, where ByteReader's checked reads cost more than the data.
+template <class T>
+T load_le(const char* p) {
+  if constexpr (std::endian::native == std::endian::little) {
+    T v;
+    std::memcpy(&v, p, sizeof(T));
+    return v;
+  } else {
+    T v = 0;
+    for (std::size_t i = 0; i < sizeof(T); ++i)
+      v |= static_cast<T>(static_cast<unsigned char>(p[i])) << (8 * i);
+    return v;
+  }
+}
+
 /// A name beside `path` that no other writer (thread or process) picks at the same time.
 inline std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
   static std::atomic<std::uint64_t> counter{0};
@@ -168,11 +199,11 @@ inline std::filesystem::path temporary_path_for(const std::filesystem::path& pat
 }
 
 /// The part of a file image before its trailing 8-byte checksum, after checking the total size
-/// in its header (ByteWriter::header) and the checksum (FNV-1a of everything before it). Throws
-/// std::runtime_error: "truncated: file ends after N bytes, expected M", "corrupt: file has N
-/// bytes, expected M (...)", "corrupt: the header declares an impossible size ...", "corrupt:
-/// checksum mismatch (stored ..., computed ...)". Requires data.size() >= header_size.
-inline std::string_view verified_body(std::string_view data, std::size_t header_size) {
+/// in its header (ByteWriter::header) but not the checksum. Throws std::runtime_error:
+/// "truncated: file ends after N bytes, expected M", "corrupt: file has N bytes, expected M
+/// (...)", "corrupt: the header declares an impossible size ...". Requires data.size() >=
+/// header_size.
+inline std::string_view sized_body(std::string_view data, std::size_t header_size) {
   constexpr std::size_t checksum_size = 8;
   const std::size_t size = data.size();
   const std::uint64_t declared = read_le64(data, ByteWriter::size_offset);
@@ -185,12 +216,24 @@ inline std::string_view verified_body(std::string_view data, std::size_t header_
   if (declared < header_size + checksum_size)
     throw std::runtime_error("corrupt: the header declares an impossible size of " +
                              std::to_string(declared) + " bytes");
-  const std::string_view body = data.substr(0, size - checksum_size);
-  const std::uint64_t stored = read_le64(data, size - checksum_size);
-  const std::uint64_t computed = checksum_of(body);
+  return data.substr(0, size - checksum_size);
+}
+
+/// Checks the trailing checksum of an image whose size sized_body accepted (FNV-1a of everything
+/// before it); throws std::runtime_error "corrupt: checksum mismatch (stored ..., computed ...)".
+inline void verify_checksum(std::string_view data) {
+  constexpr std::size_t checksum_size = 8;
+  const std::uint64_t stored = read_le64(data, data.size() - checksum_size);
+  const std::uint64_t computed = checksum_of(data.substr(0, data.size() - checksum_size));
   if (stored != computed)
     throw std::runtime_error("corrupt: checksum mismatch (stored " + format_hex(stored) +
                              ", computed " + format_hex(computed) + ")");
+}
+
+/// sized_body, then verify_checksum: the body of a whole, intact image.
+inline std::string_view verified_body(std::string_view data, std::size_t header_size) {
+  const std::string_view body = sized_body(data, header_size);
+  verify_checksum(data);
   return body;
 }
 
@@ -243,6 +286,40 @@ inline std::string read_whole_file(const std::filesystem::path& path, std::strin
   }
   if (in.bad()) throw std::runtime_error("read error");
   return data;
+}
+
+/// A whole file's bytes in a buffer that is not zero-filled first (a std::string is: for a file
+/// of 100 MB that cost as much as reading it).
+struct FileBytes {
+  std::unique_ptr<char[]> bytes;
+  std::size_t size = 0;
+  std::string_view view() const { return {bytes.get(), size}; }
+};
+
+/// read_whole_file into FileBytes: the same checks and messages.
+inline FileBytes read_file_bytes(const std::filesystem::path& path, std::string_view kind) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || std::filesystem::is_directory(path, ec) || size == 0) {
+    std::string s = read_whole_file(path, kind);  // its checks and messages, or an empty file
+    FileBytes f{std::unique_ptr<char[]>(new char[std::max<std::size_t>(s.size(), 1)]), s.size()};
+    std::memcpy(f.bytes.get(), s.data(), s.size());
+    return f;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot be opened for reading");
+  FileBytes f{std::unique_ptr<char[]>(new char[static_cast<std::size_t>(size)]),
+              static_cast<std::size_t>(size)};
+  in.read(f.bytes.get(), static_cast<std::streamsize>(size));
+  f.size = static_cast<std::size_t>(in.gcount());  // a file that shrank meanwhile
+  if (in.bad()) throw std::runtime_error("read error");
+  if (f.size == size && in.peek() != std::char_traits<char>::eof()) {
+    // The file grew while it was read: read it again, whole.
+    std::string s = read_whole_file(path, kind);
+    f = FileBytes{std::unique_ptr<char[]>(new char[s.size()]), s.size()};
+    std::memcpy(f.bytes.get(), s.data(), s.size());
+  }
+  return f;
 }
 
 }  // namespace rogue::detail

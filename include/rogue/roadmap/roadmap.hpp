@@ -33,6 +33,7 @@
 #include <bit>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/graph_traits.hpp>
+#include <boost/iterator/counting_iterator.hpp>
 #include <boost/iterator/transform_iterator.hpp>
 #include <cassert>
 #include <charconv>
@@ -127,6 +128,26 @@ std::optional<std::string> describe_metric(const Metric& m) {
 
 /// A Roadmap with Gaps over fixed-size configurations (e.g. Eigen::Vector3d for x, y, heading).
 ///
+namespace detail {
+
+/// Edge k's (source, target) and bundle for Roadmap::assign_edges (named function objects: the
+/// CSR constructor copies its iterators, and Boost's transform_iterator wants them regular).
+template <class SourceOf, class TargetOf>
+struct RowEnds {
+  SourceOf source_of;
+  TargetOf target_of;
+  std::pair<std::size_t, std::size_t> operator()(std::size_t k) const {
+    return {source_of(k), target_of(k)};
+  }
+};
+template <class DurationOf>
+struct RowProperty {
+  DurationOf duration_of;
+  EdgeProperties operator()(std::size_t k) const { return EdgeProperties{duration_of(k)}; }
+};
+
+}  // namespace detail
+
 /// `Metric` is the configuration metric of the nearest-milestone lookup; the builder uses the one
 /// its rollouts use for the eps-ball. The default, WeightedMetric<N>, is the library's metric with
 /// runtime weights; default-constructed it is plain Euclidean, so pass the metric you built with.
@@ -192,6 +213,41 @@ class Roadmap {
         all.push_back({v, boost::target(*e, graph_), graph_[*e].duration});
     all.insert(all.end(), more.begin(), more.end());
     rebuild(all);
+  }
+  /// Gives a roadmap without edges its `m` edges in rows, as a file stores them: edge k runs from
+  /// source_of(k) to target_of(k) and lasts duration_of(k) (k = 0..m-1, sources in increasing
+  /// order). The loader's path: the graph is built straight from the callables, with no edge
+  /// list in between (which cost a large roadmap's load more than its checks). Throws like
+  /// add_edges, and std::logic_error when the roadmap has edges already or the sources decrease.
+  template <class SourceOf, class TargetOf, class DurationOf>
+  void assign_edges(std::size_t m, SourceOf source_of, TargetOf target_of, DurationOf duration_of) {
+    if (num_edges() != 0)
+      throw std::logic_error("Roadmap::assign_edges: the roadmap has edges already");
+    const std::size_t n = num_milestones();
+    std::size_t previous = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t u = source_of(k), v = target_of(k);
+      const double d = duration_of(k);
+      if (u >= n || v >= n)
+        throw std::out_of_range("Roadmap::assign_edges: edge " + std::to_string(u) + " -> " +
+                                std::to_string(v) + " but the roadmap has " + std::to_string(n) +
+                                " milestones");
+      if (u < previous) throw std::logic_error("Roadmap::assign_edges: sources must not decrease");
+      previous = u;
+      if (!(d >= 0.0) || !std::isfinite(d))
+        throw std::invalid_argument("Roadmap::assign_edges: duration of " + std::to_string(u) +
+                                    " -> " + std::to_string(v) + " must be finite and >= 0, got " +
+                                    detail::format_double(d));
+    }
+    if (m == 0) return;
+    const detail::RowEnds<SourceOf, TargetOf> ends{source_of, target_of};
+    const detail::RowProperty<DurationOf> property{duration_of};
+    const boost::counting_iterator<std::size_t> first(0), last(m);
+    Graph rebuilt(boost::edges_are_unsorted_multi_pass, boost::make_transform_iterator(first, ends),
+                  boost::make_transform_iterator(last, ends),
+                  boost::make_transform_iterator(first, property), n);
+    for (std::size_t v = 0; v < n; ++v) rebuilt[v] = graph_[v];
+    graph_ = std::move(rebuilt);
   }
   /// Adds the edge u -> v with a rollout duration in seconds: add_edges with one edge, so
   /// O(V + E); see there for the errors.

@@ -54,6 +54,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <future>
 #include <iterator>
 #include <limits>
 #include <stdexcept>
@@ -101,6 +102,7 @@ std::string encode_roadmap(const Roadmap<Config, Metric>& roadmap) {
   if (n > std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument("save_roadmap: " + std::to_string(n) +
                                 " milestones; the file format holds fewer than 2^32");
+  w.reserve(8 * (2 + static_cast<std::size_t>(dim) * n) + 4 * n + 12 * roadmap.num_edges() + 8);
   w.u64(n);
   for (std::size_t v = 0; v < n; ++v)
     for (int a = 0; a < dim; ++a) w.f64(roadmap.milestone(v)[a]);
@@ -162,10 +164,30 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
                "-D milestones, asked for " + std::to_string(dim) + "-D");
   std::string_view body;
   try {
-    body = detail::verified_body(data, RoadmapFormat::header_size);
+    body = detail::sized_body(data, RoadmapFormat::header_size);
   } catch (const std::runtime_error& e) {
     throw fail(e.what());
   }
+  // The checksum, a byte-serial FNV-1a, was a fifth of a large roadmap's load: a large image is
+  // checked on a second thread while it is decoded (decoding is safe on any bytes: it only
+  // trusts what it has checked), and its verdict comes first, as if checked before.
+  auto checksum_error = [data]() -> std::string {
+    try {
+      detail::verify_checksum(data);
+      return {};
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+  };
+  std::future<std::string> concurrent_check;
+  if (data.size() >= (std::size_t{8} << 20))
+    concurrent_check = std::async(std::launch::async, checksum_error);
+  else if (std::string problem = checksum_error(); !problem.empty())
+    throw fail(problem);
+  auto checksum_verdict = [&] {
+    if (!concurrent_check.valid()) return;
+    if (std::string problem = concurrent_check.get(); !problem.empty()) throw fail(problem);
+  };
 
   Roadmap<Config, Metric> roadmap(metric);
   Fingerprint fp;
@@ -196,32 +218,7 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
     }
     const std::uint64_t m = r.u64();
     r.need_items(m, version >= 3 ? 12 : 24, "edge");
-    std::vector<RoadmapEdge> edges(static_cast<std::size_t>(m));
-    if (version >= 3) {  // rows: degrees, then targets, then durations
-      r.need_items(n, 4, "out-degree");
-      std::uint64_t k = 0;
-      for (std::uint64_t v = 0; v < n; ++v) {
-        const std::uint32_t degree = r.u32();
-        if (degree > m - k)
-          throw std::runtime_error("corrupt: the out-degrees add up to more than the " +
-                                   std::to_string(m) + " edges");
-        for (std::uint32_t i = 0; i < degree; ++i) edges[k++].source = v;
-      }
-      if (k != m)
-        throw std::runtime_error("corrupt: the out-degrees add up to " + std::to_string(k) +
-                                 ", expected " + std::to_string(m) + " edges");
-      for (RoadmapEdge& e : edges) e.target = r.u32();
-      for (RoadmapEdge& e : edges) e.duration = r.f64();
-    } else {  // triples
-      for (RoadmapEdge& e : edges) {
-        e.source = r.u64();
-        e.target = r.u64();
-        e.duration = r.f64();
-      }
-    }
-    for (std::uint64_t k = 0; k < m; ++k) {
-      const std::uint64_t s = edges[k].source, t = edges[k].target;
-      const double d = edges[k].duration;
+    auto check_edge = [&](std::uint64_t k, std::uint64_t s, std::uint64_t t, double d) {
       if (s >= n || t >= n)
         throw std::runtime_error("edge " + std::to_string(k) + " (" + std::to_string(s) + " -> " +
                                  std::to_string(t) + ") refers to a missing milestone: " +
@@ -233,14 +230,55 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
         throw std::runtime_error("edge " + std::to_string(k) + " (" + std::to_string(s) + " -> " +
                                  std::to_string(t) + ") has duration " + detail::format_double(d) +
                                  ", expected finite and >= 0");
+    };
+    if (version >= 3) {
+      // Rows: out-degrees, then targets, then durations, read in place from the image and given
+      // to the graph as they are (Roadmap::assign_edges): no edge list in between.
+      const char* degrees = body.data() + r.skip_items(n, 4, "out-degree");
+      std::vector<std::uint32_t> source(static_cast<std::size_t>(m));
+      std::uint64_t k = 0;
+      for (std::uint64_t v = 0; v < n; ++v) {
+        const auto degree = detail::load_le<std::uint32_t>(degrees + 4 * v);
+        if (degree > m - k)
+          throw std::runtime_error("corrupt: the out-degrees add up to more than the " +
+                                   std::to_string(m) + " edges");
+        std::fill_n(source.begin() + static_cast<std::ptrdiff_t>(k), degree,
+                    static_cast<std::uint32_t>(v));
+        k += degree;
+      }
+      if (k != m)
+        throw std::runtime_error("corrupt: the out-degrees add up to " + std::to_string(k) +
+                                 ", expected " + std::to_string(m) + " edges");
+      const char* targets = body.data() + r.skip_items(m, 4, "edge target");
+      const char* durations = body.data() + r.skip_items(m, 8, "edge duration");
+      auto source_of = [&source](std::size_t e) -> std::size_t { return source[e]; };
+      auto target_of = [targets](std::size_t e) -> std::size_t {
+        return detail::load_le<std::uint32_t>(targets + 4 * e);
+      };
+      auto duration_of = [durations](std::size_t e) {
+        return std::bit_cast<double>(detail::load_le<std::uint64_t>(durations + 8 * e));
+      };
+      for (std::uint64_t e = 0; e < m; ++e) check_edge(e, source[e], target_of(e), duration_of(e));
+      roadmap.assign_edges(static_cast<std::size_t>(m), source_of, target_of, duration_of);
+    } else {  // triples
+      std::vector<RoadmapEdge> edges(static_cast<std::size_t>(m));
+      for (RoadmapEdge& e : edges) {
+        e.source = r.u64();
+        e.target = r.u64();
+        e.duration = r.f64();
+      }
+      for (std::uint64_t e = 0; e < m; ++e)
+        check_edge(e, edges[e].source, edges[e].target, edges[e].duration);
+      roadmap.add_edges(edges);
     }
-    roadmap.add_edges(edges);
     if (r.position() != body.size())
       throw std::runtime_error("corrupt: " + std::to_string(body.size() - r.position()) +
                                " unread bytes before the checksum");
   } catch (const std::runtime_error& e) {
+    checksum_verdict();  // a damaged file is reported as damaged, not by its first symptom
     throw fail(e.what());
   }
+  checksum_verdict();
 
   // The caller's metric must be the one the roadmap was built with, or nearest-milestone lookups
   // would quietly differ: check it even when `expected` does not name it.
@@ -264,13 +302,13 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
 template <class Config, class Metric = WeightedMetric<Config::RowsAtCompileTime>>
 Roadmap<Config, Metric> load_roadmap(const std::filesystem::path& path, const Fingerprint& expected,
                                      Metric metric = Metric()) {
-  std::string data;
+  detail::FileBytes data;
   try {
-    data = detail::read_whole_file(path, "roadmap");
+    data = detail::read_file_bytes(path, "roadmap");
   } catch (const std::runtime_error& e) {
     throw RoadmapFileError(path, e.what());
   }
-  return decode_roadmap<Config, Metric>(data, path, expected, std::move(metric));
+  return decode_roadmap<Config, Metric>(data.view(), path, expected, std::move(metric));
 }
 
 }  // namespace rogue
