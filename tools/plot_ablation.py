@@ -125,8 +125,11 @@ def main():
     fig.legend(handles, labels, loc="lower center", ncol=min(4, len(labels)), fontsize=8,
                frameon=False)
     n = len(configs[0][1])
-    fig.suptitle(f"DIRT-RoGuE roadmap ablation: {configs[0][1][0]['scenario']}, "
-                 f"{configs[0][1][0]['system']}, {n} runs per configuration, budget {budget:g} s")
+    # Every scenario and system the runs cover, not only the first run's.
+    scenarios = ", ".join(sorted({r["scenario"] for r in configs[0][1]}))
+    systems = ", ".join(sorted({r["system"] for r in configs[0][1]}))
+    fig.suptitle(f"DIRT-RoGuE roadmap ablation: {scenarios}; {systems}; {n} runs per "
+                 f"configuration, budget {budget:g} s")
     fig.tight_layout(rect=(0, 0.08 + 0.04 * ((len(configs) - 1) // 4), 1, 1))
     tmp = a.out + ".tmp.png"
     fig.savefig(tmp, dpi=110)
