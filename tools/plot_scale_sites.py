@@ -1,7 +1,10 @@
-"""Figure and table of tools/run_scale_sites.sh: time to a first plan against the plan's length
-and against the warehouse's size, dense and sparse roadmaps, with and without front selection.
+"""Figures and table of tools/run_scale_sites.sh: time to a first plan against the plan's length
+and against the warehouse's size, dense and sparse roadmaps, with and without front selection;
+with a third argument, also the roadmaps against the warehouse's size (edges, build time, file,
+peak memory, load, preparation).
 
-    tools/python.sh tools/plot_scale_sites.py out/scale_sites docs/figures/scale_sites.png
+    tools/python.sh tools/plot_scale_sites.py out/scale_sites docs/figures/scale_sites.png \
+        [docs/figures/scale_sites_roadmaps.png]
 
 Prints a Markdown table per size and roadmap: milestones, edges, build wall time and peak memory,
 file size, load, preparation (median), and for each front share the first plans (median and
@@ -28,7 +31,7 @@ def build_info(out, size, kind):
     return int(m.group(1)), int(m.group(2)), float(t.group(1)), int(t.group(2)) / 1e3, file_mb
 
 
-def main(out, figure):
+def main(out, figure, roadmap_figure=None):
     runs = [json.loads(line) for line in open(os.path.join(out, "runs.jsonl"))]
     bad = [r for r in runs if not (r["solved"] and r["valid"])]
     for r in bad:
@@ -90,8 +93,41 @@ def main(out, figure):
     fig.tight_layout()
     fig.savefig(figure, dpi=120)
     print(f"wrote {figure}", file=sys.stderr)
+    if roadmap_figure:
+        plot_roadmaps(out, runs, sizes, systems, roadmap_figure)
     sys.exit(1 if bad else 0)
 
 
+def plot_roadmaps(out, runs, sizes, systems, figure):
+    """Six panels against the warehouse's side, dense and sparse side by side."""
+    panels = [("edges", lambda i, sel: i[1], "edges"),
+              ("build, 2 threads", lambda i, sel: i[2], "s"),
+              ("file", lambda i, sel: i[4], "MB"),
+              ("peak memory of the build", lambda i, sel: i[3], "MB"),
+              ("load", lambda i, sel: statistics.median(r["load_seconds"] for r in sel), "s"),
+              ("query preparation",
+               lambda i, sel: statistics.median(r["query_connection"]["seconds"] for r in sel),
+               "s")]
+    fig, axes = plt.subplots(2, 3, figsize=(12, 6.5))
+    for (title, value, unit), ax in zip(panels, axes.flat):
+        for kind, style in (("dense", "--"), ("sparse", "-")):
+            ys = []
+            for size in sizes:
+                sel = [r for r in runs if r["size"] == size and r["roadmap"] == kind]
+                ys.append(value(build_info(out, size, kind), sel))
+            ax.plot(sizes, ys, style, marker="o", color="tab:gray" if kind == "dense" else "k",
+                    label=kind)
+        ax.set_yscale("log")
+        ax.set_title(title, fontsize=10)
+        ax.set_xlabel("warehouse side, m")
+        ax.set_ylabel(unit)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7, handlelength=3.5)
+    fig.suptitle(f"Roadmaps of generated warehouses ({systems}, pose controller; sparse: stretch 1.5)")
+    fig.tight_layout()
+    fig.savefig(figure, dpi=110)
+    print(f"wrote {figure}", file=sys.stderr)
+
+
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2])
+    main(sys.argv[1], sys.argv[2], sys.argv[3] if len(sys.argv) > 3 else None)
