@@ -54,6 +54,12 @@ struct RunConfig {
   double front_share = 0.0;  ///< DirtParams::front_share of DIRT with the rogue expansion
 };
 
+/// The front selection share a run uses: cfg.front_share for DIRT with the rogue expansion (the
+/// only planner it applies to), 0 otherwise; what its record and suite key say.
+inline double effective_front_share(const RunConfig& cfg) {
+  return cfg.expansion == "rogue" && cfg.planner == "dirt" ? cfg.front_share : 0.0;
+}
+
 inline const char* planner_names() {
   return "dirt, rrt";
 }
@@ -225,7 +231,7 @@ inline RunRecord run_query(const Scenario& sc, const RunConfig& cfg,
         out.controller = cfg.expansion == "random" ? std::string("none") : cfg.controller;
         out.improve = cfg.improve;
         out.goal_leg = cfg.expansion == "rogue" ? cfg.goal_leg : 0.0;
-        out.front_share = cfg.expansion == "rogue" && cfg.planner == "dirt" ? cfg.front_share : 0.0;
+        out.front_share = effective_front_share(cfg);
         out.seed = cfg.seed;
         out.goal_test = goal_test;
         out.set_outcome(s);

@@ -56,11 +56,7 @@ struct SuiteRun {
   std::string key() const {
     return run_key(scenario, cfg.system, cfg.planner, cfg.expansion,
                    cfg.expansion == "random" ? "none" : cfg.controller, cfg.improve, cfg.query,
-                   cfg.seed, cfg.budget.seconds, front_share());
-  }
-  /// The front selection share this run uses (DIRT with the rogue expansion only).
-  double front_share() const {
-    return cfg.expansion == "rogue" && cfg.planner == "dirt" ? cfg.front_share : 0.0;
+                   cfg.seed, cfg.budget.seconds, effective_front_share(cfg));
   }
   /// A run without improvement (or front selection) keeps the key it had before the option.
   static std::string run_key(const std::string& scenario, const std::string& system,

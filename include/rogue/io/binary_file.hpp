@@ -100,6 +100,23 @@ class ByteWriter {
   std::string out_;
 };
 
+/// The little-endian unsigned integer of sizeof(T) bytes at `p` (one load where the machine is
+/// little-endian, as every machine rogue runs on is; byte by byte elsewhere): ByteReader's fields,
+/// and the arrays of a large file read in place.
+template <class T>
+T load_le(const char* p) {
+  if constexpr (std::endian::native == std::endian::little) {
+    T v;
+    std::memcpy(&v, p, sizeof(T));
+    return v;
+  } else {
+    T v = 0;
+    for (std::size_t i = 0; i < sizeof(T); ++i)
+      v |= static_cast<T>(static_cast<unsigned char>(p[i])) << (8 * i);
+    return v;
+  }
+}
+
 /// Reads little-endian values; a read past the end throws a "corrupt" message (the size and
 /// checksum were right, so the content contradicts itself).
 class ByteReader {
@@ -150,39 +167,16 @@ class ByteReader {
   }
   std::uint64_t le(int n) {
     need(static_cast<std::uint64_t>(n), "a field");
-    std::uint64_t v = 0;
-    for (int i = 0; i < n; ++i)
-      v |= std::uint64_t{static_cast<unsigned char>(data_[pos_ + static_cast<std::size_t>(i)])}
-           << (8 * i);
+    const char* p = data_.data() + pos_;
     pos_ += static_cast<std::size_t>(n);
-    return v;
+    return n == 4 ? load_le<std::uint32_t>(p) : load_le<std::uint64_t>(p);
   }
   std::string_view data_;
   std::size_t pos_;
 };
 
 inline std::uint64_t read_le64(std::string_view data, std::size_t pos) {
-  std::uint64_t v = 0;
-  for (std::size_t i = 0; i < 8; ++i)
-    v |= std::uint64_t{static_cast<unsigned char>(data[pos + i])} << (8 * i);
-  return v;
-}
-
-/// The little-endian unsigned integer of sizeof(T) bytes at `p` (one load where the machine is
-/// little-endian, as every machine rogue runs on is; byte by byte elsewhere). For arrays read
-/// element by element in a large file, where ByteReader's checked reads cost more than the data.
-template <class T>
-T load_le(const char* p) {
-  if constexpr (std::endian::native == std::endian::little) {
-    T v;
-    std::memcpy(&v, p, sizeof(T));
-    return v;
-  } else {
-    T v = 0;
-    for (std::size_t i = 0; i < sizeof(T); ++i)
-      v |= static_cast<T>(static_cast<unsigned char>(p[i])) << (8 * i);
-    return v;
-  }
+  return load_le<std::uint64_t>(data.data() + pos);
 }
 
 /// A name beside `path` that no other writer (thread or process) picks at the same time.
