@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <type_traits>
 
+#include "rogue/roadmap/builder.hpp"
 #include "rogue/systems/car.hpp"
 #include "rogue/systems/unicycle.hpp"
 #include "rogue/testing/conformance.hpp"
@@ -172,4 +174,26 @@ TEST_CASE("conformance kit: a travel bound the motion exceeds is reported") {
   REQUIRE_FALSE(report.ok());
   CHECK(report.str().find("more than max_travel_from_rest(") != std::string::npos);
   MESSAGE(report.failures[0]);
+}
+
+// A system whose declared travel bound is NaN (say, from an unset parameter).
+struct NanTravelCar : Unicycle {
+  NanTravelCar() : Unicycle(UnicycleParams::treaded()) {}
+  std::string_view name() const { return "nan-travel"; }
+  double max_travel_from_rest(double) const { return std::numeric_limits<double>::quiet_NaN(); }
+};
+
+TEST_CASE("a NaN travel bound is refused by name, not taken as 'no edges'") {
+  // NaN compares false, so the kit's "exceeds the bound" test and the builder's reach radius
+  // would both have let it through: the kit reports it, and every use of it throws.
+  const auto report = check_system(NanTravelCar{}, {.trials = 5});
+  REQUIRE_FALSE(report.ok());
+  CHECK(report.str().find("max_travel_from_rest(") != std::string::npos);
+  const NanTravelCar sys;
+  CHECK_THROWS_WITH_AS(max_travel_from_rest(sys, 10.0),
+                       "nan-travel.max_travel_from_rest(10): expected a number >= 0, got nan",
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(reach_radius(sys, sys.config_metric(), RoadmapBuildParams{}),
+                       doctest::Contains("nan-travel.max_travel_from_rest(10)"),
+                       std::invalid_argument);
 }

@@ -38,9 +38,12 @@
 #include <algorithm>
 #include <cmath>
 #include <concepts>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 
 #include "rogue/concepts/distance.hpp"
+#include "rogue/core/finite.hpp"
 #include "rogue/core/random.hpp"
 
 namespace rogue {
@@ -108,13 +111,21 @@ concept HasTravelBound = requires(const S& s, double t) {
   { s.max_travel_from_rest(t) } -> std::convertible_to<double>;
 };
 
-/// s.max_travel_from_rest(t) when the system has it, else s.max_speed() x t.
+/// s.max_travel_from_rest(t) when the system has it, else s.max_speed() x t. A declared bound
+/// that is NaN, infinite or negative throws std::invalid_argument naming the system and t: the
+/// builder prunes with it, and a NaN would silently compare false and drop every edge.
 template <class S>
 double max_travel_from_rest(const S& s, double t) {
-  if constexpr (HasTravelBound<S>)
-    return static_cast<double>(s.max_travel_from_rest(t));
-  else
+  if constexpr (HasTravelBound<S>) {
+    const double d = static_cast<double>(s.max_travel_from_rest(t));
+    if (!kNonNegative.admits(d))
+      throw std::invalid_argument(std::string(std::string_view(s.name())) +
+                                  ".max_travel_from_rest(" + detail::format_double(t) +
+                                  "): " + number_problem(d, kNonNegative));
+    return d;
+  } else {
     return static_cast<double>(s.max_speed()) * t;
+  }
 }
 
 /// The longest distance covered within t seconds by a discrete-time system that starts at rest,

@@ -163,7 +163,7 @@ ConformanceReport check_system(const S& s, ConformanceParams p = {}) {
                       law_values(before) + ", u = " + law_values(u));
           break;
         }
-        if (travel > bound * (1 + 1e-9) + 1e-12) {
+        if (!(travel <= bound * (1 + 1e-9) + 1e-12)) {  // a NaN bound fails too
           fail(t, "from rest at " + law_values(q) + ", " + std::to_string(k) +
                       " steps moved the position " + law_number(travel) +
                       ", more than max_travel_from_rest(" + detail::format_double(k * dt) +
