@@ -256,7 +256,7 @@ TEST_CASE(
   CHECK(r.milestone(7) == Config(7, 0, 0));  // milestones survive the rebuilds
 }
 
-TEST_CASE("Roadmap::assign_edges: rows give the graph add_edges gives; bad rows refused") {
+TEST_CASE("Roadmap::assign_rows: rows give the graph add_edges gives; bad rows refused") {
   Rng rng(11);
   for (int trial = 0; trial < 20; ++trial) {
     Roadmap<Config> a, b;
@@ -265,17 +265,19 @@ TEST_CASE("Roadmap::assign_edges: rows give the graph add_edges gives; bad rows 
       a.add_milestone(Config(static_cast<double>(i), 1, 0));
       b.add_milestone(Config(static_cast<double>(i), 1, 0));
     }
-    std::vector<RoadmapEdge> rows;
+    std::vector<RoadmapEdge> edges;
+    std::vector<std::vector<OutEdge>> rows(n);  // empty rows too, first and last included
     for (std::size_t u = 0; u < n; ++u)
-      for (auto k = rng.uniform_int(0, 6); k > 0; --k)
-        rows.push_back(
-            {u, static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(n) - 1)),
-             rng.uniform(0.0, 9.0)});
-    a.add_edges(rows);
-    b.assign_edges(
-        rows.size(), [&](std::size_t k) { return rows[k].source; },
-        [&](std::size_t k) { return rows[k].target; },
-        [&](std::size_t k) { return rows[k].duration; });
+      for (auto k = rng.uniform_int(0, 6); k > 0; --k) {
+        const auto t =
+            static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(n) - 1));
+        const double d = rng.uniform(0.0, 9.0);
+        edges.push_back({u, t, d});
+        rows[u].push_back({t, d});
+      }
+    a.add_edges(edges);
+    b.assign_rows([&](std::size_t v) { return rows[v].size(); },
+                  [&](std::size_t v, std::size_t j) { return rows[v][j]; });
     CHECK(same_graph(a, b));
     // In-edges too (the wavefront's side).
     for (std::size_t v = 0; v < n; ++v)
@@ -283,20 +285,20 @@ TEST_CASE("Roadmap::assign_edges: rows give the graph add_edges gives; bad rows 
   }
   Roadmap<Config> r;
   for (int i = 0; i < 3; ++i) r.add_milestone(Config(i, 0, 0));
-  const std::vector<RoadmapEdge> decreasing{{1, 2, 1.0}, {0, 1, 1.0}}, missing{{0, 3, 1.0}},
-      negative{{0, 1, -1.0}};
-  auto assign = [&](const std::vector<RoadmapEdge>& e) {
-    r.assign_edges(
-        e.size(), [&](std::size_t k) { return e[k].source; },
-        [&](std::size_t k) { return e[k].target; }, [&](std::size_t k) { return e[k].duration; });
+  auto assign = [&](std::vector<std::vector<OutEdge>> rows) {
+    rows.resize(3);
+    r.assign_rows([&](std::size_t v) { return rows[v].size(); },
+                  [&](std::size_t v, std::size_t j) { return rows[v][j]; });
   };
-  CHECK_THROWS_AS(assign(decreasing), std::logic_error);
-  CHECK_THROWS_AS(assign(missing), std::out_of_range);
-  CHECK_THROWS_AS(assign(negative), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(assign({{{3, 1.0}}}),
+                       "Roadmap::assign_rows: edge 0 -> 3 but the roadmap has 3 milestones",
+                       std::out_of_range);
+  CHECK_THROWS_AS(assign({{}, {{0, -1.0}}}), std::invalid_argument);
+  CHECK_THROWS_AS(assign({{}, {}, {{0, std::nan("")}}}), std::invalid_argument);
   CHECK(r.num_edges() == 0);
-  assign({{0, 1, 1.0}});
+  assign({{{1, 1.0}}});
   CHECK(r.num_edges() == 1);
-  CHECK_THROWS_WITH_AS(assign({{1, 2, 1.0}}), doctest::Contains("has edges already"),
+  CHECK_THROWS_WITH_AS(assign({{}, {{2, 1.0}}}), doctest::Contains("has edges already"),
                        std::logic_error);
 }
 

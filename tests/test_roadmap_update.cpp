@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/environment/planar_world.hpp"
 #include "rogue/roadmap/builder.hpp"
+#include "rogue/roadmap/roadmap_io.hpp"
 #include "rogue/roadmap/sparse.hpp"
 #include "rogue/roadmap/update.hpp"
 #include "rogue/systems/unicycle.hpp"
@@ -110,6 +112,37 @@ TEST_CASE("update_roadmap equals a fresh build after boxes are added, removed an
   CHECK(same.sources_redone == 0);
   CHECK(same.roadmap.stats().rollouts == 0);
   check_same(same.roadmap, old);
+}
+
+TEST_CASE("update_roadmap_rows: from a file's rows to a file, no graph, the fresh build's bytes") {
+  // The program's path: the old file read as rows (load_roadmap_rows), the update written
+  // straight from rows. Its file must be the fresh build's file except the three counters of
+  // the update's own work, and load into the graph update_roadmap gives.
+  const std::vector<Box> before{box(4, 4, 1.5, 3), box(13, 6, 3, 1), box(9, 14, 1, 1)};
+  const std::vector<Box> after{box(4, 4, 1.5, 3), box(9, 14, 1, 1), box(15, 15, 2, 1)};
+  const auto old = build(before);
+  const std::string image = detail::encode_roadmap(old);
+  const auto rows =
+      decode_roadmap_rows<Eigen::Vector3d>(image, "old.roadmap", old.fingerprint(), std::nullopt);
+  REQUIRE(rows.num_edges() == old.num_edges());
+  const auto upd = update_roadmap_rows(
+      rows, vehicle(), validity(after), PoseReaching<Unicycle>(vehicle()), se2_metric(1.0, 0.5),
+      grid(), changed_boxes(before, after), footprint().bounding_radius(), params(), extras);
+  CHECK(upd.sources_redone() > 0);
+  CHECK(upd.sources_kept() > upd.sources_redone());
+  auto fresh = build(after);
+  check_same(upd.to_roadmap(), fresh);
+  const auto graph_update =
+      update_roadmap(old, vehicle(), validity(after), PoseReaching<Unicycle>(vehicle()), grid(),
+                     changed_boxes(before, after), footprint().bounding_radius(), params(), extras);
+  CHECK(upd.stats().rollouts == graph_update.roadmap.stats().rollouts);
+  CHECK(upd.stats().rollouts < fresh.stats().rollouts / 2);
+  // The same bytes as the fresh build once the update's own counters are the build's.
+  fresh.stats().rollouts = upd.stats().rollouts;
+  fresh.stats().dynamics_steps = upd.stats().dynamics_steps;
+  fresh.stats().controller_calls = upd.stats().controller_calls;
+  CHECK(detail::encode_rows<3>(upd) == detail::encode_roadmap(fresh));
+  CHECK(detail::encode_rows<3>(upd) == detail::encode_roadmap(graph_update.roadmap));
 }
 
 TEST_CASE("update_roadmap with a goal ball wider than the motion: reach, not motion, decides") {

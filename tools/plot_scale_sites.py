@@ -1,7 +1,8 @@
 """Figures and table of tools/run_scale_sites.sh: time to a first plan against the plan's length
 and against the warehouse's size, dense and sparse roadmaps, with and without front selection;
 with a third argument, also the roadmaps against the warehouse's size (edges, build time, file,
-peak memory, load, preparation).
+peak memory, load, preparation, and, when tools/run_scale_mpi.sh wrote OUT/mpi.csv, the dense
+build on 1 and 2 threads and 2 MPI ranks with the speed-ups).
 
     tools/python.sh tools/plot_scale_sites.py out/scale_sites docs/figures/scale_sites.png \
         [docs/figures/scale_sites_roadmaps.png]
@@ -11,6 +12,7 @@ file size, load, preparation (median), and for each front share the first plans 
 worst, the preparation included) and their median cost. Every plan must have passed re-validation
 (the program's `valid`); a run that did not is reported and fails the script.
 """
+import csv
 import json
 import os
 import re
@@ -108,8 +110,12 @@ def plot_roadmaps(out, runs, sizes, systems, figure):
               ("query preparation",
                lambda i, sel: statistics.median(r["query_connection"]["seconds"] for r in sel),
                "s")]
-    fig, axes = plt.subplots(2, 3, figsize=(12, 6.5))
-    for (title, value, unit), ax in zip(panels, axes.flat):
+    mpi_csv = os.path.join(out, "mpi.csv")  # tools/run_scale_mpi.sh, when it was run
+    mpi = list(csv.DictReader(open(mpi_csv))) if os.path.exists(mpi_csv) else []
+    fig, axes = plt.subplots(2, 4 if mpi else 3, figsize=(16 if mpi else 12, 6.5))
+    if mpi:
+        plot_mpi(mpi, axes[0][3], axes[1][3])
+    for (title, value, unit), ax in zip(panels, [a for row in axes for a in row[:3]]):
         for kind, style in (("dense", "--"), ("sparse", "-")):
             ys = []
             for size in sizes:
@@ -127,6 +133,29 @@ def plot_roadmaps(out, runs, sizes, systems, figure):
     fig.tight_layout()
     fig.savefig(figure, dpi=110)
     print(f"wrote {figure}", file=sys.stderr)
+
+
+def plot_mpi(rows, wall_ax, speedup_ax):
+    """The dense roadmap's build on 1 thread, 2 threads and 2 MPI ranks, and the speed-ups."""
+    sizes = [int(r["size"]) for r in rows]
+    arms = (("threads1_s", "1 thread", ":"), ("threads2_s", "2 threads", "--"),
+            ("ranks2_s", "2 MPI ranks x 1 thread", "-"))
+    for key, label, style in arms:
+        wall_ax.plot(sizes, [float(r[key]) for r in rows], style, marker="o", color="k",
+                     label=label)
+        if key != "threads1_s":
+            speedup_ax.plot(sizes, [float(r["threads1_s"]) / float(r[key]) for r in rows], style,
+                            marker="o", color="k", label=label)
+    wall_ax.set_yscale("log")
+    wall_ax.set_title("dense build: threads and MPI ranks", fontsize=10)
+    wall_ax.set_ylabel("s")
+    speedup_ax.set_title("speed-up over 1 thread", fontsize=10)
+    speedup_ax.set_ylim(0, 2.2)
+    speedup_ax.axhline(2, color="tab:gray", lw=0.8)
+    for ax in (wall_ax, speedup_ax):
+        ax.set_xlabel("warehouse side, m")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7, handlelength=3.5)
 
 
 if __name__ == "__main__":

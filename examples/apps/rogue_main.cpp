@@ -193,12 +193,9 @@ int roadmap_update_command(const std::string& scenario, const std::string& befor
     ex::with_controller(cfg.controller, s, [&](const auto& c) {
       const auto t0 = std::chrono::steady_clock::now();
       const auto update =
-          ex::update_planar_roadmap(before, after, from, s, c, built_with, cfg.roadmap);
-      if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty())
-        std::filesystem::create_directories(dir);
-      rogue::save_roadmap(out, update.roadmap);
+          ex::update_planar_roadmap(before, after, from, s, c, built_with, cfg.roadmap, out);
       ex::report_written(out);
-      const auto& st = update.roadmap.stats();
+      const auto& st = update.stats;
       std::printf(
           "%s: %llu milestones, %llu edges, %zu milestones redone (%llu rollouts), %.2f s\n",
           after.name.c_str(), static_cast<unsigned long long>(st.milestones),

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -17,13 +18,23 @@
 
 namespace rogue::examples {
 
-/// The roadmap of `before` (loaded from `from`, checked against `before` and the options it was
+/// What an update wrote: the new roadmap's statistics and how much of it was redone.
+struct UpdateSummary {
+  RoadmapStats stats;
+  std::size_t sources_redone = 0;
+  std::size_t sources_kept = 0;
+};
+
+/// The roadmap of `before` (read from `from`, checked against `before` and the options it was
 /// built with, `built_with`) updated to `after` and its options `o`, with the fingerprint a build
-/// for `after` has. Planar worlds only: the worlds must have the same bounds.
+/// for `after` has, written to `out`. The old roadmap is read and the new one written in rows,
+/// without building either graph (a large roadmap's update is mostly that memory). Planar worlds
+/// only: the worlds must have the same bounds.
 template <class S, class C>
-RoadmapUpdate<Eigen::Vector3d, WeightedMetric<3>> update_planar_roadmap(
-    const Scenario& before, const Scenario& after, const std::string& from, const S& s,
-    const C& controller, const RoadmapOptions& built_with, const RoadmapOptions& o) {
+UpdateSummary update_planar_roadmap(const Scenario& before, const Scenario& after,
+                                    const std::string& from, const S& s, const C& controller,
+                                    const RoadmapOptions& built_with, const RoadmapOptions& o,
+                                    const std::string& out) {
   if constexpr (!std::is_same_v<decltype(validity_for(after, s)), PlanarValidity<S>>) {
     throw std::invalid_argument("roadmap update: " + std::string(s.name()) +
                                 " does not plan in a planar world of boxes; build afresh");
@@ -32,18 +43,21 @@ RoadmapUpdate<Eigen::Vector3d, WeightedMetric<3>> update_planar_roadmap(
       throw std::invalid_argument("roadmap update: " + after.file +
                                   ": the world's bounds differ from " + before.file +
                                   "'s; only obstacles may change (build afresh)");
-    const PlanarRoadmap old =
-        load_roadmap<Eigen::Vector3d>(from, expected_fingerprint(before, s, controller, built_with),
-                                      roadmap_metric(s, built_with));
+    const auto metric = roadmap_metric(s, built_with);
+    const auto old = load_roadmap_rows<Eigen::Vector3d>(
+        from, expected_fingerprint(before, s, controller, built_with), metric);
     const auto changed = changed_boxes(before.world.boxes(), after.world.boxes());
-    auto update = update_roadmap(old, s, validity_for(after, s), controller, grid_for(after, s, o),
-                                 changed, footprint_of(s).bounding_radius(), build_params(o));
+    auto update = update_roadmap_rows(old, s, validity_for(after, s), controller,
+                                      roadmap_metric(s, o), grid_for(after, s, o), changed,
+                                      footprint_of(s).bounding_radius(), build_params(o));
     const Fingerprint expected = expected_fingerprint(after, s, controller, o);
-    for (const auto& [k, v] : expected.entries()) update.roadmap.fingerprint().set(k, v);
+    for (const auto& [k, v] : expected.entries()) update.fingerprint().set(k, v);
     std::fprintf(stderr, "roadmap update: %zu boxes changed, %zu of %zu milestones redone\n",
-                 changed.size(), update.sources_redone,
-                 update.sources_redone + update.sources_kept);
-    return update;
+                 changed.size(), update.sources_redone(), update.num_milestones());
+    if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty())
+      std::filesystem::create_directories(dir);
+    save_roadmap(out, update);
+    return {update.stats(), update.sources_redone(), update.sources_kept()};
   }
 }
 

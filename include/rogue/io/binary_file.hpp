@@ -51,6 +51,33 @@ inline std::uint64_t checksum_of(std::string_view data) {
   return h.value();
 }
 
+/// The little-endian unsigned integer of sizeof(T) bytes at `p` (one load where the machine is
+/// little-endian, as every machine rogue runs on is; byte by byte elsewhere): ByteReader's fields,
+/// and the arrays of a large file read in place.
+template <class T>
+T load_le(const char* p) {
+  if constexpr (std::endian::native == std::endian::little) {
+    T v;
+    std::memcpy(&v, p, sizeof(T));
+    return v;
+  } else {
+    T v = 0;
+    for (std::size_t i = 0; i < sizeof(T); ++i)
+      v |= static_cast<T>(static_cast<unsigned char>(p[i])) << (8 * i);
+    return v;
+  }
+}
+
+/// Writes v's sizeof(T) bytes at `p`, little-endian (load_le's inverse).
+template <class T>
+void store_le(char* p, T v) {
+  if constexpr (std::endian::native == std::endian::little) {
+    std::memcpy(p, &v, sizeof(T));
+  } else {
+    for (std::size_t i = 0; i < sizeof(T); ++i) p[i] = static_cast<char>((v >> (8 * i)) & 0xFF);
+  }
+}
+
 class ByteWriter {
  public:
   void bytes(std::string_view s) { out_.append(s); }
@@ -94,28 +121,11 @@ class ByteWriter {
   template <class T>
   void little_endian(T v) {
     char b[sizeof(T)];
-    for (std::size_t i = 0; i < sizeof(T); ++i) b[i] = static_cast<char>((v >> (8 * i)) & 0xFF);
+    store_le(b, v);
     out_.append(b, sizeof(T));  // one append, not a push_back per byte
   }
   std::string out_;
 };
-
-/// The little-endian unsigned integer of sizeof(T) bytes at `p` (one load where the machine is
-/// little-endian, as every machine rogue runs on is; byte by byte elsewhere): ByteReader's fields,
-/// and the arrays of a large file read in place.
-template <class T>
-T load_le(const char* p) {
-  if constexpr (std::endian::native == std::endian::little) {
-    T v;
-    std::memcpy(&v, p, sizeof(T));
-    return v;
-  } else {
-    T v = 0;
-    for (std::size_t i = 0; i < sizeof(T); ++i)
-      v |= static_cast<T>(static_cast<unsigned char>(p[i])) << (8 * i);
-    return v;
-  }
-}
 
 /// Reads little-endian values; a read past the end throws a "corrupt" message (the size and
 /// checksum were right, so the content contradicts itself).

@@ -269,22 +269,16 @@ std::optional<double> try_edge(Prop& propagator, C& controller, const State& x, 
   return std::nullopt;
 }
 
-/// An out-edge found by a rollout (or kept from an earlier build, see update_roadmap).
-struct FoundEdge {
-  std::size_t target;
-  double duration;
-};
-
-/// Edges of the milestones in `source_ids` (ascending) to the targets within the reach radius,
-/// in parallel, added to the roadmap together with `found[i]` of every other source i (edges
-/// known already, targets ascending); the roadmap's milestones are already in place.
+/// The out-edges of the milestones in `source_ids` to the targets within the reach radius, found
+/// in parallel and appended to found[i] (found has a row per milestone; the roadmap's milestones
+/// are in place); returns what the rollouts cost. Progress goes to params' reporters.
 template <class Propagation, class S, class V, class C, class Metric>
-void connect_sources(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, const V& validity,
-                     const C& controller, const RoadmapBuildParams& params,
-                     const std::vector<std::size_t>& source_ids,
-                     std::vector<std::vector<FoundEdge>> found) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+QueryConnection find_out_edges(const Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system,
+                               const V& validity, const C& controller,
+                               const RoadmapBuildParams& params,
+                               const std::vector<std::size_t>& source_ids,
+                               std::vector<std::vector<OutEdge>>& found) {
+  const auto t0 = std::chrono::steady_clock::now();
   const std::size_t n = roadmap.num_milestones();
   const double radius = reach_radius(system, roadmap.metric(), params);
   const std::size_t sources = source_ids.size();
@@ -316,7 +310,7 @@ void connect_sources(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, con
                           .progress_interval = std::max(0.1, params.progress_interval)};
   if (reporting)
     options.on_progress = [&](std::size_t done, std::size_t total, double elapsed) {
-      if (done < total) report(done, elapsed);  // the final report follows the edges below
+      if (done < total) report(done, elapsed);  // the final report follows below
     };
   auto result = parallel_for(
       sources, options,
@@ -336,7 +330,7 @@ void connect_sources(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, con
           if (stop.requested()) return;
           if (const auto d = try_edge(w.propagator, w.controller, x, roadmap.milestone(nb.id),
                                       roadmap.metric(), params.rollout, w.cost))
-            found[i].push_back(FoundEdge{nb.id, *d});
+            found[i].push_back(OutEdge{nb.id, *d});
         }
         // The shared progress counters move once per source, not per rollout, so that the
         // workers do not fight over their cache line.
@@ -346,28 +340,15 @@ void connect_sources(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, con
   if (result.cancelled || (params.cancel && params.cancel->load()))
     throw BuildCancelled("build_roadmap: cancelled after " + std::to_string(result.done) + " of " +
                          std::to_string(sources) + " milestones");
-
-  std::vector<RoadmapEdge> batch;
-  std::size_t total = 0;
-  for (const auto& f : found) total += f.size();
-  batch.reserve(total);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (const FoundEdge& f : found[i]) batch.push_back(RoadmapEdge{i, f.target, f.duration});
-    std::vector<FoundEdge>().swap(found[i]);  // freed as it is copied: a site's roadmap is large
-  }
-  roadmap.add_edges(batch);
-
-  RoadmapStats& st = roadmap.stats();
-  st.milestones = n;
-  st.edges = roadmap.num_edges();
-  st.rollouts = st.dynamics_steps = st.controller_calls = 0;
+  QueryConnection cost;
   for (const Worker& w : result.locals) {
-    st.rollouts += w.cost.rollouts;
-    st.dynamics_steps += w.cost.dynamics_steps;
-    st.controller_calls += w.cost.controller_calls;
+    cost.rollouts += w.cost.rollouts;
+    cost.dynamics_steps += w.cost.dynamics_steps;
+    cost.controller_calls += w.cost.controller_calls;
   }
-  st.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (reporting) report(sources, st.seconds);
+  if (reporting)
+    report(sources, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return cost;
 }
 
 /// Edges of every source milestone of the build's shard (all of them for a whole build).
@@ -381,7 +362,19 @@ void connect_milestones(Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system, 
   std::vector<std::size_t> sources;
   for (std::size_t i = shard.index; i < roadmap.num_milestones(); i += shard.count)
     sources.push_back(i);
-  connect_sources<Propagation>(roadmap, system, validity, controller, params, sources, {});
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::vector<OutEdge>> found;
+  const QueryConnection cost =
+      find_out_edges<Propagation>(roadmap, system, validity, controller, params, sources, found);
+  roadmap.assign_rows([&](std::size_t v) { return found[v].size(); },
+                      [&](std::size_t v, std::size_t j) { return found[v][j]; });
+  RoadmapStats& st = roadmap.stats();
+  st.milestones = roadmap.num_milestones();
+  st.edges = roadmap.num_edges();
+  st.rollouts = cost.rollouts;
+  st.dynamics_steps = cost.dynamics_steps;
+  st.controller_calls = cost.controller_calls;
+  st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 template <class S, class V, class Config>

@@ -33,7 +33,6 @@
 #include <bit>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/graph_traits.hpp>
-#include <boost/iterator/counting_iterator.hpp>
 #include <boost/iterator/transform_iterator.hpp>
 #include <cassert>
 #include <charconv>
@@ -41,6 +40,7 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -55,6 +55,7 @@
 #include "rogue/core/fingerprint.hpp"
 #include "rogue/core/finite.hpp"
 #include "rogue/nn/kd_tree.hpp"
+#include "rogue/roadmap/rows.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 
 namespace rogue {
@@ -128,25 +129,7 @@ std::optional<std::string> describe_metric(const Metric& m) {
 
 /// A Roadmap with Gaps over fixed-size configurations (e.g. Eigen::Vector3d for x, y, heading).
 ///
-namespace detail {
-
-/// Edge k's (source, target) and bundle for Roadmap::assign_edges (named function objects: the
-/// CSR constructor copies its iterators, and Boost's transform_iterator wants them regular).
-template <class SourceOf, class TargetOf>
-struct RowEnds {
-  SourceOf source_of;
-  TargetOf target_of;
-  std::pair<std::size_t, std::size_t> operator()(std::size_t k) const {
-    return {source_of(k), target_of(k)};
-  }
-};
-template <class DurationOf>
-struct RowProperty {
-  DurationOf duration_of;
-  EdgeProperties operator()(std::size_t k) const { return EdgeProperties{duration_of(k)}; }
-};
-
-}  // namespace detail
+namespace detail {}  // namespace detail
 
 /// `Metric` is the configuration metric of the nearest-milestone lookup; the builder uses the one
 /// its rollouts use for the eps-ball. The default, WeightedMetric<N>, is the library's metric with
@@ -214,38 +197,44 @@ class Roadmap {
     all.insert(all.end(), more.begin(), more.end());
     rebuild(all);
   }
-  /// Gives a roadmap without edges its `m` edges in rows, as a file stores them: edge k runs from
-  /// source_of(k) to target_of(k) and lasts duration_of(k) (k = 0..m-1, sources in increasing
-  /// order). The loader's path: the graph is built straight from the callables, with no edge
-  /// list in between (which cost a large roadmap's load more than its checks). Throws like
-  /// add_edges, and std::logic_error when the roadmap has edges already or the sources decrease.
-  template <class SourceOf, class TargetOf, class DurationOf>
-  void assign_edges(std::size_t m, SourceOf source_of, TargetOf target_of, DurationOf duration_of) {
+  /// Gives a roadmap without edges its edges in rows, as a file stores them: milestone v's
+  /// out-edges are edge_of(v, 0), ..., edge_of(v, degree_of(v) - 1) (each an OutEdge), in that
+  /// order. The graph is built straight from the callables, with no edge list in between (which
+  /// cost a large roadmap's load, and a build's or an update's assembly, more than their work).
+  /// Throws like add_edges, and std::logic_error when the roadmap has edges already.
+  template <class DegreeOf, class EdgeOf>
+  void assign_rows(DegreeOf degree_of, EdgeOf edge_of) {
     if (num_edges() != 0)
-      throw std::logic_error("Roadmap::assign_edges: the roadmap has edges already");
+      throw std::logic_error("Roadmap::assign_rows: the roadmap has edges already");
     const std::size_t n = num_milestones();
-    std::size_t previous = 0;
-    for (std::size_t k = 0; k < m; ++k) {
-      const std::size_t u = source_of(k), v = target_of(k);
-      const double d = duration_of(k);
-      if (u >= n || v >= n)
-        throw std::out_of_range("Roadmap::assign_edges: edge " + std::to_string(u) + " -> " +
-                                std::to_string(v) + " but the roadmap has " + std::to_string(n) +
-                                " milestones");
-      if (u < previous) throw std::logic_error("Roadmap::assign_edges: sources must not decrease");
-      previous = u;
-      if (!(d >= 0.0) || !std::isfinite(d))
-        throw std::invalid_argument("Roadmap::assign_edges: duration of " + std::to_string(u) +
-                                    " -> " + std::to_string(v) + " must be finite and >= 0, got " +
-                                    detail::format_double(d));
+    std::size_t m = 0;
+    for (std::size_t u = 0; u < n; ++u) {
+      const auto degree = static_cast<std::size_t>(degree_of(u));
+      for (std::size_t j = 0; j < degree; ++j) {
+        const OutEdge e = edge_of(u, j);
+        if (e.target >= n)
+          throw std::out_of_range("Roadmap::assign_rows: edge " + std::to_string(u) + " -> " +
+                                  std::to_string(e.target) + " but the roadmap has " +
+                                  std::to_string(n) + " milestones");
+        if (!(e.duration >= 0.0) || !std::isfinite(e.duration))
+          throw std::invalid_argument("Roadmap::assign_rows: duration of " + std::to_string(u) +
+                                      " -> " + std::to_string(e.target) +
+                                      " must be finite and >= 0, got " +
+                                      detail::format_double(e.duration));
+      }
+      m += degree;
     }
     if (m == 0) return;
-    const detail::RowEnds<SourceOf, TargetOf> ends{source_of, target_of};
-    const detail::RowProperty<DurationOf> property{duration_of};
-    const boost::counting_iterator<std::size_t> first(0), last(m);
-    Graph rebuilt(boost::edges_are_unsorted_multi_pass, boost::make_transform_iterator(first, ends),
-                  boost::make_transform_iterator(last, ends),
-                  boost::make_transform_iterator(first, property), n);
+    auto ends = [&edge_of](std::size_t v, std::size_t j) {
+      return std::pair<std::size_t, std::size_t>(v, edge_of(v, j).target);
+    };
+    auto property = [&edge_of](std::size_t v, std::size_t j) {
+      return EdgeProperties{edge_of(v, j).duration};
+    };
+    using Ends = detail::RowIterator<DegreeOf, decltype(ends)>;
+    using Property = detail::RowIterator<DegreeOf, decltype(property)>;
+    Graph rebuilt(boost::edges_are_unsorted_multi_pass, Ends(0, n, &degree_of, &ends),
+                  Ends(n, n, &degree_of, &ends), Property(0, n, &degree_of, &property), n);
     for (std::size_t v = 0; v < n; ++v) rebuilt[v] = graph_[v];
     graph_ = std::move(rebuilt);
   }
@@ -264,6 +253,12 @@ class Roadmap {
   const Config& milestone(Vertex v) const { return graph_[v].q; }
   /// The duration of edge e, seconds.
   double duration(const Edge& e) const { return graph_[e].duration; }
+  /// Milestone v's out-edges in rows, as assign_rows takes them and a file stores them.
+  std::size_t out_degree(Vertex v) const { return boost::out_degree(v, graph_); }
+  OutEdge out_edge(Vertex v, std::size_t j) const {
+    const Edge e = *(boost::out_edges(v, graph_).first + static_cast<std::ptrdiff_t>(j));
+    return {boost::target(e, graph_), graph_[e].duration};
+  }
 
   /// The milestone closest to q under the metric (ties: smallest vertex) with its distance;
   /// nullopt when the roadmap is empty. O(log n) expected.

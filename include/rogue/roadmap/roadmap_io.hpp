@@ -57,6 +57,8 @@
 #include <future>
 #include <iterator>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -87,52 +89,331 @@ struct RoadmapFormat {
 
 namespace detail {
 
-/// The file image of a roadmap, checksum included (no validation: save_roadmap validates).
-template <class Config, class Metric>
-std::string encode_roadmap(const Roadmap<Config, Metric>& roadmap) {
-  constexpr int dim = Roadmap<Config, Metric>::dimension;
+/// The file image of anything that reads like a roadmap in rows (Roadmap, RoadmapRows, an
+/// update's result): num_milestones(), milestone(v), num_edges(), out_degree(v), out_edge(v, j),
+/// stats(), fingerprint(). Checksum included; no validation (save_roadmap validates).
+template <int Dim, class Rows>
+std::string encode_rows(const Rows& rows) {
   ByteWriter w;
-  w.header(RoadmapFormat::magic, RoadmapFormat::version, static_cast<std::uint32_t>(dim));
-  w.fingerprint(roadmap.fingerprint());
-  const RoadmapStats& s = roadmap.stats();
+  w.header(RoadmapFormat::magic, RoadmapFormat::version, static_cast<std::uint32_t>(Dim));
+  w.fingerprint(rows.fingerprint());
+  const RoadmapStats& s = rows.stats();
   for (const std::uint64_t v : {s.milestones, s.rejected_milestones, s.edges, s.rollouts,
                                 s.dynamics_steps, s.controller_calls})
     w.u64(v);
-  const std::size_t n = roadmap.num_milestones();
+  const std::size_t n = rows.num_milestones();
   if (n > std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument("save_roadmap: " + std::to_string(n) +
                                 " milestones; the file format holds fewer than 2^32");
-  w.reserve(8 * (2 + static_cast<std::size_t>(dim) * n) + 4 * n + 12 * roadmap.num_edges() + 8);
+  w.reserve(8 * (2 + static_cast<std::size_t>(Dim) * n) + 4 * n + 12 * rows.num_edges() + 8);
   w.u64(n);
   for (std::size_t v = 0; v < n; ++v)
-    for (int a = 0; a < dim; ++a) w.f64(roadmap.milestone(v)[a]);
-  w.u64(roadmap.num_edges());
-  const auto& g = roadmap.graph();
-  for (std::size_t v = 0; v < n; ++v) w.u32(static_cast<std::uint32_t>(boost::out_degree(v, g)));
+    for (int a = 0; a < Dim; ++a) w.f64(rows.milestone(v)[a]);
+  w.u64(rows.num_edges());
+  for (std::size_t v = 0; v < n; ++v) w.u32(static_cast<std::uint32_t>(rows.out_degree(v)));
   for (std::size_t v = 0; v < n; ++v)
-    for (auto [e, end] = boost::out_edges(v, g); e != end; ++e)
-      w.u32(static_cast<std::uint32_t>(boost::target(*e, g)));
+    for (std::size_t j = 0, d = rows.out_degree(v); j < d; ++j)
+      w.u32(static_cast<std::uint32_t>(rows.out_edge(v, j).target));
   for (std::size_t v = 0; v < n; ++v)
-    for (auto [e, end] = boost::out_edges(v, g); e != end; ++e) w.f64(g[*e].duration);
+    for (std::size_t j = 0, d = rows.out_degree(v); j < d; ++j) w.f64(rows.out_edge(v, j).duration);
   return w.seal();
+}
+
+/// The file image of a roadmap, checksum included (no validation: save_roadmap validates).
+template <class Config, class Metric>
+std::string encode_roadmap(const Roadmap<Config, Metric>& roadmap) {
+  return encode_rows<Roadmap<Config, Metric>::dimension>(roadmap);
+}
+
+/// Writes a file image atomically; a failure is a RoadmapFileError naming the path.
+inline void write_roadmap_image(const std::filesystem::path& path, std::string_view image) {
+  try {
+    write_file_atomically(path, image);
+  } catch (const std::runtime_error& e) {
+    throw RoadmapFileError(path, e.what());
+  }
 }
 
 }  // namespace detail
 
-/// Writes `roadmap` to `path` atomically (a temporary file beside it, then a rename over it).
-/// Throws std::invalid_argument for an empty roadmap (load_roadmap would refuse it) and
-/// RoadmapFileError when the file cannot be written; the target is then left as it was.
-template <class Config, class Metric>
-void save_roadmap(const std::filesystem::path& path, const Roadmap<Config, Metric>& roadmap) {
-  if (roadmap.empty())
+/// Writes `roadmap` (a Roadmap, or any RoadmapInRows such as an update's result) to `path`
+/// atomically (a temporary file beside it, then a rename over it). Throws std::invalid_argument
+/// for an empty roadmap (load_roadmap would refuse it) and RoadmapFileError when the file cannot
+/// be written; the target is then left as it was.
+template <RoadmapInRows R>
+void save_roadmap(const std::filesystem::path& path, const R& roadmap) {
+  if (roadmap.num_milestones() == 0)
     throw std::invalid_argument("save_roadmap: refusing to save an empty roadmap to " +
                                 path.string());
-  const std::string image = detail::encode_roadmap(roadmap);
+  detail::write_roadmap_image(path, detail::encode_rows<R::dimension>(roadmap));
+}
+
+template <class Config>
+class RoadmapRows;
+
+namespace detail {
+template <class Config>
+struct RowsDecoder;
+}  // namespace detail
+
+/// A roadmap file's contents, checked and decoded except for the graph: the milestones, the
+/// statistics, the fingerprint, and the out-edges in rows read in place from the file's bytes
+/// (12 bytes an edge, against the graph's 32 with its in-edges). load_roadmap builds the graph
+/// from it; update_roadmap_file (roadmap/update.hpp) reads the old edges from it and writes the
+/// new file without building a graph at all. Made by load_roadmap_rows (it then holds the bytes)
+/// or decode_roadmap_rows (the caller's bytes, which must outlive it).
+template <class Config>
+class RoadmapRows {
+ public:
+  static constexpr int dimension = Config::RowsAtCompileTime;
+  std::size_t num_milestones() const { return milestones_.size(); }
+  std::size_t num_edges() const { return static_cast<std::size_t>(row_start_.back()); }
+  const Config& milestone(std::size_t v) const { return milestones_[v]; }
+  std::size_t out_degree(std::size_t v) const {
+    return static_cast<std::size_t>(row_start_[v + 1] - row_start_[v]);
+  }
+  /// Out-edge j < out_degree(v) of milestone v, in the order the graph holds them.
+  OutEdge out_edge(std::size_t v, std::size_t j) const {
+    const std::size_t k = static_cast<std::size_t>(row_start_[v]) + j;
+    return {detail::load_le<std::uint32_t>(targets_ + 4 * k),
+            std::bit_cast<double>(detail::load_le<std::uint64_t>(durations_ + 8 * k))};
+  }
+  const RoadmapStats& stats() const { return stats_; }
+  const Fingerprint& fingerprint() const { return fingerprint_; }
+
+ private:
+  friend struct detail::RowsDecoder<Config>;
+
+  detail::FileBytes file_;    // the bytes the rows point into, when it holds them
+  detail::FileBytes legacy_;  // versions 1 and 2: their edge triples as rows
+  std::vector<Config> milestones_;
+  std::vector<std::uint64_t> row_start_{0};
+  const char* targets_ = nullptr;    // u32 little-endian, one an edge
+  const char* durations_ = nullptr;  // f64 little-endian, one an edge
+  RoadmapStats stats_;
+  Fingerprint fingerprint_;
+};
+
+namespace detail {
+
+/// decode_roadmap_rows, and what load_roadmap does while a large image's checksum is verified
+/// on the other thread: `meanwhile(rows)` runs once the structure is checked, before the
+/// checksum's verdict and the fingerprint's (so a roadmap is built from any image that decodes,
+/// then discarded if the image is refused).
+template <class Config>
+struct RowsDecoder {
+  template <class Meanwhile>
+  static RoadmapRows<Config> decode(std::string_view data, const std::filesystem::path& path,
+                                    const Fingerprint& expected,
+                                    const std::optional<std::string>& metric,
+                                    Meanwhile&& meanwhile) {
+    constexpr int dim = Config::RowsAtCompileTime;
+    auto fail = [&](const std::string& problem) -> RoadmapFileError {
+      return RoadmapFileError(path, problem);
+    };
+    const std::size_t size = data.size();
+    if (size == 0) throw fail("empty file (0 bytes): not a rogue roadmap file");
+    if (size < RoadmapFormat::magic.size() ||
+        data.substr(0, RoadmapFormat::magic.size()) != RoadmapFormat::magic)
+      throw fail("not a rogue roadmap file (no \"ROGUERMP\" magic at the start)");
+    if (size < RoadmapFormat::header_size)
+      throw fail("truncated: file ends after " + std::to_string(size) +
+                 " bytes, expected at least " + std::to_string(RoadmapFormat::header_size) +
+                 " (the header)");
+    detail::ByteReader header(data, RoadmapFormat::magic.size());
+    const std::uint32_t version = header.u32();
+    if (version < RoadmapFormat::oldest_version || version > RoadmapFormat::version)
+      throw fail("unsupported format version " + std::to_string(version) +
+                 " (this build reads versions " + std::to_string(RoadmapFormat::oldest_version) +
+                 " to " + std::to_string(RoadmapFormat::version) + ")");
+    const std::uint32_t file_dim = header.u32();
+    if (file_dim != static_cast<std::uint32_t>(dim))
+      throw fail("configuration dimension mismatch: the file has " + std::to_string(file_dim) +
+                 "-D milestones, asked for " + std::to_string(dim) + "-D");
+    std::string_view body;
+    try {
+      body = detail::sized_body(data, RoadmapFormat::header_size);
+    } catch (const std::runtime_error& e) {
+      throw fail(e.what());
+    }
+    // The checksum, a byte-serial FNV-1a, was a fifth of a large roadmap's load: a large image is
+    // checked on a second thread while it is decoded (decoding is safe on any bytes: it only
+    // trusts what it has checked), and its verdict comes first, as if checked before.
+    auto checksum_error = [data]() -> std::string {
+      try {
+        detail::verify_checksum(data);
+        return {};
+      } catch (const std::runtime_error& e) {
+        return e.what();
+      }
+    };
+    std::future<std::string> concurrent_check;
+    if (data.size() >= (std::size_t{8} << 20))
+      concurrent_check = std::async(std::launch::async, checksum_error);
+    else if (std::string problem = checksum_error(); !problem.empty())
+      throw fail(problem);
+    auto checksum_verdict = [&] {
+      if (!concurrent_check.valid()) return;
+      if (std::string problem = concurrent_check.get(); !problem.empty()) throw fail(problem);
+    };
+
+    RoadmapRows<Config> rows;
+    Fingerprint fp;
+    try {
+      detail::ByteReader r(body, RoadmapFormat::header_size);
+      fp = r.fingerprint();
+      RoadmapStats& st = rows.stats_;
+      st.milestones = r.u64();
+      st.rejected_milestones = r.u64();
+      st.edges = r.u64();
+      st.rollouts = r.u64();
+      st.dynamics_steps = r.u64();
+      st.controller_calls = r.u64();
+      if (version == 1) (void)r.f64();  // the build time, no longer kept
+      const std::uint64_t n = r.u64();
+      r.need_items(n, 8 * static_cast<std::size_t>(dim), "milestone");
+      if (n == 0) throw std::runtime_error("empty roadmap (0 milestones)");
+      rows.milestones_.reserve(static_cast<std::size_t>(n));
+      for (std::uint64_t v = 0; v < n; ++v) {
+        Config q;
+        for (int a = 0; a < dim; ++a) q[a] = r.f64();
+        if (!all_finite(q))
+          throw std::runtime_error("milestone " + std::to_string(v) +
+                                   " is not finite: " + detail::format_values(q));
+        if (!(q.cwiseAbs().maxCoeff() <= kCoordinateLimit))
+          throw std::runtime_error("milestone " + std::to_string(v) + " " +
+                                   detail::format_values(q) +
+                                   " lies beyond +-1e6, expected coordinates within it");
+        rows.milestones_.push_back(q);
+      }
+      const std::uint64_t m = r.u64();
+      r.need_items(m, version >= 3 ? 12 : 24, "edge");
+      std::vector<std::uint64_t>& start = rows.row_start_;
+      start.assign(static_cast<std::size_t>(n) + 1, 0);
+      if (version >= 3) {  // rows: out-degrees, then targets, then durations, read in place
+        const char* degrees = body.data() + r.skip_items(n, 4, "out-degree");
+        for (std::uint64_t v = 0; v < n; ++v) {
+          const auto degree = detail::load_le<std::uint32_t>(degrees + 4 * v);
+          if (degree > m - start[v])
+            throw std::runtime_error("corrupt: the out-degrees add up to more than the " +
+                                     std::to_string(m) + " edges");
+          start[v + 1] = start[v] + degree;
+        }
+        if (start[n] != m)
+          throw std::runtime_error("corrupt: the out-degrees add up to " +
+                                   std::to_string(start[n]) + ", expected " + std::to_string(m) +
+                                   " edges");
+        rows.targets_ = body.data() + r.skip_items(m, 4, "edge target");
+        rows.durations_ = body.data() + r.skip_items(m, 8, "edge duration");
+      } else {  // triples (source, target, duration), u64 u64 f64: laid out as rows, stably by
+                // source
+        const std::size_t first = r.skip_items(m, 24, "edge");
+        auto field = [&](std::uint64_t k, int f) {
+          return detail::load_le<std::uint64_t>(body.data() + first + 24 * k + 8 * f);
+        };
+        for (std::uint64_t k = 0; k < m; ++k)
+          if (const std::uint64_t s = field(k, 0); s < n) ++start[s + 1];
+        for (std::uint64_t v = 0; v < n; ++v) start[v + 1] += start[v];
+        rows.legacy_ = detail::FileBytes{std::make_unique<char[]>(12 * m + 1), 12 * m};
+        char* targets = rows.legacy_.bytes.get();
+        char* durations = targets + 4 * m;
+        std::vector<std::uint64_t> next(start.begin(), start.end() - 1);
+        for (std::uint64_t k = 0; k < m; ++k) {
+          const std::uint64_t s = field(k, 0), t = field(k, 1);
+          if (s >= n || t >= n)  // the same message as a row's below
+            throw std::runtime_error("edge " + std::to_string(k) + " (" + std::to_string(s) +
+                                     " -> " + std::to_string(t) + ") refers to a missing " +
+                                     "milestone: the file has " + std::to_string(n) +
+                                     " milestones");
+          const std::uint64_t at = next[s]++;
+          detail::store_le<std::uint32_t>(targets + 4 * at, static_cast<std::uint32_t>(t));
+          detail::store_le<std::uint64_t>(durations + 8 * at, field(k, 2));
+        }
+        rows.targets_ = targets;
+        rows.durations_ = durations;
+      }
+      for (std::uint64_t v = 0, k = 0; v < n; ++v)
+        for (std::size_t j = 0, d = rows.out_degree(v); j < d; ++j, ++k) {
+          const auto [t, duration] = rows.out_edge(v, j);
+          if (t < n && t != v && duration >= 0.0 && std::isfinite(duration)) continue;
+          const std::string which = "edge " + std::to_string(k) + " (" + std::to_string(v) +
+                                    " -> " + std::to_string(t) + ")";
+          if (t >= n)
+            throw std::runtime_error(which + " refers to a missing milestone: the file has " +
+                                     std::to_string(n) + " milestones");
+          if (t == v) throw std::runtime_error(which + " is a self-loop: expected two milestones");
+          throw std::runtime_error(which + " has duration " + detail::format_double(duration) +
+                                   ", expected finite and >= 0");
+        }
+      if (r.position() != body.size())
+        throw std::runtime_error("corrupt: " + std::to_string(body.size() - r.position()) +
+                                 " unread bytes before the checksum");
+    } catch (const std::runtime_error& e) {
+      checksum_verdict();  // a damaged file is reported as damaged, not by its first symptom
+      throw fail(e.what());
+    }
+    rows.fingerprint_ = fp;
+    meanwhile(static_cast<const RoadmapRows<Config>&>(rows));
+    checksum_verdict();
+
+    // The caller's metric must be the one the roadmap was built with, or nearest-milestone lookups
+    // would quietly differ: check it even when `expected` does not name it.
+    Fingerprint asked = expected;
+    if (!expected.find("metric") && fp.find("metric") && metric) asked.set("metric", *metric);
+    const std::vector<std::string> diff = fingerprint_mismatches(fp, asked);
+    if (!diff.empty()) {
+      std::string s = "fingerprint mismatch: ";
+      for (std::size_t i = 0; i < diff.size(); ++i) s += (i ? "; " : "") + diff[i];
+      throw fail(s);
+    }
+    return rows;
+  }
+  static void hold(RoadmapRows<Config>& rows, FileBytes bytes) { rows.file_ = std::move(bytes); }
+};
+
+}  // namespace detail
+
+/// Decodes a file image (what save_roadmap writes) into rows that point into `data`, with every
+/// check of load_roadmap; `path` only names the file in messages, and `metric` (the description
+/// of the metric the caller will look milestones up with, or nullopt) is checked against the
+/// file's when `expected` does not name one.
+template <class Config>
+RoadmapRows<Config> decode_roadmap_rows(std::string_view data, const std::filesystem::path& path,
+                                        const Fingerprint& expected,
+                                        const std::optional<std::string>& metric) {
+  return detail::RowsDecoder<Config>::decode(data, path, expected, metric,
+                                             [](const RoadmapRows<Config>&) {});
+}
+
+/// Reads and decodes the roadmap file at `path` into rows (load_roadmap without the graph), with
+/// all of its checks; `metric` is only described, for the check against the file's.
+template <class Config, class Metric = WeightedMetric<Config::RowsAtCompileTime>>
+RoadmapRows<Config> load_roadmap_rows(const std::filesystem::path& path,
+                                      const Fingerprint& expected, Metric metric = Metric()) {
+  detail::FileBytes data;
   try {
-    detail::write_file_atomically(path, image);
+    data = detail::read_file_bytes(path, "roadmap");
   } catch (const std::runtime_error& e) {
     throw RoadmapFileError(path, e.what());
   }
+  RoadmapRows<Config> rows =
+      decode_roadmap_rows<Config>(data.view(), path, expected, detail::describe_metric(metric));
+  detail::RowsDecoder<Config>::hold(rows, std::move(data));  // the buffer itself does not move
+  return rows;
+}
+
+/// The roadmap of `rows` (its milestones, edges, statistics and fingerprint), looked up with
+/// `metric`.
+template <class Config, class Metric = WeightedMetric<Config::RowsAtCompileTime>>
+Roadmap<Config, Metric> roadmap_from_rows(const RoadmapRows<Config>& rows,
+                                          Metric metric = Metric()) {
+  Roadmap<Config, Metric> roadmap(std::move(metric));
+  for (std::size_t v = 0; v < rows.num_milestones(); ++v) roadmap.add_milestone(rows.milestone(v));
+  roadmap.assign_rows([&](std::size_t v) { return rows.out_degree(v); },
+                      [&](std::size_t v, std::size_t j) { return rows.out_edge(v, j); });
+  roadmap.stats() = rows.stats();
+  roadmap.fingerprint() = rows.fingerprint();
+  return roadmap;
 }
 
 /// Decodes a file image (what save_roadmap writes) into a roadmap, with every check of
@@ -140,159 +421,14 @@ void save_roadmap(const std::filesystem::path& path, const Roadmap<Config, Metri
 template <class Config, class Metric = WeightedMetric<Config::RowsAtCompileTime>>
 Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesystem::path& path,
                                        const Fingerprint& expected, Metric metric = Metric()) {
-  constexpr int dim = Config::RowsAtCompileTime;
-  auto fail = [&](const std::string& problem) -> RoadmapFileError {
-    return RoadmapFileError(path, problem);
-  };
-  const std::size_t size = data.size();
-  if (size == 0) throw fail("empty file (0 bytes): not a rogue roadmap file");
-  if (size < RoadmapFormat::magic.size() ||
-      data.substr(0, RoadmapFormat::magic.size()) != RoadmapFormat::magic)
-    throw fail("not a rogue roadmap file (no \"ROGUERMP\" magic at the start)");
-  if (size < RoadmapFormat::header_size)
-    throw fail("truncated: file ends after " + std::to_string(size) + " bytes, expected at least " +
-               std::to_string(RoadmapFormat::header_size) + " (the header)");
-  detail::ByteReader header(data, RoadmapFormat::magic.size());
-  const std::uint32_t version = header.u32();
-  if (version < RoadmapFormat::oldest_version || version > RoadmapFormat::version)
-    throw fail("unsupported format version " + std::to_string(version) +
-               " (this build reads versions " + std::to_string(RoadmapFormat::oldest_version) +
-               " to " + std::to_string(RoadmapFormat::version) + ")");
-  const std::uint32_t file_dim = header.u32();
-  if (file_dim != static_cast<std::uint32_t>(dim))
-    throw fail("configuration dimension mismatch: the file has " + std::to_string(file_dim) +
-               "-D milestones, asked for " + std::to_string(dim) + "-D");
-  std::string_view body;
-  try {
-    body = detail::sized_body(data, RoadmapFormat::header_size);
-  } catch (const std::runtime_error& e) {
-    throw fail(e.what());
-  }
-  // The checksum, a byte-serial FNV-1a, was a fifth of a large roadmap's load: a large image is
-  // checked on a second thread while it is decoded (decoding is safe on any bytes: it only
-  // trusts what it has checked), and its verdict comes first, as if checked before.
-  auto checksum_error = [data]() -> std::string {
-    try {
-      detail::verify_checksum(data);
-      return {};
-    } catch (const std::runtime_error& e) {
-      return e.what();
-    }
-  };
-  std::future<std::string> concurrent_check;
-  if (data.size() >= (std::size_t{8} << 20))
-    concurrent_check = std::async(std::launch::async, checksum_error);
-  else if (std::string problem = checksum_error(); !problem.empty())
-    throw fail(problem);
-  auto checksum_verdict = [&] {
-    if (!concurrent_check.valid()) return;
-    if (std::string problem = concurrent_check.get(); !problem.empty()) throw fail(problem);
-  };
-
-  Roadmap<Config, Metric> roadmap(metric);
-  Fingerprint fp;
-  try {
-    detail::ByteReader r(body, RoadmapFormat::header_size);
-    fp = r.fingerprint();
-    RoadmapStats& st = roadmap.stats();
-    st.milestones = r.u64();
-    st.rejected_milestones = r.u64();
-    st.edges = r.u64();
-    st.rollouts = r.u64();
-    st.dynamics_steps = r.u64();
-    st.controller_calls = r.u64();
-    if (version == 1) (void)r.f64();  // the build time, no longer kept
-    const std::uint64_t n = r.u64();
-    r.need_items(n, 8 * static_cast<std::size_t>(dim), "milestone");
-    if (n == 0) throw std::runtime_error("empty roadmap (0 milestones)");
-    for (std::uint64_t v = 0; v < n; ++v) {
-      Config q;
-      for (int a = 0; a < dim; ++a) q[a] = r.f64();
-      if (!all_finite(q))
-        throw std::runtime_error("milestone " + std::to_string(v) +
-                                 " is not finite: " + detail::format_values(q));
-      if (!(q.cwiseAbs().maxCoeff() <= kCoordinateLimit))
-        throw std::runtime_error("milestone " + std::to_string(v) + " " + detail::format_values(q) +
-                                 " lies beyond +-1e6, expected coordinates within it");
-      roadmap.add_milestone(q);
-    }
-    const std::uint64_t m = r.u64();
-    r.need_items(m, version >= 3 ? 12 : 24, "edge");
-    auto check_edge = [&](std::uint64_t k, std::uint64_t s, std::uint64_t t, double d) {
-      if (s >= n || t >= n)
-        throw std::runtime_error("edge " + std::to_string(k) + " (" + std::to_string(s) + " -> " +
-                                 std::to_string(t) + ") refers to a missing milestone: " +
-                                 "the file has " + std::to_string(n) + " milestones");
-      if (s == t)
-        throw std::runtime_error("edge " + std::to_string(k) + " (" + std::to_string(s) + " -> " +
-                                 std::to_string(t) + ") is a self-loop: expected two milestones");
-      if (!(d >= 0.0) || !std::isfinite(d))
-        throw std::runtime_error("edge " + std::to_string(k) + " (" + std::to_string(s) + " -> " +
-                                 std::to_string(t) + ") has duration " + detail::format_double(d) +
-                                 ", expected finite and >= 0");
-    };
-    if (version >= 3) {
-      // Rows: out-degrees, then targets, then durations, read in place from the image and given
-      // to the graph as they are (Roadmap::assign_edges): no edge list in between.
-      const char* degrees = body.data() + r.skip_items(n, 4, "out-degree");
-      std::vector<std::uint32_t> source(static_cast<std::size_t>(m));
-      std::uint64_t k = 0;
-      for (std::uint64_t v = 0; v < n; ++v) {
-        const auto degree = detail::load_le<std::uint32_t>(degrees + 4 * v);
-        if (degree > m - k)
-          throw std::runtime_error("corrupt: the out-degrees add up to more than the " +
-                                   std::to_string(m) + " edges");
-        std::fill_n(source.begin() + static_cast<std::ptrdiff_t>(k), degree,
-                    static_cast<std::uint32_t>(v));
-        k += degree;
-      }
-      if (k != m)
-        throw std::runtime_error("corrupt: the out-degrees add up to " + std::to_string(k) +
-                                 ", expected " + std::to_string(m) + " edges");
-      const char* targets = body.data() + r.skip_items(m, 4, "edge target");
-      const char* durations = body.data() + r.skip_items(m, 8, "edge duration");
-      auto source_of = [&source](std::size_t e) -> std::size_t { return source[e]; };
-      auto target_of = [targets](std::size_t e) -> std::size_t {
-        return detail::load_le<std::uint32_t>(targets + 4 * e);
-      };
-      auto duration_of = [durations](std::size_t e) {
-        return std::bit_cast<double>(detail::load_le<std::uint64_t>(durations + 8 * e));
-      };
-      for (std::uint64_t e = 0; e < m; ++e) check_edge(e, source[e], target_of(e), duration_of(e));
-      roadmap.assign_edges(static_cast<std::size_t>(m), source_of, target_of, duration_of);
-    } else {  // triples
-      std::vector<RoadmapEdge> edges(static_cast<std::size_t>(m));
-      for (RoadmapEdge& e : edges) {
-        e.source = r.u64();
-        e.target = r.u64();
-        e.duration = r.f64();
-      }
-      for (std::uint64_t e = 0; e < m; ++e)
-        check_edge(e, edges[e].source, edges[e].target, edges[e].duration);
-      roadmap.add_edges(edges);
-    }
-    if (r.position() != body.size())
-      throw std::runtime_error("corrupt: " + std::to_string(body.size() - r.position()) +
-                               " unread bytes before the checksum");
-  } catch (const std::runtime_error& e) {
-    checksum_verdict();  // a damaged file is reported as damaged, not by its first symptom
-    throw fail(e.what());
-  }
-  checksum_verdict();
-
-  // The caller's metric must be the one the roadmap was built with, or nearest-milestone lookups
-  // would quietly differ: check it even when `expected` does not name it.
-  Fingerprint asked = expected;
-  if (!expected.find("metric") && fp.find("metric"))
-    if (const auto m = detail::describe_metric(metric)) asked.set("metric", *m);
-  const std::vector<std::string> diff = fingerprint_mismatches(fp, asked);
-  if (!diff.empty()) {
-    std::string s = "fingerprint mismatch: ";
-    for (std::size_t i = 0; i < diff.size(); ++i) s += (i ? "; " : "") + diff[i];
-    throw fail(s);
-  }
-  roadmap.fingerprint() = std::move(fp);
-  return roadmap;
+  // The graph is built while a large image's checksum is verified (RowsDecoder).
+  const std::optional<std::string> described = detail::describe_metric(metric);
+  std::optional<Roadmap<Config, Metric>> roadmap;
+  detail::RowsDecoder<Config>::decode(
+      data, path, expected, described, [&](const RoadmapRows<Config>& rows) {
+        roadmap.emplace(roadmap_from_rows<Config, Metric>(rows, std::move(metric)));
+      });
+  return std::move(*roadmap);
 }
 
 /// Loads the roadmap at `path`, built for `expected` (every key of expected must be in the file

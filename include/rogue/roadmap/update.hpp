@@ -13,7 +13,8 @@
 /// farther than max(that travel, reach radius) + margin from every changed box tries the
 /// same targets with the same rollouts, and keeps its out-edges; the others are redone.
 /// update_roadmap therefore returns the milestones, the edges (in the same order) and the
-/// fingerprint that build_roadmap gives in the new world; only
+/// fingerprint that build_roadmap gives in the new world (update_roadmap_rows the same in rows,
+/// which save_roadmap writes to a file without building the graph); only
 /// the statistics differ: rollouts, dynamics_steps and controller_calls count the update's own
 /// work (which is the point). The controller must be deterministic, as for build_roadmap, and
 /// the world's bounds must stay the same (they are not boxes: build afresh when they change).
@@ -26,6 +27,7 @@
 /// and not the other (a moved box is both its old and its new place).
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -33,6 +35,8 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <boost/graph/compressed_sparse_row_graph.hpp>
@@ -41,14 +45,6 @@
 #include "rogue/roadmap/builder.hpp"
 
 namespace rogue {
-
-/// What update_roadmap returns: the updated roadmap and how much of it was redone.
-template <class Config, class Metric>
-struct RoadmapUpdate {
-  Roadmap<Config, Metric> roadmap;
-  std::size_t sources_redone = 0;  ///< milestones whose rollouts were run again
-  std::size_t sources_kept = 0;    ///< milestones whose out-edges were copied
-};
 
 /// The boxes that are in one list and not in the other (compared exactly, as multisets): the
 /// places where two worlds can differ.
@@ -77,22 +73,84 @@ inline double distance_to_box(double x, double y, const Box& b) {
 
 }  // namespace detail
 
-/// The roadmap build_roadmap(system, validity, controller, old.metric(), grid, params,
-/// extra_milestones) would make, from `old` (built by that call in the world before the change)
-/// and the boxes where the worlds differ (`changed`, e.g. changed_boxes). `validity` is the new
-/// world's; `margin` bounds how far the robot's footprint reaches from its position (its bounding
-/// radius, Footprint::bounding_radius()). Throws std::invalid_argument when `old` was not built
-/// with this grid, these parameters and extra milestones (its fingerprint says), for a sharded
+/// An update's result before it becomes a graph, in rows (RoadmapInRows): the new world's
+/// milestones; each milestone's out-edges, found again for the sources near a change and read
+/// from the old roadmap (renumbered) for the others; the statistics and the fingerprint. A large
+/// roadmap's update is mostly memory (a 200 m warehouse's graph is 260 MB, its rollouts after a
+/// rack a fraction of a second), so save_roadmap writes this straight to a file, and to_roadmap()
+/// builds the graph only when one is wanted. It reads the old roadmap, which must outlive it.
+template <class Old, class Metric>
+class UpdatedRoadmapRows {
+ public:
+  using Config = std::decay_t<decltype(std::declval<const Old&>().milestone(0))>;
+  static constexpr int dimension = Old::dimension;
+
+  std::size_t num_milestones() const { return p_.milestones.num_milestones(); }
+  const Config& milestone(std::size_t v) const { return p_.milestones.milestone(v); }
+  std::size_t num_edges() const { return static_cast<std::size_t>(p_.stats.edges); }
+  std::size_t out_degree(std::size_t v) const {
+    return p_.row_of[v] != kKept ? p_.rows[p_.row_of[v]].size()
+                                 : old_->out_degree(p_.old_of_new[v]);
+  }
+  OutEdge out_edge(std::size_t v, std::size_t j) const {
+    if (p_.row_of[v] != kKept) return p_.rows[p_.row_of[v]][j];
+    const OutEdge e = old_->out_edge(p_.old_of_new[v], j);
+    return {p_.new_of_old[e.target], e.duration};
+  }
+  /// Of the new roadmap; rollouts, dynamics_steps and controller_calls count the update's own.
+  const RoadmapStats& stats() const { return p_.stats; }
+  const Fingerprint& fingerprint() const { return p_.fingerprint; }
+  Fingerprint& fingerprint() { return p_.fingerprint; }
+  std::size_t sources_redone() const { return p_.sources_redone; }  ///< rollouts run again
+  std::size_t sources_kept() const { return num_milestones() - p_.sources_redone; }
+
+  /// The updated roadmap, looked up with the update's metric.
+  Roadmap<Config, Metric> to_roadmap() const {
+    Roadmap<Config, Metric> roadmap(p_.milestones.metric());
+    for (std::size_t v = 0; v < num_milestones(); ++v) roadmap.add_milestone(milestone(v));
+    roadmap.assign_rows([this](std::size_t v) { return out_degree(v); },
+                        [this](std::size_t v, std::size_t j) { return out_edge(v, j); });
+    roadmap.stats() = p_.stats;
+    roadmap.fingerprint() = p_.fingerprint;
+    return roadmap;
+  }
+
+  /// What update_roadmap_rows found, which this reads.
+  struct Parts {
+    Roadmap<Config, Metric> milestones;  // the new milestones, without edges
+    std::vector<std::size_t> old_of_new, new_of_old;
+    std::vector<std::vector<OutEdge>> rows;  // the redone sources' out-edges
+    std::vector<std::size_t> row_of;         // per milestone: its row in rows, or kKept
+    std::size_t sources_redone = 0;
+    RoadmapStats stats;
+    Fingerprint fingerprint;
+  };
+  static constexpr std::size_t kKept = std::numeric_limits<std::size_t>::max();
+  UpdatedRoadmapRows(const Old& old, Parts parts) : old_(&old), p_(std::move(parts)) {}
+
+ private:
+  const Old* old_;
+  Parts p_;
+};
+
+/// The roadmap build_roadmap(system, validity, controller, metric, grid, params, extra_milestones)
+/// would make, in rows, from `old` (built by that call in the world before the change: a Roadmap,
+/// or the RoadmapRows of its file, load_roadmap_rows) and the boxes where the worlds differ
+/// (`changed`, e.g. changed_boxes). `validity` is the new world's; `margin` bounds how far the
+/// robot's footprint reaches from its position (its bounding radius,
+/// Footprint::bounding_radius()). Throws std::invalid_argument when `old` was not built with this
+/// metric, grid, these parameters and extra milestones (its fingerprint says), for a sharded
 /// `params`, a thinned roadmap (sparsify_roadmap), or a margin that is not finite and >= 0;
 /// BuildCancelled when cancelled.
-template <class Propagation = state_check, System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
+template <class Propagation = state_check, RoadmapInRows Old, System S,
+          ValidityChecker<StateOf<S>> V, Controller<S> C,
           AxisDecomposableDistance<ConfigOf<S>> Metric>
-RoadmapUpdate<ConfigOf<S>, Metric> update_roadmap(
-    const Roadmap<ConfigOf<S>, Metric>& old, const S& system, const V& validity,
-    const C& controller, const MilestoneGrid<ConfigOf<S>>& grid, const std::vector<Box>& changed,
-    double margin, const RoadmapBuildParams& params = {},
-    const std::vector<ConfigOf<S>>& extra_milestones = {}) {
+UpdatedRoadmapRows<Old, Metric> update_roadmap_rows(
+    const Old& old, const S& system, const V& validity, const C& controller, const Metric& metric,
+    const MilestoneGrid<ConfigOf<S>>& grid, const std::vector<Box>& changed, double margin,
+    const RoadmapBuildParams& params = {}, const std::vector<ConfigOf<S>>& extra_milestones = {}) {
   using Config = ConfigOf<S>;
+  static_assert(std::is_same_v<typename UpdatedRoadmapRows<Old, Metric>::Config, Config>);
   checked(margin, kNonNegative, "update_roadmap: margin");
   if (params.shard.count != 1)
     throw std::invalid_argument("update_roadmap: a sharded update is not supported");
@@ -100,8 +158,7 @@ RoadmapUpdate<ConfigOf<S>, Metric> update_roadmap(
     throw std::invalid_argument(
         "update_roadmap: the roadmap was thinned (sparsify_roadmap): update the dense roadmap, "
         "then thin the result");
-  const Fingerprint expected =
-      roadmap_fingerprint(system, old.metric(), grid, params, extra_milestones);
+  const Fingerprint expected = roadmap_fingerprint(system, metric, grid, params, extra_milestones);
   for (const auto& [key, value] : expected.entries()) {
     const std::string* had = old.fingerprint().find(key);
     if (!had || *had != value)
@@ -114,17 +171,18 @@ RoadmapUpdate<ConfigOf<S>, Metric> update_roadmap(
   // The new world's milestones, and each one's id in the old roadmap (npos: new).
   constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
   const std::size_t old_grid = old.num_milestones() - extra_milestones.size();
-  RoadmapUpdate<Config, Metric> out{Roadmap<Config, Metric>(old.metric())};
-  Roadmap<Config, Metric>& roadmap = out.roadmap;
-  std::vector<std::size_t> old_of_new, new_of_old(old.num_milestones(), npos);
+  using Out = UpdatedRoadmapRows<Old, Metric>;
+  typename Out::Parts out;
+  out.milestones = Roadmap<Config, Metric>(metric);
+  out.new_of_old.assign(old.num_milestones(), npos);
   std::uint64_t rejected = 0;
   std::size_t p = 0;
   for (const Config& q : grid_configurations(grid)) {
     const bool was = p < old_grid && old.milestone(p) == q;
     if (validity.is_valid(system.from_config(q))) {
-      if (was) new_of_old[p] = old_of_new.size();
-      old_of_new.push_back(was ? p : npos);
-      roadmap.add_milestone(q);
+      if (was) out.new_of_old[p] = out.old_of_new.size();
+      out.old_of_new.push_back(was ? p : npos);
+      out.milestones.add_milestone(q);
     } else {
       ++rejected;
     }
@@ -133,46 +191,85 @@ RoadmapUpdate<ConfigOf<S>, Metric> update_roadmap(
   if (p != old_grid)
     throw std::invalid_argument("update_roadmap: the roadmap's milestones are not this grid's");
   for (std::size_t k = 0; k < extra_milestones.size(); ++k) {
-    new_of_old[old_grid + k] = old_of_new.size();
-    old_of_new.push_back(old_grid + k);
-    roadmap.add_milestone(extra_milestones[k]);
+    out.new_of_old[old_grid + k] = out.old_of_new.size();
+    out.old_of_new.push_back(old_grid + k);
+    out.milestones.add_milestone(extra_milestones[k]);
   }
 
   // Sources that a change can reach are redone; the others keep their (renumbered) edges.
   const double motion =
       max_travel_from_rest(system, detail::rollout_seconds(system, params.rollout));
   const double reach =
-      (std::max(motion, reach_radius(system, old.metric(), params)) + margin) * (1.0 + 1e-9);
-  const std::size_t n = roadmap.num_milestones();
+      (std::max(motion, reach_radius(system, metric, params)) + margin) * (1.0 + 1e-9);
+  const std::size_t n = out.milestones.num_milestones();
   std::vector<std::size_t> redo;
-  std::vector<std::vector<detail::FoundEdge>> kept(n);
-  const auto& g = old.graph();
+  std::uint64_t kept_edges = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Config& q = roadmap.milestone(i);
+    const Config& q = out.milestones.milestone(i);
     const bool near_change = std::any_of(changed.begin(), changed.end(), [&](const Box& b) {
       return detail::distance_to_box(q[0], q[1], b) <= reach;
     });
-    if (near_change || old_of_new[i] == npos) {
+    if (near_change || out.old_of_new[i] == npos) {
       redo.push_back(i);
       continue;
     }
-    for (auto [e, end] = boost::out_edges(old_of_new[i], g); e != end; ++e) {
-      const std::size_t target = new_of_old[boost::target(*e, g)];
-      if (target == npos)  // a milestone gone although no changed box is within margin of it
+    const std::size_t was = out.old_of_new[i], degree = old.out_degree(was);
+    for (std::size_t j = 0; j < degree; ++j)
+      if (out.new_of_old[old.out_edge(was, j).target] == npos)
+        // a milestone gone although no changed box is within margin of it
         throw std::invalid_argument(
             "update_roadmap: milestone " + std::to_string(i) +
             ", far from every change, had an edge to a milestone that is gone: is the margin "
             "at least the footprint's bounding radius?");
-      kept[i].push_back({target, g[*e].duration});
-    }
+    kept_edges += degree;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::vector<OutEdge>> found;
+  const QueryConnection cost = detail::find_out_edges<Propagation>(out.milestones, system, validity,
+                                                                   controller, params, redo, found);
+  out.row_of.assign(n, Out::kKept);
+  out.rows.resize(redo.size());
+  std::uint64_t found_edges = 0;
+  for (std::size_t k = 0; k < redo.size(); ++k) {
+    out.rows[k] = std::move(found[redo[k]]);
+    out.row_of[redo[k]] = k;
+    found_edges += out.rows[k].size();
   }
   out.sources_redone = redo.size();
-  out.sources_kept = n - redo.size();
-  detail::connect_sources<Propagation>(roadmap, system, validity, controller, params, redo,
-                                       std::move(kept));
-  roadmap.stats().rejected_milestones = rejected;
-  roadmap.fingerprint() = expected;
-  return out;
+  RoadmapStats& st = out.stats;
+  st.milestones = n;
+  st.rejected_milestones = rejected;
+  st.edges = kept_edges + found_edges;
+  st.rollouts = cost.rollouts;
+  st.dynamics_steps = cost.dynamics_steps;
+  st.controller_calls = cost.controller_calls;
+  st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.fingerprint = expected;
+  return Out(old, std::move(out));
+}
+
+/// What update_roadmap returns: the updated roadmap and how much of it was redone.
+template <class Config, class Metric>
+struct RoadmapUpdate {
+  Roadmap<Config, Metric> roadmap;
+  std::size_t sources_redone = 0;  ///< milestones whose rollouts were run again
+  std::size_t sources_kept = 0;    ///< milestones whose out-edges were copied
+};
+
+/// update_roadmap_rows(old, ..., old.metric(), ...) as a Roadmap: the milestones, the edges (in
+/// the same order) and the fingerprint build_roadmap gives in the new world; only the statistics
+/// differ (they count the update's own rollouts). Throws like update_roadmap_rows.
+template <class Propagation = state_check, System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
+          AxisDecomposableDistance<ConfigOf<S>> Metric>
+RoadmapUpdate<ConfigOf<S>, Metric> update_roadmap(
+    const Roadmap<ConfigOf<S>, Metric>& old, const S& system, const V& validity,
+    const C& controller, const MilestoneGrid<ConfigOf<S>>& grid, const std::vector<Box>& changed,
+    double margin, const RoadmapBuildParams& params = {},
+    const std::vector<ConfigOf<S>>& extra_milestones = {}) {
+  const auto rows =
+      update_roadmap_rows<Propagation>(old, system, validity, controller, old.metric(), grid,
+                                       changed, margin, params, extra_milestones);
+  return {rows.to_roadmap(), rows.sources_redone(), rows.sources_kept()};
 }
 
 }  // namespace rogue
