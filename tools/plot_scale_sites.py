@@ -60,7 +60,7 @@ def main(out, figure, roadmap_figure=None):
                 cells.append(f"{1e3 * statistics.median(firsts):.0f} ms"
                              f" (worst {1e3 * max(firsts):.0f}, {len(f)} runs)")
                 costs.append(f"{statistics.median(r['cost'] for r in f):.0f} s")
-            print(f"| {size} x {size} m | {kind} | {ms} | {es} | {wall:.0f} s | {peak:.0f} MB |"
+            print(f"| {size} x {size} m | {kind} | {ms} | {es} | {wall:.{0 if wall >= 10 else 1}f} s | {peak:.0f} MB |"
                   f" {mb:.1f} MB | {1e3 * load:.0f} ms | {1e3 * prep:.0f} ms | {cells[0]} |"
                   f" {cells[1]} | {costs[0]} | {costs[1]} |")
 
