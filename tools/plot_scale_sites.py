@@ -101,8 +101,8 @@ def main(out, figure, roadmap_figure=None):
 
 
 def plot_roadmaps(out, runs, sizes, systems, figure):
-    """Six panels against the warehouse's side, dense and sparse side by side."""
-    panels = [("edges", lambda i, sel: i[1], "edges"),
+    """Six panels against the warehouse's side, dense and sparse side by side (eight with MPI)."""
+    panels = [("milestones (dotted) and edges", lambda i, sel: i[1], "count"),
               ("build, 2 threads", lambda i, sel: i[2], "s"),
               ("file", lambda i, sel: i[4], "MB"),
               ("peak memory of the build", lambda i, sel: i[3], "MB"),
@@ -123,6 +123,9 @@ def plot_roadmaps(out, runs, sizes, systems, figure):
                 ys.append(value(build_info(out, size, kind), sel))
             ax.plot(sizes, ys, style, marker="o", color="tab:gray" if kind == "dense" else "k",
                     label=kind)
+        if title.startswith("milestones"):  # the same for both roadmaps
+            ax.plot(sizes, [build_info(out, size, "dense")[0] for size in sizes], ":", marker="s",
+                    color="k", label="milestones")
         ax.set_yscale("log")
         ax.set_title(title, fontsize=10)
         ax.set_xlabel("warehouse side, m")
