@@ -260,15 +260,16 @@ TEST_CASE("Roadmap::assign_rows: rows give the graph add_edges gives; bad rows r
   Rng rng(11);
   for (int trial = 0; trial < 20; ++trial) {
     Roadmap<Config> a, b;
-    const auto n = static_cast<std::size_t>(rng.uniform_int(1, 50));
+    const auto n = trial == 0 ? std::size_t{1} : static_cast<std::size_t>(rng.uniform_int(1, 50));
     for (std::size_t i = 0; i < n; ++i) {
       a.add_milestone(Config(static_cast<double>(i), 1, 0));
       b.add_milestone(Config(static_cast<double>(i), 1, 0));
     }
     std::vector<RoadmapEdge> edges;
-    std::vector<std::vector<OutEdge>> rows(n);  // empty rows too, first and last included
-    for (std::size_t u = 0; u < n; ++u)
-      for (auto k = rng.uniform_int(0, 6); k > 0; --k) {
+    std::vector<std::vector<OutEdge>> rows(n);  // empty rows too: every third trial's first
+    for (std::size_t u = 0; u < n; ++u)         // and last rows are empty
+      for (auto k = (trial % 3 == 1 && (u == 0 || u == n - 1)) ? 0 : rng.uniform_int(0, 6); k > 0;
+           --k) {
         const auto t =
             static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(n) - 1));
         const double d = rng.uniform(0.0, 9.0);

@@ -385,3 +385,44 @@ TEST_CASE("Roadmap file: version 1 and 2 files (edges as triples) still load") {
     CHECK(same_graph(r, load_roadmap<Config>(dir / "new.roadmap", {}, se2_metric(1.0, 0.5))));
   }
 }
+
+TEST_CASE(
+    "Roadmap file as rows: load_roadmap_rows reads a file in place, saves back the same bytes") {
+  // The path `rogue roadmap update` takes (no graph): the rows must outlive a move, keep the
+  // file's bytes alive themselves, and write the file they came from.
+  TempDir dir;
+  const auto r = sample_roadmap();
+  save_roadmap(dir / "a.roadmap", r);
+  const std::string bytes = read_bytes(dir / "a.roadmap");
+  auto loaded =
+      load_roadmap_rows<Config>(dir / "a.roadmap", narrow_fingerprint(), se2_metric(1.0, 0.5));
+  const RoadmapRows<Config> rows = std::move(loaded);
+  fs::remove(dir / "a.roadmap");
+  REQUIRE(rows.num_milestones() == r.num_milestones());
+  REQUIRE(rows.num_edges() == r.num_edges());
+  CHECK(rows.fingerprint() == r.fingerprint());
+  CHECK(detail::encode_rows<3>(rows) == bytes);
+  save_roadmap(dir / "b.roadmap", rows);
+  CHECK(read_bytes(dir / "b.roadmap") == bytes);
+  CHECK(same_graph(roadmap_from_rows<WeightedMetric<3>>(rows, se2_metric(1.0, 0.5)), r));
+  // Every check of load_roadmap, e.g. the metric the caller will look milestones up with.
+  CHECK_THROWS_WITH_AS(load_roadmap_rows<Config>(dir / "b.roadmap", {}, se2_metric(1.0, 0.25)),
+                       doctest::Contains("fingerprint mismatch: built for metric="),
+                       RoadmapFileError);
+  CHECK_THROWS_WITH_AS(load_roadmap_rows<Config>(dir / "missing.roadmap", {}),
+                       doctest::Contains("missing.roadmap"), RoadmapFileError);
+}
+
+TEST_CASE("Roadmap file as rows: version 1 and 2 rows own their edges") {
+  const auto r = sample_roadmap();
+  for (const std::uint32_t version : {1u, 2u}) {
+    CAPTURE(version);
+    std::string image = encode_triples(r, version);
+    const auto rows = decode_roadmap_rows<Config>(image, "old.roadmap", {}, std::nullopt);
+    image.assign(image.size(), '\0');  // the rows must not read the image any more
+    REQUIRE(rows.num_edges() == r.num_edges());
+    auto want = r;
+    want.stats().seconds = 0;
+    CHECK(detail::encode_rows<3>(rows) == detail::encode_roadmap(want));
+  }
+}

@@ -143,6 +143,13 @@ TEST_CASE("update_roadmap_rows: from a file's rows to a file, no graph, the fres
   fresh.stats().controller_calls = upd.stats().controller_calls;
   CHECK(detail::encode_rows<3>(upd) == detail::encode_roadmap(fresh));
   CHECK(detail::encode_rows<3>(upd) == detail::encode_roadmap(graph_update.roadmap));
+  // The rows carry no metric: the caller's must be the one the old roadmap was built with.
+  CHECK_THROWS_WITH_AS(
+      update_roadmap_rows(rows, vehicle(), validity(after), PoseReaching<Unicycle>(vehicle()),
+                          se2_metric(1.0, 0.25), grid(), changed_boxes(before, after),
+                          footprint().bounding_radius(), params(), extras),
+      doctest::Contains("the roadmap was not built with these settings: metric is"),
+      std::invalid_argument);
 }
 
 TEST_CASE("update_roadmap with a goal ball wider than the motion: reach, not motion, decides") {

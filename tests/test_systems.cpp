@@ -183,17 +183,24 @@ struct NanTravelCar : Unicycle {
   double max_travel_from_rest(double) const { return std::numeric_limits<double>::quiet_NaN(); }
 };
 
-TEST_CASE("a NaN travel bound is refused by name, not taken as 'no edges'") {
+TEST_CASE("a NaN travel bound is refused by name, not taken as 'no edges'; +inf means none") {
   // NaN compares false, so the kit's "exceeds the bound" test and the builder's reach radius
   // would both have let it through: the kit reports it, and every use of it throws.
   const auto report = check_system(NanTravelCar{}, {.trials = 5});
   REQUIRE_FALSE(report.ok());
   CHECK(report.str().find("max_travel_from_rest(") != std::string::npos);
   const NanTravelCar sys;
-  CHECK_THROWS_WITH_AS(max_travel_from_rest(sys, 10.0),
-                       "nan-travel.max_travel_from_rest(10): expected a number >= 0, got nan",
-                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(
+      max_travel_from_rest(sys, 10.0),
+      "nan-travel.max_travel_from_rest(10): expected a number >= 0 or inf, got nan",
+      std::invalid_argument);
   CHECK_THROWS_WITH_AS(reach_radius(sys, sys.config_metric(), RoadmapBuildParams{}),
                        doctest::Contains("nan-travel.max_travel_from_rest(10)"),
                        std::invalid_argument);
+  struct Unbounded : Unicycle {
+    Unbounded() : Unicycle(UnicycleParams::treaded()) {}
+    double max_travel_from_rest(double) const { return std::numeric_limits<double>::infinity(); }
+  };
+  CHECK(std::isinf(max_travel_from_rest(Unbounded{}, 10.0)));
+  CHECK(check_system(Unbounded{}, {.trials = 5}).ok());
 }

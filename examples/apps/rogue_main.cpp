@@ -186,7 +186,7 @@ int roadmap_update_command(const std::string& scenario, const std::string& befor
   const auto after = load(scenario);
   const auto before = load(before_scenario);
   // Each scenario's own `roadmap:` settings: the file is checked against the first, and
-  // update_roadmap refuses settings that differ between them, naming the first that does.
+  // update_roadmap_rows refuses settings that differ between them, naming the first that does.
   const ex::RoadmapOptions built_with = ex::for_scenario(cfg.roadmap, before, cfg.system);
   cfg.roadmap = ex::for_scenario(cfg.roadmap, after, cfg.system);
   ex::with_system(cfg.system, after, [&](const auto& s) {

@@ -5,7 +5,6 @@
 /// (rogue/roadmap/update.hpp); the result is the roadmap `rogue roadmap build` makes for the
 /// changed scenario.
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>

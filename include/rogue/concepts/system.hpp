@@ -112,16 +112,16 @@ concept HasTravelBound = requires(const S& s, double t) {
 };
 
 /// s.max_travel_from_rest(t) when the system has it, else s.max_speed() x t. A declared bound
-/// that is NaN, infinite or negative throws std::invalid_argument naming the system and t: the
-/// builder prunes with it, and a NaN would silently compare false and drop every edge.
+/// that is NaN or negative throws std::invalid_argument naming the system and t: the builder
+/// prunes with it, and either would silently drop every edge (+inf, no bound, is allowed).
 template <class S>
 double max_travel_from_rest(const S& s, double t) {
   if constexpr (HasTravelBound<S>) {
     const double d = static_cast<double>(s.max_travel_from_rest(t));
-    if (!kNonNegative.admits(d))
+    if (!kNonNegativeOrUnlimited.admits(d))
       throw std::invalid_argument(std::string(std::string_view(s.name())) +
                                   ".max_travel_from_rest(" + detail::format_double(t) +
-                                  "): " + number_problem(d, kNonNegative));
+                                  "): " + number_problem(d, kNonNegativeOrUnlimited));
     return d;
   } else {
     return static_cast<double>(s.max_speed()) * t;

@@ -270,8 +270,9 @@ std::optional<double> try_edge(Prop& propagator, C& controller, const State& x, 
 }
 
 /// The out-edges of the milestones in `source_ids` to the targets within the reach radius, found
-/// in parallel and appended to found[i] (found has a row per milestone; the roadmap's milestones
-/// are in place); returns what the rollouts cost. Progress goes to params' reporters.
+/// in parallel into found[i] (found is resized to a row per milestone, the sources' rows empty;
+/// the roadmap's milestones are in place); returns what the rollouts cost. Progress goes to
+/// params' reporters.
 template <class Propagation, class S, class V, class C, class Metric>
 QueryConnection find_out_edges(const Roadmap<ConfigOf<S>, Metric>& roadmap, const S& system,
                                const V& validity, const C& controller,

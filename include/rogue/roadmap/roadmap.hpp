@@ -40,7 +40,6 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
-#include <iterator>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -128,9 +127,6 @@ std::optional<std::string> describe_metric(const Metric& m) {
 }  // namespace detail
 
 /// A Roadmap with Gaps over fixed-size configurations (e.g. Eigen::Vector3d for x, y, heading).
-///
-namespace detail {}  // namespace detail
-
 /// `Metric` is the configuration metric of the nearest-milestone lookup; the builder uses the one
 /// its rollouts use for the eps-ball. The default, WeightedMetric<N>, is the library's metric with
 /// runtime weights; default-constructed it is plain Euclidean, so pass the metric you built with.
@@ -201,7 +197,9 @@ class Roadmap {
   /// out-edges are edge_of(v, 0), ..., edge_of(v, degree_of(v) - 1) (each an OutEdge), in that
   /// order. The graph is built straight from the callables, with no edge list in between (which
   /// cost a large roadmap's load, and a build's or an update's assembly, more than their work).
-  /// Throws like add_edges, and std::logic_error when the roadmap has edges already.
+  /// Both are called several times per milestone and edge (a check, then the CSR constructor's
+  /// passes) and must give the same answers each time. Throws like add_edges, and
+  /// std::logic_error when the roadmap has edges already.
   template <class DegreeOf, class EdgeOf>
   void assign_rows(DegreeOf degree_of, EdgeOf edge_of) {
     if (num_edges() != 0)
@@ -302,6 +300,20 @@ class Roadmap {
   RoadmapStats stats_;
   Fingerprint fingerprint_;
 };
+
+/// The Roadmap of anything in rows (RoadmapInRows: a file's RoadmapRows, an update's result):
+/// its milestones, edges, statistics and fingerprint, looked up with `metric`.
+template <class Metric, RoadmapInRows R>
+auto roadmap_from_rows(const R& rows, Metric metric) {
+  using Config = std::decay_t<decltype(rows.milestone(0))>;
+  Roadmap<Config, Metric> roadmap(std::move(metric));
+  for (std::size_t v = 0; v < rows.num_milestones(); ++v) roadmap.add_milestone(rows.milestone(v));
+  roadmap.assign_rows([&](std::size_t v) { return rows.out_degree(v); },
+                      [&](std::size_t v, std::size_t j) { return rows.out_edge(v, j); });
+  roadmap.stats() = rows.stats();
+  roadmap.fingerprint() = rows.fingerprint();
+  return roadmap;
+}
 
 /// The per-query part of a roadmap: extra milestones (the query's start M(x0) and goal qG) and
 /// extra edges, laid over a shared Roadmap that stays untouched.

@@ -159,9 +159,9 @@ struct RowsDecoder;
 /// A roadmap file's contents, checked and decoded except for the graph: the milestones, the
 /// statistics, the fingerprint, and the out-edges in rows read in place from the file's bytes
 /// (12 bytes an edge, against the graph's 32 with its in-edges). load_roadmap builds the graph
-/// from it; update_roadmap_file (roadmap/update.hpp) reads the old edges from it and writes the
-/// new file without building a graph at all. Made by load_roadmap_rows (it then holds the bytes)
-/// or decode_roadmap_rows (the caller's bytes, which must outlive it).
+/// from it; update_roadmap_rows (roadmap/update.hpp) reads the old edges from it, and save_roadmap
+/// writes the update's result, without building a graph at all. Made by load_roadmap_rows (it then
+/// holds the bytes) or decode_roadmap_rows (the caller's bytes, which must outlive it).
 template <class Config>
 class RoadmapRows {
  public:
@@ -353,7 +353,12 @@ struct RowsDecoder {
       throw fail(e.what());
     }
     rows.fingerprint_ = fp;
-    meanwhile(static_cast<const RoadmapRows<Config>&>(rows));
+    try {
+      meanwhile(static_cast<const RoadmapRows<Config>&>(rows));
+    } catch (...) {
+      checksum_verdict();  // a damaged file is reported as damaged first here too
+      throw;
+    }
     checksum_verdict();
 
     // The caller's metric must be the one the roadmap was built with, or nearest-milestone lookups
@@ -384,6 +389,11 @@ RoadmapRows<Config> decode_roadmap_rows(std::string_view data, const std::filesy
   return detail::RowsDecoder<Config>::decode(data, path, expected, metric,
                                              [](const RoadmapRows<Config>&) {});
 }
+/// The rows would point into a temporary that dies with the call.
+template <class Config>
+RoadmapRows<Config> decode_roadmap_rows(std::string&& data, const std::filesystem::path& path,
+                                        const Fingerprint& expected,
+                                        const std::optional<std::string>& metric) = delete;
 
 /// Reads and decodes the roadmap file at `path` into rows (load_roadmap without the graph), with
 /// all of its checks; `metric` is only described, for the check against the file's.
@@ -402,20 +412,6 @@ RoadmapRows<Config> load_roadmap_rows(const std::filesystem::path& path,
   return rows;
 }
 
-/// The roadmap of `rows` (its milestones, edges, statistics and fingerprint), looked up with
-/// `metric`.
-template <class Config, class Metric = WeightedMetric<Config::RowsAtCompileTime>>
-Roadmap<Config, Metric> roadmap_from_rows(const RoadmapRows<Config>& rows,
-                                          Metric metric = Metric()) {
-  Roadmap<Config, Metric> roadmap(std::move(metric));
-  for (std::size_t v = 0; v < rows.num_milestones(); ++v) roadmap.add_milestone(rows.milestone(v));
-  roadmap.assign_rows([&](std::size_t v) { return rows.out_degree(v); },
-                      [&](std::size_t v, std::size_t j) { return rows.out_edge(v, j); });
-  roadmap.stats() = rows.stats();
-  roadmap.fingerprint() = rows.fingerprint();
-  return roadmap;
-}
-
 /// Decodes a file image (what save_roadmap writes) into a roadmap, with every check of
 /// load_roadmap; `path` only names the file in messages. For tests and for images kept in memory.
 template <class Config, class Metric = WeightedMetric<Config::RowsAtCompileTime>>
@@ -426,7 +422,7 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
   std::optional<Roadmap<Config, Metric>> roadmap;
   detail::RowsDecoder<Config>::decode(
       data, path, expected, described, [&](const RoadmapRows<Config>& rows) {
-        roadmap.emplace(roadmap_from_rows<Config, Metric>(rows, std::move(metric)));
+        roadmap.emplace(roadmap_from_rows<Metric>(rows, std::move(metric)));
       });
   return std::move(*roadmap);
 }

@@ -69,7 +69,7 @@ class RowIterator {
   bool operator==(const RowIterator& o) const { return v_ == o.v_ && j_ == o.j_; }
 
  private:
-  // The current row's degree is kept: the constructor walks every edge three times.
+  // The current row's degree is kept: the constructor walks the edges several times.
   void skip_finished_rows() {
     while (j_ >= degree_ && v_ < n_) {
       if (++v_ < n_) degree_ = static_cast<std::size_t>((*degree_of_)(v_));

@@ -39,8 +39,6 @@
 #include <utility>
 #include <vector>
 
-#include <boost/graph/compressed_sparse_row_graph.hpp>
-
 #include "rogue/environment/geometry.hpp"
 #include "rogue/roadmap/builder.hpp"
 
@@ -106,17 +104,12 @@ class UpdatedRoadmapRows {
 
   /// The updated roadmap, looked up with the update's metric.
   Roadmap<Config, Metric> to_roadmap() const {
-    Roadmap<Config, Metric> roadmap(p_.milestones.metric());
-    for (std::size_t v = 0; v < num_milestones(); ++v) roadmap.add_milestone(milestone(v));
-    roadmap.assign_rows([this](std::size_t v) { return out_degree(v); },
-                        [this](std::size_t v, std::size_t j) { return out_edge(v, j); });
-    roadmap.stats() = p_.stats;
-    roadmap.fingerprint() = p_.fingerprint;
-    return roadmap;
+    return roadmap_from_rows<Metric>(*this, p_.milestones.metric());
   }
 
   /// What update_roadmap_rows found, which this reads.
   struct Parts {
+    explicit Parts(Roadmap<Config, Metric> m) : milestones(std::move(m)) {}
     Roadmap<Config, Metric> milestones;  // the new milestones, without edges
     std::vector<std::size_t> old_of_new, new_of_old;
     std::vector<std::vector<OutEdge>> rows;  // the redone sources' out-edges
@@ -172,8 +165,7 @@ UpdatedRoadmapRows<Old, Metric> update_roadmap_rows(
   constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
   const std::size_t old_grid = old.num_milestones() - extra_milestones.size();
   using Out = UpdatedRoadmapRows<Old, Metric>;
-  typename Out::Parts out;
-  out.milestones = Roadmap<Config, Metric>(metric);
+  typename Out::Parts out{Roadmap<Config, Metric>(metric)};
   out.new_of_old.assign(old.num_milestones(), npos);
   std::uint64_t rejected = 0;
   std::size_t p = 0;
@@ -247,6 +239,16 @@ UpdatedRoadmapRows<Old, Metric> update_roadmap_rows(
   out.fingerprint = expected;
   return Out(old, std::move(out));
 }
+
+/// The result would read a temporary roadmap that dies with the call: keep `old` alive.
+template <class Propagation = state_check, RoadmapInRows Old, System S,
+          ValidityChecker<StateOf<S>> V, Controller<S> C,
+          AxisDecomposableDistance<ConfigOf<S>> Metric>
+UpdatedRoadmapRows<Old, Metric> update_roadmap_rows(
+    const Old&& old, const S& system, const V& validity, const C& controller, const Metric& metric,
+    const MilestoneGrid<ConfigOf<S>>& grid, const std::vector<Box>& changed, double margin,
+    const RoadmapBuildParams& params = {},
+    const std::vector<ConfigOf<S>>& extra_milestones = {}) = delete;
 
 /// What update_roadmap returns: the updated roadmap and how much of it was redone.
 template <class Config, class Metric>
