@@ -69,5 +69,15 @@ if ! timeout 60 "$bin" plan --blossom 1000000000 --time 0.2 > "$out/blossom.log"
   echo "check_cli_refusals: 'rogue plan --blossom 1000000000 --time 0.2' did not end with its budget" >&2
   failed=1
 fi
+# rogue bound: one lower bound a query, each finite and > 0 on Narrow (its 8 queries).
+expect_refusal "--scenario is required" bound
+if ! "$bin" bound --scenario narrow > "$out/bounds.jsonl" 2> "$out/bounds.err" ||
+   ! python3 -c "
+import json, math, sys
+b = [json.loads(l) for l in open(sys.argv[1])]
+assert len(b) == 8 and all(0 < r['lower_bound'] < math.inf for r in b), b" "$out/bounds.jsonl"; then
+  echo "check_cli_refusals: 'rogue bound --scenario narrow' did not give 8 finite bounds" >&2
+  failed=1
+fi
 [ "$failed" -eq 0 ] || exit 1
 echo "check_cli_refusals: ok"

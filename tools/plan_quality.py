@@ -8,9 +8,12 @@ Prints a Markdown table per (system, planner-expansion): at each time, the runs 
 arm, the median normalised cost of each arm (cost / the best cost any run of either arm found for
 that query), the median and geometric mean of the paired ratio cost_other / cost_none over the
 pairs solved by both, and how many pairs the other arm made cheaper / costlier. With --png, draws
-the median normalised cost over time, both arms side by side.
+the median normalised cost over time, both arms side by side. With --bounds (the output of
+`rogue bound` for the scenarios and systems, JSON lines), costs are normalised by the query's
+lower bound on any plan's duration instead of the best cost found; a cost below its bound is
+an error.
 
-usage: plan_quality.py RESULTS.jsonl [--png OUT.png] [--times 1,5,10]
+usage: plan_quality.py RESULTS.jsonl [--png OUT.png] [--times 1,5,10] [--bounds BOUNDS.jsonl]
 """
 import argparse
 import collections
@@ -46,8 +49,14 @@ def main(argv):
     ap.add_argument("results", nargs="+")
     ap.add_argument("--png")
     ap.add_argument("--times", default="1,5,10")
+    ap.add_argument("--bounds", help="rogue bound's JSON lines: normalise by the lower bound")
     args = ap.parse_args(argv)
     runs = load(args.results)
+    bounds = None
+    if args.bounds:
+        bounds = {(b["scenario"], b["system"], b["query"]): b["lower_bound"]
+                  for b in load([args.bounds])}
+    basis = "lower bound" if bounds else "best known"
     times = [float(t) for t in args.times.split(",")]
     arms = sorted({r.get("improve", "none") for r in runs})
     if "none" not in arms or len(arms) < 2:
@@ -61,6 +70,14 @@ def main(argv):
             best_known[q] = min(best_known[q], r["cost"])
         pe = r["planner"] + "-" + r["expansion"]
         pairs[(r["system"], pe, r["scenario"], r["query"], r["seed"])][r.get("improve", "none")] = r
+    if bounds is not None:
+        missing = sorted({q for q in best_known if q not in bounds})
+        if missing:
+            sys.exit(f"plan_quality.py: no lower bound for {missing[:3]} (run rogue bound)")
+        below = [(q, c, bounds[q]) for q, c in best_known.items() if c < bounds[q] - 1e-9]
+        if below:
+            sys.exit(f"plan_quality.py: costs below their lower bound: {below[:3]}")
+        best_known = collections.defaultdict(lambda: math.inf, bounds)
     groups = collections.defaultdict(list)
     for key, by_arm in pairs.items():
         if "none" in by_arm and other in by_arm:
@@ -68,6 +85,7 @@ def main(argv):
     curves = {}
     for (system, pe), items in sorted(groups.items()):
         print(f"\n### {system}, {pe} ({len(items)} paired runs)\n")
+        print(f"Costs over the {basis}.\n")
         print(f"| t (s) | solved none | solved {other} | median norm. cost none | "
               f"median norm. cost {other} | median ratio {other}/none | geo. mean ratio | "
               f"cheaper / costlier |")
@@ -110,7 +128,7 @@ def main(argv):
             ax.plot(ts, [p[2] for p in pts], label=other, color="#d62728")
             ax.set_title(f"{system}, {pe}")
             ax.set_xlabel("seconds")
-            ax.set_ylabel("median cost / best known")
+            ax.set_ylabel(f"median cost / {basis}")
             ax.grid(alpha=0.3)
             ax.legend()
         fig.tight_layout()

@@ -33,6 +33,7 @@
 #include "planning/world_command.hpp"
 #include "rogue/core/parallel_for.hpp"
 #include "rogue/core/progress.hpp"
+#include "rogue/environment/lower_bound.hpp"
 #include "rogue/learning/sac_her.hpp"
 #include "rogue/version.hpp"
 
@@ -279,6 +280,41 @@ int check_command(const std::string& scenario, const std::string& plan, std::siz
               model.file.c_str(), report.feasible() ? "" : "infeasible\n", report.str().c_str());
   if (report.feasible()) std::printf("\n");
   return report.feasible() ? 0 : 1;
+}
+
+/// `rogue bound`: per query, a lower bound on any plan's duration
+/// (rogue/environment/lower_bound.hpp), one JSON object a line, for normalising costs
+/// (tools/plan_quality.py --bounds).
+int bound_command(const std::string& scenario, std::string system) {
+  const auto sc = load(scenario);
+  if (system.empty()) system = ex::scenario_robot(sc);
+  ex::with_system(system, sc, [&](const auto& s) {
+    using S = std::decay_t<decltype(s)>;
+    if constexpr (!std::is_same_v<decltype(ex::validity_for(sc, s)), rogue::PlanarValidity<S>>) {
+      throw std::invalid_argument("bound: " + std::string(s.name()) +
+                                  " does not plan in a planar world of boxes");
+    } else {
+      const rogue::Footprint footprint = rogue::footprint_of(s);
+      for (std::size_t k = 0; k < sc.queries.size(); ++k) {
+        const auto x0 = rogue::start_state(sc, k, s);
+        const auto goal = rogue::goal_config(sc, k, s);
+        const auto q0 = s.to_config(x0);
+        const Eigen::Vector2d a(q0[0], q0[1]), b(goal[0], goal[1]);
+        const double length =
+            rogue::shortest_path_lower_bound(sc.world, rogue::inscribed_radius(footprint), a, b);
+        // From rest, the system's travel bound; a moving start only its top speed.
+        const bool at_rest = (x0 - s.from_config(q0)).cwiseAbs().maxCoeff() == 0.0;
+        const double rest = std::max(0.0, length - sc.eps);
+        const double bound = at_rest ? rogue::min_time_to_travel(s, rest)
+                                     : rest / static_cast<double>(s.max_speed());
+        nlohmann::json j{{"scenario", sc.name},     {"system", system},      {"query", k},
+                         {"path_length", length},   {"goal_radius", sc.eps}, {"lower_bound", bound},
+                         {"start_at_rest", at_rest}};
+        std::printf("%s\n", j.dump().c_str());
+      }
+    }
+  });
+  return 0;
 }
 
 int demo_command(const std::string& scenario, ex::RunConfig base, int seeds,
@@ -668,6 +704,12 @@ int main(int argc, char** argv) {
   check->add_option("--system", check_system, "robot (default: the file's robot)");
   check->add_option("--model", check_model, "Dynobench model file (default: found as for plan)");
 
+  std::string bound_scenario, bound_system;
+  auto* bound = app.add_subcommand(
+      "bound", "a lower bound on any plan's duration for each query of a scenario (JSON lines)");
+  bound->add_option("--scenario", bound_scenario, "scenario file or built-in name")->required();
+  bound->add_option("--system", bound_system, "robot (default: the file's robot)");
+
   ex::RunConfig demo_cfg;
   demo_cfg.budget.seconds = 3.0;
   std::string demo_scenario = "narrow", demo_out = "out";
@@ -881,6 +923,7 @@ int main(int argc, char** argv) {
     if (*plan) return plan_command(plan_scenario, plan_cfg, json, plan_roadmap);
     if (*check)
       return check_command(check_scenario, check_plan, check_query, check_system, check_model);
+    if (*bound) return bound_command(bound_scenario, bound_system);
     if (*build) return roadmap_build_command(build_scenario, build_cfg, build_out);
     if (*update)
       return roadmap_update_command(build_scenario, update_from_scenario, update_from, build_cfg,
