@@ -24,6 +24,8 @@
 #include <limits>
 #include <queue>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
