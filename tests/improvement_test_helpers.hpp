@@ -1,16 +1,25 @@
 #pragma once
 // Plans for the plan-improvement tests (shortcut, trajectory optimisation): a treaded vehicle in a
-// 12 x 8 m world, a roundabout plan that drives the pose controller through waypoints, and a
-// path checked as a planner's solution.
+// 12 x 8 m world, a roundabout plan that drives the pose controller through waypoints, a path
+// checked as a planner's solution, and a double integrator with a known minimum time.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <string_view>
 #include <utility>
 #include <vector>
 
+#include "rogue/concepts/system.hpp"
 #include "rogue/controllers/pose_reaching.hpp"
+#include "rogue/core/propagator.hpp"
+#include "rogue/environment/empty_world.hpp"
 #include "rogue/io/scenario_problem.hpp"
+#include "rogue/planners/goals.hpp"
 #include "rogue/planners/shortcut.hpp"
 #include "rogue/planners/solution.hpp"
+#include "rogue/planners/trajectory_optimization.hpp"
+#include "rogue/spaces/weighted_metric.hpp"
 #include "rogue/systems/unicycle.hpp"
 
 namespace rogue::test {
@@ -76,6 +85,67 @@ auto as_solution(const Problem& problem, const PathT& path) {
   s.cost = path.total_steps() * problem.system.time_step();
   validate_solution(problem, path.states.back(), s);
   return s;
+}
+
+/// x'' = u on a line, |u| <= 1, no velocity limit: from rest to rest over a distance D the
+/// minimum time is 2 sqrt(D) (bang-bang, switching half way).
+struct Line {
+  using State = Eigen::Vector2d;  // position, velocity
+  using Control = Eigen::Matrix<double, 1, 1>;
+  using Config = Eigen::Matrix<double, 1, 1>;
+  State step(const State& x, const Control& u, double dt) const {
+    const double v = x[1] + dt * u[0];
+    return State(x[0] + dt * v, v);  // semi-implicit Euler
+  }
+  double time_step() const { return 0.1; }
+  Config to_config(const State& x) const { return Config(x[0]); }
+  State from_config(const Config& q) const { return State(q[0], 0); }
+  Control sample_control(Rng& rng) const { return Control(rng.uniform(-1, 1)); }
+  bool control_in_bounds(const Control& u) const { return std::abs(u[0]) <= 1 + 1e-9; }
+  Control clamp_control(const Control& u) const { return Control(std::clamp(u[0], -1.0, 1.0)); }
+  State sample_state(const Config& q, Rng& rng) const { return State(q[0], rng.uniform(-1, 1)); }
+  WeightedMetric<2> state_metric() const { return WeightedMetric<2>(); }
+  WeightedMetric<1> config_metric() const { return WeightedMetric<1>(); }
+  double max_speed() const { return 10; }
+  std::string_view name() const { return "line"; }
+};
+static_assert(System<Line>);
+static_assert(FiniteDifferentiable<Line>);
+
+using LineGoal = StateGoal<Line::State, WeightedMetric<2>>;
+using LineProblem = Problem<Line, EmptyWorld, WeightedMetric<1>, LineGoal>;
+inline constexpr double kDistance = 4.0;
+
+inline LineProblem line_problem() {
+  LineProblem p{.system = Line{},
+                .validity = EmptyWorld{},
+                .goal_metric = WeightedMetric<1>(),
+                .start = Line::State(0, 0),
+                .goal = Line::Config(kDistance),
+                .goal_radius = 0.05,
+                .sample_lower = Line::Config(-1),
+                .sample_upper = Line::Config(kDistance + 1),
+                .heuristic_speed = 10,
+                .goal_region = LineGoal(Line::State(kDistance, 0), WeightedMetric<2>(), 0.05, 10)};
+  return p;
+}
+
+/// A slow but valid rest-to-rest plan: a damped PD law with |u| <= 0.4, until in the goal.
+inline PlanPath<Line::State, Line::Control> slow_line_plan(const LineProblem& problem) {
+  PlanPath<Line::State, Line::Control> path;
+  path.states.push_back(problem.start);
+  path.steps.push_back(0);
+  StepPropagator<Line, EmptyWorld> prop(Line{}, EmptyWorld{});
+  while (!problem.in_goal(path.states.back())) {
+    const auto& x = path.states.back();
+    const Line::Control u(std::clamp(0.4 * (kDistance - x[0]) - 1.0 * x[1], -0.4, 0.4));
+    const auto r = prop.apply(x, u, 1);
+    REQUIRE(r.valid);
+    path.push({u, 1}, r.end);
+    REQUIRE(path.segments.size() < 2000);
+  }
+  path.unchanged_prefix = path.segments.size();
+  return path;
 }
 
 }  // namespace rogue::test

@@ -22,6 +22,7 @@
 #include "rogue/io/plan_writer.hpp"
 #include "rogue/io/run_record.hpp"
 #include "rogue/planners/dirt.hpp"
+#include "rogue/planners/free_time_optimization.hpp"
 #include "rogue/planners/rogue_tree.hpp"
 #include "rogue/planners/rrt.hpp"
 #include "rogue/planners/shortcut.hpp"
@@ -92,11 +93,18 @@ auto make_improver(const std::string& improve, const S& s) {
   // 2 (n_x + n_u) engine steps per plan step and iteration, and a round does not stop at the
   // planner's budget: a 10 s friction run took over 100 s. They keep to shortcuts here.
   if constexpr (FiniteDifferentiable<S> && !RobotOf<S>::mujoco_scene) {
-    TrajectoryOptimizer<S> optimizer(
-        s, opt ? TrajectoryOptimizationParams{}
-               : TrajectoryOptimizationParams{.rounds_on_solution = 0, .rounds_periodic = 0});
-    return ImproveInTurn<ControllerShortcut<C>, TrajectoryOptimizer<S>>(std::move(shortcut),
-                                                                        std::move(optimizer));
+    // Optimisation is the free-time rounds (the speed profile as a whole), then the
+    // fixed-horizon ones (the tail cut), in turn.
+    using Optimizer = ImproveInTurn<FreeTimeOptimizer<S>, TrajectoryOptimizer<S>>;
+    Optimizer optimizer(
+        FreeTimeOptimizer<S>(
+            s, opt ? FreeTimeOptimizationParams{}
+                   : FreeTimeOptimizationParams{.rounds_on_solution = 0, .rounds_periodic = 0}),
+        TrajectoryOptimizer<S>(
+            s, opt ? TrajectoryOptimizationParams{}
+                   : TrajectoryOptimizationParams{.rounds_on_solution = 0, .rounds_periodic = 0}));
+    return ImproveInTurn<ControllerShortcut<C>, Optimizer>(std::move(shortcut),
+                                                           std::move(optimizer));
   } else {
     if (opt)
       throw std::invalid_argument("--improve " + improve + ": " + std::string(s.name()) +

@@ -37,12 +37,12 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "rogue/core/angles.hpp"
 #include "rogue/core/random.hpp"
 #include "rogue/planners/budget.hpp"
+#include "rogue/planners/ilqr.hpp"
 #include "rogue/planners/shortcut.hpp"
 
 namespace rogue {
@@ -216,7 +216,6 @@ class TrajectoryOptimizer {
   using A = Eigen::Matrix<double, nx, nx>;
   using B = Eigen::Matrix<double, nx, nu>;
   using Gain = Eigen::Matrix<double, nu, nx>;
-  using Quu = Eigen::Matrix<double, nu, nu>;
 
   struct Trajectory {
     std::vector<State> x;  ///< x[0] the start, x[k + 1] after u[k]
@@ -251,60 +250,27 @@ class TrajectoryOptimizer {
     // Terminal cost d^2: gradient 2 d grad(d), Gauss-Newton Hessian 2 grad(d) grad(d)^T.
     const State& xn = t.x.back();
     const double d = problem.goal_distance(xn);
-    StateVec gd;
-    for (int i = 0; i < nx; ++i) {
-      State p = xn, m = xn;
-      p[i] += h;
-      m[i] -= h;
-      gd[i] = (problem.goal_distance(p) - problem.goal_distance(m)) / (2 * h);
-    }
+    const StateVec gd = detail::numeric_gradient<nx>(
+        [&](const State& y) { return problem.goal_distance(y); }, xn, h);
     StateVec vx = 2 * d * gd;
     A vxx = 2 * gd * gd.transpose();
     k_.resize(n);
     K_.resize(n);
     const double w = params_.control_weight;
+    auto step = [&](const State& y, const Control& v) { return system.step(y, v, dt); };
+    auto diff = [&](const State& a, const State& b) { return difference(a, b); };
     for (std::size_t kk = n; kk-- > 0;) {
       const State& x = t.x[kk];
       const Control& u = t.u[kk];
       A fx;
       B fu;
-      for (int i = 0; i < nx; ++i) {
-        State p = x, m = x;
-        p[i] += h;
-        m[i] -= h;
-        fx.col(i) = difference(system.step(p, u, dt), system.step(m, u, dt)) / (2 * h);
-      }
-      for (int j = 0; j < nu; ++j) {
-        Control p = u, m = u;
-        p[j] += h;
-        m[j] -= h;
-        fu.col(j) = difference(system.step(x, p, dt), system.step(x, m, dt)) / (2 * h);
-      }
+      detail::step_jacobians<nx, nu>(step, diff, x, u, h, fx, fu);
       stats.improvement_derivative_steps += 2 * (nx + nu);
-      const ControlVec qu = 2 * w * (u - u0[kk]) + fu.transpose() * vx;
-      const StateVec qx = fx.transpose() * vx;
-      Quu quu = fu.transpose() * vxx * fu;
-      quu.diagonal().array() += 2 * w + mu;
-      const Gain qux = fu.transpose() * vxx * fx;
-      const Eigen::LLT<Quu> llt(quu);
-      if (llt.info() != Eigen::Success) return false;
-      ControlVec kff = -llt.solve(qu);
-      Gain K = -llt.solve(qux);
-      // The control box: where the step would leave the admissible set, the control is held at
-      // its projection and that component gets no feedback (a clamped direction, as box-DDP).
-      const Control target = u + kff;
-      const Control clamped = project_control(system, x, target);
-      for (int j = 0; j < nu; ++j)
-        if (std::abs(clamped[j] - target[j]) > 1e-12) {
-          kff[j] = clamped[j] - u[j];
-          K.row(j).setZero();
-        }
-      k_[kk] = kff;
-      K_[kk] = K;
-      vx = qx + K.transpose() * quu * kff + K.transpose() * qu + qux.transpose() * kff;
-      vxx = fx.transpose() * vxx * fx + K.transpose() * quu * K + K.transpose() * qux +
-            qux.transpose() * K;
-      vxx = 0.5 * (vxx + vxx.transpose()).eval();
+      const ControlVec lu = 2 * w * (u - u0[kk]);
+      auto project = [&](const Control& v) { return project_control(system, x, v); };
+      if (!detail::riccati_step<nx, nu>(fx, fu, lu, 2 * w + mu, u, project, vx, vxx, k_[kk],
+                                        K_[kk]))
+        return false;
     }
     return true;
   }
