@@ -4,58 +4,48 @@
 /// whole, not only its tail (the `improve<FreeTimeOptimizer<S>>` option of Dirt, Rrt and
 /// RogueTree; `improve<ImproveInTurn<...>>` combines it with the others).
 ///
-/// TrajectoryOptimizer keeps the integration step and asks for fewer steps, so each of its rounds
-/// must absorb a cut at the plan's end. A plan that is slow everywhere (it reaches top speed late,
-/// dips between controller decisions, creeps into a goal at rest) needs every step shortened a
-/// little instead. Free time does that, as trajectory optimisers with a time variable do (for
-/// example Dynoplan's, Ortiz-Haro et al. 2023). A round has three stages:
+/// TrajectoryOptimizer keeps the integration step and cuts the plan's tail, so each round must
+/// absorb the cut at the end. A plan that is slow everywhere (top speed reached late, dips between
+/// controller decisions, a creep into a goal at rest) needs every step a little shorter instead,
+/// as optimisers with a time variable do (e.g. Dynoplan's, Ortiz-Haro et al. 2023). A round:
 ///
-/// 1. **Free time.** The plan, expanded to one control per integration step, gives each step k
-///    its own duration tau_k dt, tau_k in [min_time_scale, 1] (never longer than the integration
-///    step, so consecutive states are at most as far apart as the propagator's). iLQR on the
-///    augmented control (u_k, tau_k), x_{k+1} = step(x_k, u_k, tau_k dt), minimises
-///
+/// 1. **Free time.** Step k of the expanded plan lasts tau_k dt, tau_k in [min_time_scale, 1]
+///    (never longer than the integration step, so states are at most as far apart as the
+///    propagator's). iLQR on the augmented control (u_k, tau_k), x_{k+1} = step(x_k, u_k, tau_k
+///    dt), minimises
 ///        J = sum_k tau_k + goal_weight d(x_N)^2 + track_weight sum_k D(x_k, r_k)^2
-///            + control_weight sum_k ||u_k - u0_k||^2,
+///            + control_weight sum_k ||u_k - u0_k||^2
+///    (d the goal distance, D the config metric, r_k the plan's k-th state: each step reaches the
+///    same place, sooner). The tracking term makes the gains hold the trajectory near the plan,
+///    known to be collision-free; with a terminal cost alone the middle of a long plan swings
+///    into obstacles. Trials must pass the propagator's state check; they end in the goal region.
+/// 2. **Back on the integration step**, through the planner's propagator, for up to
+///    (1 + pull_in_slack) ceil(sum tau) steps: the free-time control at that time plus the gains
+///    (before the box's clamping, which in a time-optimal trajectory would leave most steps
+///    without feedback) on the difference to the free-time trajectory, projected.
+/// 3. **Pull-in.** That rollout ends near the goal, off by the discretisation error; the same
+///    iLQR with tau fixed at 1, warm-started from it and tracking the free-time trajectory at the
+///    integration step's times (lighter), brings its end into the goal region.
 ///
-///    the duration in integration steps, a pull toward the goal (d the problem's goal distance),
-///    a tracking term (D the system's config metric, r_k the plan's k-th state: each step should
-///    reach the same place, sooner) and a proximal term. The tracking term is what makes the
-///    feedback gains hold the trajectory near the plan, which is known to be collision-free;
-///    without it a terminal cost leaves the middle of a long plan free to swing into obstacles.
-///    A trial counts only when every state passes the propagator's state check; it ends where it
-///    enters the goal region.
-/// 2. **Back on the integration step.** The result is followed on the integration step through
-///    the planner's propagator for up to (1 + pull_in_slack) ceil(sum_k tau_k) steps, with the
-///    last iLQR gains (before the control box's clamping, which in a time-optimal trajectory
-///    would leave most steps without feedback) acting on the difference to the free-time
-///    trajectory at the same time, the control then projected.
-/// 3. **Pull-in.** That rollout ends near the goal but, by the discretisation error, usually not
-///    in it; the same iLQR with every tau fixed at 1, warm-started from the rollout and tracking
-///    the free-time trajectory at the integration step's times (lighter), pulls its end into the
-///    goal region through the propagator: a trial that enters it ends the round.
-///
-/// The round keeps the result when it arrives in fewer integration steps than the plan had. Like
-/// every improvement, the planner then re-propagates it from the start before adopting it.
-///
-/// For every FiniteDifferentiable system whose step() takes any dt up to its time step (the
-/// planar vehicles, the car, Dynobench's unicycle). Counting: the propagator's steps (stages 2
-/// and 3) are the planner's dynamics steps; the free-time rollouts and the finite differences
-/// call system.step directly and are counted in PlannerStats::improvement_derivative_steps;
-/// rounds in optimization_rounds and optimizations_accepted, with TrajectoryOptimizer's. Time is
-/// never subtracted.
+/// A result with fewer steps than the plan is kept (and re-propagated by the planner). For every
+/// FiniteDifferentiable system whose step() takes any dt up to its time step (the planar vehicles,
+/// the car, Dynobench's unicycle). Counting: propagator steps are the planner's dynamics steps;
+/// free-time rollouts and finite differences count in improvement_derivative_steps; rounds in
+/// optimization_rounds / optimizations_accepted. Time is never subtracted.
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "rogue/core/angles.hpp"
+#include "rogue/core/finite.hpp"
 #include "rogue/core/random.hpp"
 #include "rogue/planners/budget.hpp"
 #include "rogue/planners/ilqr.hpp"
@@ -103,20 +93,16 @@ class FreeTimeOptimizer {
     if (params_.rounds_on_solution < 0 || params_.rounds_periodic < 0 || params_.iterations < 0 ||
         params_.pull_in_iterations < 0)
       throw std::invalid_argument("FreeTimeOptimizationParams: counts must be >= 0");
-    if (!(params_.min_time_scale > 0 && params_.min_time_scale < 1))
-      throw std::invalid_argument("FreeTimeOptimizationParams.min_time_scale must be in (0, 1)");
-    if (!(params_.goal_weight > 0) || !std::isfinite(params_.goal_weight))
-      throw std::invalid_argument("FreeTimeOptimizationParams.goal_weight must be > 0");
-    if (!(params_.track_weight >= 0) || !std::isfinite(params_.track_weight))
-      throw std::invalid_argument("FreeTimeOptimizationParams.track_weight must be >= 0");
-    if (!(params_.pull_in_track_weight >= 0) || !std::isfinite(params_.pull_in_track_weight))
-      throw std::invalid_argument("FreeTimeOptimizationParams.pull_in_track_weight must be >= 0");
-    if (!(params_.pull_in_slack >= 0) || !std::isfinite(params_.pull_in_slack))
-      throw std::invalid_argument("FreeTimeOptimizationParams.pull_in_slack must be >= 0");
-    if (!(params_.control_weight >= 0))
-      throw std::invalid_argument("FreeTimeOptimizationParams.control_weight must be >= 0");
-    if (!(params_.finite_difference > 0))
-      throw std::invalid_argument("FreeTimeOptimizationParams.finite_difference must be > 0");
+    const std::string p = "FreeTimeOptimizationParams.";
+    checked(params_.min_time_scale,
+            {.min = 0, .max = 1, .min_exclusive = true, .max_exclusive = true},
+            p + "min_time_scale");
+    checked(params_.goal_weight, kPositive, p + "goal_weight");
+    checked(params_.track_weight, kNonNegative, p + "track_weight");
+    checked(params_.pull_in_track_weight, kNonNegative, p + "pull_in_track_weight");
+    checked(params_.pull_in_slack, kNonNegative, p + "pull_in_slack");
+    checked(params_.control_weight, kNonNegative, p + "control_weight");
+    checked(params_.finite_difference, kPositive, p + "finite_difference");
     for (int a : angles_)
       if (a < 0 || a >= nx) throw std::invalid_argument("angle component out of the state");
   }
@@ -128,18 +114,16 @@ class FreeTimeOptimizer {
     return 0;
   }
 
-  /// Runs up to `attempts` rounds on `path` (a plan into the problem's goal region), stopping at
-  /// the first that keeps nothing; returns whether any made it shorter. The path stays the
-  /// propagator's, from the start. A round is deterministic, so after one kept nothing the next
-  /// round on the same plan pulls in with the next of kPullInVariants (whether the pull-in
-  /// reaches the goal depends on it, and no one weight wins on every plan), and a plan on which
-  /// every variant kept nothing is not tried again until it changes.
+  /// Runs up to `attempts` rounds on `path` (a plan into the goal region), stopping at the first
+  /// that keeps nothing; returns whether any made it shorter. Rounds are deterministic: after a
+  /// failed one, the next on the same plan pulls in with the next of kPullInVariants (no one
+  /// weight wins on every plan), and a plan every variant failed on waits until it changes.
   template <class ProblemT, class PropagatorT>
   bool improve(const ProblemT& problem, PropagatorT& propagator, Rng& /*rng*/,
                PlanPath<State, Control>& path, int attempts, PlannerStats& stats) {
     bool improved = false;
     for (int a = 0; a < attempts; ++a) {
-      if (!same_plan(path.segments, failed_plan_)) variant_ = 0;
+      if (path.segments != failed_plan_) variant_ = 0;
       if (variant_ >= kPullInVariants.size()) break;
       ++stats.optimization_rounds;
       if (!retime(problem, propagator, path, stats)) {
@@ -156,9 +140,8 @@ class FreeTimeOptimizer {
   /// The pull-in's tracking weight is pull_in_track_weight times one of these, in turn.
   static constexpr std::array<double, 4> kPullInVariants{1.0, 0.0, 10.0, 0.1};
 
-  /// One round (the three stages above, the pull-in with the current variant): replaces `path`
-  /// by a plan into the goal region with fewer integration steps and returns true, or leaves it
-  /// and returns false.
+  /// One round (the stages above; the current pull-in variant): replaces `path` by a plan into
+  /// the goal region with fewer integration steps and returns true, or leaves it.
   template <class ProblemT, class PropagatorT>
   bool retime(const ProblemT& problem, PropagatorT& propagator, PlanPath<State, Control>& path,
               PlannerStats& stats) {
@@ -188,11 +171,12 @@ class FreeTimeOptimizer {
     const int horizon = std::min(n - 1, m + static_cast<int>(std::ceil(params_.pull_in_slack * m)));
     if (!follow_on_grid(problem, propagator, t, horizon, grid, timed)) {
       if (grid.total_steps() < horizon) return false;  // a state was invalid
-      // 3. Pull-in, tracking the rollout.
+      // 3. Pull-in.
       Trajectory g = expand(system, grid, stats);
       Stage pull{.tau_low = 1.0,
                  .rho = 100 * params_.goal_weight,
-                 .track = params_.pull_in_track_weight * kPullInVariants[variant_],
+                 .track = params_.pull_in_track_weight *
+                          kPullInVariants[variant_ % kPullInVariants.size()],
                  .iterations = params_.pull_in_iterations,
                  .reference = timed,
                  .u0 = g.u,
@@ -223,16 +207,14 @@ class FreeTimeOptimizer {
     std::vector<AugControl> u;
     double cost = 0;
   };
-  /// One iLQR stage: its time-scale box [tau_low, 1], goal weight, reference and warm start.
+  /// One iLQR stage: its time-scale box [tau_low, 1], goal weight rho, tracking weight,
+  /// reference and warm start.
   struct Stage {
-    double tau_low = 1.0;
-    double rho = 1.0;
-    double track = 0.0;  ///< tracking weight
+    double tau_low = 1.0, rho = 1.0, track = 0.0;
     int iterations = 0;
     std::vector<State> reference;
     std::vector<AugControl> u0;
-    /// The pull-in: a trial that enters the goal region ends the stage successfully.
-    bool stop_in_goal = false;
+    bool stop_in_goal = false;  ///< the pull-in: a trial entering the goal region ends it
   };
   enum class Rollout { valid, invalid, arrived };
 
@@ -245,9 +227,7 @@ class FreeTimeOptimizer {
   static Control control_of(const AugControl& a) { return Control(a.template head<nu>()); }
 
   StateVec difference(const State& a, const State& b) const {
-    StateVec d = a - b;
-    for (int i : angles_) d[i] = wrap_angle(d[i]);
-    return d;
+    return detail::state_difference<nx>(a, b, angles_);
   }
 
   /// The admissible augmented control nearest a at x: the system's projection of the control
@@ -259,7 +239,7 @@ class FreeTimeOptimizer {
                    std::clamp(a[nu], stage.tau_low, 1.0));
   }
 
-  /// track_weight times the squared config-metric distance of x to the stage's reference k.
+  /// The stage's tracking weight times the squared config distance of x to its reference k.
   double track(const S& system, const Stage& stage, const State& x, std::size_t k) const {
     const double d =
         system.config_metric().distance(system.to_config(x), system.to_config(stage.reference[k]));
@@ -429,27 +409,10 @@ class FreeTimeOptimizer {
           system, x, control_of(AugControl(t.u[k] + feedback_[k] * difference(x, ref))));
       const auto r = propagator.apply_until(x, u, 1, in_goal);
       if (!r.valid || r.steps != 1) return false;
-      push_step(out, u, r.end);
+      out.push_step(u, r.end);
       if (in_goal(r.end)) return true;
     }
     return false;
-  }
-
-  /// Appends one integration step, merging runs of equal controls into one segment.
-  static void push_step(PlanPath<State, Control>& path, const Control& u, const State& end) {
-    if (!path.segments.empty() && path.segments.back().control == u) {
-      ++path.segments.back().steps;
-      ++path.steps.back();
-      path.states.back() = end;
-    } else {
-      path.push({u, 1}, end);
-    }
-  }
-  static bool same_plan(const std::vector<Segment<Control>>& a,
-                        const std::vector<Segment<Control>>& b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](auto& x, auto& y) {
-             return x.steps == y.steps && x.control == y.control;
-           });
   }
 
   /// One augmented control (tau = 1) per integration step of the path, and the states.
@@ -469,7 +432,7 @@ class FreeTimeOptimizer {
     PlanPath<State, Control> p;
     p.states.push_back(t.x.front());
     p.steps.push_back(0);
-    for (std::size_t k = 0; k < t.u.size(); ++k) push_step(p, control_of(t.u[k]), t.x[k + 1]);
+    for (std::size_t k = 0; k < t.u.size(); ++k) p.push_step(control_of(t.u[k]), t.x[k + 1]);
     return p;
   }
 

@@ -11,7 +11,19 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "rogue/core/angles.hpp"
+
 namespace rogue::detail {
+
+/// a - b with the angle components (indices) wrapped to (-pi, pi]: a small difference for nearby
+/// states across +-pi.
+template <int nx, class X>
+Eigen::Matrix<double, nx, 1> state_difference(const X& a, const X& b,
+                                              const std::vector<int>& angles) {
+  Eigen::Matrix<double, nx, 1> d = a - b;
+  for (int i : angles) d[i] = wrap_angle(d[i]);
+  return d;
+}
 
 /// d(step)/dx and d(step)/du at (x, u) by central differences of step `h`, each column through
 /// `difference(a, b)` (a - b with angles wrapped). Costs 2 (nx + nu) calls of step.

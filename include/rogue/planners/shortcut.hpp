@@ -58,6 +58,17 @@ struct PlanPath {
     states.push_back(end);
     steps.push_back(steps.back() + s.steps);
   }
+  /// Appends one integration step of `control` ending at `end`, extending the last segment when
+  /// it holds the same control (so an expanded plan folds back into runs).
+  void push_step(const Control& control, const State& end) {
+    if (!segments.empty() && segments.back().control == control) {
+      ++segments.back().steps;
+      ++steps.back();
+      states.back() = end;
+    } else {
+      push({control, 1}, end);
+    }
+  }
 };
 
 /// The default policy: never improve.

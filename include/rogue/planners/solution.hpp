@@ -18,6 +18,7 @@ template <class Control>
 struct Segment {
   Control control;
   int steps = 0;
+  bool operator==(const Segment& o) const { return steps == o.steps && control == o.control; }
 };
 
 template <class State, class Control>

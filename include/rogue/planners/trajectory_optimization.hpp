@@ -224,11 +224,8 @@ class TrajectoryOptimizer {
   };
   enum class Rollout { valid, invalid, arrived };
 
-  /// a - b with angle components wrapped: a small difference for nearby states across +-pi.
   StateVec difference(const State& a, const State& b) const {
-    StateVec d = a - b;
-    for (int i : angles_) d[i] = wrap_angle(d[i]);
-    return d;
+    return detail::state_difference<nx>(a, b, angles_);
   }
 
   template <class ProblemT>
@@ -299,15 +296,7 @@ class TrajectoryOptimizer {
     PlanPath<State, Control> next;
     next.states.push_back(t.x.front());
     next.steps.push_back(0);
-    for (std::size_t k = 0; k < t.u.size(); ++k) {
-      if (!next.segments.empty() && next.segments.back().control == t.u[k]) {
-        ++next.segments.back().steps;
-        ++next.steps.back();
-        next.states.back() = t.x[k + 1];
-      } else {
-        next.push({t.u[k], 1}, t.x[k + 1]);
-      }
-    }
+    for (std::size_t k = 0; k < t.u.size(); ++k) next.push_step(t.u[k], t.x[k + 1]);
     next.unchanged_prefix = 0;
     path = std::move(next);
   }
