@@ -29,7 +29,7 @@ TEST_CASE(
   const int slow = path.total_steps();
   REQUIRE(slow * 0.1 > 1.5 * 2 * std::sqrt(kDistance));  // the warm start is far from optimal
   StepPropagator<Line, EmptyWorld> prop(Line{}, EmptyWorld{});
-  FreeTimeOptimizer<Line> opt(Line{});
+  FreeTimeOptimizer<Line> opt(Line{}, {.work_share = 0});  // no planner: no dynamics steps
   Rng rng(1);
   PlannerStats stats;
   for (int round = 0; round < 8; ++round) {
@@ -69,7 +69,7 @@ TEST_CASE(
   const Path detour = waypoint_plan(problem, {{1, -3.2, 1}, {3, 3.2, 0}, {6, 3.2, 0}, {6, -2, 0}});
   REQUIRE(as_solution(problem, detour).valid);
   StepPropagator<Unicycle, PlanarValidity<Unicycle>> prop(problem.system, problem.validity);
-  FreeTimeOptimizer<Unicycle> opt(problem.system);
+  FreeTimeOptimizer<Unicycle> opt(problem.system, {.work_share = 0});
   Path path = detour;
   Rng rng(1);
   PlannerStats stats;
@@ -137,6 +137,8 @@ TEST_CASE("free-time optimisation: parameters out of range are refused, naming t
                        doctest::Contains("pull_in_slack"), std::invalid_argument);
   CHECK_THROWS_WITH_AS(FreeTimeOptimizer<Line>(s, {.finite_difference = 0}),
                        doctest::Contains("finite_difference"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(FreeTimeOptimizer<Line>(s, {.work_share = -1}),
+                       doctest::Contains("work_share"), std::invalid_argument);
   CHECK_THROWS_WITH_AS(FreeTimeOptimizer<Line>(s, {.iterations = -1}), doctest::Contains("counts"),
                        std::invalid_argument);
 }

@@ -48,8 +48,8 @@
 #include "rogue/core/finite.hpp"
 #include "rogue/core/random.hpp"
 #include "rogue/planners/budget.hpp"
-#include "rogue/planners/ilqr.hpp"
 #include "rogue/planners/shortcut.hpp"
+#include "rogue/planners/time_scaled_ilqr.hpp"
 #include "rogue/planners/trajectory_optimization.hpp"
 
 namespace rogue {
@@ -76,6 +76,12 @@ struct FreeTimeOptimizationParams {
   double control_weight = 1e-4;     ///< of ||u - u0||^2 (u0: the stage's warm start)
   double finite_difference = 1e-6;  ///< central-difference step on states and controls
   double max_regularization = 1e8;  ///< a stage gives up when the Levenberg-Marquardt mu passes it
+  /// The rounds' own steps (free-time rollouts, finite differences) may be at most this multiple
+  /// of the planner's dynamics steps so far; past it a round waits for the tree to catch up, so
+  /// that the first plans' costly rounds do not hold back the tree's early improvements. Steps,
+  /// not seconds, so that runs capped by iterations stay deterministic. 0: no limit (also for
+  /// callers outside a planner, whose stats count no dynamics steps).
+  double work_share = 1.0;
 };
 
 template <class S>
@@ -89,7 +95,9 @@ class FreeTimeOptimizer {
   /// Throws std::invalid_argument for a negative count, a time scale outside (0, 1), or a
   /// weight or finite-difference step out of range.
   explicit FreeTimeOptimizer(const S& system, FreeTimeOptimizationParams params = {})
-      : params_(params), angles_(angle_components_of(system)) {
+      : params_(params),
+        ilqr_(angle_components_of(system), params.control_weight, params.finite_difference,
+              params.max_regularization) {
     if (params_.rounds_on_solution < 0 || params_.rounds_periodic < 0 || params_.iterations < 0 ||
         params_.pull_in_iterations < 0)
       throw std::invalid_argument("FreeTimeOptimizationParams: counts must be >= 0");
@@ -103,8 +111,7 @@ class FreeTimeOptimizer {
     checked(params_.pull_in_slack, kNonNegative, p + "pull_in_slack");
     checked(params_.control_weight, kNonNegative, p + "control_weight");
     checked(params_.finite_difference, kPositive, p + "finite_difference");
-    for (int a : angles_)
-      if (a < 0 || a >= nx) throw std::invalid_argument("angle component out of the state");
+    checked(params_.work_share, kNonNegative, p + "work_share");
   }
 
   int attempts(bool new_solution, std::uint64_t iterations) const {
@@ -125,8 +132,13 @@ class FreeTimeOptimizer {
     for (int a = 0; a < attempts; ++a) {
       if (path.segments != failed_plan_) variant_ = 0;
       if (variant_ >= kPullInVariants.size()) break;
+      const double allowed = params_.work_share * static_cast<double>(stats.dynamics_steps);
+      if (params_.work_share > 0 && static_cast<double>(work_) > allowed) break;
       ++stats.optimization_rounds;
-      if (!retime(problem, propagator, path, stats)) {
+      const std::uint64_t before = stats.improvement_derivative_steps;
+      const bool kept = retime(problem, propagator, path, stats);
+      work_ += stats.improvement_derivative_steps - before;
+      if (!kept) {
         failed_plan_ = path.segments;
         ++variant_;
         break;
@@ -158,12 +170,12 @@ class FreeTimeOptimizer {
                .iterations = params_.iterations,
                .reference = t.x,
                .u0 = t.u};
-    run(problem, propagator, free, t, stats);
-    free_objectives_ = objectives_;
+    ilqr_.run(problem, propagator, free, t, stats);
+    free_objectives_ = ilqr_.objectives();
     double duration = 0;
     for (const auto& a : t.u) duration += a[nu];
     const int m = std::min(n - 1, static_cast<int>(std::ceil(duration - 1e-9)));
-    if (m < 1 || !backward(problem, free, t, 1e-6, stats)) return false;
+    if (m < 1 || !ilqr_.backward(problem, free, t, 1e-6, stats)) return false;
 
     // 2. Back on the integration step.
     PlanPath<State, Control> grid;
@@ -181,7 +193,7 @@ class FreeTimeOptimizer {
                  .reference = timed,
                  .u0 = g.u,
                  .stop_in_goal = true};
-      if (!run(problem, propagator, pull, g, stats)) return false;
+      if (!ilqr_.run(problem, propagator, pull, g, stats)) return false;
       grid = as_path(g);
     }
     if (grid.total_steps() >= n) return false;
@@ -195,188 +207,10 @@ class FreeTimeOptimizer {
   const std::vector<double>& last_objectives() const { return free_objectives_; }
 
  private:
-  static constexpr int na = nu + 1;  ///< the control and the step's time scale
-  using AugControl = Eigen::Matrix<double, na, 1>;
-  using StateVec = Eigen::Matrix<double, nx, 1>;
-  using A = Eigen::Matrix<double, nx, nx>;
-  using B = Eigen::Matrix<double, nx, na>;
-  using Gain = Eigen::Matrix<double, na, nx>;
-
-  struct Trajectory {
-    std::vector<State> x;  ///< x[0] the start, x[k + 1] after u[k] held tau_k dt
-    std::vector<AugControl> u;
-    double cost = 0;
-  };
-  /// One iLQR stage: its time-scale box [tau_low, 1], goal weight rho, tracking weight,
-  /// reference and warm start.
-  struct Stage {
-    double tau_low = 1.0, rho = 1.0, track = 0.0;
-    int iterations = 0;
-    std::vector<State> reference;
-    std::vector<AugControl> u0;
-    bool stop_in_goal = false;  ///< the pull-in: a trial entering the goal region ends it
-  };
-  enum class Rollout { valid, invalid, arrived };
-
-  static AugControl augment(const Control& u, double tau) {
-    AugControl a;
-    a.template head<nu>() = u;
-    a[nu] = tau;
-    return a;
-  }
-  static Control control_of(const AugControl& a) { return Control(a.template head<nu>()); }
-
-  StateVec difference(const State& a, const State& b) const {
-    return detail::state_difference<nx>(a, b, angles_);
-  }
-
-  /// The admissible augmented control nearest a at x: the system's projection of the control
-  /// (velocity bounds met over a full step are met over a shorter one, which moves the
-  /// velocities less), the time scale clamped to the stage's box.
-  AugControl project(const S& system, const Stage& stage, const State& x,
-                     const AugControl& a) const {
-    return augment(project_control(system, x, control_of(a)),
-                   std::clamp(a[nu], stage.tau_low, 1.0));
-  }
-
-  /// The stage's tracking weight times the squared config distance of x to its reference k.
-  double track(const S& system, const Stage& stage, const State& x, std::size_t k) const {
-    const double d =
-        system.config_metric().distance(system.to_config(x), system.to_config(stage.reference[k]));
-    return stage.track * d * d;
-  }
-  /// Adds the tracking term's gradient and Hessian at state k to a value function's.
-  void add_track(const S& system, const Stage& stage, const State& x, std::size_t k, StateVec& vx,
-                 A& vxx) const {
-    if (!(stage.track > 0)) return;
-    auto f = [&](const State& y) { return track(system, stage, y, k); };
-    constexpr double h = 1e-4;  // the term is smooth (a weighted squared distance)
-    vx += detail::numeric_gradient<nx>(f, x, h);
-    vxx += detail::numeric_hessian<nx>(f, x, h);
-  }
-
-  template <class ProblemT>
-  double cost(const ProblemT& problem, const Stage& stage, const Trajectory& t) const {
-    const double d = problem.goal_distance(t.x.back());
-    double c = stage.rho * d * d;
-    for (std::size_t k = 0; k < t.u.size(); ++k)
-      c += t.u[k][nu] + track(problem.system, stage, t.x[k + 1], k + 1) +
-           params_.control_weight *
-               (t.u[k].template head<nu>() - stage.u0[k].template head<nu>()).squaredNorm();
-    return c;
-  }
-
-  /// Iterates the stage on t (its warm start); returns whether a trial arrived in the goal
-  /// region (only with stop_in_goal; t is then that trial). objectives_ records J.
-  template <class ProblemT, class PropagatorT>
-  bool run(const ProblemT& problem, PropagatorT& propagator, const Stage& stage, Trajectory& t,
-           PlannerStats& stats) {
-    t.cost = cost(problem, stage, t);
-    objectives_.assign(1, t.cost);
-    double mu = 1e-6;
-    for (int it = 0; it < stage.iterations; ++it) {
-      if (!backward(problem, stage, t, mu, stats)) {
-        if ((mu *= 10) > params_.max_regularization) return false;
-        continue;
-      }
-      bool accepted = false;
-      for (double alpha = 1.0; alpha > 1e-3; alpha *= 0.5) {
-        Trajectory trial;
-        const Rollout r = forward(problem, propagator, stage, t, alpha, trial, stats);
-        if (r == Rollout::invalid) continue;
-        trial.cost = cost(problem, stage, trial);
-        if (r == Rollout::arrived && stage.stop_in_goal) {
-          t = std::move(trial);
-          return true;
-        }
-        if (trial.cost < t.cost) {
-          t = std::move(trial);
-          objectives_.push_back(t.cost);
-          accepted = true;
-          break;
-        }
-      }
-      if (accepted)
-        mu = std::max(1e-9, mu / 4);
-      else if ((mu *= 10) > params_.max_regularization)
-        return false;
-    }
-    return false;
-  }
-
-  /// The feedback gains of one iLQR step into k_, K_; false when Q_uu is not positive definite.
-  template <class ProblemT>
-  bool backward(const ProblemT& problem, const Stage& stage, const Trajectory& t, double mu,
-                PlannerStats& stats) {
-    const auto& system = problem.system;
-    const double dt = system.time_step(), h = params_.finite_difference;
-    const std::size_t n = t.u.size();
-    // Terminal cost rho d^2: gradient 2 rho d grad(d), Gauss-Newton Hessian 2 rho grad(d)^2.
-    const State& xn = t.x.back();
-    const double d = problem.goal_distance(xn);
-    const StateVec gd = detail::numeric_gradient<nx>(
-        [&](const State& y) { return problem.goal_distance(y); }, xn, h);
-    StateVec vx = 2 * stage.rho * d * gd;
-    A vxx = 2 * stage.rho * gd * gd.transpose();
-    add_track(system, stage, xn, n, vx, vxx);
-    k_.resize(n);
-    K_.resize(n);
-    feedback_.resize(n);
-    const double w = params_.control_weight;
-    auto step = [&](const State& y, const AugControl& a) {
-      return system.step(y, control_of(a), a[nu] * dt);
-    };
-    auto diff = [&](const State& a, const State& b) { return difference(a, b); };
-    for (std::size_t kk = n; kk-- > 0;) {
-      const State& x = t.x[kk];
-      const AugControl& u = t.u[kk];
-      A fx;
-      B fu;
-      detail::step_jacobians<nx, na>(step, diff, x, u, h, fx, fu);
-      stats.improvement_derivative_steps += 2 * (nx + na);
-      AugControl lu;
-      lu.template head<nu>() = 2 * w * (control_of(u) - control_of(stage.u0[kk]));
-      lu[nu] = 1.0;  // d(sum tau)/d tau_k
-      auto proj = [&](const AugControl& a) { return project(system, stage, x, a); };
-      if (!detail::riccati_step<nx, na, true>(fx, fu, lu, 2 * w + mu, u, proj, vx, vxx, k_[kk],
-                                              K_[kk], &feedback_[kk]))
-        return false;
-      if (kk > 0) add_track(system, stage, x, kk, vx, vxx);
-    }
-    return true;
-  }
-
-  /// The trial (u, tau) = project(u + alpha k + K dx), checked state by state: through the
-  /// propagator when tau is 1 (the pull-in: its own checks, motion included), else by its state
-  /// check. Ends where it enters the goal region (arrived).
-  template <class ProblemT, class PropagatorT>
-  Rollout forward(const ProblemT& problem, PropagatorT& propagator, const Stage& stage,
-                  const Trajectory& t, double alpha, Trajectory& trial, PlannerStats& stats) const {
-    const auto& system = problem.system;
-    const double dt = system.time_step();
-    auto in_goal = [&](const State& x) { return problem.in_goal(x); };
-    trial.x.assign(1, t.x.front());
-    trial.u.clear();
-    for (std::size_t k = 0; k < t.u.size(); ++k) {
-      const State& x = trial.x.back();
-      const AugControl a = project(
-          system, stage, x, AugControl(t.u[k] + alpha * k_[k] + K_[k] * difference(x, t.x[k])));
-      State next;
-      if (a[nu] == 1.0) {
-        const auto r = propagator.apply_until(x, control_of(a), 1, in_goal);
-        if (!r.valid || r.steps != 1) return Rollout::invalid;
-        next = r.end;
-      } else {
-        next = system.step(x, control_of(a), a[nu] * dt);
-        ++stats.improvement_derivative_steps;
-        if (!propagator.is_valid(next)) return Rollout::invalid;
-      }
-      trial.u.push_back(a);
-      trial.x.push_back(next);
-      if (in_goal(next)) return Rollout::arrived;
-    }
-    return Rollout::valid;
-  }
+  using Ilqr = detail::TimeScaledIlqr<S>;
+  using Trajectory = typename Ilqr::Trajectory;
+  using Stage = typename Ilqr::Stage;
+  using AugControl = typename Ilqr::AugControl;
 
   /// Follows the free-time trajectory t on the integration step through the propagator for at
   /// most `steps` steps: step j holds t's control active at time j dt plus the gains' feedback
@@ -396,7 +230,7 @@ class FreeTimeOptimizer {
     auto at = [&](int j) {  // t's state at time j dt, interpolated within its step
       while (k + 1 < t.u.size() && begin_k + t.u[k][nu] <= j) begin_k += t.u[k++][nu];
       const double s = std::clamp((j - begin_k) / t.u[k][nu], 0.0, 1.0);
-      return State(t.x[k] + s * difference(t.x[k + 1], t.x[k]));
+      return State(t.x[k] + s * ilqr_.difference(t.x[k + 1], t.x[k]));
     };
     timed.assign(1, t.x.front());
     for (int j = 1; j <= steps; ++j) timed.push_back(at(j));
@@ -406,7 +240,8 @@ class FreeTimeOptimizer {
       const State ref = at(j);
       const State& x = out.states.back();
       const Control u = project_control(
-          system, x, control_of(AugControl(t.u[k] + feedback_[k] * difference(x, ref))));
+          system, x,
+          Ilqr::control_of(AugControl(t.u[k] + ilqr_.feedback(k) * ilqr_.difference(x, ref))));
       const auto r = propagator.apply_until(x, u, 1, in_goal);
       if (!r.valid || r.steps != 1) return false;
       out.push_step(u, r.end);
@@ -422,7 +257,7 @@ class FreeTimeOptimizer {
     t.x.push_back(path.states.front());
     for (const auto& seg : path.segments)
       for (int k = 0; k < seg.steps; ++k) {
-        t.u.push_back(augment(seg.control, 1.0));
+        t.u.push_back(Ilqr::augment(seg.control, 1.0));
         t.x.push_back(system.step(t.x.back(), seg.control, system.time_step()));
         ++stats.improvement_derivative_steps;
       }
@@ -432,18 +267,16 @@ class FreeTimeOptimizer {
     PlanPath<State, Control> p;
     p.states.push_back(t.x.front());
     p.steps.push_back(0);
-    for (std::size_t k = 0; k < t.u.size(); ++k) p.push_step(control_of(t.u[k]), t.x[k + 1]);
+    for (std::size_t k = 0; k < t.u.size(); ++k) p.push_step(Ilqr::control_of(t.u[k]), t.x[k + 1]);
     return p;
   }
 
   FreeTimeOptimizationParams params_;
-  std::vector<int> angles_;
-  std::vector<double> objectives_, free_objectives_;
+  Ilqr ilqr_;
+  std::vector<double> free_objectives_;
   std::vector<Segment<Control>> failed_plan_;  ///< the plan the last round kept nothing of
   std::size_t variant_ = 0;                    ///< the pull-in variant of the next round
-  std::vector<AugControl> k_;
-  std::vector<Gain> K_;
-  std::vector<Gain> feedback_;  ///< the gains before the box's clamping, for following
+  std::uint64_t work_ = 0;                     ///< the rounds' steps so far (see work_share)
 };
 
 }  // namespace rogue
