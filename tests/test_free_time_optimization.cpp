@@ -142,3 +142,24 @@ TEST_CASE("free-time optimisation: parameters out of range are refused, naming t
   CHECK_THROWS_WITH_AS(FreeTimeOptimizer<Line>(s, {.iterations = -1}), doctest::Contains("counts"),
                        std::invalid_argument);
 }
+
+TEST_CASE("free-time optimisation: work_share defers rounds while their steps exceed the tree's") {
+  const LineProblem problem = line_problem();
+  auto path = slow_line_plan(problem);
+  StepPropagator<Line, EmptyWorld> prop(Line{}, EmptyWorld{});
+  FreeTimeOptimizer<Line> opt(Line{}, {.work_share = 1});
+  Rng rng(1);
+  PlannerStats stats;
+  // No steps spent yet: the first round may run (0 <= 1 x 0) and is kept.
+  REQUIRE(opt.improve(problem, prop, rng, path, 1, stats));
+  const std::uint64_t spent = stats.improvement_derivative_steps;
+  REQUIRE(spent > prop.dynamics_steps());
+  // Its own steps now exceed the propagator's: no round, whatever the plan.
+  auto other = slow_line_plan(problem);
+  CHECK_FALSE(opt.improve(problem, prop, rng, other, 1, stats));
+  CHECK(stats.optimization_rounds == 1);
+  // Once the tree has spent as many, rounds run again.
+  prop.apply(problem.start, Line::Control(0.0), static_cast<int>(spent));
+  CHECK(opt.improve(problem, prop, rng, other, 1, stats));
+  CHECK(stats.optimization_rounds == 2);
+}

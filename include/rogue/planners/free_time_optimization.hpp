@@ -76,12 +76,12 @@ struct FreeTimeOptimizationParams {
   double control_weight = 1e-4;     ///< of ||u - u0||^2 (u0: the stage's warm start)
   double finite_difference = 1e-6;  ///< central-difference step on states and controls
   double max_regularization = 1e8;  ///< a stage gives up when the Levenberg-Marquardt mu passes it
-  /// The rounds' own steps (free-time rollouts, finite differences) may be at most this multiple
-  /// of the planner's dynamics steps so far; past it a round waits for the tree to catch up, so
-  /// that the first plans' costly rounds do not hold back the tree's early improvements. Steps,
-  /// not seconds, so that runs capped by iterations stay deterministic. 0: no limit (also for
-  /// callers outside a planner, whose stats count no dynamics steps).
-  double work_share = 1.0;
+  /// When > 0, the rounds' own steps (free-time rollouts, finite differences) stay within this
+  /// multiple of the propagator's dynamics steps: a round waits while they exceed it, so that
+  /// the first plans' costly rounds do not hold back the tree's early improvements (steps, not
+  /// seconds: runs capped by iterations stay deterministic). 0, the default, sets no limit: on
+  /// Dynobench's problems 1 gave better costs at 1 s and worse ones at 20 s (docs/plan_quality.md).
+  double work_share = 0.0;
 };
 
 template <class S>
@@ -132,7 +132,7 @@ class FreeTimeOptimizer {
     for (int a = 0; a < attempts; ++a) {
       if (path.segments != failed_plan_) variant_ = 0;
       if (variant_ >= kPullInVariants.size()) break;
-      const double allowed = params_.work_share * static_cast<double>(stats.dynamics_steps);
+      const double allowed = params_.work_share * static_cast<double>(propagator.dynamics_steps());
       if (params_.work_share > 0 && static_cast<double>(work_) > allowed) break;
       ++stats.optimization_rounds;
       const std::uint64_t before = stats.improvement_derivative_steps;
