@@ -10,7 +10,6 @@
 
 #include <cmath>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include "rogue/io/scenario_reader.hpp"
@@ -103,22 +102,22 @@ TEST_CASE(
                                           {}, seed, Opt(treaded()));
     const auto d = dirt.solve({.iterations = 8000});
     const auto r = tree.solve({.iterations = 3000});
-    for (const auto& [planner, problem, s] :
-         {std::tuple{std::string("DIRT"), &dirt_problem, &d},
-          std::tuple{std::string("RogueTree"), &tree_problem, &r}}) {
+    auto check = [&](const std::string& planner, const P& problem, const auto& s) {
       CAPTURE(planner);
-      REQUIRE(s->solved);
-      CHECK(s->valid);
-      check_plan_independently(*problem, *s);
-      CHECK(s->stats.improvements_rejected == 0);
-      CHECK(s->stats.optimization_rounds > 0);
-      for (std::size_t i = 1; i < s->improvements.size(); ++i)
-        CHECK(s->improvements[i].cost < s->improvements[i - 1].cost);
-      kept += s->stats.optimizations_accepted;
-      MESSAGE(planner << " seed " << seed << ": " << s->cost << " s, "
-                      << s->stats.optimizations_accepted << " of " << s->stats.optimization_rounds
+      REQUIRE(s.solved);
+      CHECK(s.valid);
+      check_plan_independently(problem, s);
+      CHECK(s.stats.improvements_rejected == 0);
+      CHECK(s.stats.optimization_rounds > 0);
+      for (std::size_t i = 1; i < s.improvements.size(); ++i)
+        CHECK(s.improvements[i].cost < s.improvements[i - 1].cost);
+      kept += s.stats.optimizations_accepted;
+      MESSAGE(planner << " seed " << seed << ": " << s.cost << " s, "
+                      << s.stats.optimizations_accepted << " of " << s.stats.optimization_rounds
                       << " rounds kept");
-    }
+    };
+    check("DIRT", dirt_problem, d);
+    check("RogueTree", tree_problem, r);
   }
   CHECK(kept > 0);
 }
