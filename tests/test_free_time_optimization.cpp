@@ -28,7 +28,7 @@ TEST_CASE(
   const int slow = path.total_steps();
   REQUIRE(slow * 0.1 > 1.5 * 2 * std::sqrt(kDistance));  // the warm start is far from optimal
   StepPropagator<Line, EmptyWorld> prop(Line{}, EmptyWorld{});
-  FreeTimeOptimizer<Line> opt(Line{}, {.work_share = 0});  // no planner: no dynamics steps
+  FreeTimeOptimizer<Line> opt(Line{});
   Rng rng(1);
   PlannerStats stats;
   for (int round = 0; round < 8; ++round) {
@@ -47,12 +47,16 @@ TEST_CASE(
   MESSAGE("line, free time: " << slow * 0.1 << " s -> " << cost << " s (optimum " << optimum
                               << " s), " << stats.optimizations_accepted << " of "
                               << stats.optimization_rounds << " rounds kept");
-  // The 8.3 s plan reaches the optimum (to a step); then each pull-in variant is tried once on
-  // it, and no round after that until the plan changes.
+  // The 8.3 s plan reaches the optimum (to a step); then each pull-in variant is tried at most
+  // once on it, and no round after that until the plan changes.
   CHECK(cost <= optimum + 0.1 + 1e-9);
   CHECK(cost >= 2 * std::sqrt(kDistance - 0.05) - 0.1);  // not faster than physics allows
-  CHECK(stats.optimization_rounds ==
-        stats.optimizations_accepted + FreeTimeOptimizer<Line>::kPullInVariants.size());
+  const auto failed = stats.optimization_rounds - stats.optimizations_accepted;
+  CHECK(failed >= 1);
+  CHECK(failed <= FreeTimeOptimizer<Line>::kPullInVariants.size());
+  const auto rounds = stats.optimization_rounds;
+  CHECK_FALSE(opt.improve(problem, prop, rng, path, 1, stats));
+  CHECK(stats.optimization_rounds == rounds);
   CHECK(stats.improvement_derivative_steps > 0);
 }
 
@@ -68,7 +72,7 @@ TEST_CASE(
   const Path detour = waypoint_plan(problem, {{1, -3.2, 1}, {3, 3.2, 0}, {6, 3.2, 0}, {6, -2, 0}});
   REQUIRE(as_solution(problem, detour).valid);
   StepPropagator<Unicycle, PlanarValidity<Unicycle>> prop(problem.system, problem.validity);
-  FreeTimeOptimizer<Unicycle> opt(problem.system, {.work_share = 0});
+  FreeTimeOptimizer<Unicycle> opt(problem.system);
   Path path = detour;
   Rng rng(1);
   PlannerStats stats;
@@ -149,16 +153,19 @@ TEST_CASE("free-time optimisation: work_share defers rounds while their steps ex
   FreeTimeOptimizer<Line> opt(Line{}, {.work_share = 1});
   Rng rng(1);
   PlannerStats stats;
-  // No steps spent yet: the first round may run (0 <= 1 x 0) and is kept.
+  // Nothing spent yet: the first round may run (0 <= 1 x 0) and is kept.
   REQUIRE(opt.improve(problem, prop, rng, path, 1, stats));
-  const std::uint64_t spent = stats.improvement_derivative_steps;
-  REQUIRE(spent > prop.dynamics_steps());
-  // Its own steps now exceed the propagator's: no round, whatever the plan.
+  // Its steps, through the propagator or not, are the round's, not the tree's.
+  const std::uint64_t spent = stats.improvement_derivative_steps + prop.dynamics_steps();
+  REQUIRE(spent > 0);
   auto other = slow_line_plan(problem);
   CHECK_FALSE(opt.improve(problem, prop, rng, other, 1, stats));
   CHECK(stats.optimization_rounds == 1);
   // Once the tree has spent as many, rounds run again.
-  prop.apply(problem.start, Line::Control(0.0), static_cast<int>(spent));
+  prop.apply(problem.start, Line::Control(0.0), static_cast<int>(spent) - 1);
+  CHECK_FALSE(opt.improve(problem, prop, rng, other, 1, stats));
+  CHECK(stats.optimization_rounds == 1);
+  prop.apply(problem.start, Line::Control(0.0), 1);
   CHECK(opt.improve(problem, prop, rng, other, 1, stats));
   CHECK(stats.optimization_rounds == 2);
 }

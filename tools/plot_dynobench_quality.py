@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Cost over time on Dynobench's unicycle2 problems, one panel per problem: the median over the
 seeds of the best cost found by each time, for each set of runs of tools/run_dynobench.sh given,
-beside iDb-A*'s published final cost (120 s). A run without a plan yet does not count at that
-time; the curve starts when every run of its set has one.
+beside iDb-A*'s published final cost (120 s). A curve starts when every run of its set has a
+plan.
 
     tools/python.sh tools/plot_dynobench_quality.py OUT.png DIR:ARM=LABEL [DIR:ARM=LABEL ...]
 

@@ -36,7 +36,7 @@ struct RunConfig {
   std::string expansion = "random";  ///< random | rlg | rogue
   std::string controller = "pose";   ///< the controller RLG and RoGuE hand local goals to
   /// Plan improvement between growth phases: shortcut (with the system's pose controller) |
-  /// optimize (local trajectory optimisation) | both (in turn) | none.
+  /// optimize (free-time, then fixed-horizon trajectory optimisation) | both (in turn) | none.
   std::string improve = "shortcut";
   RoadmapOptions roadmap;  ///< how the roadmap is (or was) built
   std::uint64_t seed = 1;
@@ -72,8 +72,8 @@ inline const char* improve_names() {
 }
 
 /// The plan improver of every planner the program runs: shortcutting with the system's pose
-/// controller and, for the analytic systems (FiniteDifferentiable, not the MuJoCo robots), local
-/// trajectory optimisation in turn; each part the choice leaves out
+/// controller and, for the analytic systems (FiniteDifferentiable, not the MuJoCo robots),
+/// free-time and fixed-horizon trajectory optimisation in turn; each part the choice leaves out
 /// gets no attempts, so `--improve none` is exactly the planner without the option (see
 /// tests/test_shortcut.cpp) and every choice shares one instantiation of each planner.
 template <class S>

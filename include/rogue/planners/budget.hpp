@@ -37,7 +37,7 @@ struct PlannerStats {
   std::uint64_t shortcuts_accepted = 0;  ///< ... and kept
   std::uint64_t improvement_controller_calls = 0;  ///< controller calls made by shortcuts
   std::uint64_t improvements_rejected = 0;   ///< improved plans that failed re-propagation: a bug
-  std::uint64_t optimization_rounds = 0;     ///< trajectory optimisation (TrajectoryOptimizer) ...
+  std::uint64_t optimization_rounds = 0;     ///< trajectory optimisation (both kinds) ...
   std::uint64_t optimizations_accepted = 0;  ///< ... rounds, and those that made the plan shorter
   /// system.step calls of the trajectory optimiser outside the propagator (finite differences,
   /// expanding a plan to its steps): not in dynamics_steps.

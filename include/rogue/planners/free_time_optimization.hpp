@@ -19,19 +19,22 @@
 ///    same place, sooner). The tracking term makes the gains hold the trajectory near the plan,
 ///    known to be collision-free; with a terminal cost alone the middle of a long plan swings
 ///    into obstacles. Trials must pass the propagator's state check; they end in the goal region.
-/// 2. **Back on the integration step**, through the planner's propagator, for up to
-///    (1 + pull_in_slack) ceil(sum tau) steps: the free-time control at that time plus the gains
-///    (before the box's clamping, which in a time-optimal trajectory would leave most steps
-///    without feedback) on the difference to the free-time trajectory, projected.
+/// 2. **Back on the integration step**, through the planner's propagator, for up to m +
+///    ceil(pull_in_slack m) steps, m = ceil(sum tau) (at most the plan's steps less one): the
+///    free-time control at that time plus the gains on the difference to the free-time
+///    trajectory, projected. The gains are the joint (u, tau) Newton gains' control rows, taken
+///    before the box's clamping: in a time-optimal trajectory most controls sit on their bounds,
+///    and the clamped gains would leave those steps open-loop.
 /// 3. **Pull-in.** That rollout ends near the goal, off by the discretisation error; the same
 ///    iLQR with tau fixed at 1, warm-started from it and tracking the free-time trajectory at the
 ///    integration step's times (lighter), brings its end into the goal region.
 ///
 /// A result with fewer steps than the plan is kept (and re-propagated by the planner). For every
 /// FiniteDifferentiable system whose step() takes any dt up to its time step (the planar vehicles,
-/// the car, Dynobench's unicycle). Counting: propagator steps are the planner's dynamics steps;
-/// free-time rollouts and finite differences count in improvement_derivative_steps; rounds in
-/// optimization_rounds / optimizations_accepted. Time is never subtracted.
+/// the car, Dynobench's unicycle). Counting: steps through the propagator (trial steps at
+/// tau = 1, stage 2, the pull-in) are the planner's dynamics steps; the other free-time steps and
+/// the finite differences count in improvement_derivative_steps; rounds in optimization_rounds /
+/// optimizations_accepted (with TrajectoryOptimizer's). Time is never subtracted.
 
 #include <algorithm>
 #include <array>
@@ -80,7 +83,8 @@ struct FreeTimeOptimizationParams {
   /// multiple of the propagator's dynamics steps: a round waits while they exceed it, so that
   /// the first plans' costly rounds do not hold back the tree's early improvements (steps, not
   /// seconds: runs capped by iterations stay deterministic). 0, the default, sets no limit: on
-  /// Dynobench's problems 1 gave better costs at 1 s and worse ones at 20 s (docs/plan_quality.md).
+  /// Dynobench's bugtrap and park 1 gave better costs at 1 s and worse ones at 20 s
+  /// (docs/plan_quality.md).
   double work_share = 0.0;
 };
 
@@ -132,15 +136,22 @@ class FreeTimeOptimizer {
     for (int a = 0; a < attempts; ++a) {
       if (path.segments != failed_plan_) variant_ = 0;
       if (variant_ >= kPullInVariants.size()) break;
-      const double allowed = params_.work_share * static_cast<double>(propagator.dynamics_steps());
-      if (params_.work_share > 0 && static_cast<double>(work_) > allowed) break;
+      // The tree's own steps: the propagator's, less those of the rounds (trials at tau = 1, the
+      // rollout on the integration step and the pull-in go through it).
+      const auto tree_steps = static_cast<double>(propagator.dynamics_steps() - round_steps_);
+      if (params_.work_share > 0 && static_cast<double>(work_) > params_.work_share * tree_steps)
+        break;
       ++stats.optimization_rounds;
-      const std::uint64_t before = stats.improvement_derivative_steps;
+      const std::uint64_t derivative0 = stats.improvement_derivative_steps;
+      const std::uint64_t propagated0 = propagator.dynamics_steps();
       const bool kept = retime(problem, propagator, path, stats);
-      work_ += stats.improvement_derivative_steps - before;
+      round_steps_ += propagator.dynamics_steps() - propagated0;
+      work_ += stats.improvement_derivative_steps - derivative0 +
+               (propagator.dynamics_steps() - propagated0);
       if (!kept) {
         failed_plan_ = path.segments;
-        ++variant_;
+        // Only the pull-in depends on the variant: a round that failed before it fails again.
+        variant_ = reached_pull_in_ ? variant_ + 1 : kPullInVariants.size();
         break;
       }
       ++stats.optimizations_accepted;
@@ -159,23 +170,24 @@ class FreeTimeOptimizer {
               PlannerStats& stats) {
     const auto& system = problem.system;
     const int n = path.total_steps();
+    reached_pull_in_ = false;
     if (n < 2) return false;
     Trajectory t = expand(system, path, stats);
     if (!problem.in_goal(t.x.back())) return false;
 
     // 1. Free time.
-    Stage free{.tau_low = params_.min_time_scale,
-               .rho = params_.goal_weight,
-               .track = params_.track_weight,
-               .iterations = params_.iterations,
-               .reference = t.x,
-               .u0 = t.u};
-    ilqr_.run(problem, propagator, free, t, stats);
+    Stage free_stage{.tau_low = params_.min_time_scale,
+                     .rho = params_.goal_weight,
+                     .track = params_.track_weight,
+                     .iterations = params_.iterations,
+                     .reference = t.x,
+                     .u0 = t.u};
+    ilqr_.run(problem, propagator, free_stage, t, stats);
     free_objectives_ = ilqr_.objectives();
     double duration = 0;
     for (const auto& a : t.u) duration += a[nu];
     const int m = std::min(n - 1, static_cast<int>(std::ceil(duration - 1e-9)));
-    if (m < 1 || !ilqr_.backward(problem, free, t, 1e-6, stats)) return false;
+    if (m < 1 || !ilqr_.backward(problem, free_stage, t, 1e-6, stats)) return false;
 
     // 2. Back on the integration step.
     PlanPath<State, Control> grid;
@@ -184,6 +196,7 @@ class FreeTimeOptimizer {
     if (!follow_on_grid(problem, propagator, t, horizon, grid, timed)) {
       if (grid.total_steps() < horizon) return false;  // a state was invalid
       // 3. Pull-in.
+      reached_pull_in_ = true;
       Trajectory g = expand(system, grid, stats);
       Stage pull{.tau_low = 1.0,
                  .rho = 100 * params_.goal_weight,
@@ -276,7 +289,9 @@ class FreeTimeOptimizer {
   std::vector<double> free_objectives_;
   std::vector<Segment<Control>> failed_plan_;  ///< the plan the last round kept nothing of
   std::size_t variant_ = 0;                    ///< the pull-in variant of the next round
-  std::uint64_t work_ = 0;                     ///< the rounds' steps so far (see work_share)
+  std::uint64_t work_ = 0;         ///< the rounds' steps so far, all kinds (see work_share)
+  std::uint64_t round_steps_ = 0;  ///< ... of which through the propagator
+  bool reached_pull_in_ = false;   ///< the last round got to its pull-in
 };
 
 }  // namespace rogue

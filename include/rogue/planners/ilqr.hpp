@@ -72,12 +72,12 @@ Eigen::Matrix<double, nx, nx> numeric_hessian(F&& f, const X& x, double h) {
 }
 
 /// One backward step of iLQR at (x, u): from the value function's gradient `vx` and
-/// Gauss-Newton Hessian `vxx` after the step, the dynamics' Jacobians and the running cost's
-/// control gradient `lu` (its Hessian a multiple of the identity, already plus the
-/// Levenberg-Marquardt mu, in `luu_diag`), computes the feedforward `k` and gain `K` and
-/// replaces vx, vxx by their values before the step. Where u + k leaves the admissible set,
-/// `project(u + k)` holds that component at its projection with no feedback (a clamped
-/// direction, as box-DDP). Returns false when Q_uu is not positive definite.
+/// Gauss-Newton Hessian `vxx` after the step, the dynamics' Jacobians, the running cost's
+/// control gradient `lu` and `luu_diag`, added to Q_uu's diagonal (the running cost's control
+/// Hessian where it is a multiple of the identity, plus the Levenberg-Marquardt mu), computes the
+/// feedforward `k` and gain `K` and replaces vx, vxx by their values before the step. Where u + k
+/// leaves the admissible set, `project(u + k)` holds that component at its projection with no
+/// feedback (a clamped direction, as box-DDP). Returns false when Q_uu is not positive definite.
 template <int nx, int nu, bool FreeSubspace = false, class U, class Project>
 bool riccati_step(const Eigen::Matrix<double, nx, nx>& fx, const Eigen::Matrix<double, nx, nu>& fu,
                   const Eigen::Matrix<double, nu, 1>& lu, double luu_diag, const U& u,

@@ -58,10 +58,12 @@ struct PlanPath {
     states.push_back(end);
     steps.push_back(steps.back() + s.steps);
   }
-  /// Appends one integration step of `control` ending at `end`, extending the last segment when
-  /// it holds the same control (so an expanded plan folds back into runs).
+  /// Appends one integration step of `control` ending at `end` (the path has its start),
+  /// extending the last segment when it holds the same control (so an expanded plan folds back
+  /// into runs); an extended segment is no longer one the path was built with.
   void push_step(const Control& control, const State& end) {
     if (!segments.empty() && segments.back().control == control) {
+      unchanged_prefix = std::min(unchanged_prefix, segments.size() - 1);
       ++segments.back().steps;
       ++steps.back();
       states.back() = end;

@@ -197,6 +197,7 @@ class TimeScaledIlqr {
       const State& x = trial.x.back();
       const AugControl a = project(
           system, stage, x, AugControl(t.u[k] + alpha * k_[k] + K_[k] * difference(x, t.x[k])));
+      if (!a.allFinite()) return Rollout::invalid;
       State next;
       if (a[nu] == 1.0) {
         const auto r = propagator.apply_until(x, control_of(a), 1, in_goal);
