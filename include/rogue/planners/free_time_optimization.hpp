@@ -190,27 +190,25 @@ class FreeTimeOptimizer {
     if (m < 1 || !ilqr_.backward(problem, free_stage, t, 1e-6, stats)) return false;
 
     // 2. Back on the integration step.
-    PlanPath<State, Control> grid;
+    Trajectory grid;           // tau = 1 throughout
     std::vector<State> timed;  // t's states at the integration step's times
     const int horizon = std::min(n - 1, m + static_cast<int>(std::ceil(params_.pull_in_slack * m)));
     if (!follow_on_grid(problem, propagator, t, horizon, grid, timed)) {
-      if (grid.total_steps() < horizon) return false;  // a state was invalid
+      if (static_cast<int>(grid.u.size()) < horizon) return false;  // a state was invalid
       // 3. Pull-in.
       reached_pull_in_ = true;
-      Trajectory g = expand(system, grid, stats);
       Stage pull{.tau_low = 1.0,
                  .rho = 100 * params_.goal_weight,
                  .track = params_.pull_in_track_weight *
                           kPullInVariants[variant_ % kPullInVariants.size()],
                  .iterations = params_.pull_in_iterations,
                  .reference = timed,
-                 .u0 = g.u,
+                 .u0 = grid.u,
                  .stop_in_goal = true};
-      if (!ilqr_.run(problem, propagator, pull, g, stats)) return false;
-      grid = as_path(g);
+      if (!ilqr_.run(problem, propagator, pull, grid, stats)) return false;
     }
-    if (grid.total_steps() >= n) return false;
-    path = std::move(grid);
+    if (static_cast<int>(grid.u.size()) >= n) return false;
+    path = as_path(grid);
     return true;
   }
 
@@ -228,16 +226,15 @@ class FreeTimeOptimizer {
   /// Follows the free-time trajectory t on the integration step through the propagator for at
   /// most `steps` steps: step j holds t's control active at time j dt plus the gains' feedback
   /// on the difference to t's state then (interpolated within its step), projected. Returns
-  /// true on entering the goal region; `out` is the checked part (shorter than `steps` when a
-  /// state was invalid).
+  /// true on entering the goal region; `out` (tau = 1) is the checked part (shorter than `steps`
+  /// when a state was invalid).
   template <class ProblemT, class PropagatorT>
   bool follow_on_grid(const ProblemT& problem, PropagatorT& propagator, const Trajectory& t,
-                      int steps, PlanPath<State, Control>& out, std::vector<State>& timed) const {
+                      int steps, Trajectory& out, std::vector<State>& timed) const {
     const auto& system = problem.system;
     auto in_goal = [&](const State& x) { return problem.in_goal(x); };
-    out.clear();
-    out.states.push_back(t.x.front());
-    out.steps.push_back(0);
+    out.x.assign(1, t.x.front());
+    out.u.clear();
     std::size_t k = 0;
     double begin_k = 0;     // when step k of t begins, in integration steps
     auto at = [&](int j) {  // t's state at time j dt, interpolated within its step
@@ -245,19 +242,23 @@ class FreeTimeOptimizer {
       const double s = std::clamp((j - begin_k) / t.u[k][nu], 0.0, 1.0);
       return State(t.x[k] + s * ilqr_.difference(t.x[k + 1], t.x[k]));
     };
-    timed.assign(1, t.x.front());
-    for (int j = 1; j <= steps; ++j) timed.push_back(at(j));
-    k = 0;
-    begin_k = 0;
+    std::vector<std::size_t> active;  // the step of t active at time j dt
+    timed.clear();
+    for (int j = 0; j <= steps; ++j) {
+      timed.push_back(at(j));
+      active.push_back(k);
+    }
     for (int j = 0; j < steps; ++j) {
-      const State ref = at(j);
-      const State& x = out.states.back();
+      const State& ref = timed[static_cast<std::size_t>(j)];
+      k = active[static_cast<std::size_t>(j)];
+      const State& x = out.x.back();
       const Control u = project_control(
           system, x,
           Ilqr::control_of(AugControl(t.u[k] + ilqr_.feedback(k) * ilqr_.difference(x, ref))));
       const auto r = propagator.apply_until(x, u, 1, in_goal);
       if (!r.valid || r.steps != 1) return false;
-      out.push_step(u, r.end);
+      out.u.push_back(Ilqr::augment(u, 1.0));
+      out.x.push_back(r.end);
       if (in_goal(r.end)) return true;
     }
     return false;
