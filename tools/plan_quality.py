@@ -11,9 +11,11 @@ pairs solved by both, and how many pairs the other arm made cheaper / costlier. 
 the median normalised cost over time, both arms side by side. With --bounds (the output of
 `rogue bound` for the scenarios and systems, JSON lines), costs are normalised by the query's
 lower bound on any plan's duration instead of the best cost found; a cost below its bound is
-an error.
+an error. With --by-scenario, each (system, planner-expansion) is split by scenario: one table and
+one panel per scenario.
 
 usage: plan_quality.py RESULTS.jsonl [--png OUT.png] [--times 1,5,10] [--bounds BOUNDS.jsonl]
+                       [--by-scenario]
 """
 import argparse
 import collections
@@ -50,6 +52,7 @@ def main(argv):
     ap.add_argument("--png")
     ap.add_argument("--times", default="1,5,10")
     ap.add_argument("--bounds", help="rogue bound's JSON lines: normalise by the lower bound")
+    ap.add_argument("--by-scenario", action="store_true", help="a table and a panel per scenario")
     args = ap.parse_args(argv)
     runs = load(args.results)
     bounds = None
@@ -81,10 +84,11 @@ def main(argv):
     groups = collections.defaultdict(list)
     for key, by_arm in pairs.items():
         if "none" in by_arm and other in by_arm:
-            groups[key[:2]].append((key, by_arm))
+            groups[key[:3] if args.by_scenario else key[:2]].append((key, by_arm))
     curves = {}
-    for (system, pe), items in sorted(groups.items()):
-        print(f"\n### {system}, {pe} ({len(items)} paired runs)\n")
+    for group, items in sorted(groups.items()):
+        title = ", ".join(group)
+        print(f"\n### {title} ({len(items)} paired runs)\n")
         print(f"Costs over the {basis}.\n")
         print(f"| t (s) | solved none | solved {other} | median norm. cost none | "
               f"median norm. cost {other} | median ratio {other}/none | geo. mean ratio | "
@@ -105,7 +109,7 @@ def main(argv):
                 if c["none"] is not None and c[other] is not None:
                     ratios.append(c[other] / c["none"])
             med = {a: statistics.median(v) if v else float("nan") for a, v in norm.items()}
-            curves.setdefault((system, pe), []).append((t, med["none"], med[other]))
+            curves.setdefault(title, []).append((t, med["none"], med[other]))
             if t in times:
                 r = statistics.median(ratios) if ratios else float("nan")
                 g = math.exp(statistics.fmean(math.log(x) for x in ratios)) if ratios else float("nan")
@@ -121,12 +125,16 @@ def main(argv):
         import matplotlib.pyplot as plt
 
         n = len(curves)
-        fig, axes = plt.subplots(1, n, figsize=(4.5 * n, 3.6), squeeze=False)
-        for ax, ((system, pe), pts) in zip(axes[0], sorted(curves.items())):
+        cols = min(n, 3)
+        rows = (n + cols - 1) // cols
+        fig, axes = plt.subplots(rows, cols, figsize=(4.5 * cols, 3.6 * rows), squeeze=False)
+        for ax in axes.flat[n:]:
+            ax.set_visible(False)
+        for ax, (title, pts) in zip(axes.flat, sorted(curves.items())):
             ts = [p[0] for p in pts]
             ax.plot(ts, [p[1] for p in pts], label="none", color="#888888")
             ax.plot(ts, [p[2] for p in pts], label=other, color="#d62728")
-            ax.set_title(f"{system}, {pe}")
+            ax.set_title(title)
             ax.set_xlabel("seconds")
             ax.set_ylabel(f"median cost / {basis}")
             ax.grid(alpha=0.3)
