@@ -297,6 +297,23 @@ TEST_CASE(
   CHECK(trainer.policy().fingerprint.find("trained_decisions") != nullptr);
 }
 
+TEST_CASE("sac+her: training stops at the engine-call cap, at the end of an episode") {
+  HerTrainParams capped = point_training(20'000);
+  capped.max_engine_steps = 5000;
+  PointTrainer a(PointMass{}, PointObservation{}, WeightedMetric<2>(), point_policy_template(),
+                 point_sac(), point_task(), capped, PointGoals{});
+  CHECK(a.train());
+  CHECK(a.engine_steps() >= 5000);
+  REQUIRE(a.decisions() < 20'000);
+  // The same run with a decision budget that ends where the capped one stopped takes exactly
+  // the same steps: the cap ended it between episodes and changed nothing before.
+  PointTrainer b(PointMass{}, PointObservation{}, WeightedMetric<2>(), point_policy_template(),
+                 point_sac(), point_task(), point_training(a.decisions()), PointGoals{});
+  CHECK(b.train());
+  CHECK(b.decisions() == a.decisions());
+  CHECK(b.engine_steps() == a.engine_steps());
+}
+
 TEST_CASE("sac+her: a run resumed from its checkpoint ends exactly as the uninterrupted run") {
   const auto ckpt = temp_file("resume.ckpt");
   std::filesystem::remove(ckpt);

@@ -799,6 +799,10 @@ int main(int argc, char** argv) {
                        std::string("h-sac-her's low-level controller: ") + ex::controller_names());
   baseline->add_option("--decisions", base_opt.decisions, "training decisions in all")
       ->check(whole_option(1));
+  baseline
+      ->add_option("--engine-calls", base_opt.engine_calls,
+                   "stop training at this many engine calls too (0: no cap)")
+      ->check(whole_option(0));
   baseline->add_option("--eval-every", base_opt.eval_every, "decisions between evaluations")
       ->check(whole_option(1));
   baseline->add_option("--hidden", base_opt.hidden, "hidden layer widths, e.g. 64,64")

@@ -51,6 +51,9 @@ struct BaselineOptions {
   std::string out;                     ///< weights file (also <out>.ckpt, <out>.curve.csv)
   std::string load;                    ///< a trained weights file: no training, queries only
   std::uint64_t decisions = 200'000;
+  /// Training stops at this many engine calls too (0: no cap), checked between episodes: the
+  /// cap of 5x RoGuE's offline calls that the comparison stops at.
+  std::uint64_t engine_calls = 0;
   std::uint64_t eval_every = 10'000;
   std::uint64_t seed = 1;
   std::vector<int> hidden{64, 64};
@@ -134,6 +137,7 @@ auto with_baseline_trainer(const Scenario& sc, const S& system, const std::vecto
   if (o.kind == "h-sac-her") pol.fingerprint.set("low_level_controller", o.controller);
   SacParams sac{.hidden = o.hidden, .gamma = o.gamma};
   HerTrainParams hp{.decisions = o.decisions,
+                    .max_engine_steps = o.engine_calls,
                     .batch_size = o.batch,
                     .seed = o.seed,
                     .eval_every = o.eval_every,

@@ -55,6 +55,7 @@ namespace rogue {
 
 struct HerTrainParams {
   std::uint64_t decisions = 200'000;       ///< environment decisions (transitions) in all
+  std::uint64_t max_engine_steps = 0;      ///< and stop once training took this many (0: no cap)
   std::uint64_t random_decisions = 2'000;  ///< uniform random actions before the policy acts
   int updates_per_decision = 1;            ///< gradient updates per decision after warm-up
   int batch_size = 256;
@@ -109,8 +110,7 @@ class HerTrainer {
     if (!p_.checkpoint.empty() && std::filesystem::exists(p_.checkpoint)) load_checkpoint();
   }
 
-  /// Trains until `decisions` in all (counting any resumed run) or until cancelled; returns true
-  /// when the budget was reached.
+  /// Trains to `decisions` or `max_engine_steps` (a resumed run's count too); false: cancelled.
   bool train() {
     const auto t0 = std::chrono::steady_clock::now();
     const double seconds_before = curve_.empty() ? 0.0 : curve_.back().seconds;
@@ -127,7 +127,8 @@ class HerTrainer {
     double window_start = elapsed();
     bool warmed_up = decisions_ >= p_.random_decisions;
     rate_from_ = {decisions_, elapsed()};
-    while (decisions_ < p_.decisions) {
+    while (decisions_ < p_.decisions &&
+           (p_.max_engine_steps == 0 || engine_steps_ < p_.max_engine_steps)) {
       if (p_.cancel && p_.cancel->load()) {
         save_checkpoint_if_asked();
         return false;
