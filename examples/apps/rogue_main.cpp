@@ -99,6 +99,8 @@ void add_roadmap_options(CLI::App& app, ex::RoadmapOptions& o) {
             return "";
           },
           "0 or >= 1"));
+  app.add_flag("--passages", o.passages,
+               "add roadmap milestones in passages narrower than the grid (the bridge test)");
   app.add_option("--threads", o.threads, "roadmap build threads (0: all cores)")
       ->check(whole_option(0, ex::kUnsignedMax));
 }

@@ -28,12 +28,13 @@ template <class S, class C>
 std::optional<PlanarRoadmap> build_planar_roadmap_mpi(MPI_Comm comm, const Scenario& sc, const S& s,
                                                       const C& controller, RoadmapOptions o) {
   if (rogue::mpi::rank_and_size(comm).first != 0) o.progress = false;
+  const auto extras = extra_milestones_for(sc, s, o);
   auto roadmap =
       rogue::mpi::build_roadmap(comm, s, validity_for(sc, s), controller, roadmap_metric(s, o),
-                                grid_for(sc, s, o), build_params(o));
+                                grid_for(sc, s, o), build_params(o), extras);
   if (!roadmap) return std::nullopt;
   if (o.sparse > 0) roadmap = sparsify(*roadmap, o);
-  const Fingerprint expected = expected_fingerprint(sc, s, controller, o);
+  const Fingerprint expected = expected_fingerprint(sc, s, controller, o, extras);
   for (const auto& [k, v] : expected.entries()) roadmap->fingerprint().set(k, v);
   return roadmap;
 }

@@ -21,6 +21,9 @@ struct RoadmapOptions {
   /// 0: the dense roadmap; >= 1: thinned by rogue::sparsify_roadmap with this stretch (every
   /// cost-to-go within stretch x the dense one's).
   double sparse = 0.0;
+  /// Add milestones in passages narrower than the grid (rogue::passage_milestones: bridges up to
+  /// the spacing long, points merged within half of it).
+  bool passages = false;
   unsigned threads = 0;  ///< 0: all cores
   bool progress = true;  ///< progress lines on stderr
 

@@ -21,6 +21,7 @@
 #include "rogue/io/obstacle_lines.hpp"
 #include "rogue/io/scenario_reader.hpp"
 #include "rogue/roadmap/builder.hpp"
+#include "rogue/roadmap/passage_milestones.hpp"
 #include "rogue/roadmap/query.hpp"
 #include "rogue/roadmap/roadmap.hpp"
 #include "rogue/roadmap/roadmap_io.hpp"
@@ -180,19 +181,43 @@ inline RoadmapBuildParams build_params(const RoadmapOptions& o) {
   return p;
 }
 
-/// Everything a roadmap file must match to be reused: the builder's own keys plus the scenario,
-/// its world, the system's parameters and the controller's.
+/// The milestones besides the grid's: with o.passages, those in the passages narrower than the
+/// grid (rogue::passage_milestones, bridges up to the spacing long, points merged within half of
+/// it); none otherwise.
+template <class S>
+std::vector<Eigen::Vector3d> extra_milestones_for(const Scenario& sc, const S& s,
+                                                  const RoadmapOptions& o) {
+  if (!o.passages) return {};
+  if (is_spatial(s))
+    throw std::invalid_argument("--passages: for robots that drive on (x, y, heading); " +
+                                std::string(s.name()) + " flies");
+  PassageParams p;
+  p.bridge_length = o.spacing;
+  p.separation = 0.5 * o.spacing;
+  return passage_milestones(s, validity_for(sc, s), grid_for(sc, s, o), p);
+}
+
+/// Everything a roadmap file must match to be reused: the builder's own keys (its extra
+/// milestones `extras`, extra_milestones_for's) plus the scenario, its world, the system's
+/// parameters and the controller's.
 template <class S, class C>
 Fingerprint expected_fingerprint(const Scenario& sc, const S& s, const C& controller,
-                                 const RoadmapOptions& o) {
+                                 const RoadmapOptions& o,
+                                 const std::vector<Eigen::Vector3d>& extras) {
   Fingerprint fp =
-      roadmap_fingerprint(s, roadmap_metric(s, o), grid_for(sc, s, o), build_params(o));
+      roadmap_fingerprint(s, roadmap_metric(s, o), grid_for(sc, s, o), build_params(o), extras);
   if (o.sparse > 0) fp.set("sparse_stretch", o.sparse);
   fp.set("scenario", sc.name);
   fp.set("world", world_hash(sc.world));
   fp.set("system_params", s.describe());
   fp.set("controller", controller.describe());
   return fp;
+}
+
+template <class S, class C>
+Fingerprint expected_fingerprint(const Scenario& sc, const S& s, const C& controller,
+                                 const RoadmapOptions& o) {
+  return expected_fingerprint(sc, s, controller, o, extra_milestones_for(sc, s, o));
 }
 
 /// The roadmap thinned with stretch o.sparse, the edges kept said on stderr.
@@ -208,10 +233,13 @@ template <class S, class C>
 PlanarRoadmap build_planar_roadmap(const Scenario& sc, const S& s, const C& controller,
                                    const RoadmapOptions& o) {
   const auto validity = validity_for(sc, s);
+  const auto extras = extra_milestones_for(sc, s, o);
+  if (o.progress && o.passages)
+    std::cerr << "roadmap: " << extras.size() << " passage milestones\n";
   auto roadmap = build_roadmap(s, validity, controller, roadmap_metric(s, o), grid_for(sc, s, o),
-                               build_params(o));
+                               build_params(o), extras);
   if (o.sparse > 0) roadmap = sparsify(roadmap, o);
-  const Fingerprint expected = expected_fingerprint(sc, s, controller, o);
+  const Fingerprint expected = expected_fingerprint(sc, s, controller, o, extras);
   for (const auto& [k, v] : expected.entries()) roadmap.fingerprint().set(k, v);
   return roadmap;
 }

@@ -38,6 +38,10 @@ UpdateSummary update_planar_roadmap(const Scenario& before, const Scenario& afte
     throw std::invalid_argument("roadmap update: " + std::string(s.name()) +
                                 " does not plan in a planar world of boxes; build afresh");
   } else {
+    if (built_with.passages || o.passages)
+      throw std::invalid_argument(
+          "roadmap update: passage milestones (--passages) depend on the whole world; build "
+          "afresh");
     if (!(before.world.min() == after.world.min()) || !(before.world.max() == after.world.max()))
       throw std::invalid_argument("roadmap update: " + after.file +
                                   ": the world's bounds differ from " + before.file +
