@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <optional>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -42,7 +42,9 @@ struct Setup {
                  system) {}
 };
 
-bool in_gap(const Config& q) { return q[0] > 4 && q[0] < 6 && q[1] > 4.7 && q[1] < 5.3; }
+bool in_gap(const Config& q) {
+  return q[0] > 4 && q[0] < 6 && q[1] > 4.7 && q[1] < 5.3;
+}
 
 }  // namespace
 
@@ -97,8 +99,8 @@ TEST_CASE("Passage milestones: with them the roadmap crosses the wall, without t
   // The milestones from (1.5, 5.5, 0) on the left to (8.5, 5.5, 0) on the right along the
   // wavefront (empty when the right one cannot be reached).
   auto path_across = [&](const std::vector<Config>& extras) {
-    const auto roadmap = build_roadmap(s.system, s.validity, controller,
-                                       s.system.config_metric(), s.grid, params, extras);
+    const auto roadmap = build_roadmap(s.system, s.validity, controller, s.system.config_metric(),
+                                       s.grid, params, extras);
     std::size_t left = roadmap.num_milestones(), right = roadmap.num_milestones();
     for (std::size_t v = 0; v < roadmap.num_milestones(); ++v) {
       const Config& q = roadmap.milestone(v);
