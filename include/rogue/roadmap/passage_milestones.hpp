@@ -17,22 +17,23 @@
 /// robot's footprint and heading count; it needs (x, y, heading) configurations, the grid's axis 2
 /// wrapped (se2_grid). It is seeded: the same grid, world and parameters give the same milestones.
 
+#include <Eigen/Core>
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <numbers>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
 #include "rogue/core/fingerprint.hpp"
 #include "rogue/core/random.hpp"
+#include "rogue/nn/kd_tree.hpp"
 #include "rogue/roadmap/milestone_grid.hpp"
+#include "rogue/spaces/weighted_metric.hpp"
 
 namespace rogue {
 
@@ -74,35 +75,6 @@ struct PassageParams {
 
 namespace detail {
 
-/// Points in the plane, bucketed by cells of side `cell`, answering "is any point within r".
-class PointBuckets {
- public:
-  explicit PointBuckets(double cell) : cell_(cell > 0 ? cell : 1.0) {}
-
-  void add(double x, double y) { cells_[key(index(x), index(y))].push_back({x, y}); }
-
-  /// True when a point added lies within r (r <= the cell side) of (x, y).
-  bool any_within(double x, double y, double r) const {
-    const std::int64_t ix = index(x), iy = index(y);
-    for (std::int64_t dx = -1; dx <= 1; ++dx)
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        const auto it = cells_.find(key(ix + dx, iy + dy));
-        if (it == cells_.end()) continue;
-        for (const auto& p : it->second)
-          if ((p[0] - x) * (p[0] - x) + (p[1] - y) * (p[1] - y) < r * r) return true;
-      }
-    return false;
-  }
-
- private:
-  std::int64_t index(double v) const { return static_cast<std::int64_t>(std::floor(v / cell_)); }
-  static std::uint64_t key(std::int64_t ix, std::int64_t iy) {
-    return static_cast<std::uint64_t>(ix) * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(iy);
-  }
-  double cell_;
-  std::unordered_map<std::uint64_t, std::vector<std::array<double, 2>>> cells_;
-};
-
 /// `angle` moved into the wrapped axis's [lower, upper).
 inline double wrap_into(double angle, const GridAxis& axis) {
   const double span = axis.upper - axis.lower;
@@ -138,9 +110,14 @@ std::vector<ConfigOf<S>> passage_milestones(const S& system, const V& validity,
     return validity.is_valid(system.from_config(q));
   };
 
-  detail::PointBuckets near(std::max(params.separation, 1e-6));
+  // The positions of the valid grid milestones and of the kept passage points.
+  KdTree<Eigen::Vector2d, EuclideanMetric<2>> covered;
   for (const Config& q : grid_configurations(grid))
-    if (validity.is_valid(system.from_config(q))) near.add(q[0], q[1]);
+    if (validity.is_valid(system.from_config(q))) covered.insert(Eigen::Vector2d(q[0], q[1]));
+  auto near_covered = [&](double x, double y) {
+    const auto n = covered.nearest(Eigen::Vector2d(x, y));
+    return n && n->distance < params.separation;
+  };
 
   const double area = (ax.upper - ax.lower) * (ay.upper - ay.lower);
   const double wanted = std::ceil(area * params.bridges_per_square_metre);
@@ -163,7 +140,7 @@ std::vector<ConfigOf<S>> passage_milestones(const S& system, const V& validity,
     const double half = 0.5 * params.bridge_length * (1.0 - rng.uniform01());
     // The bridge test: both ends in collision, the middle free.
     if (!spans(x, y, across, half) || !valid(x, y, across + 0.5 * std::numbers::pi)) continue;
-    if (near.any_within(x, y, params.separation)) continue;
+    if (near_covered(x, y)) continue;
     // The passage's normal: the axial mean (doubled angles: a bridge has no direction) of the
     // directions, over a half circle, whose bridges of this length span it.
     double c = 0, s = 0;
@@ -182,7 +159,7 @@ std::vector<ConfigOf<S>> passage_milestones(const S& system, const V& validity,
         out.push_back(q);
         kept = true;
       }
-    if (kept) near.add(x, y);
+    if (kept) covered.insert(Eigen::Vector2d(x, y));
   }
   return out;
 }
