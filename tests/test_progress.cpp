@@ -55,3 +55,18 @@ TEST_CASE("training progress: the warm-up says so instead of a rate; then rate a
         "train: 10000/20000 decisions, 1000 decision/s, 12 s elapsed, ETA 10 s, train "
         "success 25.0%");
 }
+
+TEST_CASE("training progress: with an engine-call cap the ETA is to the budget that ends first") {
+  LearningCurvePoint c;
+  c.decisions = 10000;
+  c.engine_steps = 200000;  // 20 calls per decision
+  c.train_success = 0.25;
+  // 1000 decision/s is 20000 calls/s: 800000 calls left take 40 s, 990000 decisions 990 s.
+  CHECK(describe_training_progress(c, 1000000, 1000.0, 12.0, false, 1000000) ==
+        "train: 10000/1000000 decisions, 200000/1000000 engine calls, 1000 decision/s, 12 s "
+        "elapsed, ETA 40 s, train success 25.0%");
+  // The decision budget ends first: 10000 decisions left, 10 s.
+  CHECK(describe_training_progress(c, 20000, 1000.0, 12.0, false, 1000000000) ==
+        "train: 10000/20000 decisions, 200000/1000000000 engine calls, 1000 decision/s, 12 s "
+        "elapsed, ETA 10 s, train success 25.0%");
+}

@@ -329,8 +329,9 @@ class HerTrainer {
     const double rate = decisions_ >= p_.random_decisions && decisions_ > d0 && now > t0
                             ? static_cast<double>(decisions_ - d0) / (now - t0)
                             : std::numeric_limits<double>::quiet_NaN();
-    std::fprintf(stderr, "%s\n",
-                 describe_training_progress(c, p_.decisions, rate, now, eval).c_str());
+    const auto line =
+        describe_training_progress(c, p_.decisions, rate, now, eval, p_.max_engine_steps);
+    std::fprintf(stderr, "%s\n", line.c_str());
   }
 
   // ---- checkpoints ------------------------------------------------------------------------

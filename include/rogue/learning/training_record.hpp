@@ -55,16 +55,32 @@ inline void write_learning_curve_csv(const std::filesystem::path& path,
 
 /// "train: 12000/200000 decisions, 1650 decision/s, 7.3 s elapsed, ETA 1 min 54 s, ...":
 /// `rate` in training decisions per second (NaN during the random warm-up, which says so),
-/// `elapsed` since training began; `with_eval` adds the evaluation's figures.
+/// `elapsed` since training began; `with_eval` adds the evaluation's figures. With an engine-call
+/// cap (`max_engine_steps` > 0) the line also says "E/cap engine calls" and the ETA is to
+/// whichever budget runs out first, engine calls taken at the run's mean calls per decision.
 inline std::string describe_training_progress(const LearningCurvePoint& c,
                                               std::uint64_t total_decisions, double rate,
-                                              double elapsed, bool with_eval) {
-  const double left = static_cast<double>(total_decisions - std::min(c.decisions, total_decisions));
+                                              double elapsed, bool with_eval,
+                                              std::uint64_t max_engine_steps = 0) {
+  auto left = [](std::uint64_t done, std::uint64_t total) {
+    return static_cast<double>(total - std::min(done, total));
+  };
+  double eta = left(c.decisions, total_decisions) / rate;
+  std::string engine;
+  if (max_engine_steps > 0) {
+    engine = ", " + std::to_string(c.engine_steps) + "/" + std::to_string(max_engine_steps) +
+             " engine calls";
+    if (c.decisions > 0 && c.engine_steps > 0) {
+      const double calls_per_decision =
+          static_cast<double>(c.engine_steps) / static_cast<double>(c.decisions);
+      eta = std::min(eta, left(c.engine_steps, max_engine_steps) / (rate * calls_per_decision));
+    }
+  }
   std::string line =
       "train: " + std::to_string(c.decisions) + "/" + std::to_string(total_decisions) +
-      " decisions, " +
+      " decisions" + engine + ", " +
       (std::isnan(rate) ? std::string("random warm-up") : format_rate(rate, "decision")) + ", " +
-      format_duration(elapsed) + " elapsed, ETA " + format_duration(left / rate);
+      format_duration(elapsed) + " elapsed, ETA " + format_duration(eta);
   char tail[200];
   if (with_eval)
     std::snprintf(tail, sizeof tail,
