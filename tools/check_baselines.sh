@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# `rogue baseline sac-her|h-sac-her` through the program, small: a short training run on Narrow
-# writes its weights, its learning curve (success on the queries against engine calls) and one
-# run record per query, every record re-validated (a plan that reaches the goal but fails
+# `rogue baseline sac-her|h-sac-her|controller` through the program, small: a short training run
+# on Narrow writes its weights, its learning curve (success on the queries against engine calls)
+# and one run record per query, every record re-validated (a plan that reaches the goal but fails
 # re-propagation exits 3); the weights load again with --load and give the same records; an
 # interrupted run resumes from its checkpoint; a weights file of the other baseline, or of the same
-# scene name with a wall moved, is refused.
+# scene name with a wall moved, is refused; the empty-world controller alone drives every query.
 # Usage: check_baselines.sh ROGUE_BINARY SOURCE_DIR WORK_DIR
 set -euo pipefail
 rogue=$1 src=$2 work=$3
@@ -34,6 +34,26 @@ for kind in sac-her h-sac-her; do
   [ "$(strip "$work/$kind.jsonl")" == "$(strip "$work/$kind.again.jsonl")" ] ||
     fail "$kind: the loaded weights drive differently"
 done
+# The empty-world controller alone: nothing trained, one re-validated record per query, and an
+# --out (there is nothing to write) is refused.
+"$rogue" baseline controller --scenario "$narrow" --tmax 20 --records "$work/controller.jsonl" \
+  >"$work/controller.out" 2>"$work/controller.err" || fail "controller: exit $?"
+cat "$work/controller.out"
+[ "$(wc -l <"$work/controller.jsonl")" -eq "$queries" ] ||
+  fail "controller: not one record per query"
+grep -q '"planner":"controller"' "$work/controller.jsonl" ||
+  fail "controller: records name another planner"
+grep -q '"controller":"learned"' "$work/controller.jsonl" ||
+  fail "controller: not the learned controller"
+! grep -q '"solved":true,"approximate":false,"valid":false' "$work/controller.jsonl" ||
+  fail "controller: a reached plan failed re-propagation"
+! grep -q "trained with" "$work/controller.out" ||
+  fail "controller: reports a training it did not do"
+set +e
+"$rogue" baseline controller --scenario "$narrow" --out "$work/c.weights" >/dev/null 2>&1
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || fail "controller with --out accepted (exit $rc)"
 # The other baseline's weights are refused by name.
 set +e
 out=$("$rogue" baseline sac-her --scenario "$narrow" --load "$work/h-sac-her.weights" --tmax 20 2>&1)

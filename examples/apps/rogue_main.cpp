@@ -511,10 +511,11 @@ int baseline_command(ex::BaselineOptions o) {
   }
   std::printf("%s on %s: %d of %d queries reached", o.kind.c_str(), sc.name.c_str(), s.reached,
               s.queries);
-  if (o.load.empty() && s.best_success == 0)
+  const bool trained_here = o.kind != "controller" && o.load.empty();
+  if (trained_here && s.best_success == 0)
     std::printf("; trained with %llu engine calls, never reached a query at an evaluation",
                 static_cast<unsigned long long>(s.training_steps));
-  else if (o.load.empty())
+  else if (trained_here)
     std::printf(
         "; trained with %llu engine calls, best success %.0f%% first reached after %llu "
         "(%s)",
@@ -789,16 +790,18 @@ int main(int argc, char** argv) {
   auto* baseline = app.add_subcommand(
       "baseline",
       "the paper's learned baselines: train a policy in the scene, then drive its "
-      "queries with it alone");
+      "queries with it alone (or, `controller`, the empty-world controller alone)");
   baseline->add_option("kind", base_opt.kind, std::string("baseline: ") + ex::baseline_names())
       ->required()
-      ->check(CLI::IsMember({"sac-her", "h-sac-her"}));
+      ->check(CLI::IsMember({"sac-her", "h-sac-her", "controller"}));
   baseline->add_option("--scenario", base_opt.scenario_name, "scenario (file or name)")->required();
   baseline->add_option("--out", base_opt.out,
                        "weights file to train (also <out>.ckpt while training, <out>.curve.csv)");
   baseline->add_option("--load", base_opt.load, "a trained weights file: run the queries only");
-  baseline->add_option("--controller", base_opt.controller,
-                       std::string("h-sac-her's low-level controller: ") + ex::controller_names());
+  baseline->add_option(
+      "--controller", base_opt.controller,
+      std::string("h-sac-her's low-level controller, and the one `controller` drives: ") +
+          ex::controller_names());
   baseline->add_option("--decisions", base_opt.decisions, "training decisions in all")
       ->check(whole_option(1));
   baseline

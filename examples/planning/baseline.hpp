@@ -10,6 +10,9 @@
 ///   the robot's training goal distance (5 m for the treaded vehicle, 3 m MuSHR, 4 m X2; a planar
 ///   heading offset within pi), handed every decision to the controller trained in the empty world
 ///   (`--controller`, the shipped learned policy by default).
+/// - controller: no training, no policy: that empty-world controller handed each query's goal
+///   itself, driven the same way (held per decision, stopped by the scene's validity, the same
+///   T_max). What the scene asks of a planner beyond what the controller does alone.
 ///
 /// Both observe the goal as the empty-world policy does plus the robot's place in the scene
 /// (rogue::SceneObservation), train on episodes around the queries and across the free space
@@ -37,6 +40,7 @@
 #include "planning/roadmap_setup.hpp"
 #include "planning/run.hpp"
 #include "planning/setup.hpp"
+#include "rogue/core/angles.hpp"
 #include "rogue/io/run_record.hpp"
 #include "rogue/learning/sac_her.hpp"
 #include "rogue/learning/scene_task.hpp"
@@ -45,9 +49,9 @@
 namespace rogue::examples {
 
 struct BaselineOptions {
-  std::string kind;  ///< sac-her | h-sac-her
+  std::string kind;  ///< sac-her | h-sac-her | controller
   std::string scenario_name;
-  std::string controller = "learned";  ///< h-sac-her's low-level controller
+  std::string controller = "learned";  ///< h-sac-her's low-level controller, and `controller`'s
   std::string out;                     ///< weights file (also <out>.ckpt, <out>.curve.csv)
   std::string load;                    ///< a trained weights file: no training, queries only
   std::uint64_t decisions = 200'000;
@@ -65,7 +69,7 @@ struct BaselineOptions {
 };
 
 inline const char* baseline_names() {
-  return "sac-her, h-sac-her";
+  return "sac-her, h-sac-her, controller";
 }
 
 /// What `rogue baseline` reports besides the records.
@@ -100,6 +104,16 @@ auto query_problems(const Scenario& sc, const S& system) {
   return problems;
 }
 
+/// The goal task every baseline drives a query by: the robot's, with the scene's goal radius and
+/// T_max of `--tmax` (6x the robot's by default: a query is farther than a training goal).
+template <class R>
+GoalTaskParams baseline_drive_task(const Scenario& sc, const BaselineOptions& o) {
+  GoalTaskParams task = goal_task(R::defaults);
+  task.max_duration = o.tmax > 0 ? o.tmax : 6 * R::defaults.t_max;
+  task.goal_radius = sc.eps;
+  return task;
+}
+
 template <class S, class P, class Act, class F>
 auto with_baseline_trainer(const Scenario& sc, const S& system, const std::vector<P>& problems,
                            const BaselineOptions& o, Act act, Eigen::VectorXd action_low,
@@ -116,9 +130,7 @@ auto with_baseline_trainer(const Scenario& sc, const S& system, const std::vecto
   const Eigen::Vector3d lower = first.sample_lower, upper = first.sample_upper;
   std::vector<std::pair<typename S::State, typename S::Config>> queries;
   for (const P& p : problems) queries.emplace_back(p.start, p.goal);
-  GoalTaskParams task = goal_task(R::defaults);
-  task.max_duration = o.tmax > 0 ? o.tmax : 6 * R::defaults.t_max;
-  task.goal_radius = sc.eps;
+  GoalTaskParams task = baseline_drive_task<R>(sc, o);
   // The empty-world observation scales goal offsets by max_distance: the scene's size here.
   task.min_distance = 0;
   constexpr int position_dims = planar ? 2 : 3;
@@ -162,17 +174,66 @@ auto with_baseline_trainer(const Scenario& sc, const S& system, const std::vecto
 /// o.records when given. Returns the summary (bugs: plans that reached the goal in training's
 /// environment but failed re-propagation).
 inline BaselineSummary baseline_command(const Scenario& sc, const BaselineOptions& o) {
-  if (o.kind != "sac-her" && o.kind != "h-sac-her")
+  if (o.kind != "sac-her" && o.kind != "h-sac-her" && o.kind != "controller")
     throw std::invalid_argument("baseline: unknown baseline '" + o.kind +
                                 "' (expected one of: " + baseline_names() + ")");
-  if (o.out.empty() && o.load.empty())
+  const bool trained = o.kind != "controller";
+  if (trained && o.out.empty() && o.load.empty())
     throw std::invalid_argument("baseline: give --out FILE (train) or --load FILE (run a policy)");
+  if (!trained && !(o.out.empty() && o.load.empty()))
+    throw std::invalid_argument(
+        "baseline controller: nothing is trained or loaded (no --out or --load); --controller "
+        "names the controller");
   const std::string system_name = scenario_robot(sc);
   BaselineSummary summary;
   with_system(system_name, sc, [&](const auto& system) {
     using S = std::decay_t<decltype(system)>;
     using R = RobotOf<S>;
+    constexpr bool planar = !std::is_same_v<typename R::GoalSampler, SpatialGoalSampler>;
     const auto problems = query_problems(sc, system);
+    // Every query driven once by drive(start, goal), an EpisodeOutcome: re-validated, recorded.
+    auto run_queries = [&](auto&& drive) {
+      for (std::size_t i = 0; i < problems.size(); ++i) {
+        const auto& problem = problems[i];
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto e = drive(problem.start, problem.goal);
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        Solution<typename S::State, typename S::Control> s;
+        s.plan = e.plan;
+        s.cost = e.duration;
+        s.solved = e.reached && problem.in_goal(e.end);
+        s.approximate = !s.solved;
+        s.stats.seconds = seconds;
+        s.stats.dynamics_steps = e.steps;
+        s.stats.controller_calls = s.plan.size();
+        validate_solution(problem, e.end, s);
+        if (s.solved)
+          s.improvements.push_back({seconds, 1, e.steps, s.cost});
+        else
+          s.cost = std::numeric_limits<double>::infinity();
+        RunRecord r;
+        r.scenario = sc.name;
+        r.query = i;
+        r.system = system_name;
+        r.planner = o.kind;
+        r.expansion = "none";
+        r.controller = o.kind == "sac-her" ? "none" : o.controller;
+        r.seed = o.seed;
+        r.goal_test = GoalTest{.radius = sc.eps}.describe();
+        r.set_outcome(s);
+        ++summary.queries;
+        summary.reached += s.solved && s.valid;
+        summary.bugs += s.solved && !s.valid;
+        if (!o.records.empty()) AppendOnlyLines(o.records).append(to_json(r).dump());
+        if (s.solved)
+          std::printf("query %zu: reached the goal, cost %.2f s", i, s.cost);
+        else
+          std::printf("query %zu: not reached", i);
+        std::printf(", %llu engine calls, re-propagation: %s\n",
+                    static_cast<unsigned long long>(e.steps), s.validation_message.c_str());
+      }
+    };
     auto run = [&](auto& trainer, const Policy& tmpl) {
       Policy policy;
       if (o.load.empty()) {
@@ -197,62 +258,35 @@ inline BaselineSummary baseline_command(const Scenario& sc, const BaselineOption
                                       .observation_size = static_cast<int>(tmpl.obs_offset.size()),
                                       .action_size = static_cast<int>(tmpl.action_low.size())});
       }
-      for (std::size_t i = 0; i < problems.size(); ++i) {
-        const auto& problem = problems[i];
-        const auto t0 = std::chrono::steady_clock::now();
-        const auto e = trainer.drive(policy, problem.start, problem.goal);
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        Solution<typename S::State, typename S::Control> s;
-        s.plan = e.plan;
-        s.cost = e.duration;
-        s.solved = e.reached && problem.in_goal(e.end);
-        s.approximate = !s.solved;
-        s.stats.seconds = seconds;
-        s.stats.dynamics_steps = e.steps;
-        s.stats.controller_calls = s.plan.size();
-        validate_solution(problem, e.end, s);
-        if (s.solved)
-          s.improvements.push_back({seconds, 1, e.steps, s.cost});
-        else
-          s.cost = std::numeric_limits<double>::infinity();
-        RunRecord r;
-        r.scenario = sc.name;
-        r.query = i;
-        r.system = system_name;
-        r.planner = o.kind;
-        r.expansion = "none";
-        r.controller = o.kind == "h-sac-her" ? o.controller : "none";
-        r.seed = o.seed;
-        r.goal_test = GoalTest{.radius = sc.eps}.describe();
-        r.set_outcome(s);
-        ++summary.queries;
-        summary.reached += s.solved && s.valid;
-        summary.bugs += s.solved && !s.valid;
-        if (!o.records.empty()) AppendOnlyLines(o.records).append(to_json(r).dump());
-        if (s.solved)
-          std::printf("query %zu: reached the goal, cost %.2f s", i, s.cost);
-        else
-          std::printf("query %zu: not reached", i);
-        std::printf(", %llu engine calls, re-propagation: %s\n",
-                    static_cast<unsigned long long>(e.steps), s.validation_message.c_str());
-      }
+      run_queries([&](const auto& x0, const auto& g) { return trainer.drive(policy, x0, g); });
     };
     if (o.kind == "sac-her") {
       Policy base = policy_template(system, goal_task(R::defaults));
       with_baseline_trainer(sc, system, problems, o, DirectControl{}, base.action_low,
                             base.action_high, run);
-    } else {
-      with_controller(o.controller, system, [&](const auto& c) {
-        constexpr bool planar = !std::is_same_v<typename R::GoalSampler, SpatialGoalSampler>;
-        const double r = R::defaults.max_goal_distance;
-        Eigen::VectorXd high = Eigen::VectorXd::Constant(3, r);
-        if (planar) high[2] = std::numbers::pi;
-        with_baseline_trainer(sc, system, problems, o,
-                              LocalGoalControl<std::decay_t<decltype(c)>>{c, planar ? 2 : -1},
-                              -high, high, run);
-      });
+      return;
     }
+    with_controller(o.controller, system, [&](const auto& c) {
+      using Act = LocalGoalControl<std::decay_t<decltype(c)>>;
+      const Act act{c, planar ? 2 : -1};
+      if (o.kind == "controller") {
+        // The local goal is the query's goal itself: the offset from where the robot is.
+        run_queries([&](const auto& x0, const auto& goal) {
+          GoalEnvironment env(system, problems.front().goal_metric, baseline_drive_task<R>(sc, o),
+                              act, validity_for(sc, system));
+          return env.drive(x0, goal, [&](const auto& x, const auto& g) {
+            Eigen::VectorXd offset = (g - system.to_config(x)).template cast<double>();
+            if constexpr (planar) offset[2] = wrap_angle(offset[2]);
+            return offset;
+          });
+        });
+        return;
+      }
+      const double r = R::defaults.max_goal_distance;
+      Eigen::VectorXd high = Eigen::VectorXd::Constant(3, r);
+      if (planar) high[2] = std::numbers::pi;
+      with_baseline_trainer(sc, system, problems, o, act, -high, high, run);
+    });
   });
   return summary;
 }
