@@ -1,11 +1,15 @@
 #!/usr/bin/env python3
 """Draws the learned baselines' learning curves (`rogue baseline ... --out W` writes W.curve.csv):
 success on the scene's queries of the deterministic policy (solid) and of the last 100 training
-episodes (dotted) against training engine calls, one panel per scene, with RoGuE's offline engine calls as a vertical line when given.
+episodes (dotted) against training engine calls, one panel per scene, with RoGuE's offline
+engine calls as a vertical line and the empty-world controller alone (`rogue baseline controller
+--records R.jsonl`: no training) as a horizontal line when given.
 
-    tools/python.sh tools/plot_baselines.py OUT.png SCENE:CURVE.csv=label [...] [--rogue SCENE=CALLS ...]
+    tools/python.sh tools/plot_baselines.py OUT.png SCENE:CURVE.csv=label [...]
+        [--rogue SCENE=CALLS ...] [--alone SCENE=RECORDS.jsonl ...]
 """
 import csv
+import json
 import os
 import sys
 
@@ -24,16 +28,30 @@ def read(path):
             [100 * float(r["train_success"]) for r in rows])
 
 
+def reached_percent(path):
+    """Share of a baseline's records (one per query) that reached their goal with a valid plan."""
+    with open(path) as f:
+        records = [json.loads(line) for line in f if line.strip()]
+    if not records:
+        sys.exit(f"{path}: no run records")
+    return 100 * sum(bool(r.get("solved")) and bool(r.get("valid")) for r in records) / len(records)
+
+
 def main(argv):
     args = argv[1:]
     if len(args) < 2:
         sys.exit(__doc__)
-    out, rogue, curves = args[0], {}, {}
+    out, rogue, alone, curves = args[0], {}, {}, {}
     i = 1
     while i < len(args):
-        if args[i] == "--rogue":
-            scene, _, calls = args[i + 1].partition("=")
-            rogue[scene] = float(calls)
+        if args[i] in ("--rogue", "--alone"):
+            if i + 1 == len(args):
+                sys.exit(f"{args[i]}: expected SCENE=VALUE after it")
+            scene, _, value = args[i + 1].partition("=")
+            if args[i] == "--rogue":
+                rogue[scene] = float(value)
+            else:
+                alone[scene] = reached_percent(value)
             i += 2
             continue
         scene, _, rest = args[i].partition(":")
@@ -50,6 +68,9 @@ def main(argv):
                     label=f"{label}: last 100 training episodes")
         if scene in rogue:
             ax.axvline(rogue[scene] / 1e6, color="k", ls="--", lw=1, label="RoGuE offline")
+        if scene in alone:
+            ax.axhline(alone[scene], color="0.4", ls="-.", lw=1,
+                       label="empty-world controller alone")
         ax.set_title(scene)
         ax.set_xlabel("training engine calls [M]")
         ax.set_ylabel("reached [%]")
