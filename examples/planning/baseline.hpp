@@ -271,9 +271,10 @@ inline BaselineSummary baseline_command(const Scenario& sc, const BaselineOption
       const Act act{c, planar ? 2 : -1};
       if (o.kind == "controller") {
         // The local goal is the query's goal itself: the offset from where the robot is.
+        const GoalEnvironment scene(system, problems.front().goal_metric,
+                                    baseline_drive_task<R>(sc, o), act, validity_for(sc, system));
         run_queries([&](const auto& x0, const auto& goal) {
-          GoalEnvironment env(system, problems.front().goal_metric, baseline_drive_task<R>(sc, o),
-                              act, validity_for(sc, system));
+          auto env = scene;  // its controller may hold state: a fresh copy per drive
           return env.drive(x0, goal, [&](const auto& x, const auto& g) {
             Eigen::VectorXd offset = (g - system.to_config(x)).template cast<double>();
             if constexpr (planar) offset[2] = wrap_angle(offset[2]);

@@ -260,8 +260,7 @@ class HerTrainer {
     if (recent_.size() > 100) recent_.pop_front();
   }
 
-  /// One SAC update on a batch from the buffer (transitions enter it when their episode ends:
-  /// HER needs the episode's end).
+  /// One SAC update on a batch from the buffer (a transition enters it at its episode's end: HER).
   void update() {
     if (buffer_.empty()) return;
     const int n = p_.batch_size, m = agent_.action_size();
