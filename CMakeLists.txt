@@ -30,17 +30,24 @@ include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)  # Boost.Graph is header-only for what we use
-find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)  # plan and result records (io/)
+find_package(yaml-cpp REQUIRED)         # rogue::io: scenario and Dynobench files
+find_package(nlohmann_json 3 REQUIRED)  # rogue::io: plan and result records
 
+# rogue::rogue: everything but the file formats (include/rogue/ below io/, docs/architecture.md);
+# Eigen and Boost only.
 add_library(rogue INTERFACE)
 add_library(rogue::rogue ALIAS rogue)
 target_compile_features(rogue INTERFACE cxx_std_20)
 target_include_directories(rogue INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(rogue INTERFACE Eigen3::Eigen Boost::headers yaml-cpp
-                      nlohmann_json::nlohmann_json)
+target_link_libraries(rogue INTERFACE Eigen3::Eigen Boost::headers)
+# rogue::io: the file formats (include/rogue/io/): scenario YAML, Dynobench problems, models and
+# trajectories, plans and run records. Brings yaml-cpp and nlohmann-json.
+add_library(rogue_io INTERFACE)
+add_library(rogue::io ALIAS rogue_io)
+set_target_properties(rogue_io PROPERTIES EXPORT_NAME io)
+target_link_libraries(rogue_io INTERFACE rogue yaml-cpp nlohmann_json::nlohmann_json)
 
 # Optional: the MuJoCo adapter (include/rogue/mujoco/) is usable when MuJoCo is found. It is a
 # separate target so that users who do not want MuJoCo never link it.
@@ -115,7 +122,7 @@ endif()
 
 # ---- install + export -------------------------------------------------------------------------
 install(DIRECTORY include/rogue DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS rogue EXPORT rogueTargets)
+install(TARGETS rogue rogue_io EXPORT rogueTargets)
 set(ROGUE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rogue)
 install(EXPORT rogueTargets NAMESPACE rogue:: DESTINATION ${ROGUE_CMAKE_DIR})
 if(ROGUE_HAS_MUJOCO)
@@ -135,9 +142,12 @@ if(ROGUE_HAS_MPI)
   install(EXPORT rogueMpiTargets NAMESPACE rogue:: DESTINATION ${ROGUE_CMAKE_DIR})
 endif()
 # pkg-config: relocatable (the prefix is found from the file's own place, ${pcfiledir}), in
-# share/ because the library is header-only; eigen3, yaml-cpp and nlohmann_json bring their flags.
+# share/ because the library is header-only; rogue.pc brings eigen3, rogue-io.pc adds yaml-cpp and
+# nlohmann_json.
 configure_file(cmake/rogue.pc.in ${PROJECT_BINARY_DIR}/rogue.pc @ONLY)
-install(FILES ${PROJECT_BINARY_DIR}/rogue.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
+configure_file(cmake/rogue-io.pc.in ${PROJECT_BINARY_DIR}/rogue-io.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/rogue.pc ${PROJECT_BINARY_DIR}/rogue-io.pc
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
 install(FILES LICENSE NOTICE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/rogue)
 configure_package_config_file(cmake/rogueConfig.cmake.in
   ${PROJECT_BINARY_DIR}/rogueConfig.cmake INSTALL_DESTINATION ${ROGUE_CMAKE_DIR})
@@ -233,7 +243,7 @@ if(ROGUE_BUILD_TESTS OR ROGUE_BUILD_EXAMPLES OR ROGUE_BUILD_BENCHMARKS)
     ROGUE_CONTROLLER_DIR="${PROJECT_SOURCE_DIR}/examples/controllers"
     ROGUE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools"
     $<$<BOOL:${ROGUE_PYTHON}>:ROGUE_PYTHON_DEFAULT="${ROGUE_PYTHON}">)
-  target_link_libraries(rogue_examples INTERFACE rogue::rogue rogue_project_options)
+  target_link_libraries(rogue_examples INTERFACE rogue::io rogue_project_options)
   if(ROGUE_HAS_MUJOCO)
     target_link_libraries(rogue_examples INTERFACE rogue::mujoco)
   endif()

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "rogue/core/random.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/environment/planar_world.hpp"
 #include "rogue/io/scenario_reader.hpp"
 #include "rogue/io/scenario_writer.hpp"

@@ -30,8 +30,8 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/base/random.hpp"
 #include "rogue/concepts/nearest_neighbors.hpp"
-#include "rogue/core/random.hpp"
 #include "rogue/nn/kd_tree.hpp"
 #include "rogue/nn/linear_scan.hpp"
 #include "rogue/spaces/weighted_metric.hpp"

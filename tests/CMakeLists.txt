@@ -5,7 +5,7 @@ find_package(doctest REQUIRED)
 # test that included the program's glue would not compile. The scenario files are data.
 file(GLOB ROGUE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(rogue_tests main.cpp ${ROGUE_TEST_SOURCES})
-target_link_libraries(rogue_tests PRIVATE rogue::rogue rogue_project_options doctest::doctest)
+target_link_libraries(rogue_tests PRIVATE rogue::io rogue_project_options doctest::doctest)
 if(ROGUE_HAS_MUJOCO)
   target_link_libraries(rogue_tests PRIVATE rogue::mujoco)
 endif()
@@ -50,6 +50,14 @@ foreach(header IN LISTS ROGUE_PUBLIC_HEADERS)
   file(CONFIGURE OUTPUT ${tu} CONTENT "#include <${header}>\n#include <${header}>  // include guard works\n")
   list(APPEND ROGUE_HEADER_TUS ${tu})
 endforeach()
+# The headers below io/ compile with rogue::rogue alone (Eigen and Boost): a header there that
+# needed yaml-cpp or nlohmann-json would fail here; io/ and cli/ with rogue::io.
+set(ROGUE_IO_HEADER_TUS ${ROGUE_HEADER_TUS})
+list(FILTER ROGUE_IO_HEADER_TUS INCLUDE REGEX "/rogue_(io|cli)_[^/]*$")
+list(FILTER ROGUE_HEADER_TUS EXCLUDE REGEX "/rogue_(io|cli)_[^/]*$")
+add_library(rogue_io_header_check OBJECT ${ROGUE_IO_HEADER_TUS})
+target_link_libraries(rogue_io_header_check PRIVATE rogue::io rogue_project_options)
+add_dependencies(rogue_tests rogue_io_header_check)
 add_library(rogue_header_check OBJECT ${ROGUE_HEADER_TUS})
 target_link_libraries(rogue_header_check PRIVATE rogue::rogue rogue_project_options)
 if(ROGUE_HAS_MUJOCO)
@@ -67,7 +75,7 @@ endif()
 # The OMPL adapter's tests: a program of their own, so that the library tests build without OMPL.
 if(ROGUE_HAS_OMPL)
   add_executable(rogue_ompl_tests main.cpp ompl/test_ompl.cpp)
-  target_link_libraries(rogue_ompl_tests PRIVATE rogue::ompl rogue_project_options
+  target_link_libraries(rogue_ompl_tests PRIVATE rogue::ompl rogue::io rogue_project_options
                         doctest::doctest)
   target_compile_definitions(rogue_ompl_tests PRIVATE
     ROGUE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/examples/scenarios")
@@ -78,8 +86,13 @@ endif()
 
 add_subdirectory(consumer)
 
-# README's C++ snippets are lines of test files that CI compiles.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# No header includes one of a higher layer (docs/architecture.md), nor, below io/, a file-format
+# library.
+add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py
+                             ${PROJECT_SOURCE_DIR})
+
+# README's C++ snippets are lines of test files that CI compiles.
 add_test(NAME readme_snippets
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_readme_snippets.py
           ${PROJECT_SOURCE_DIR})

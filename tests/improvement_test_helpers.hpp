@@ -12,13 +12,13 @@
 
 #include "rogue/concepts/system.hpp"
 #include "rogue/controllers/pose_reaching.hpp"
-#include "rogue/core/propagator.hpp"
 #include "rogue/environment/empty_world.hpp"
+#include "rogue/improvement/shortcut.hpp"
+#include "rogue/improvement/trajectory_optimization.hpp"
 #include "rogue/io/scenario_problem.hpp"
-#include "rogue/planners/goals.hpp"
-#include "rogue/planners/shortcut.hpp"
-#include "rogue/planners/solution.hpp"
-#include "rogue/planners/trajectory_optimization.hpp"
+#include "rogue/problem/goals.hpp"
+#include "rogue/problem/solution.hpp"
+#include "rogue/propagation/propagator.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 #include "rogue/systems/unicycle.hpp"
 

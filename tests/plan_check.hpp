@@ -6,7 +6,9 @@
 // replay ends (up to rounding).
 #include <doctest/doctest.h>
 
-#include "rogue/planners/solution.hpp"
+#include "rogue/concepts/system.hpp"
+#include "rogue/problem/solution.hpp"
+#include "rogue/propagation/replay.hpp"
 
 template <class P, class Sol>
 void check_plan_independently(const P& problem, const Sol& s) {

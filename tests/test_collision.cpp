@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/base/random.hpp"
 #include "rogue/concepts/validity.hpp"
-#include "rogue/core/random.hpp"
 #include "rogue/environment/geometry.hpp"
 #include "rogue/environment/planar_world.hpp"
 

@@ -11,17 +11,17 @@
 #include <string_view>
 #include <utility>
 
+#include "rogue/base/small_vector.hpp"
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/distance.hpp"
 #include "rogue/concepts/nearest_neighbors.hpp"
 #include "rogue/concepts/propagator.hpp"
 #include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
-#include "rogue/core/propagator.hpp"
-#include "rogue/core/small_vector.hpp"
 #include "rogue/expansions/random.hpp"
 #include "rogue/planners/dirt.hpp"
 #include "rogue/planners/rrt.hpp"
+#include "rogue/propagation/propagator.hpp"
 
 namespace archetype {
 

@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "rogue/controllers/pose_reaching.hpp"
-#include "rogue/core/propagator.hpp"
 #include "rogue/environment/empty_world.hpp"
 #include "rogue/expansions/controller_expansions.hpp"
 #include "rogue/io/dynobench_check.hpp"
@@ -23,6 +22,7 @@
 #include "rogue/io/dynobench_trajectory.hpp"
 #include "rogue/io/scenario.hpp"
 #include "rogue/planners/dirt.hpp"
+#include "rogue/propagation/propagator.hpp"
 #include "rogue/systems/unicycle.hpp"
 
 using namespace rogue;

@@ -1,5 +1,5 @@
-// Plan improvement by free-time trajectory optimisation (planners/free_time_optimization.hpp): on
-// a problem with a known optimum (a double integrator's minimum-time rest-to-rest move), on a
+// Plan improvement by free-time trajectory optimisation (improvement/free_time_optimization.hpp):
+// on a problem with a known optimum (a double integrator's minimum-time rest-to-rest move), on a
 // detour around a wall with Dynobench's velocity constraints, and inside the planners' anytime
 // loop (DIRT, RogueTree). Seeded and capped by iterations.
 #include <doctest/doctest.h>
@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "rogue/improvement/free_time_optimization.hpp"
 #include "rogue/io/scenario_reader.hpp"
 #include "rogue/planners/dirt.hpp"
-#include "rogue/planners/free_time_optimization.hpp"
-#include "rogue/planners/rogue_tree.hpp"
+#include "rogue/rogue_tree.hpp"
 
 using namespace rogue;
 using namespace rogue::test;

@@ -10,9 +10,9 @@
 
 #include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/io/scenario_problem.hpp"
-#include "rogue/planners/goals.hpp"
-#include "rogue/planners/rogue_tree.hpp"
+#include "rogue/problem/goals.hpp"
 #include "rogue/roadmap/builder.hpp"
+#include "rogue/rogue_tree.hpp"
 #include "rogue/systems/unicycle.hpp"
 
 using namespace rogue;

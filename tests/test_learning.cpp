@@ -14,11 +14,11 @@
 #include "rogue/concepts/system.hpp"
 #include "rogue/controllers/mlp.hpp"
 #include "rogue/controllers/policy.hpp"
-#include "rogue/core/propagator.hpp"
 #include "rogue/learning/goal_task.hpp"
 #include "rogue/learning/sac.hpp"
 #include "rogue/learning/sac_her.hpp"
 #include "rogue/learning/scene_task.hpp"
+#include "rogue/propagation/propagator.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 
 using namespace rogue;

@@ -8,7 +8,7 @@
 #include <queue>
 #include <vector>
 
-#include "rogue/core/random.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/environment/lower_bound.hpp"
 #include "rogue/systems/car.hpp"
 #include "rogue/systems/unicycle.hpp"

@@ -2,7 +2,7 @@
 
 #include <numbers>
 
-#include "rogue/core/random.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 
 using namespace rogue;

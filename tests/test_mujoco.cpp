@@ -9,10 +9,10 @@
 #include <thread>
 #include <vector>
 
-#include "rogue/core/propagator.hpp"
 #include "rogue/environment/empty_world.hpp"
 #include "rogue/mujoco/system.hpp"
 #include "rogue/mujoco/validity.hpp"
+#include "rogue/propagation/propagator.hpp"
 #include "rogue/testing/conformance.hpp"
 
 using namespace rogue;

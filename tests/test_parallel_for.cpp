@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-#include "rogue/core/parallel_for.hpp"
+#include "rogue/base/parallel_for.hpp"
 
 using namespace rogue;
 

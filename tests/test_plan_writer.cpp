@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "rogue/io/binary_file.hpp"
+#include "rogue/base/binary_file.hpp"
 #include "rogue/io/plan_writer.hpp"
 #include "rogue/systems/unicycle.hpp"
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "rogue/controllers/pose_reaching.hpp"
-#include "rogue/core/propagator.hpp"
+#include "rogue/propagation/propagator.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 #include "rogue/systems/car.hpp"
 #include "rogue/systems/unicycle.hpp"
@@ -201,7 +201,7 @@ TEST_CASE("pose_reaching: parameters are validated and described") {
   bad([](PoseReachingParams& p) { p.lookahead = -1; });
   bad([](PoseReachingParams& p) { p.reverse_hysteresis = 2.0; });
   bad([](PoseReachingParams& p) { p.k_alpha = std::nan(""); });
-  // The messages name the field, the rule and the value (NumberRule, core/finite.hpp).
+  // The messages name the field, the rule and the value (NumberRule, base/finite.hpp).
   auto message = [&](auto change) {
     PoseReachingParams p;
     change(p);

@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "rogue/core/progress.hpp"
+#include "rogue/base/progress.hpp"
 #include "rogue/learning/training_record.hpp"
 
 using namespace rogue;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "rogue/core/random.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/roadmap/roadmap_io.hpp"
 
 using namespace rogue;

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "rogue/base/parallel_for.hpp"
 #include "rogue/controllers/pose_reaching.hpp"
-#include "rogue/core/parallel_for.hpp"
 #include "rogue/io/scenario_problem.hpp"
-#include "rogue/planners/rogue_tree.hpp"
 #include "rogue/roadmap/builder.hpp"
+#include "rogue/rogue_tree.hpp"
 #include "rogue/systems/unicycle.hpp"
 
 using namespace rogue;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "rogue/core/random.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/environment/site_generator.hpp"
 #include "rogue/io/scenario.hpp"
 #include "rogue/io/scenario_writer.hpp"

@@ -1,4 +1,4 @@
-// Plan improvement by shortcutting with the controller (planners/shortcut.hpp): on hand-made
+// Plan improvement by shortcutting with the controller (improvement/shortcut.hpp): on hand-made
 // plans (a zig-zag in an empty world, a detour around a wall) and inside the planners' anytime
 // loop. Seeded and capped by iterations.
 #include <doctest/doctest.h>
@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "rogue/controllers/pose_reaching.hpp"
+#include "rogue/improvement/shortcut.hpp"
 #include "rogue/io/scenario_problem.hpp"
 #include "rogue/planners/dirt.hpp"
-#include "rogue/planners/rogue_tree.hpp"
 #include "rogue/planners/rrt.hpp"
-#include "rogue/planners/shortcut.hpp"
+#include "rogue/rogue_tree.hpp"
 #include "rogue/systems/unicycle.hpp"
 
 using namespace rogue;

@@ -6,12 +6,12 @@
 #include <memory>
 #include <numbers>
 
-#include "rogue/core/angles.hpp"
-#include "rogue/core/propagator.hpp"
-#include "rogue/core/random.hpp"
+#include "rogue/base/angles.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/environment/planar_world.hpp"
 #include "rogue/planners/dirt.hpp"
-#include "rogue/planners/solution.hpp"
+#include "rogue/problem/solution.hpp"
+#include "rogue/propagation/propagator.hpp"
 #include "rogue/systems/unicycle.hpp"
 
 using namespace rogue;

@@ -1,4 +1,4 @@
-// Plan improvement by local trajectory optimisation (planners/trajectory_optimization.hpp): on a
+// Plan improvement by local trajectory optimisation (improvement/trajectory_optimization.hpp): on a
 // problem with a known optimum (a double integrator's minimum-time rest-to-rest move), on a
 // detour around a wall, and inside the planners' anytime loop. Seeded and capped by iterations.
 #include <doctest/doctest.h>
@@ -12,12 +12,12 @@
 
 #include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/environment/empty_world.hpp"
+#include "rogue/improvement/shortcut.hpp"
+#include "rogue/improvement/trajectory_optimization.hpp"
 #include "rogue/io/scenario_problem.hpp"
 #include "rogue/io/scenario_reader.hpp"
 #include "rogue/planners/dirt.hpp"
-#include "rogue/planners/goals.hpp"
-#include "rogue/planners/shortcut.hpp"
-#include "rogue/planners/trajectory_optimization.hpp"
+#include "rogue/problem/goals.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 #include "rogue/systems/unicycle.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
 // The program's numeric options go through the library's one number check (rogue::NumberRule in
-// core/finite.hpp), as CLI11 validators: CLI11 puts the flag in front of the message, e.g.
+// base/finite.hpp), as CLI11 validators: CLI11 puts the flag in front of the message, e.g.
 // "--time: expected a number > 0 or inf, got nan". CLI11's own PositiveNumber lets NaN through,
 // and its unsigned conversion wraps "-1" and saturates 2^64: whole numbers are checked here as
 // text, before any conversion.
@@ -11,7 +11,7 @@
 #include <limits>
 #include <string>
 
-#include "rogue/core/finite.hpp"
+#include "rogue/base/finite.hpp"
 
 namespace rogue::examples {
 

@@ -18,8 +18,8 @@
 #include <cstdio>
 #include <string>
 
+#include "rogue/base/angles.hpp"
 #include "rogue/controllers/pose_reaching.hpp"
-#include "rogue/core/angles.hpp"
 #include "systems/mujoco_robots.hpp"
 
 namespace rogue::examples {

@@ -40,11 +40,11 @@
 #include "planning/roadmap_setup.hpp"
 #include "planning/run.hpp"
 #include "planning/setup.hpp"
-#include "rogue/core/angles.hpp"
+#include "rogue/base/angles.hpp"
 #include "rogue/io/run_record.hpp"
 #include "rogue/learning/sac_her.hpp"
 #include "rogue/learning/scene_task.hpp"
-#include "rogue/planners/solution.hpp"
+#include "rogue/problem/solution.hpp"
 
 namespace rogue::examples {
 

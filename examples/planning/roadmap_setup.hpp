@@ -33,7 +33,7 @@ namespace rogue::examples {
 using PlanarRoadmap = Roadmap<Eigen::Vector3d, WeightedMetric<3>>;
 
 /// The scenario file's `roadmap:` map over `d`, e.g. `roadmap: {spacing: 2}` for a large scene.
-/// Each value goes through the rule of its command-line flag (NumberRule, core/finite.hpp); a
+/// Each value goes through the rule of its command-line flag (NumberRule, base/finite.hpp); a
 /// wrong one, or a key that names nothing, is a ScenarioError naming the file and the key path:
 /// "narrow.yaml: roadmap.eps: expected a number > 0, got nan (line 3)".
 inline RoadmapOptions read_scenario_roadmap(const std::string& file, RoadmapOptions d) {

@@ -19,14 +19,14 @@
 #include "rogue/draw/roadmap.hpp"
 #include "rogue/expansions/controller_expansions.hpp"
 #include "rogue/expansions/random.hpp"
+#include "rogue/improvement/free_time_optimization.hpp"
+#include "rogue/improvement/shortcut.hpp"
+#include "rogue/improvement/trajectory_optimization.hpp"
 #include "rogue/io/plan_writer.hpp"
 #include "rogue/io/run_record.hpp"
 #include "rogue/planners/dirt.hpp"
-#include "rogue/planners/free_time_optimization.hpp"
-#include "rogue/planners/rogue_tree.hpp"
 #include "rogue/planners/rrt.hpp"
-#include "rogue/planners/shortcut.hpp"
-#include "rogue/planners/trajectory_optimization.hpp"
+#include "rogue/rogue_tree.hpp"
 
 namespace rogue::examples {
 

@@ -15,7 +15,7 @@
 #include "rogue/environment/planar_world.hpp"
 #include "rogue/io/scenario.hpp"
 #include "rogue/io/scenario_problem.hpp"
-#include "rogue/planners/problem.hpp"
+#include "rogue/problem/problem.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 #include "rogue/systems/car.hpp"
 #include "rogue/systems/unicycle.hpp"

@@ -25,8 +25,8 @@
 
 #include "planning/results_file.hpp"
 #include "planning/run.hpp"
-#include "rogue/core/parallel_for.hpp"
-#include "rogue/core/progress.hpp"
+#include "rogue/base/parallel_for.hpp"
+#include "rogue/base/progress.hpp"
 
 namespace rogue::examples {
 

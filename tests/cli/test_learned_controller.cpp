@@ -9,7 +9,7 @@
 #include "planning/roadmap_setup.hpp"
 #include "rogue/expansions/controller_expansions.hpp"
 #include "rogue/planners/dirt.hpp"
-#include "rogue/planners/rogue_tree.hpp"
+#include "rogue/rogue_tree.hpp"
 #include "rogue/testing/conformance.hpp"
 
 using namespace rogue;

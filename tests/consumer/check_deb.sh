@@ -35,7 +35,7 @@ done
 root=$work/root
 dpkg-deb -x "$deb" "$root"
 usr=$root/usr
-for f in include/rogue/version.hpp include/rogue/planners/dirt.hpp share/pkgconfig/rogue.pc \
+for f in include/rogue/version.hpp include/rogue/planners/dirt.hpp share/pkgconfig/rogue.pc share/pkgconfig/rogue-io.pc \
          lib/cmake/rogue/rogueConfig.cmake share/doc/rogue/LICENSE; do
   [ -e "$usr/$f" ] || fail "the package has no /usr/$f"
 done
@@ -60,9 +60,12 @@ step "the CMake consumer built against the package and ran"
 # pkg-config, with the unpacked share/pkgconfig first: rogue.pc finds its prefix from its own place.
 export PKG_CONFIG_PATH=$usr/share/pkgconfig${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}
 [ "$(pkg-config --modversion rogue)" = "$version" ] || fail "pkg-config --modversion rogue"
-cflags=$(pkg-config --cflags rogue) libs=$(pkg-config --libs rogue)
-echo "pkg-config --cflags rogue: $cflags"
-echo "pkg-config --libs rogue: $libs"
+# rogue.pc is the library (Eigen only); rogue-io.pc adds the file formats' yaml-cpp and
+# nlohmann-json, which pkg_config.cpp reads a scenario with.
+if pkg-config --print-requires rogue | grep -q yaml-cpp; then fail "rogue.pc requires yaml-cpp"; fi
+cflags=$(pkg-config --cflags rogue-io) libs=$(pkg-config --libs rogue-io)
+echo "pkg-config --cflags rogue-io: $cflags"
+echo "pkg-config --libs rogue-io: $libs"
 case " $cflags " in
   *" -I$usr/share/pkgconfig/../../include "* | *" -I$usr/include "*) ;;
   *) fail "pkg-config --cflags rogue does not name the unpacked include directory" ;;

@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <memory>
 #include <rogue/io/plan_writer.hpp>
-#include <rogue/planners/goals.hpp>
-#include <rogue/planners/rogue_tree.hpp>
+#include <rogue/problem/goals.hpp>
 #include <rogue/roadmap/builder.hpp>
+#include <rogue/rogue_tree.hpp>
 
 struct DoubleIntegrator {  // state (x, y, vx, vy), control the acceleration, |v|, |a| <= 1
   using State = Eigen::Vector4d;

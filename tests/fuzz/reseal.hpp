@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "rogue/io/binary_file.hpp"
+#include "rogue/base/binary_file.hpp"
 
 namespace rogue::fuzz {
 

@@ -6,6 +6,8 @@
 /// must be within the system's control bounds. A controller may hold state (gains, weights) and is
 /// used from several threads through separate copies, hence copy-constructible.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <concepts>
 
 #include "rogue/concepts/system.hpp"

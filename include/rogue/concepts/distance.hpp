@@ -6,6 +6,8 @@
 /// distance and, per axis, a lower bound on the squared contribution of any point whose coordinate
 /// lies in an interval.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <concepts>
 #include <cstddef>
 

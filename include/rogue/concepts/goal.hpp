@@ -15,6 +15,8 @@
 /// type needed), StateGoal (a goal over the full state: arrive at rest, say) and GoalSet (any of
 /// several regions). Write your own for anything else.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <concepts>
 #include <string>
 

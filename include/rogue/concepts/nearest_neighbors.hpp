@@ -22,6 +22,8 @@
 /// Complexity: a KD-tree answers in O(log n) expected time for low dimension; the linear scan in
 /// O(n) and serves as the oracle in tests.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <concepts>
 #include <cstddef>
 #include <optional>

@@ -23,15 +23,17 @@
 /// propagation strategy (a type with `template <class S, class V> using type = ...`) so that
 /// one choice covers every propagation of a run.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <concepts>
 #include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "rogue/base/finite.hpp"
+#include "rogue/base/small_vector.hpp"
 #include "rogue/concepts/system.hpp"
-#include "rogue/core/finite.hpp"
-#include "rogue/core/small_vector.hpp"
 
 namespace rogue {
 

@@ -35,6 +35,8 @@
 ///   arrive in time (roadmap/builder.hpp); max_travel_from_rest(s, t) is max_speed() x t for
 ///   systems without it.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <cmath>
 #include <concepts>
@@ -42,9 +44,9 @@
 #include <string>
 #include <string_view>
 
+#include "rogue/base/finite.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/concepts/distance.hpp"
-#include "rogue/core/finite.hpp"
-#include "rogue/core/random.hpp"
 
 namespace rogue {
 

@@ -9,6 +9,8 @@
 /// It must be conservative: true only when every interpolated state is valid, so that a thin
 /// obstacle cannot be jumped over between two states. SweptPropagator calls it at every step.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <concepts>
 
 namespace rogue {

@@ -13,6 +13,8 @@
 /// - `forward(X, cache)` / `backward(cache, dY, grad, dX)`: a batch, one column per sample, with
 ///   the gradients of the parameters and of the input: what training calls.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <cmath>
 #include <cstddef>
@@ -22,7 +24,7 @@
 #include <string_view>
 #include <vector>
 
-#include "rogue/core/random.hpp"
+#include "rogue/base/random.hpp"
 
 namespace rogue {
 

@@ -9,6 +9,8 @@
 /// Nothing depends on where the robot is or which way the world is turned, so a policy trained
 /// at the origin of an empty world works anywhere.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <cmath>
 #include <string_view>

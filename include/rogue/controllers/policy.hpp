@@ -32,6 +32,8 @@
 /// each other or the caller's (observation or action size), non-finite numbers, and a fingerprint
 /// that differs from what the caller expects ("trained for system=car, asked for system=treaded").
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <bit>
 #include <cmath>
@@ -43,10 +45,10 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/base/binary_file.hpp"
+#include "rogue/base/fingerprint.hpp"
 #include "rogue/concepts/system.hpp"
 #include "rogue/controllers/mlp.hpp"
-#include "rogue/core/fingerprint.hpp"
-#include "rogue/io/binary_file.hpp"
 
 namespace rogue {
 

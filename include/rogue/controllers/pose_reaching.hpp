@@ -44,6 +44,8 @@
 /// the lookahead the treaded vehicle reaches 40% / 68% (10 s / 20 s), and without the car's
 /// steering slowdown the car 73% / 95%.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <charconv>
@@ -55,9 +57,9 @@
 #include <string_view>
 #include <utility>
 
+#include "rogue/base/angles.hpp"
+#include "rogue/base/finite.hpp"
 #include "rogue/concepts/controller.hpp"
-#include "rogue/core/angles.hpp"
-#include "rogue/core/finite.hpp"
 #include "rogue/systems/car.hpp"
 #include "rogue/systems/unicycle.hpp"
 

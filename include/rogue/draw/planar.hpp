@@ -3,6 +3,8 @@
 /// Top-view pictures of planar problems: obstacles, the tree, the plan and the robot's footprint.
 /// Each drawing function also puts what it drew into the canvas's legend (`label`; empty: none).
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <array>
 #include <cmath>
 #include <string>

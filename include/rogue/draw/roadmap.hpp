@@ -3,6 +3,8 @@
 /// Top views of a Roadmap with Gaps: its edges, and for a query its milestones coloured by the
 /// wavefront and the successor path from the start.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <array>
 #include <boost/graph/compressed_sparse_row_graph.hpp>

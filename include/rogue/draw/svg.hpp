@@ -9,6 +9,8 @@
 /// to render. Files are written to a temporary name and renamed, so an interrupted run never
 /// leaves a half-written picture.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -1,4 +1,6 @@
 #pragma once
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 /// \file
 /// The validity check of an empty, unbounded world: every state is valid. Where controllers are
 /// trained and evaluated.

@@ -13,13 +13,15 @@
 /// Dynobench models its vehicles; a vehicle whose reference point is its rear axle should shift its
 /// `to_config` accordingly.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "rogue/core/finite.hpp"
+#include "rogue/base/finite.hpp"
 
 namespace rogue {
 

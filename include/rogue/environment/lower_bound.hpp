@@ -17,6 +17,8 @@
 /// So no valid plan is shorter than plan_duration_lower_bound(), and for a point robot in open
 /// space with a bounded speed it is the straight line at that speed.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -29,8 +31,8 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/base/finite.hpp"
 #include "rogue/concepts/system.hpp"
-#include "rogue/core/finite.hpp"
 #include "rogue/environment/geometry.hpp"
 #include "rogue/environment/planar_world.hpp"
 

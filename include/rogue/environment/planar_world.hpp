@@ -14,6 +14,8 @@
 /// A PlanarWorld is immutable after construction (the broad phase is built once), so const access
 /// from many threads needs no locks. PlanarValidity shares one world between its copies.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -29,7 +31,7 @@
 #include <utility>
 #include <vector>
 
-#include "rogue/core/finite.hpp"
+#include "rogue/base/finite.hpp"
 #include "rogue/environment/geometry.hpp"
 
 namespace rogue {

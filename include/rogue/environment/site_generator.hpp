@@ -39,6 +39,8 @@
 /// obstacle and wall (so the treaded 0.9 x 0.6 m and car 0.9 x 0.5 m bodies are free at any
 /// heading), headings along the axes, and start and goal at least half the world's diagonal apart.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -49,8 +51,8 @@
 #include <utility>
 #include <vector>
 
-#include "rogue/core/finite.hpp"
-#include "rogue/core/random.hpp"
+#include "rogue/base/finite.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/environment/geometry.hpp"
 #include "rogue/environment/planar_world.hpp"
 

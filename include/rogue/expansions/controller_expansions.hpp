@@ -23,6 +23,8 @@
 /// that enters the goal region stops there. A controller that returns a control outside the
 /// system's bounds is a programming error and raises std::logic_error.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -32,8 +34,8 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/base/finite.hpp"
 #include "rogue/concepts/controller.hpp"
-#include "rogue/core/finite.hpp"
 #include "rogue/expansions/expansion.hpp"
 #include "rogue/expansions/random.hpp"
 

@@ -12,13 +12,16 @@
 /// the goal heuristic (RoGuE: the roadmap's wavefront value). DIRT's greedy descent then continues
 /// from a child whose heuristic or guidance is better than its parent's.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <concepts>
 #include <limits>
 #include <vector>
-#include "rogue/core/small_vector.hpp"
+#include "rogue/base/small_vector.hpp"
+#include "rogue/propagation/propagator.hpp"
 
-#include "rogue/planners/budget.hpp"
-#include "rogue/planners/solution.hpp"
+#include "rogue/problem/budget.hpp"
+#include "rogue/problem/solution.hpp"
 
 namespace rogue {
 

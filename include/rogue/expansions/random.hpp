@@ -6,6 +6,8 @@
 /// max_duration seconds (one unit, seconds, for every expansion; the original driver mixed steps
 /// and seconds). A segment that enters the goal region stops there.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>

@@ -22,6 +22,8 @@
 /// All comparisons are strict, as Dynobench's. The report keeps, per rule, the worst value, the
 /// index where it occurs and the first index over the tolerance.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>

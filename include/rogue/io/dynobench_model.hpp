@@ -28,6 +28,8 @@
 /// omega'|: a sum of four distances, not a weighted Euclidean norm. Its feasibility check uses it
 /// for the start, the goal and the dynamics "jump" (io/dynobench_check.hpp).
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -35,10 +37,10 @@
 #include <sstream>
 #include <string>
 
-#include "rogue/core/angles.hpp"
-#include "rogue/core/fingerprint.hpp"
+#include "rogue/base/angles.hpp"
+#include "rogue/base/fingerprint.hpp"
 #include "rogue/io/scenario_reader.hpp"
-#include "rogue/planners/goals.hpp"
+#include "rogue/problem/goals.hpp"
 #include "rogue/systems/unicycle.hpp"
 
 namespace rogue {

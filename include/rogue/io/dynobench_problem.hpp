@@ -3,6 +3,8 @@
 /// A Dynobench problem as a planning Problem: the scenario's world and query, the model's
 /// unicycle2 (velocity bounds as constraints) and Dynobench's goal over the full state.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <cstddef>
 #include <numbers>
 

@@ -22,6 +22,8 @@
 /// Numbers are written in the shortest form that reads back as the same double, so a written
 /// plan replays exactly.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <cstdio>
 #include <filesystem>
@@ -32,10 +34,10 @@
 #include <string>
 #include <vector>
 
-#include "rogue/io/binary_file.hpp"
+#include "rogue/base/binary_file.hpp"
 #include "rogue/io/plan_writer.hpp"
 #include "rogue/io/scenario_reader.hpp"
-#include "rogue/planners/solution.hpp"
+#include "rogue/problem/solution.hpp"
 
 namespace rogue {
 

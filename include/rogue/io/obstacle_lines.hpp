@@ -18,6 +18,8 @@
 /// that is not positive — leaves the whole text to yaml-cpp, so every error is still reported by
 /// the one reader, with its key path.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <charconv>
 #include <cstddef>

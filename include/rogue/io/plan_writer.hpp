@@ -20,6 +20,8 @@
 /// Files are written to a temporary name and renamed, so an interrupted run never leaves half a
 /// plan.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <charconv>
 #include <cstdint>
 #include <filesystem>
@@ -28,9 +30,9 @@
 #include <string_view>
 #include <vector>
 
+#include "rogue/base/binary_file.hpp"
 #include "rogue/concepts/system.hpp"
-#include "rogue/io/binary_file.hpp"
-#include "rogue/planners/solution.hpp"
+#include "rogue/problem/solution.hpp"
 
 namespace rogue {
 

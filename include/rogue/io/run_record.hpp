@@ -8,6 +8,8 @@
 /// JSON has no infinity: an unreachable start's roadmap cost-to-go is written as null and read
 /// back as infinity; `cost` and `time_to_first` are null when the run did not solve.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -18,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "rogue/planners/budget.hpp"
-#include "rogue/planners/solution.hpp"
+#include "rogue/problem/budget.hpp"
+#include "rogue/problem/solution.hpp"
 
 namespace rogue {
 

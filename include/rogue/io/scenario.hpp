@@ -34,13 +34,15 @@
 /// line when yaml-cpp knows it. Checks that need a System (dimensions, collisions) are in
 /// start_state, goal_config and check_query, because the loader does not know the robot's model.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <cstddef>
 #include <string>
 
+#include "rogue/base/fingerprint.hpp"
 #include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
-#include "rogue/core/fingerprint.hpp"
 #include "rogue/io/scenario_reader.hpp"
 #include "rogue/io/scenario_types.hpp"
 

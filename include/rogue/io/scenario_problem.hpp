@@ -4,6 +4,8 @@
 /// system's footprint in the scenario's world, and the Problem of query i with a position (and
 /// optionally heading) goal test.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -12,7 +14,7 @@
 
 #include "rogue/environment/planar_world.hpp"
 #include "rogue/io/scenario.hpp"
-#include "rogue/planners/problem.hpp"
+#include "rogue/problem/problem.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 
 namespace rogue {

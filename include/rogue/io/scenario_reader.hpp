@@ -4,6 +4,8 @@
 /// load_scenario and resolve_scenario. Every problem is a ScenarioError naming the file and the
 /// key path.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
@@ -24,8 +26,8 @@
 #include <utility>
 #include <vector>
 
-#include "rogue/core/fingerprint.hpp"
-#include "rogue/core/finite.hpp"
+#include "rogue/base/fingerprint.hpp"
+#include "rogue/base/finite.hpp"
 #include "rogue/environment/geometry.hpp"
 #include "rogue/environment/planar_world.hpp"
 #include "rogue/io/obstacle_lines.hpp"

@@ -3,6 +3,8 @@
 /// What a scenario file holds once loaded (Scenario, Query) and the error every problem with one
 /// raises (ScenarioError). The file layout is described in scenario.hpp.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>

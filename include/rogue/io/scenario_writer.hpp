@@ -8,6 +8,8 @@
 /// ~75 us per obstacle (over a minute for 10^6 boxes); the emitter only quotes strings. Numbers
 /// are detail::format_double's shortest exact text.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
@@ -15,9 +17,9 @@
 #include <string>
 #include <utility>
 
-#include "rogue/core/finite.hpp"
+#include "rogue/base/binary_file.hpp"
+#include "rogue/base/finite.hpp"
 #include "rogue/environment/site_generator.hpp"
-#include "rogue/io/binary_file.hpp"
 #include "rogue/io/scenario_types.hpp"
 
 namespace rogue {

@@ -17,6 +17,8 @@
 /// state bounds (state_admissible), exactly as the planners' StepPropagator does, and an invalid
 /// state ends the decision and the episode as a failure.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
@@ -24,15 +26,15 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/base/angles.hpp"
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/distance.hpp"
 #include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
 #include "rogue/controllers/policy.hpp"
-#include "rogue/core/angles.hpp"
 #include "rogue/environment/empty_world.hpp"
 #include "rogue/learning/goal_task.hpp"
-#include "rogue/planners/solution.hpp"
+#include "rogue/problem/solution.hpp"
 
 namespace rogue {
 

@@ -5,6 +5,8 @@
 /// trainer (learning/sac_her.hpp) and for evaluation (`rogue controller eval`), so a policy is
 /// judged on the task it was trained for.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -15,13 +17,13 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/base/fingerprint.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/distance.hpp"
 #include "rogue/concepts/system.hpp"
-#include "rogue/core/fingerprint.hpp"
-#include "rogue/core/propagator.hpp"
-#include "rogue/core/random.hpp"
 #include "rogue/environment/empty_world.hpp"
+#include "rogue/propagation/propagator.hpp"
 
 namespace rogue {
 

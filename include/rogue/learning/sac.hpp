@@ -14,6 +14,8 @@
 /// Gradients are derived by hand (the MLP's backward gives d/dparameters and d/dinput); the test
 /// checks them against finite differences of the losses.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -22,8 +24,8 @@
 #include <numbers>
 #include <vector>
 
+#include "rogue/base/random.hpp"
 #include "rogue/controllers/mlp.hpp"
-#include "rogue/core/random.hpp"
 
 namespace rogue {
 

@@ -25,6 +25,8 @@
 /// as the uninterrupted run would (checkpoints are taken between episodes and hold every network,
 /// optimiser, the replay buffer and the generator state). Checkpoints are written atomically.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <atomic>
@@ -40,12 +42,12 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/base/binary_file.hpp"
+#include "rogue/base/fingerprint.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/concepts/distance.hpp"
 #include "rogue/concepts/system.hpp"
 #include "rogue/controllers/policy.hpp"
-#include "rogue/core/fingerprint.hpp"
-#include "rogue/core/random.hpp"
-#include "rogue/io/binary_file.hpp"
 #include "rogue/learning/goal_environment.hpp"
 #include "rogue/learning/goal_task.hpp"
 #include "rogue/learning/sac.hpp"

@@ -14,6 +14,8 @@
 ///   uniformly in the bounds, a valid goal some metres from it); judged on the queries themselves.
 /// - scene_policy_template: a policy template extended by the scene's observation entries.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -24,11 +26,11 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/base/angles.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
 #include "rogue/controllers/policy.hpp"
-#include "rogue/core/angles.hpp"
-#include "rogue/core/random.hpp"
 #include "rogue/learning/goal_task.hpp"
 
 namespace rogue {

@@ -4,6 +4,8 @@
 /// binary in checkpoints), and the binary form of a SAC agent's state (networks, optimisers,
 /// temperature) that checkpoints hold, so a resumed run continues exactly.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <bit>
@@ -16,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "rogue/core/progress.hpp"
-#include "rogue/io/binary_file.hpp"
+#include "rogue/base/binary_file.hpp"
+#include "rogue/base/progress.hpp"
 #include "rogue/learning/sac.hpp"
 
 namespace rogue {

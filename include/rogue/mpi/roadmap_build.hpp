@@ -19,6 +19,8 @@
 ///   if (roadmap) rogue::save_roadmap(path, *roadmap);  // rank 0
 ///   MPI_Finalize();
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <mpi.h>
 
 #include <algorithm>

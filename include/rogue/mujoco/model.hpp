@@ -13,6 +13,8 @@
 ///
 /// Compiled only where MuJoCo is installed (CMake target rogue::mujoco).
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
@@ -29,7 +31,7 @@
 #include <utility>
 #include <vector>
 
-#include "rogue/core/fingerprint.hpp"
+#include "rogue/base/fingerprint.hpp"
 
 namespace rogue::mujoco {
 

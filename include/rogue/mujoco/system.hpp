@@ -25,6 +25,8 @@
 /// threads at once throws std::logic_error instead of corrupting its data. The configuration map,
 /// sampling and the metrics touch no mjData and are safe from any thread.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
@@ -42,10 +44,10 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/base/angles.hpp"
+#include "rogue/base/finite.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/concepts/system.hpp"
-#include "rogue/core/angles.hpp"
-#include "rogue/core/finite.hpp"
-#include "rogue/core/random.hpp"
 #include "rogue/mujoco/model.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 

@@ -3,6 +3,8 @@
 /// MujocoValidity: a state of a MujocoSystem is valid when it is finite, inside the root bounds,
 /// not tilted over, and no robot geom penetrates an obstacle geom.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
@@ -12,8 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "rogue/base/finite.hpp"
 #include "rogue/concepts/validity.hpp"
-#include "rogue/core/finite.hpp"
 #include "rogue/mujoco/model.hpp"
 #include "rogue/mujoco/system.hpp"
 

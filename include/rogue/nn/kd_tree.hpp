@@ -51,6 +51,8 @@
 /// builds and rebuilds); rogue/nn/kd_tree_collectors.hpp what each query keeps (the result
 /// order, squared_bound and one collector per query).
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <array>
 #include <cstddef>

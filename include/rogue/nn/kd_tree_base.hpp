@@ -5,6 +5,8 @@
 /// (rogue/nn/kd_tree.hpp, which documents the public members and the design) derives from it and
 /// adds the const queries. Internal: use KdTree.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <array>
 #include <cassert>

@@ -8,6 +8,8 @@
 /// `subtree_limit(node)`. They are templates over the tree's node type, which only
 /// ReachCollector reads (its `max_reach`).
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>

@@ -7,6 +7,8 @@
 /// as the NearestNeighbors concept specifies. It needs only a Distance, so it also serves metrics
 /// that a KD-tree cannot prune on.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <cassert>
 #include <cstddef>

@@ -12,6 +12,8 @@
 /// validity checker is the system's own bounds (state_admissible) and our validity checker, as in
 /// rogue::StepPropagator.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <cmath>
 #include <memory>

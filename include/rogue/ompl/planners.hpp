@@ -31,6 +31,8 @@
 /// the SpaceInformation is an error at the first solve(). Usage:
 ///   ss.setPlanner(std::make_shared<rogue::ompl::Dirt<3, 2>>(ss.getSpaceInformation()));
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <cstdint>
 #include <memory>
 #include <optional>

@@ -12,12 +12,14 @@
 ///
 /// Use it as the planners' propagation strategy: `rogue::propagator<rogue::ompl::ompl_check>`.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <cstdint>
 #include <utility>
 #include <vector>
 
-#include "rogue/core/propagator.hpp"
 #include "rogue/ompl/space.hpp"
+#include "rogue/propagation/propagator.hpp"
 
 namespace rogue::ompl {
 

@@ -9,7 +9,7 @@
 /// "Roadmaps with Gaps over Controllers: Achieving Efficiency in Planning under Dynamics",
 /// A. Sivaramakrishnan, S. Tangirala, E. Granados, N. R. Carver, K. E. Bekris, IROS 2024.
 ///
-/// The planner is rogue::RogueTree (rogue/planners/rogue_tree.hpp) on OmplProblem<N, M, K>: the
+/// The planner is rogue::RogueTree (rogue/rogue_tree.hpp) on OmplProblem<N, M, K>: the
 /// configuration is the first K values of the state (K = 3: x, y, heading of an SE2 space), the
 /// roadmap is over those, and the query's goal configuration is a sample of the goal, which must
 /// therefore be an ompl::base::GoalSampleableRegion. Everything rogue::ompl::Dirt says about
@@ -21,6 +21,8 @@
 ///       rogue::ompl::build_roadmap(si, pi, rogue::se2_grid(lower, upper, 1.0)));
 ///   ss.setPlanner(std::make_shared<rogue::ompl::RogueTree<5, 2, 3>>(si, pi, roadmap));
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <functional>
 #include <memory>
@@ -30,8 +32,8 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 
 #include "rogue/ompl/planners.hpp"
-#include "rogue/planners/rogue_tree.hpp"
 #include "rogue/roadmap/builder.hpp"
+#include "rogue/rogue_tree.hpp"
 
 namespace rogue::ompl {
 

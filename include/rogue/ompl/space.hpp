@@ -20,6 +20,8 @@
 /// test), into scratch states that every copy of an adapter owns, so copies are safe on separate
 /// threads. Nothing is allocated on the planning path.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
@@ -38,8 +40,8 @@
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
-#include "rogue/core/random.hpp"
-#include "rogue/planners/problem.hpp"
+#include "rogue/base/random.hpp"
+#include "rogue/problem/problem.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 
 namespace rogue::ompl {

@@ -29,10 +29,12 @@
 /// Usage:
 ///   rogue::Dirt<MyProblem> planner(problem, {.blossom = 5}, rogue::RandomExpansion{}, seed);
 ///   auto solution = planner.solve({.seconds = 10});  // call again to continue (anytime)
-/// With `improve<ControllerShortcut<C>>` (planners/shortcut.hpp), the best plan is shortcut with
+/// With `improve<ControllerShortcut<C>>` (improvement/shortcut.hpp), the best plan is shortcut with
 /// controller C between iterations; a cheaper plan tightens branch and bound like any other:
 ///   rogue::Dirt<MyProblem, rogue::improve<rogue::ControllerShortcut<C>>> planner(
 ///       problem, {}, {}, seed, rogue::ControllerShortcut<C>(controller));
+
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
 #include <algorithm>
 #include <cmath>
@@ -42,7 +44,7 @@
 #include <utility>
 #include <vector>
 
-#include "rogue/core/finite.hpp"
+#include "rogue/base/finite.hpp"
 #include "rogue/planners/tree.hpp"
 
 namespace rogue {

@@ -10,16 +10,18 @@
 /// - `propagator<Strategy>`: how propagations are checked, for the tree and the re-validation of
 ///   its plans (default state_check; swept_check also checks the motion between states);
 /// - `improve<Policy>`: plan improvement between growth phases (default no_improvement;
-///   ControllerShortcut<C>, planners/shortcut.hpp).
+///   ControllerShortcut<C>, improvement/shortcut.hpp).
 /// An unknown tag, or the same option twice, is rejected by a static_assert that says so.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
+#include <cstdint>
 #include <type_traits>
 
-#include "rogue/core/propagator.hpp"
 #include "rogue/expansions/random.hpp"
 #include "rogue/nn/kd_tree.hpp"
 #include "rogue/nn/linear_scan.hpp"
-#include "rogue/planners/shortcut.hpp"
+#include "rogue/propagation/propagator.hpp"
 
 namespace rogue {
 
@@ -36,6 +38,11 @@ template <class Strategy>
 struct propagator : option_tag<Strategy> {};
 template <class Policy>
 struct improve : option_tag<Policy> {};
+
+/// The default plan improvement policy: never improve (the improvers are in improvement/).
+struct no_improvement {
+  static constexpr int attempts(bool /*new_solution*/, std::uint64_t /*iterations*/) { return 0; }
+};
 
 /// Nearest-neighbour strategies (nigh-style tags).
 struct kd_tree {

@@ -8,6 +8,8 @@
 /// whose end is closest to the sample is kept. RRT keeps growing after its first solution and
 /// records every cheaper one it happens to find, but it is not asymptotically optimal.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <cstdint>
 #include <limits>
 #include <utility>

@@ -4,7 +4,7 @@
 /// heuristic, a nearest-neighbour structure over the selectable nodes, the best solution, the
 /// anytime record, and the extraction and re-propagation of a plan.
 ///
-/// With a plan improvement policy (the `improve<...>` option, planners/shortcut.hpp), each
+/// With a plan improvement policy (the `improve<...>` option, improvement/shortcut.hpp), each
 /// iteration may be followed by an improvement round on the best plan; a shorter plan that
 /// re-propagates valid into the goal region joins the tree as a new branch (one node per segment,
 /// from the deepest node it shares with the old plan), becomes the best solution and enters the
@@ -14,6 +14,8 @@
 /// order); a node's parent chain always reaches the root, even for nodes that were removed, so any
 /// node ever added has a valid plan.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <cstdint>
 #include <limits>
@@ -22,15 +24,16 @@
 #include <utility>
 #include <vector>
 
-#include "rogue/core/finite.hpp"
-#include "rogue/core/propagator.hpp"
-#include "rogue/core/small_vector.hpp"
+#include "rogue/base/finite.hpp"
+#include "rogue/base/small_vector.hpp"
 #include "rogue/expansions/expansion.hpp"
-#include "rogue/planners/budget.hpp"
 #include "rogue/planners/options.hpp"
-#include "rogue/planners/problem.hpp"
-#include "rogue/planners/shortcut.hpp"
-#include "rogue/planners/solution.hpp"
+#include "rogue/problem/budget.hpp"
+#include "rogue/problem/plan_path.hpp"
+#include "rogue/problem/problem.hpp"
+#include "rogue/problem/solution.hpp"
+#include "rogue/propagation/propagator.hpp"
+#include "rogue/propagation/replay.hpp"
 
 namespace rogue {
 

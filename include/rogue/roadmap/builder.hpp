@@ -23,6 +23,8 @@
 /// A query's start and goal join the roadmap the same way, by rollouts: connect_goal and
 /// connect_start in roadmap/query.hpp.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -41,14 +43,14 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/base/parallel_for.hpp"
+#include "rogue/base/progress.hpp"
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/distance.hpp"
 #include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
-#include "rogue/core/parallel_for.hpp"
-#include "rogue/core/progress.hpp"
-#include "rogue/core/propagator.hpp"
 #include "rogue/nn/kd_tree.hpp"
+#include "rogue/propagation/propagator.hpp"
 #include "rogue/roadmap/milestone_grid.hpp"
 #include "rogue/roadmap/roadmap.hpp"
 #include "rogue/spaces/weighted_metric.hpp"

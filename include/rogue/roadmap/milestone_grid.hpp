@@ -19,6 +19,8 @@
 /// One grid rule for every robot: the planar vehicles use se2_grid, a flying robot
 /// {open x, open y, open z}, a double integrator {open x, open y}.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
@@ -28,7 +30,7 @@
 #include <string>
 #include <vector>
 
-#include "rogue/core/fingerprint.hpp"
+#include "rogue/base/fingerprint.hpp"
 
 namespace rogue {
 

@@ -17,6 +17,8 @@
 /// robot's footprint and heading count; it needs (x, y, heading) configurations, the grid's axis 2
 /// wrapped (se2_grid). It is seeded: the same grid, world and parameters give the same milestones.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -27,10 +29,10 @@
 #include <string>
 #include <vector>
 
+#include "rogue/base/fingerprint.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
-#include "rogue/core/fingerprint.hpp"
-#include "rogue/core/random.hpp"
 #include "rogue/nn/kd_tree.hpp"
 #include "rogue/roadmap/milestone_grid.hpp"
 #include "rogue/spaces/weighted_metric.hpp"

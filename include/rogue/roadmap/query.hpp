@@ -18,6 +18,8 @@
 /// caller must keep alive, copies of a guide share one query read-only, and any number of queries
 /// (on any threads) share one roadmap.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <chrono>
 #include <cstddef>
 #include <limits>

@@ -28,6 +28,8 @@
 /// the tree cannot drift from the graph. A query adds its start and goal to a QueryGraph overlay
 /// (below), never to the roadmap, so one roadmap can serve concurrent queries.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <bit>
@@ -49,10 +51,10 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/base/fingerprint.hpp"
+#include "rogue/base/finite.hpp"
 #include "rogue/concepts/distance.hpp"
 #include "rogue/concepts/nearest_neighbors.hpp"
-#include "rogue/core/fingerprint.hpp"
-#include "rogue/core/finite.hpp"
 #include "rogue/nn/kd_tree.hpp"
 #include "rogue/roadmap/rows.hpp"
 #include "rogue/spaces/weighted_metric.hpp"

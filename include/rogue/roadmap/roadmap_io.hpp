@@ -43,6 +43,8 @@
 /// >= 0; and last the fingerprint (every key
 /// that differs: "built for eps=0.5, asked for eps=0.3").
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <atomic>
 #include <bit>
@@ -67,7 +69,7 @@
 #include <utility>
 #include <vector>
 
-#include "rogue/io/binary_file.hpp"
+#include "rogue/base/binary_file.hpp"
 #include "rogue/roadmap/roadmap.hpp"
 
 namespace rogue {

@@ -5,6 +5,8 @@
 /// and an update's result (UpdatedRoadmapRows) all read this way, so one encoder writes them all
 /// and an update can go from file to file without building a graph.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <concepts>
 #include <cstddef>
 #include <iterator>

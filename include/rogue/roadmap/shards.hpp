@@ -13,6 +13,8 @@
 /// and each part's edges must come from the sources of exactly one shard; std::invalid_argument
 /// names the first disagreement (a part of another build, or two copies of one part).
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <bit>
 #include <cstddef>

@@ -14,6 +14,8 @@
 /// Cost: one bounded Dijkstra per edge; the bound is local (an edge lasts at most T_max), so each
 /// search settles the milestones within stretch x T_max of travel, over the sparse edges.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -25,7 +27,7 @@
 
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 
-#include "rogue/core/finite.hpp"
+#include "rogue/base/finite.hpp"
 #include "rogue/roadmap/roadmap.hpp"
 
 namespace rogue {

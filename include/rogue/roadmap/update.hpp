@@ -26,6 +26,8 @@
 /// changed_boxes(before, after) gives the boxes to pass for two obstacle lists: those in one list
 /// and not the other (a moved box is both its old and its new place).
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>

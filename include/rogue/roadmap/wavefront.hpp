@@ -16,6 +16,8 @@
 /// search stops when the heap is empty (no visitor throws to exit early). O((V + E) log V).
 /// Equal keys are settled in vertex order, so the result does not depend on the heap's layout.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>

@@ -8,6 +8,8 @@
 /// an axis, e.g. heading from a position-only goal test. Distances are true distances, never
 /// squared; the squared form has its own name.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
@@ -16,9 +18,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "rogue/base/angles.hpp"
+#include "rogue/base/finite.hpp"
 #include "rogue/concepts/distance.hpp"
-#include "rogue/core/angles.hpp"
-#include "rogue/core/finite.hpp"
 
 namespace rogue {
 

@@ -4,6 +4,8 @@
 /// heading) and body_width, centred on its pose. Found by argument-dependent lookup as
 /// footprint_of(system), which PlanarValidity users and the drawing code call.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <concepts>
 
 #include "rogue/environment/geometry.hpp"

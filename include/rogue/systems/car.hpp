@@ -7,6 +7,8 @@
 ///
 /// phi and v saturate at their bounds, so every control in bounds is admissible everywhere.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
@@ -17,10 +19,10 @@
 #include <string>
 #include <string_view>
 
+#include "rogue/base/angles.hpp"
+#include "rogue/base/finite.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/concepts/system.hpp"
-#include "rogue/core/angles.hpp"
-#include "rogue/core/finite.hpp"
-#include "rogue/core/random.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 #include "rogue/systems/body.hpp"
 

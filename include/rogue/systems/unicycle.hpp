@@ -21,6 +21,8 @@
 ///   StepPropagator refuses such a state like a collision, so a plan that would need saturation
 ///   is never produced and Dynobench's dynamics check (step(x_k, u_k) against x_{k+1}) holds.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
@@ -30,10 +32,10 @@
 #include <string>
 #include <string_view>
 
+#include "rogue/base/angles.hpp"
+#include "rogue/base/finite.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/concepts/system.hpp"
-#include "rogue/core/angles.hpp"
-#include "rogue/core/finite.hpp"
-#include "rogue/core/random.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
 #include "rogue/systems/body.hpp"
 

@@ -15,6 +15,8 @@
 ///   auto creport = rogue::check_controller(MySystem{}, MyController{}, {});
 ///   REQUIRE_MESSAGE(creport.ok(), creport.str());
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -22,13 +24,13 @@
 #include <string>
 #include <vector>
 
+#include "rogue/base/fingerprint.hpp"
+#include "rogue/base/finite.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/system.hpp"
-#include "rogue/core/fingerprint.hpp"
-#include "rogue/core/finite.hpp"
-#include "rogue/core/propagator.hpp"
-#include "rogue/core/random.hpp"
 #include "rogue/environment/empty_world.hpp"
+#include "rogue/propagation/propagator.hpp"
 
 namespace rogue {
 

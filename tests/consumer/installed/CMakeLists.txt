@@ -4,7 +4,7 @@ find_package(rogue 0.1 REQUIRED)
 add_executable(consumer ../consumer.cpp)
 target_link_libraries(consumer PRIVATE rogue::rogue)
 add_executable(rogue_tree_consumer ../rogue_tree_consumer.cpp)
-target_link_libraries(rogue_tree_consumer PRIVATE rogue::rogue)
+target_link_libraries(rogue_tree_consumer PRIVATE rogue::io)
 # The OMPL adapter, when rogue was installed with it and OMPL is found here.
 if(TARGET rogue::ompl)
   add_executable(ompl_consumer ../ompl_consumer.cpp)

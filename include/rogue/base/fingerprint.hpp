@@ -4,6 +4,8 @@
 /// it: Fingerprint (ordered key=value text pairs), fingerprint_mismatches, and 64-bit FNV-1a.
 /// Numbers are written in their shortest exact text form, so fingerprints compare as text.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <bit>
 #include <charconv>
@@ -16,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "rogue/core/finite.hpp"
+#include "rogue/base/finite.hpp"
 
 namespace rogue {
 namespace detail {
@@ -80,7 +82,7 @@ class Fnv1a {
 };
 
 // detail::format_double (the shortest text that reads back as the same double) and
-// detail::format_values ("(a, b, c)") are in core/finite.hpp.
+// detail::format_values ("(a, b, c)") are in base/finite.hpp.
 
 /// What a roadmap was built for: an ordered list of key=value text pairs (scenario name, world
 /// hash, system and its parameters, controller and its parameters, eps, T_max, grid, ...). The

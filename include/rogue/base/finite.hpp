@@ -13,6 +13,8 @@
 /// - detail::format_double: the shortest text that reads back as v, which every message prints
 ///   numbers with (std::to_string writes DBL_MAX with 310 digits and 1e-9 as 0.000000).
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <charconv>
 #include <cmath>
 #include <concepts>

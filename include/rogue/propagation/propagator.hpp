@@ -8,13 +8,15 @@
 /// and the validity checker accepts it; either failing stops a propagation like a collision. One
 /// Propagator per thread: it is cheap to copy and holds no shared mutable state.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
-#include "rogue/core/small_vector.hpp"
+#include "rogue/base/small_vector.hpp"
 
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/propagator.hpp"

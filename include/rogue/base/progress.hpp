@@ -4,6 +4,8 @@
 /// done/total, rate and ETA, with durations rounded to what they mean ("3 min 05 s", not
 /// "185.0234 s").
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <cmath>
 #include <cstddef>
 #include <cstdio>

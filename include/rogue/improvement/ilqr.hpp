@@ -5,13 +5,15 @@
 /// a scalar cost, and one step of the Riccati recursion with a control box (Li and Todorov 2004;
 /// Tassa, Mansard and Todorov 2014).
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <cmath>
 #include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
-#include "rogue/core/angles.hpp"
+#include "rogue/base/angles.hpp"
 
 namespace rogue::detail {
 

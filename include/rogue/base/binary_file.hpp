@@ -4,6 +4,8 @@
 /// byte writing and bounds-checked reading, the FNV-1a checksum, and the atomic write (a temporary
 /// file beside the target, then a rename over it, so a reader never sees half a file).
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <atomic>
 #include <bit>
@@ -22,7 +24,7 @@
 #include <system_error>
 #include <thread>
 
-#include "rogue/core/fingerprint.hpp"
+#include "rogue/base/fingerprint.hpp"
 
 namespace rogue {
 

@@ -9,19 +9,21 @@
 /// rest) and that RoGuE connects to the roadmap, so make it one inside the region. Which goal
 /// test was used is part of every reported result (describe_goal()).
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "rogue/base/fingerprint.hpp"
+#include "rogue/base/finite.hpp"
+#include "rogue/base/random.hpp"
 #include "rogue/concepts/distance.hpp"
 #include "rogue/concepts/goal.hpp"
 #include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
-#include "rogue/core/fingerprint.hpp"
-#include "rogue/core/finite.hpp"
-#include "rogue/core/random.hpp"
 
 namespace rogue {
 

@@ -2,6 +2,8 @@
 /// \file
 /// Budgets (when a planner stops) and the records a planner keeps while it runs.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <chrono>
 #include <cstdint>
 #include <functional>

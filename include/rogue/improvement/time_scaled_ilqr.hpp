@@ -10,6 +10,8 @@
 /// the reference. Trials are checked state by state (through the propagator at tau = 1) and end
 /// where they enter the goal region.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
@@ -18,9 +20,9 @@
 
 #include <Eigen/Core>
 
-#include "rogue/planners/budget.hpp"
-#include "rogue/planners/ilqr.hpp"
-#include "rogue/planners/trajectory_optimization.hpp"
+#include "rogue/improvement/ilqr.hpp"
+#include "rogue/improvement/trajectory_optimization.hpp"
+#include "rogue/problem/budget.hpp"
 
 namespace rogue::detail {
 

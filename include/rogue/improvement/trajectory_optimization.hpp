@@ -30,6 +30,8 @@
 /// the finite differences (and expanding a plan to its steps) call system.step directly and are
 /// counted in PlannerStats::improvement_derivative_steps. Time is never subtracted.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -39,11 +41,11 @@
 
 #include <Eigen/Core>
 
-#include "rogue/core/angles.hpp"
-#include "rogue/core/random.hpp"
-#include "rogue/planners/budget.hpp"
-#include "rogue/planners/ilqr.hpp"
-#include "rogue/planners/shortcut.hpp"
+#include "rogue/base/angles.hpp"
+#include "rogue/base/random.hpp"
+#include "rogue/improvement/ilqr.hpp"
+#include "rogue/improvement/shortcut.hpp"
+#include "rogue/problem/budget.hpp"
 
 namespace rogue {
 

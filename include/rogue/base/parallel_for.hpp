@@ -17,6 +17,8 @@
 /// Items run in no particular order; a caller who needs a deterministic result stores per-index
 /// results and combines them in index order after the call (as build_roadmap does).
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>

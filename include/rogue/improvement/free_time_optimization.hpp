@@ -36,6 +36,8 @@
 /// the finite differences count in improvement_derivative_steps; rounds in optimization_rounds /
 /// optimizations_accepted (with TrajectoryOptimizer's). Time is never subtracted.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -47,13 +49,13 @@
 
 #include <Eigen/Core>
 
-#include "rogue/core/angles.hpp"
-#include "rogue/core/finite.hpp"
-#include "rogue/core/random.hpp"
-#include "rogue/planners/budget.hpp"
-#include "rogue/planners/shortcut.hpp"
-#include "rogue/planners/time_scaled_ilqr.hpp"
-#include "rogue/planners/trajectory_optimization.hpp"
+#include "rogue/base/angles.hpp"
+#include "rogue/base/finite.hpp"
+#include "rogue/base/random.hpp"
+#include "rogue/improvement/shortcut.hpp"
+#include "rogue/improvement/time_scaled_ilqr.hpp"
+#include "rogue/improvement/trajectory_optimization.hpp"
+#include "rogue/problem/budget.hpp"
 
 namespace rogue {
 

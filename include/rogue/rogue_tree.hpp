@@ -24,7 +24,7 @@
 ///   query's connection and the re-validation of plans;
 /// - `roadmap_metric<M>`: the roadmap's configuration metric type (default WeightedMetric<N>);
 /// - `improve<I>`: plan improvement between growth phases (default no_improvement, or
-///   ControllerShortcut<C>: planners/shortcut.hpp), given to the constructor.
+///   ControllerShortcut<C>: improvement/shortcut.hpp), given to the constructor.
 ///
 /// Threads: one RogueTree per query and thread; many may share one roadmap.
 ///
@@ -33,6 +33,8 @@
 ///   rogue::RogueTree<MyProblem, MyController> planner(problem, controller, roadmap);
 ///   auto solution = planner.solve({.seconds = 1});
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -40,7 +42,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "rogue/core/finite.hpp"
+#include "rogue/base/finite.hpp"
 #include "rogue/expansions/controller_expansions.hpp"
 #include "rogue/planners/dirt.hpp"
 #include "rogue/planners/rrt.hpp"

@@ -2,6 +2,8 @@
 /// \file
 /// Angle helpers shared by metrics, systems and controllers.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <cmath>
 #include <numbers>
 

@@ -6,6 +6,8 @@
 /// outgrows its inline capacity: a quadrotor's rollout of 200 held controls did. (Eigen's own
 /// aligned_allocator cannot be used: small_vector rebinds its allocator to void.)
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <boost/container/small_vector.hpp>
 #include <cstddef>
 #include <new>

@@ -22,61 +22,22 @@
 /// A policy provides `attempts(new_solution, iterations)` (how many shortcuts to try now; 0:
 /// none) and `improve(problem, propagator, rng, path, attempts, stats)` (see ControllerShortcut).
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
+#include "rogue/base/random.hpp"
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/propagator.hpp"
-#include "rogue/core/random.hpp"
-#include "rogue/planners/budget.hpp"
-#include "rogue/planners/solution.hpp"
+#include "rogue/problem/budget.hpp"
+#include "rogue/problem/plan_path.hpp"
+#include "rogue/problem/solution.hpp"
 
 namespace rogue {
-
-/// A plan with its states at every segment boundary: `states[k]` is reached after `segments[0,
-/// k)`, `steps[k]` counts their integration steps (states[0] is the start, steps[0] == 0).
-template <class State, class Control>
-struct PlanPath {
-  std::vector<Segment<Control>> segments;
-  std::vector<State> states;
-  std::vector<int> steps;
-  /// The first `unchanged_prefix` segments are still those the path was built with.
-  std::size_t unchanged_prefix = 0;
-
-  int total_steps() const { return steps.empty() ? 0 : steps.back(); }
-  void clear() {
-    segments.clear();
-    states.clear();
-    steps.clear();
-    unchanged_prefix = 0;
-  }
-  void push(const Segment<Control>& s, const State& end) {
-    segments.push_back(s);
-    states.push_back(end);
-    steps.push_back(steps.back() + s.steps);
-  }
-  /// Appends one integration step of `control` ending at `end` (the path has its start),
-  /// extending the last segment when it holds the same control (so an expanded plan folds back
-  /// into runs); an extended segment is no longer one the path was built with.
-  void push_step(const Control& control, const State& end) {
-    if (!segments.empty() && segments.back().control == control) {
-      unchanged_prefix = std::min(unchanged_prefix, segments.size() - 1);
-      ++segments.back().steps;
-      ++steps.back();
-      states.back() = end;
-    } else {
-      push({control, 1}, end);
-    }
-  }
-};
-
-/// The default policy: never improve.
-struct no_improvement {
-  static constexpr int attempts(bool /*new_solution*/, std::uint64_t /*iterations*/) { return 0; }
-};
 
 /// When and how ControllerShortcut tries shortcuts.
 struct ShortcutParams {

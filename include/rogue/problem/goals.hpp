@@ -3,6 +3,8 @@
 /// Goal regions beyond the default configuration ball (see concepts/goal.hpp): a goal over the
 /// full state, and a set of goals.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,10 +13,10 @@
 #include <utility>
 #include <vector>
 
+#include "rogue/base/fingerprint.hpp"
+#include "rogue/base/finite.hpp"
 #include "rogue/concepts/distance.hpp"
 #include "rogue/concepts/goal.hpp"
-#include "rogue/core/fingerprint.hpp"
-#include "rogue/core/finite.hpp"
 
 namespace rogue {
 

@@ -6,6 +6,8 @@
 /// seed would give different plans with different standard libraries. These helpers are fully
 /// specified, so a seed names a result.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <cmath>
 #include <cstdint>
 #include <numbers>

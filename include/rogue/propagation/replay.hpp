@@ -1,50 +1,17 @@
 #pragma once
 /// \file
-/// Plans (piecewise-constant controls), their re-propagation, and what a planner returns.
+/// Re-propagating a returned plan from the start with the planner's own propagation strategy: the
+/// check every plan a planner returns must pass (DESIGN.md, section 5).
 
-#include <cmath>
-#include <limits>
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <sstream>
 #include <string>
-#include <vector>
 
-#include "rogue/core/propagator.hpp"
-#include "rogue/planners/budget.hpp"
+#include "rogue/problem/solution.hpp"
+#include "rogue/propagation/propagator.hpp"
 
 namespace rogue {
-
-/// Hold `control` for `steps` integration steps.
-template <class Control>
-struct Segment {
-  Control control;
-  int steps = 0;
-  bool operator==(const Segment& o) const { return steps == o.steps && control == o.control; }
-};
-
-template <class State, class Control>
-struct Solution {
-  /// The plan ends in the goal region. When false and `plan` is not empty, the plan is the best
-  /// approximate one: it ends at the tree node closest to the goal.
-  bool solved = false;
-  bool approximate = false;
-  /// Re-propagating `plan` from the start with the planner's propagator stayed valid, kept every
-  /// control within bounds, reproduced the tree's end state and, when solved, ended in the goal
-  /// region. A planner result with solved && !valid is a bug; `validation_message` says why.
-  bool valid = false;
-  std::string validation_message;
-  double cost = std::numeric_limits<double>::infinity();           ///< plan duration, s
-  double goal_distance = std::numeric_limits<double>::infinity();  ///< of the plan's end state
-  double time_step = 0.0;
-  std::vector<Segment<Control>> plan;
-  std::vector<State> trajectory;          ///< the start, then one state per integration step
-  std::vector<Improvement> improvements;  ///< anytime record: every time the best cost improved
-  PlannerStats stats;
-
-  double time_to_first_solution() const {
-    return improvements.empty() ? std::numeric_limits<double>::quiet_NaN()
-                                : improvements.front().seconds;
-  }
-};
 
 /// How far (state metric) a re-propagated plan may end from the tree's end state: rounding only.
 inline constexpr double kReplayTolerance = 1e-6;
