@@ -110,3 +110,31 @@ TEST_CASE("plan writer labels the components of a system that names none x0.. an
   CHECK(detail::labels(Bare{}, true, 1)[0].name == "u0");
   CHECK(detail::labels(Bare{}, true, 1)[0].unit == "?");
 }
+
+TEST_CASE("plan times come from the step index: a 0.1 s step reads 0.3, not 0.30000000000000004") {
+  const Unicycle sys(UnicycleParams::treaded());
+  auto s = two_segments(sys);
+  // A plan long enough that k * dt and a running sum both show float noise (k = 3, 6, 7, ...).
+  s.plan = {{Unicycle::Control(0.1, 0.0), 30}};
+  s.trajectory.assign(31, Unicycle::State::Zero());
+  const std::string csv = plan_to_csv(sys, s, "goal test");
+  std::istringstream in(csv);
+  std::string line;
+  for (int i = 0; i < 3; ++i) std::getline(in, line);  // comment, units, names
+  std::size_t k = 0;
+  while (std::getline(in, line)) {
+    const std::string t = line.substr(0, line.find(','));
+    std::ostringstream want;
+    want << static_cast<double>(k) / 10.0;  // the decimal, as the shortest text prints it
+    CHECK_MESSAGE(t == want.str(), "row " << k << ": t = " << t);
+    ++k;
+  }
+  CHECK(k == 31);
+  const auto j = nlohmann::json::parse(plan_to_json(sys, s, "goal test").dump());
+  CHECK(j["states"][3]["t"].dump() == "0.3");
+  CHECK(j["states"][7]["t"].dump() == "0.7");
+  CHECK(j["controls"][0]["duration"].dump() == "3.0");
+  // A step that is no whole fraction of a second keeps k * dt.
+  CHECK(step_time(3, 0.3) == 3 * 0.3);
+  CHECK(step_time(3, 0.05) == 0.15);
+}

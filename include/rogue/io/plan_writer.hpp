@@ -135,15 +135,15 @@ nlohmann::json plan_to_json(const S& system, const Solution<State, Control>& sol
   j["controls"] = nlohmann::json::array();
   std::size_t k = 0;
   for (const auto& seg : solution.plan) {
-    j["controls"].push_back({{"t", static_cast<double>(k) * dt},
-                             {"duration", seg.steps * dt},
+    j["controls"].push_back({{"t", step_time(k, dt)},
+                             {"duration", step_time(static_cast<std::size_t>(seg.steps), dt)},
                              {"u", detail::to_std_vector(seg.control)}});
     k += static_cast<std::size_t>(seg.steps);
   }
   j["states"] = nlohmann::json::array();
   for (std::size_t i = 0; i < solution.trajectory.size(); ++i)
     j["states"].push_back(
-        {{"t", static_cast<double>(i) * dt}, {"x", detail::to_std_vector(solution.trajectory[i])}});
+        {{"t", step_time(i, dt)}, {"x", detail::to_std_vector(solution.trajectory[i])}});
   return j;
 }
 
@@ -168,7 +168,7 @@ std::string plan_to_csv(const S& system, const Solution<State, Control>& solutio
   out += '\n';
   const double dt = solution.time_step;
   auto row = [&](std::size_t k, const Control* u) {
-    detail::append_double(out, static_cast<double>(k) * dt);
+    detail::append_double(out, step_time(k, dt));
     const auto& x = solution.trajectory[k];
     for (Eigen::Index i = 0; i < x.size(); ++i) {
       out += ',';

@@ -6,6 +6,7 @@
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <string>
 #include <vector>
@@ -21,6 +22,16 @@ struct Segment {
   int steps = 0;
   bool operator==(const Segment& o) const { return steps == o.steps && control == o.control; }
 };
+
+/// The time at integration step `k` of a plan with step `dt`, s, computed from the step index: when
+/// a second holds a whole number n of steps (dt = 0.1, 0.05, 0.01 s, ...) it is k / n, the double
+/// nearest the decimal (so files read 0.3, not k * dt = 0.30000000000000004); otherwise k * dt.
+inline double step_time(std::size_t k, double dt) {
+  const double per_second = std::round(1.0 / dt);
+  if (per_second >= 1 && std::abs(per_second * dt - 1.0) < 1e-12)
+    return static_cast<double>(k) / per_second;
+  return static_cast<double>(k) * dt;
+}
 
 template <class State, class Control>
 struct Solution {
