@@ -139,16 +139,20 @@ class ByteReader {
   double f64() { return std::bit_cast<double>(le(8)); }
   /// What ByteWriter::fingerprint wrote; a key twice is corrupt.
   Fingerprint fingerprint() {
-    Fingerprint fp;
-    const std::uint64_t entries = u64();
-    need_items(entries, 16, "fingerprint entry");
-    for (std::uint64_t i = 0; i < entries; ++i) {
+    const std::uint64_t count = u64();
+    need_items(count, 16, "fingerprint entry");
+    std::vector<Fingerprint::Entry> entries;
+    entries.reserve(static_cast<std::size_t>(count));
+    for (std::uint64_t i = 0; i < count; ++i) {
       std::string key = text("a fingerprint key");
       std::string value = text("a fingerprint value");
-      if (fp.find(key)) throw std::runtime_error("corrupt: fingerprint key " + key + " twice");
-      fp.set(std::move(key), std::move(value));
+      entries.emplace_back(std::move(key), std::move(value));
     }
-    return fp;
+    try {
+      return Fingerprint::from_entries(std::move(entries));
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("corrupt: ") + e.what());
+    }
   }
   std::string text(const char* what) {
     const std::uint64_t n = u64();

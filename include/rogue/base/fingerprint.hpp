@@ -12,9 +12,11 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -122,6 +124,20 @@ class Fingerprint {
   }
   void set_values(std::string key, const V& values) {
     set(std::move(key), detail::format_values(values));
+  }
+
+  /// A fingerprint of `entries` as they are, in their order; a key given twice is refused
+  /// (std::invalid_argument naming it). Linear in the entries: a file that declares 10^5 of them
+  /// is read as fast as its bytes (set() per entry would compare every pair).
+  static Fingerprint from_entries(std::vector<Entry> entries) {
+    std::unordered_set<std::string_view> keys;
+    keys.reserve(entries.size());
+    for (const Entry& e : entries)
+      if (!keys.insert(e.first).second)
+        throw std::invalid_argument("fingerprint key " + e.first + " twice");
+    Fingerprint fp;
+    fp.entries_ = std::move(entries);
+    return fp;
   }
 
   /// The value of key, or nullptr.

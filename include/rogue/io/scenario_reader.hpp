@@ -32,6 +32,7 @@
 #include "rogue/environment/planar_world.hpp"
 #include "rogue/io/obstacle_lines.hpp"
 #include "rogue/io/scenario_types.hpp"
+#include "rogue/io/yaml.hpp"
 
 namespace rogue {
 
@@ -268,92 +269,6 @@ class ScenarioReader {
   std::string file_;
   std::optional<std::vector<Box>> prepared_;
 };
-
-/// Deepest nesting of flow collections ([ and {) a file may have: our files need 4, and yaml-cpp
-/// recurses once per level (it reported "bad file" at some thousands).
-inline constexpr int kMaxYamlNesting = 64;
-
-/// Refuses, before yaml-cpp sees the text, what it would misreport: a NUL byte ("unknown escape
-/// character", or a silently cut document) and nesting deeper than kMaxYamlNesting.
-inline void check_yaml_text(const std::string& text, const std::string& file_label) {
-  int line = 1, depth = 0;
-  char quote = 0;
-  bool comment = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '\0')
-      throw ScenarioError(file_label, "",
-                          "a NUL byte at offset " + std::to_string(i) + " (line " +
-                              std::to_string(line) + "): expected YAML text");
-    if (c == '\n') {
-      ++line;
-      comment = false;
-      continue;
-    }
-    if (comment) continue;
-    if (quote) {
-      if (c == quote) quote = 0;
-      continue;
-    }
-    if (c == '"' || c == '\'') {
-      quote = c;
-    } else if (c == '#') {
-      comment = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxYamlNesting)
-        throw ScenarioError(file_label, "",
-                            "lists or maps nested deeper than " + std::to_string(kMaxYamlNesting) +
-                                " levels at line " + std::to_string(line));
-    } else if ((c == ']' || c == '}') && depth > 0) {
-      --depth;
-    }
-  }
-}
-
-/// Refuses a map that gives a key twice (yaml-cpp keeps both and lookups take the first), naming
-/// the key path and both lines.
-inline void check_unique_keys(const YAML::Node& n, const std::string& file_label,
-                              const std::string& path, int depth = 0) {
-  if (depth > kMaxYamlNesting)
-    throw ScenarioError(file_label, path,
-                        "nested deeper than " + std::to_string(kMaxYamlNesting) + " levels");
-  auto join = [&](const std::string& k) { return path.empty() ? k : path + "." + k; };
-  if (n.IsMap()) {
-    std::vector<std::pair<std::string, int>> seen;
-    for (const auto& kv : n) {
-      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
-      const int line = kv.first.Mark().line + 1;
-      for (const auto& [k, first_line] : seen)
-        if (k == key)
-          throw ScenarioError(file_label, join(key),
-                              "expected each key once in a map, got it at lines " +
-                                  std::to_string(first_line) + " and " + std::to_string(line));
-      seen.emplace_back(key, line);
-      check_unique_keys(kv.second, file_label, join(key), depth + 1);
-    }
-  } else if (n.IsSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i)
-      check_unique_keys(n[i], file_label, path + "[" + std::to_string(i) + "]", depth + 1);
-  }
-}
-
-/// Parses YAML text of the file called `file_label`; malformed YAML, a NUL byte, deep nesting or
-/// a key given twice is a ScenarioError naming the file and the line (and column, or key). Used by
-/// every reader of our YAML files (scenarios, Dynobench models and trajectories).
-inline YAML::Node parse_yaml(const std::string& yaml_text, const std::string& file_label) {
-  check_yaml_text(yaml_text, file_label);
-  try {
-    YAML::Node root = YAML::Load(yaml_text);
-    check_unique_keys(root, file_label, "");
-    return root;
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError(file_label, "",
-                        "malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
-                            std::to_string(e.mark.column + 1) + ": " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw ScenarioError(file_label, "", std::string("malformed YAML: ") + e.what());
-  }
-}
 
 /// The whole of a text file; `what` names it in the ScenarioError for a missing, unreadable or
 /// directory path ("scenario", "model file", ...).
