@@ -97,6 +97,22 @@ add_test(NAME readme_snippets
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_readme_snippets.py
           ${PROJECT_SOURCE_DIR})
 
+# docs/headers.md names every public header (tools/list_headers.py writes it); docs/install.md
+# every build option and target.
+add_test(NAME headers_doc
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/list_headers.py --check)
+add_test(NAME build_options_doc
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_build_options.py
+          ${PROJECT_SOURCE_DIR})
+# tools/run_record.py and the schemas, offline and without the program: lengths, relative $ref.
+add_test(NAME run_record_tool
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tools/python.sh ${PROJECT_SOURCE_DIR}/tools/test_run_record.py)
+# Below C++20 the first error is rogue's one-line message (the build's compiler, Eigen found).
+get_target_property(rogue_eigen_include_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+add_test(NAME cxx20_message
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cxx20/check_message.sh ${CMAKE_CXX_COMPILER}
+          ${PROJECT_SOURCE_DIR}/include ${rogue_eigen_include_dirs})
+
 # The benchmark-suite pipeline: `rogue bench --quick`, resume, figures (checks form, not speed).
 if(TARGET rogue_cli)
   # The CLI's records are those it gave before the library took over its parts (iteration-capped

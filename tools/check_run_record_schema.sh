@@ -34,4 +34,24 @@ if msg=$("$here/python.sh" "$here/run_record.py" --plan "$out/broken_plan.json" 
   echo "check_run_record_schema: a plan without 'duration' was accepted" >&2; exit 1
 fi
 grep -q "duration' missing" <<< "$msg" || { echo "unexpected: $msg" >&2; exit 1; }
+# Nor are the lengths, which the schema cannot relate: a state with one entry too many is refused,
+# in the plan file and in the record, naming the field.
+"$here/python.sh" - "$out" <<'EOF'
+import json, sys
+out = sys.argv[1]
+plan = json.load(open(f"{out}/plan.json"))
+plan["states"][1]["x"].append(0.0)
+json.dump(plan, open(f"{out}/long_state_plan.json", "w"), indent=1)
+record = json.loads(open(f"{out}/runs.jsonl").readline())
+record["plan"] = plan
+open(f"{out}/long_state.jsonl", "w").write(json.dumps(record) + "\n")
+EOF
+for args in "--plan $out/long_state_plan.json" "$out/long_state.jsonl"; do
+  # shellcheck disable=SC2086  # an option and a path, split on purpose
+  if msg=$("$here/python.sh" "$here/run_record.py" $args 2>&1); then
+    echo "check_run_record_schema: a state of the wrong length was accepted ($args)" >&2; exit 1
+  fi
+  grep -q "states\[1\]\.x': .* entries, but state_components names" <<< "$msg" ||
+    { echo "unexpected: $msg" >&2; exit 1; }
+done
 echo "check_run_record_schema: ok"
