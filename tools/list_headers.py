@@ -7,7 +7,8 @@ docs/architecture.md.
     python3 tools/list_headers.py --check    # exits 1 when docs/headers.md is stale (ctest headers_doc)
 
 The page is generated, never edited by hand: headers come and go, and a hand-kept table would
-soon name a header that moved. --check says which rows are missing, gone or changed.
+soon name a header that moved. --check says which rows are missing, gone or changed; it also
+fails when a page of docs/ is missing from the index, docs/README.md.
 """
 import difflib
 import pathlib
@@ -116,10 +117,21 @@ def render(repo):
     return INTRO + "\n".join(table) + "\n", problems
 
 
+def unindexed_pages(repo):
+    """The pages of docs/ that docs/README.md does not link."""
+    index = repo / "docs" / "README.md"
+    linked = set(re.findall(r"\]\(([^)#]+)", index.read_text(encoding="utf-8"))) if index.exists() else set()
+    return [p.name for p in sorted((repo / "docs").glob("*.md"))
+            if p.name != "README.md" and p.name not in linked]
+
+
 def main():
     check = "--check" in sys.argv[1:]
     page = REPO / "docs" / "headers.md"
     text, problems = render(REPO)
+    if check:
+        problems += [f"docs/README.md (the index of docs/) does not link {name}"
+                     for name in unindexed_pages(REPO)]
     for p in problems:
         print(f"list_headers: {p}", file=sys.stderr)
     if not check:
