@@ -36,14 +36,16 @@ For a newcomer, three includes cover nearly everything:
 
 - `#include <rogue/rogue.hpp>`: the whole library of target `rogue::rogue` (Eigen and Boost only):
   systems, worlds, controllers, the roadmap, the planners, plan improvement, pictures, learning.
-- `#include <rogue/rogue_tree.hpp>`: just the method, `RogueTree` (roadmap, RoGuE expansion and
-  DIRT or RRT), with what it needs, when you want a smaller include than the umbrella.
+- `#include <rogue/rogue_tree.hpp>`: just the method, `RogueTree`, with the roadmap query, the
+  RoGuE expansion, DIRT and RRT, when you want a smaller include than the umbrella; add the
+  headers of the system and controller you use (`rogue/systems/...`, `rogue/controllers/...`).
 - `#include <rogue/io/...>`: reading and writing files (scenario YAML, Dynobench problems and
   trajectories, plans, run records); link `rogue::io`, which adds yaml-cpp and nlohmann-json.
   The umbrella does not include these: name each one you use.
 
-The optional adapters (`rogue/mujoco/`, `rogue/ompl/`, `rogue/mpi/`) exist only when their
-dependency was found; link their target. Every header compiles on its own and stops with
+The command-line program's parts (`rogue/cli/`, `rogue::cli`) and the optional adapters
+(`rogue/mujoco/`, `rogue/ompl/`, `rogue/mpi/`, usable only when their dependency was found) are
+included by name too; link their target. Every header compiles on its own and stops with
 `rogue needs C++20` below C++20. The layers and why they are ordered so:
 [architecture.md](architecture.md); the targets and build options: [install.md](install.md).
 
