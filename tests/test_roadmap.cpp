@@ -408,6 +408,29 @@ TEST_CASE("Milestone grid in N dimensions: any axes, wrapped or fixed, in the ne
                        std::invalid_argument);
 }
 
+TEST_CASE("Builder: a T_max under one step or over 1e8 steps is refused before any work") {
+  // T_max was cast with static_cast<int>(lround(T / dt)): 0.001 s gave no step and 1e20 s an
+  // undefined cast, both a roadmap of 0 edges; 1e10 s wrapped to a different horizon.
+  const Holonomic sys;
+  const MilestoneGrid<Config> grid = se2_grid({0, 0}, {3, 3}, 1.0, 2);
+  for (const double t_max : {0.001, 1e10, 1e20, 3e8, 1e300}) {
+    const RoadmapBuildParams params{
+        .rollout = {.control_period = 1.0, .max_duration = t_max, .goal_radius = 0.43}};
+    CHECK_THROWS_WITH_AS(
+        build_roadmap(sys, AlwaysValid{}, StraightLine{}, sys.config_metric(), grid, params),
+        doctest::Contains("RoadmapBuildParams.rollout.max_duration: "), std::invalid_argument);
+  }
+  CHECK(duration_steps(10.0, 0.1, "T") == 100);
+  CHECK(duration_steps(0.06, 0.1, "T") == 1);  // rounds to the nearest step
+  CHECK_THROWS_WITH_AS(duration_steps(0.001, 0.1, "T"),
+                       "T: 0.001 s is under one integration step (0.1 s)", std::invalid_argument);
+  CHECK_THROWS_WITH_AS(duration_steps(1e10, 0.1, "T"),
+                       "T: 1e+10 s is 1e+11 integration steps of 0.1 s, more than the limit of 1e8",
+                       std::invalid_argument);
+  CHECK_THROWS_AS(duration_steps(std::nan(""), 0.1, "T"), std::invalid_argument);
+  CHECK(at_least_one_step(0.01, 0.1, "period") == 1);  // a short control period holds one step
+}
+
 TEST_CASE("Builder: holonomic edges match the closed form, pruning included") {
   // Straight at 0.5 m/s, 0.1 s steps: a target at distance D >= eps is reached after
   // k = floor((D - eps) / 0.05) + 1 steps, an edge when k <= T_max / dt. eps = 0.43 keeps every

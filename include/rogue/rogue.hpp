@@ -16,6 +16,7 @@
 #include "rogue/base/progress.hpp"
 #include "rogue/base/random.hpp"
 #include "rogue/base/small_vector.hpp"
+#include "rogue/base/steps.hpp"
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/distance.hpp"
 #include "rogue/concepts/goal.hpp"

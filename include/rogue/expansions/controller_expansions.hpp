@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "rogue/base/finite.hpp"
+#include "rogue/base/steps.hpp"
 #include "rogue/concepts/controller.hpp"
 #include "rogue/expansions/expansion.hpp"
 #include "rogue/expansions/random.hpp"
@@ -102,8 +103,7 @@ void controller_leg(const P& problem, const typename P::State& x, const typename
 }
 
 inline int period_steps(double control_period, double dt) {
-  if (!(control_period > 0)) throw std::invalid_argument("control_period must be > 0");
-  return std::max(1, static_cast<int>(std::lround(control_period / dt)));
+  return at_least_one_step(control_period, dt, "control_period");
 }
 
 }  // namespace detail

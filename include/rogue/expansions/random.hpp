@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "rogue/base/steps.hpp"
 #include "rogue/expansions/expansion.hpp"
 
 namespace rogue {
@@ -36,8 +37,9 @@ class RandomExpansion {
               Prop& propagator,
               std::vector<Candidate<typename P::State, typename P::Control>>& out) const {
     const double dt = problem.system.time_step();
-    const int lo = std::max(1, static_cast<int>(std::lround(p_.min_duration / dt)));
-    const int hi = std::max(lo, static_cast<int>(std::lround(p_.max_duration / dt)));
+    const int lo = at_least_one_step(p_.min_duration, dt, "RandomExpansionParams.min_duration");
+    const int hi =
+        std::max(lo, at_least_one_step(p_.max_duration, dt, "RandomExpansionParams.max_duration"));
     for (int i = 0; i < req.count && !req.stop_before(i, propagator); ++i) {
       const auto u = problem.system.sample_control(rng);
       const int steps = static_cast<int>(rng.uniform_int(lo, hi));

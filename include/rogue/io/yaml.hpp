@@ -19,6 +19,7 @@
 #include <sstream>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "rogue/io/scenario_types.hpp"
@@ -180,7 +181,10 @@ class YamlScanner : public YAML::EventHandler {
       throw ScenarioError(file_, path(),
                           "lists or maps nested deeper than " + std::to_string(kMaxYamlNesting) +
                               " levels at line " + std::to_string(mark.line + 1));
-    stack_.push_back(Frame{.map = map, .anchor = anchor});
+    Frame f;
+    f.map = map;
+    f.anchor = anchor;
+    stack_.push_back(std::move(f));
     scan_.max_depth = std::max(scan_.max_depth, static_cast<int>(stack_.size()));
   }
   void close() {

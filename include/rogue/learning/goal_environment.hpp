@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "rogue/base/angles.hpp"
+#include "rogue/base/steps.hpp"
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/distance.hpp"
 #include "rogue/concepts/system.hpp"
@@ -109,8 +110,7 @@ class GoalEnvironment {
         act_(std::move(act)),
         validity_(std::move(validity)) {
     task_.validate();
-    period_ =
-        std::max(1, static_cast<int>(std::lround(task_.control_period / system_.time_step())));
+    period_ = at_least_one_step(task_.control_period, system_.time_step(), "control_period");
   }
 
   bool in_goal(const State& x, const Config& g) const {

@@ -19,6 +19,7 @@
 
 #include "rogue/base/fingerprint.hpp"
 #include "rogue/base/random.hpp"
+#include "rogue/base/steps.hpp"
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/distance.hpp"
 #include "rogue/concepts/system.hpp"
@@ -40,7 +41,7 @@ struct GoalTaskParams {
   }
   /// Decisions per episode.
   int horizon() const {
-    return std::max(1, static_cast<int>(std::lround(max_duration / control_period)));
+    return at_least_one_step(max_duration, control_period, "GoalTaskParams.max_duration");
   }
   void validate() const {
     if (!(control_period > 0) || !(max_duration >= control_period) || !(goal_radius > 0) ||
@@ -49,6 +50,7 @@ struct GoalTaskParams {
       throw std::invalid_argument(
           "goal task: need control_period > 0, max_duration >= control_period, goal_radius > 0, "
           "0 <= min_distance <= max_distance, all finite");
+    horizon();  // at most 1e8 decisions (base/steps.hpp)
   }
   void describe(Fingerprint& fp) const {
     fp.set("control_period", control_period);

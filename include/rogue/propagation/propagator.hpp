@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 #include "rogue/base/small_vector.hpp"
+#include "rogue/base/steps.hpp"
 
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/propagator.hpp"
@@ -86,8 +87,8 @@ class StepPropagator {
       const RolloutParams& p, Stop&& stop, std::vector<State>* trajectory = nullptr) {
     RolloutResult<State, Control> r{x, {}, 0, 0.0, true, false, 0};
     const double dt = system_.time_step();
-    const int period = std::max(1, static_cast<int>(std::lround(p.control_period / dt)));
-    const int max_steps = static_cast<int>(std::lround(p.max_duration / dt));
+    const int period = at_least_one_step(p.control_period, dt, "RolloutParams.control_period");
+    const int max_steps = duration_steps(p.max_duration, dt, "RolloutParams.max_duration");
     auto in_ball = [&](const State& y) {
       return metric.distance(system_.to_config(y), q) < p.goal_radius;
     };

@@ -45,6 +45,7 @@
 
 #include "rogue/base/parallel_for.hpp"
 #include "rogue/base/progress.hpp"
+#include "rogue/base/steps.hpp"
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/distance.hpp"
 #include "rogue/concepts/system.hpp"
@@ -155,7 +156,7 @@ double position_weight(const Metric& metric) {
 template <class S>
 double rollout_seconds(const S& system, const RolloutParams& p) {
   const double dt = system.time_step();
-  return static_cast<double>(std::lround(p.max_duration / dt)) * dt;
+  return duration_steps(p.max_duration, dt, "RolloutParams.max_duration") * dt;
 }
 
 /// A reach bound from a travel bound: travel + eps / w, infinite for a zero position weight.
@@ -179,6 +180,9 @@ double reach_from_travel(const Metric& metric, const RoadmapBuildParams& params,
 template <System S, class Metric>
 double reach_radius(const S& system, const Metric& metric, const RoadmapBuildParams& params) {
   params.rollout.validate("RoadmapBuildParams.rollout");
+  // T_max in whole steps of this system, before any work (under one step or over 1e8 refused).
+  duration_steps(params.rollout.max_duration, system.time_step(),
+                 "RoadmapBuildParams.rollout.max_duration");
   checked(params.reach_radius, {.allow_infinity = true}, "RoadmapBuildParams.reach_radius");
   if (params.reach_radius > 0) return params.reach_radius;
   return detail::reach_from_travel(
@@ -247,7 +251,7 @@ std::optional<double> try_edge(Prop& propagator, C& controller, const State& x, 
     if constexpr (HasTravelBound<S>) {
       const double dt = system.time_step();
       const double w = position_weight(metric);
-      const double steps = static_cast<double>(std::lround(p.max_duration / dt));
+      const double steps = duration_steps(p.max_duration, dt, "RolloutParams.max_duration");
       const double speed_step = static_cast<double>(system.max_speed()) * dt;
       // A relative margin (and the eps / w slack) keeps rounding from stopping a rollout that
       // would arrive exactly at the bound.
