@@ -91,22 +91,26 @@ struct FreeTimeOptimizationParams {
 };
 
 template <class S>
-class FreeTimeOptimizer {
+class FreeTimeOptimizer : private RoundSchedule {
+  using Ilqr = detail::TimeScaledIlqr<S>;
+  static constexpr int nu = S::Control::SizeAtCompileTime;  // t.u[k][nu]: step k's time scale
+
  public:
-  using State = typename S::State;
-  using Control = typename S::Control;
-  static constexpr int nx = S::State::SizeAtCompileTime;
-  static constexpr int nu = S::Control::SizeAtCompileTime;
+  using State = typename Ilqr::State;
+  using Control = typename Ilqr::Control;
+  /// The policy's `attempts(new_solution, iterations)`: how many to run now, by the params'
+  /// counts.
+  using RoundSchedule::attempts;
 
   /// Throws std::invalid_argument for a negative count, a time scale outside (0, 1), or a
   /// weight or finite-difference step out of range.
   explicit FreeTimeOptimizer(const S& system, FreeTimeOptimizationParams params = {})
-      : params_(params),
+      : RoundSchedule(detail::optimizer_rounds(params,
+                                               {params.iterations, params.pull_in_iterations},
+                                               "FreeTimeOptimizationParams: counts must be >= 0")),
+        params_(params),
         ilqr_(angle_components_of(system), params.control_weight, params.finite_difference,
               params.max_regularization) {
-    if (params_.rounds_on_solution < 0 || params_.rounds_periodic < 0 || params_.iterations < 0 ||
-        params_.pull_in_iterations < 0)
-      throw std::invalid_argument("FreeTimeOptimizationParams: counts must be >= 0");
     const std::string p = "FreeTimeOptimizationParams.";
     checked(params_.min_time_scale,
             {.min = 0, .max = 1, .min_exclusive = true, .max_exclusive = true},
@@ -118,13 +122,6 @@ class FreeTimeOptimizer {
     checked(params_.control_weight, kNonNegative, p + "control_weight");
     checked(params_.finite_difference, kPositive, p + "finite_difference");
     checked(params_.work_share, kNonNegative, p + "work_share");
-  }
-
-  int attempts(bool new_solution, std::uint64_t iterations) const {
-    if (new_solution) return params_.rounds_on_solution;
-    if (params_.every_iterations > 0 && iterations % params_.every_iterations == 0)
-      return params_.rounds_periodic;
-    return 0;
   }
 
   /// Runs up to `attempts` rounds on `path` (a plan into the goal region), stopping at the first
@@ -220,7 +217,6 @@ class FreeTimeOptimizer {
   const std::vector<double>& last_objectives() const { return free_objectives_; }
 
  private:
-  using Ilqr = detail::TimeScaledIlqr<S>;
   using Trajectory = typename Ilqr::Trajectory;
   using Stage = typename Ilqr::Stage;
   using AugControl = typename Ilqr::AugControl;

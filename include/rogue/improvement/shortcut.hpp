@@ -21,11 +21,13 @@
 ///   planner's dynamics steps and seconds (nothing is subtracted).
 /// A policy provides `attempts(new_solution, iterations)` (how many shortcuts to try now; 0:
 /// none) and `improve(problem, propagator, rng, path, attempts, stats)` (see ControllerShortcut).
+/// The improvers here answer `attempts` by one RoundSchedule, made of their params' counts.
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
 #include <algorithm>
 #include <cstdint>
+#include <initializer_list>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -38,6 +40,30 @@
 #include "rogue/problem/solution.hpp"
 
 namespace rogue {
+
+/// When an improver runs: `on_solution` attempts each time the tree finds a better solution,
+/// else `periodic` every `every_iterations` iterations (0: never). The improvers' params name
+/// these counts for what an attempt is (a shortcut, an optimisation round).
+struct RoundSchedule {
+  int on_solution;
+  std::uint64_t every_iterations;
+  int periodic;
+
+  int attempts(bool new_solution, std::uint64_t iterations) const {
+    if (new_solution) return on_solution;
+    if (every_iterations > 0 && iterations % every_iterations == 0) return periodic;
+    return 0;
+  }
+};
+
+namespace detail {
+/// The improvers' check of their params' counts: std::invalid_argument(message) unless every
+/// one is >= 0.
+inline void check_counts(std::initializer_list<int> counts, const char* message) {
+  for (const int c : counts)
+    if (c < 0) throw std::invalid_argument(message);
+}
+}  // namespace detail
 
 /// When and how ControllerShortcut tries shortcuts.
 struct ShortcutParams {
@@ -53,29 +79,28 @@ struct ShortcutParams {
 };
 
 template <class ControllerT>
-class ControllerShortcut {
+class ControllerShortcut : private RoundSchedule {
  public:
   using ControllerType = ControllerT;
+  /// The policy's `attempts(new_solution, iterations)`: how many to run now, by the params'
+  /// counts.
+  using RoundSchedule::attempts;
 
   /// Throws std::invalid_argument for a negative count, a radius or control period <= 0 or a
   /// probability outside [0, 1].
   explicit ControllerShortcut(ControllerT controller, ShortcutParams params = {})
-      : controller_(std::move(controller)), params_(params) {
-    if (params_.attempts_on_solution < 0 || params_.attempts_periodic < 0)
-      throw std::invalid_argument("ShortcutParams: attempts must be >= 0");
+      : RoundSchedule{params.attempts_on_solution, params.every_iterations,
+                      params.attempts_periodic},
+        controller_(std::move(controller)),
+        params_(params) {
+    detail::check_counts({params_.attempts_on_solution, params_.attempts_periodic},
+                         "ShortcutParams: attempts must be >= 0");
     if (!(params_.local_goal_radius > 0))
       throw std::invalid_argument("ShortcutParams.local_goal_radius must be > 0");
     if (!(params_.control_period > 0))
       throw std::invalid_argument("ShortcutParams.control_period must be > 0");
     if (!(params_.toward_goal >= 0 && params_.toward_goal <= 1))
       throw std::invalid_argument("ShortcutParams.toward_goal must be in [0, 1]");
-  }
-
-  int attempts(bool new_solution, std::uint64_t iterations) const {
-    if (new_solution) return params_.attempts_on_solution;
-    if (params_.every_iterations > 0 && iterations % params_.every_iterations == 0)
-      return params_.attempts_periodic;
-    return 0;
   }
 
   /// Tries `attempts` shortcuts on `path` (a plan into the problem's goal region), keeping each

@@ -34,7 +34,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -97,35 +99,45 @@ struct TrajectoryOptimizationParams {
   double max_regularization = 1e8;  ///< a round gives up when the Levenberg-Marquardt mu passes it
 };
 
+namespace detail {
+/// The trajectory optimisers' schedule, from their params' round counts; throws
+/// std::invalid_argument(message) when one of those or of the params' `other_counts` is negative.
+template <class Params>
+RoundSchedule optimizer_rounds(const Params& params, std::initializer_list<int> other_counts,
+                               const char* message) {
+  check_counts({params.rounds_on_solution, params.rounds_periodic}, message);
+  check_counts(other_counts, message);
+  return {params.rounds_on_solution, params.every_iterations, params.rounds_periodic};
+}
+}  // namespace detail
+
 template <class S>
-class TrajectoryOptimizer {
+class TrajectoryOptimizer : private RoundSchedule {
+  using Iteration = detail::IlqrIteration<S, typename S::Control>;
+  using Trajectory = typename Iteration::Trajectory;
+
  public:
-  using State = typename S::State;
+  using State = typename Iteration::State;
   using Control = typename S::Control;
-  static constexpr int nx = S::State::SizeAtCompileTime;
-  static constexpr int nu = S::Control::SizeAtCompileTime;
+  /// The policy's `attempts(new_solution, iterations)`: how many to run now, by the params'
+  /// counts.
+  using RoundSchedule::attempts;
 
   /// Throws std::invalid_argument for a negative count, a cut outside (0, 1), or a weight or
   /// finite-difference step out of range.
   explicit TrajectoryOptimizer(const S& system, TrajectoryOptimizationParams params = {})
-      : params_(params), angles_(angle_components_of(system)), cut_(params.shrink) {
-    if (params_.rounds_on_solution < 0 || params_.rounds_periodic < 0 || params_.iterations < 0)
-      throw std::invalid_argument("TrajectoryOptimizationParams: counts must be >= 0");
+      : RoundSchedule(detail::optimizer_rounds(
+            params, {params.iterations}, "TrajectoryOptimizationParams: counts must be >= 0")),
+        params_(params),
+        iteration_(angle_components_of(system), params.finite_difference,
+                   params.max_regularization),
+        cut_(params.shrink) {
     if (!(params_.shrink > 0 && params_.shrink < 1))
       throw std::invalid_argument("TrajectoryOptimizationParams.shrink must be in (0, 1)");
     if (!(params_.control_weight >= 0))
       throw std::invalid_argument("TrajectoryOptimizationParams.control_weight must be >= 0");
     if (!(params_.finite_difference > 0))
       throw std::invalid_argument("TrajectoryOptimizationParams.finite_difference must be > 0");
-    for (int a : angles_)
-      if (a < 0 || a >= nx) throw std::invalid_argument("angle component out of the state");
-  }
-
-  int attempts(bool new_solution, std::uint64_t iterations) const {
-    if (new_solution) return params_.rounds_on_solution;
-    if (params_.every_iterations > 0 && iterations % params_.every_iterations == 0)
-      return params_.rounds_periodic;
-    return 0;
   }
 
   /// Runs `attempts` rounds on `path` (a plan into the problem's goal region); returns whether
@@ -170,129 +182,45 @@ class TrajectoryOptimizer {
         ++stats.improvement_derivative_steps;
       }
     const std::vector<Control> u0 = t.u;
-    t.cost = cost(problem, t, u0);
-    objectives_.assign(1, t.cost);
-    double mu = 1e-6;
+    const double w = params_.control_weight;
+    auto project = [&](const State& x, const Control& v) { return project_control(system, x, v); };
     auto in_goal = [&](const State& x) { return problem.in_goal(x); };
-    for (int it = 0; it < params_.iterations; ++it) {
-      if (!backward(problem, t, u0, mu, stats)) {
-        if ((mu *= 10) > params_.max_regularization) return false;
-        continue;
-      }
-      bool accepted = false;
-      for (double alpha = 1.0; alpha > 1e-3; alpha *= 0.5) {
-        Trajectory trial;
-        const Rollout r = forward(system, propagator, t, alpha, in_goal, trial);
-        if (r == Rollout::invalid) continue;
-        trial.cost = cost(problem, trial, u0);
-        if (r == Rollout::arrived) {
-          objectives_.push_back(trial.cost);
-          adopt(trial, path);
-          return true;
-        }
-        if (trial.cost < t.cost) {
-          objectives_.push_back(trial.cost);
-          t = std::move(trial);
-          accepted = true;
-          break;
-        }
-      }
-      if (accepted) {
-        mu = std::max(1e-9, mu / 4);
-      } else if ((mu *= 10) > params_.max_regularization) {
-        return false;
-      }
-    }
-    return false;
+    // J = d(x_M)^2 + w sum_k ||u_k - u0_k||^2: the goal weight is 1, no state term.
+    auto cost = [&](const Trajectory& x) {
+      const double d = problem.goal_distance(x.x.back());
+      double c = d * d;
+      for (std::size_t k = 0; k < x.u.size(); ++k) c += w * (x.u[k] - u0[k]).squaredNorm();
+      return c;
+    };
+    auto backward = [&](double mu) {
+      return iteration_.template backward<false>(
+          problem, t, 1.0, 2 * w + mu,
+          [&](const State& y, const Control& v) { return system.step(y, v, dt); },
+          [&](std::size_t k, const Control& u) ->
+          typename Iteration::ControlVec { return 2 * w * (u - u0[k]); },
+          [](const State&, std::size_t, const auto&, const auto&) {}, project, stats);
+    };
+    // Every step through the planner's propagator, one integration step at a time.
+    auto advance = [&](const State& x, const Control& u, State& next) {
+      const auto r = propagator.apply_until(x, u, 1, in_goal);
+      next = r.end;
+      return r.valid && r.steps == 1;
+    };
+    auto forward = [&](double alpha, Trajectory& trial) {
+      return iteration_.forward(t, alpha, project, advance, in_goal, trial);
+    };
+    if (!iteration_.run(t, params_.iterations, true, cost, backward, forward)) return false;
+    adopt(t, path);
+    return true;
   }
 
   const TrajectoryOptimizationParams& params() const { return params_; }
   /// The objective J of the last round: at its warm start, then after every accepted step (the
   /// last one that of the arrived trial when the round succeeded; that trial, cut where it
   /// entered the goal, has fewer terms).
-  const std::vector<double>& last_objectives() const { return objectives_; }
+  const std::vector<double>& last_objectives() const { return iteration_.objectives(); }
 
  private:
-  using StateVec = Eigen::Matrix<double, nx, 1>;
-  using ControlVec = Eigen::Matrix<double, nu, 1>;
-  using A = Eigen::Matrix<double, nx, nx>;
-  using B = Eigen::Matrix<double, nx, nu>;
-  using Gain = Eigen::Matrix<double, nu, nx>;
-
-  struct Trajectory {
-    std::vector<State> x;  ///< x[0] the start, x[k + 1] after u[k]
-    std::vector<Control> u;
-    double cost = 0;
-  };
-  enum class Rollout { valid, invalid, arrived };
-
-  StateVec difference(const State& a, const State& b) const {
-    return detail::state_difference<nx>(a, b, angles_);
-  }
-
-  template <class ProblemT>
-  double cost(const ProblemT& problem, const Trajectory& t, const std::vector<Control>& u0) const {
-    const double d = problem.goal_distance(t.x.back());
-    double c = d * d;
-    for (std::size_t k = 0; k < t.u.size(); ++k)
-      c += params_.control_weight * (t.u[k] - u0[k]).squaredNorm();
-    return c;
-  }
-
-  /// The feedback gains of one iLQR step into k_, K_; false when Quu is not positive definite.
-  template <class ProblemT>
-  bool backward(const ProblemT& problem, const Trajectory& t, const std::vector<Control>& u0,
-                double mu, PlannerStats& stats) {
-    const auto& system = problem.system;
-    const double dt = system.time_step(), h = params_.finite_difference;
-    const std::size_t n = t.u.size();
-    // Terminal cost d^2: gradient 2 d grad(d), Gauss-Newton Hessian 2 grad(d) grad(d)^T.
-    const State& xn = t.x.back();
-    const double d = problem.goal_distance(xn);
-    const StateVec gd = detail::numeric_gradient<nx>(
-        [&](const State& y) { return problem.goal_distance(y); }, xn, h);
-    StateVec vx = 2 * d * gd;
-    A vxx = 2 * gd * gd.transpose();
-    k_.resize(n);
-    K_.resize(n);
-    const double w = params_.control_weight;
-    auto step = [&](const State& y, const Control& v) { return system.step(y, v, dt); };
-    auto diff = [&](const State& a, const State& b) { return difference(a, b); };
-    for (std::size_t kk = n; kk-- > 0;) {
-      const State& x = t.x[kk];
-      const Control& u = t.u[kk];
-      A fx;
-      B fu;
-      detail::step_jacobians<nx, nu>(step, diff, x, u, h, fx, fu);
-      stats.improvement_derivative_steps += 2 * (nx + nu);
-      const ControlVec lu = 2 * w * (u - u0[kk]);
-      auto project = [&](const Control& v) { return project_control(system, x, v); };
-      if (!detail::riccati_step<nx, nu>(fx, fu, lu, 2 * w + mu, u, project, vx, vxx, k_[kk],
-                                        K_[kk]))
-        return false;
-    }
-    return true;
-  }
-
-  /// The trial u = clamp(u + alpha k + K dx), through the propagator step by step.
-  template <class PropagatorT, class InGoal>
-  Rollout forward(const S& system, PropagatorT& propagator, const Trajectory& t, double alpha,
-                  InGoal&& in_goal, Trajectory& trial) const {
-    trial.x.assign(1, t.x.front());
-    trial.u.clear();
-    for (std::size_t k = 0; k < t.u.size(); ++k) {
-      const StateVec dx = difference(trial.x.back(), t.x[k]);
-      const Control u =
-          project_control(system, trial.x.back(), Control(t.u[k] + alpha * k_[k] + K_[k] * dx));
-      const auto r = propagator.apply_until(trial.x.back(), u, 1, in_goal);
-      if (!r.valid || r.steps != 1) return Rollout::invalid;
-      trial.u.push_back(u);
-      trial.x.push_back(r.end);
-      if (in_goal(r.end)) return Rollout::arrived;
-    }
-    return Rollout::valid;
-  }
-
   /// The arrived trial as the new path, runs of equal controls merged into one segment.
   static void adopt(const Trajectory& t, PlanPath<State, Control>& path) {
     PlanPath<State, Control> next;
@@ -304,11 +232,8 @@ class TrajectoryOptimizer {
   }
 
   TrajectoryOptimizationParams params_;
-  std::vector<int> angles_;
+  Iteration iteration_;
   double cut_;
-  std::vector<double> objectives_;
-  std::vector<ControlVec> k_;
-  std::vector<Gain> K_;
 };
 
 /// Two improvers in turn, each with its own schedule: `attempts` asks both, `improve` runs the

@@ -41,6 +41,7 @@
 #include <cstdint>
 #include <limits>
 #include <queue>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -59,32 +60,31 @@ struct DirtParams {
   /// s of guidance each expansion adds to a node's front key (>= 0): a node whose tries lead
   /// nowhere gives way to the next best after a few.
   double front_penalty = 1.0;
+
+  /// Throws std::invalid_argument naming the field out of range.
+  void check() const {
+    if (blossom < 1) throw std::invalid_argument("DirtParams.blossom must be >= 1");
+    checked(front_share, {.min = 0.0, .max = 1.0}, "DirtParams.front_share");
+    checked(front_penalty, kNonNegative, "DirtParams.front_penalty");
+  }
 };
 
+/// Constructed as Dirt(problem, params = {}, expansion = {}, seed = 1, improver = {}) (the tree
+/// base's constructor).
 template <class ProblemT, class... Options>
-class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
-  using Base = detail::TreePlannerBase<ProblemT, Options...>;
+class Dirt : public detail::TreePlannerBase<ProblemT, DirtParams, Options...> {
+  using Base = detail::TreePlannerBase<ProblemT, DirtParams, Options...>;
 
  public:
   using typename Base::CandidateType;
-  using typename Base::ExpansionType;
-  using typename Base::ImproverType;
-  using typename Base::SolutionType;
   using typename Base::State;
   static_assert(RegionNearestNeighbors<typename Base::Nn, State>,
                 "rogue: DIRT needs a nearest strategy with region radii (set_reach, containing), "
                 "as rogue::kd_tree and rogue::linear_scan have");
-
-  explicit Dirt(ProblemT problem, DirtParams params = {}, ExpansionType expansion = {},
-                std::uint64_t seed = 1, ImproverType improver = {})
-      : Base(std::move(problem), std::move(expansion), seed, std::move(improver)), params_(params) {
-    if (params_.blossom < 1) throw std::invalid_argument("DirtParams.blossom must be >= 1");
-    checked(params_.front_share, {.min = 0.0, .max = 1.0}, "DirtParams.front_share");
-    checked(params_.front_penalty, kNonNegative, "DirtParams.front_penalty");
-  }
+  using Base::Base;
 
   /// Grows the tree until the budget is spent; returns the best plan so far, re-propagated.
-  SolutionType solve(const Budget& budget) {
+  typename Base::SolutionType solve(const Budget& budget) {
     return this->run(
         budget, [this](const detail::Stopwatch& clock) { iterate(clock); },
         [this] { branch_and_bound(); });
@@ -124,7 +124,7 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
         front_.pop();
         continue;
       }
-      const double now = n.guidance + params_.front_penalty * n.expansions;
+      const double now = n.guidance + this->params_.front_penalty * n.expansions;
       if (now != key) {  // expanded since it was queued: its key has grown
         front_.pop();
         front_.emplace(now, i);
@@ -136,7 +136,7 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
   }
 
   std::int32_t select() {
-    if (params_.front_share > 0 && this->rng_.uniform01() < params_.front_share)
+    if (this->params_.front_share > 0 && this->rng_.uniform01() < this->params_.front_share)
       if (const std::int32_t i = select_front(); i >= 0) return i;
     const State sample = this->problem_.sample_state(this->rng_);
     if (const std::int32_t i = pick_dominating(sample); i >= 0) return i;
@@ -153,7 +153,7 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
     greedy_next_ = -1;
     auto& node = this->nodes_[parent];
     if (node.pending.empty()) {
-      const int count = node.expansions == 0 ? params_.blossom : 1;
+      const int count = node.expansions == 0 ? this->params_.blossom : 1;
       this->expansion_.expand(
           this->problem_,
           ExpansionRequest<State>{node.state, node.expansions, count, &this->blossom_stop_},
@@ -210,7 +210,7 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
         neighbor_copy_.end());
     for (const auto& nb : neighbor_copy_)
       if (f_new > f(static_cast<std::int32_t>(nb.id))) radius = std::min(radius, nb.distance);
-    if (params_.pruning) {
+    if (this->params_.pruning) {
       for (const auto& nb : neighbor_copy_) {
         const auto j = static_cast<std::int32_t>(nb.id);
         if (f_new > f(j) && radius + nb.distance < this->nodes_[j].radius) {
@@ -231,7 +231,8 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
           other.radius = nb.distance;
           this->nn_.set_reach(static_cast<std::size_t>(j), other.radius);
         }
-        if (params_.pruning && other.radius + nb.distance < radius && !this->on_best_branch(j)) {
+        if (this->params_.pruning && other.radius + nb.distance < radius &&
+            !this->on_best_branch(j)) {
           this->deselect(j);
           this->delete_dead_leaves(j);
         }
@@ -257,7 +258,6 @@ class Dirt : public detail::TreePlannerBase<ProblemT, Options...> {
     if (greedy_next_ >= 0 && !nodes[greedy_next_].selectable) greedy_next_ = -1;
   }
 
-  DirtParams params_;
   std::int32_t greedy_next_ = -1;
   using FrontEntry = std::pair<double, std::int32_t>;
   std::priority_queue<FrontEntry, std::vector<FrontEntry>, std::greater<>> front_;

@@ -12,7 +12,7 @@
 
 #include <cstdint>
 #include <limits>
-#include <utility>
+#include <stdexcept>
 
 #include "rogue/planners/tree.hpp"
 
@@ -21,28 +21,25 @@ namespace rogue {
 struct RrtParams {
   int blossom = 1;          ///< candidates per expansion
   double goal_bias = 0.05;  ///< probability of sampling the goal
-};
 
-template <class ProblemT, class... Options>
-class Rrt : public detail::TreePlannerBase<ProblemT, Options...> {
-  using Base = detail::TreePlannerBase<ProblemT, Options...>;
-
- public:
-  using typename Base::CandidateType;
-  using typename Base::ExpansionType;
-  using typename Base::ImproverType;
-  using typename Base::SolutionType;
-  using typename Base::State;
-
-  explicit Rrt(ProblemT problem, RrtParams params = {}, ExpansionType expansion = {},
-               std::uint64_t seed = 1, ImproverType improver = {})
-      : Base(std::move(problem), std::move(expansion), seed, std::move(improver)), params_(params) {
-    if (params_.blossom < 1) throw std::invalid_argument("RrtParams.blossom must be >= 1");
-    if (!(params_.goal_bias >= 0 && params_.goal_bias <= 1))
+  /// Throws std::invalid_argument naming the field out of range.
+  void check() const {
+    if (blossom < 1) throw std::invalid_argument("RrtParams.blossom must be >= 1");
+    if (!(goal_bias >= 0 && goal_bias <= 1))
       throw std::invalid_argument("RrtParams.goal_bias must be in [0, 1]");
   }
+};
 
-  SolutionType solve(const Budget& budget) {
+/// Constructed as Rrt(problem, params = {}, expansion = {}, seed = 1, improver = {}) (the tree
+/// base's constructor).
+template <class ProblemT, class... Options>
+class Rrt : public detail::TreePlannerBase<ProblemT, RrtParams, Options...> {
+  using Base = detail::TreePlannerBase<ProblemT, RrtParams, Options...>;
+
+ public:
+  using Base::Base;
+
+  typename Base::SolutionType solve(const Budget& budget) {
     return this->run(budget, [this](const detail::Stopwatch& clock) { iterate(clock); });
   }
 
@@ -51,18 +48,19 @@ class Rrt : public detail::TreePlannerBase<ProblemT, Options...> {
     ++this->stats_.iterations;
     auto& rng = this->rng_;
     const auto& problem = this->problem_;
-    const State sample = rng.uniform01() < params_.goal_bias
-                             ? problem.system.from_config(problem.goal)
-                             : problem.sample_state(rng);
+    const typename Base::State sample = rng.uniform01() < this->params_.goal_bias
+                                            ? problem.system.from_config(problem.goal)
+                                            : problem.sample_state(rng);
     const auto parent = static_cast<std::int32_t>(this->nn_.nearest(sample)->id);
     auto& node = this->nodes_[parent];
     this->scratch_.clear();
     this->expansion_.expand(
         problem,
-        ExpansionRequest<State>{node.state, node.expansions, params_.blossom, &this->blossom_stop_},
+        ExpansionRequest<typename Base::State>{node.state, node.expansions, this->params_.blossom,
+                                               &this->blossom_stop_},
         rng, this->propagator_, this->scratch_);
     ++node.expansions;
-    const CandidateType* best = nullptr;
+    const typename Base::CandidateType* best = nullptr;
     double best_distance = std::numeric_limits<double>::infinity();
     for (const auto& c : this->scratch_) {
       if (!c.valid) {
@@ -79,8 +77,6 @@ class Rrt : public detail::TreePlannerBase<ProblemT, Options...> {
     const std::int32_t id = this->add_node(best->end, parent, best->segments, best->duration);
     this->consider_goal(id, clock);
   }
-
-  RrtParams params_;
 };
 
 }  // namespace rogue

@@ -55,8 +55,10 @@ struct TreeNode {
 
 namespace detail {
 
-/// State and bookkeeping common to the tree planners. Not a public API.
-template <class ProblemT, class... Options>
+/// State and bookkeeping common to the tree planners, and their construction: a planner inherits
+/// this constructor, and its Params (RrtParams, DirtParams) check themselves (`params.check()`,
+/// std::invalid_argument naming the field) once the problem has. Not a public API.
+template <class ProblemT, class Params, class... Options>
 class TreePlannerBase {
  public:
   using Opts = PlannerOptions<Options...>;
@@ -80,9 +82,10 @@ class TreePlannerBase {
   static_assert(NearestNeighbors<Nn, State>,
                 "rogue: the nearest strategy does not model rogue::NearestNeighbors");
 
-  TreePlannerBase(ProblemT problem, ExpansionType expansion, std::uint64_t seed,
-                  ImproverType improver)
-      : problem_((problem.check(), std::move(problem))),
+  explicit TreePlannerBase(ProblemT problem, Params params = {}, ExpansionType expansion = {},
+                           std::uint64_t seed = 1, ImproverType improver = {})
+      : params_(params),
+        problem_((problem.check(), std::move(problem))),
         expansion_(std::move(expansion)),
         improver_(std::move(improver)),
         propagator_(problem_.system, problem_.validity),
@@ -91,6 +94,7 @@ class TreePlannerBase {
         rng_(seed),
         improver_rng_(improver_seed(seed)) {
     add_node(problem_.start, -1, {}, 0.0);
+    params_.check();
   }
 
   const ProblemT& problem() const { return problem_; }
@@ -315,6 +319,7 @@ class TreePlannerBase {
     return s;
   }
 
+  Params params_;
   ProblemT problem_;
   ExpansionType expansion_;
   [[no_unique_address]] ImproverType improver_;
