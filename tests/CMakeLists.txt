@@ -92,6 +92,17 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py
                              ${PROJECT_SOURCE_DIR})
 
+# Files that must not compile, each refused for its reason: the compiler's diagnostic must name
+# the concept (tests/compile_fail/expect_compile_error.cmake). A Controller whose control has the
+# wrong size is refused at the Controller concept (GCC: "satisfaction of 'Controller<...>'",
+# Clang: "does not satisfy 'Controller'"), not deep inside Eigen.
+add_test(NAME compile_fail_wrong_size_controller
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+          -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/wrong_size_controller.cpp
+          "-DINCLUDES=${PROJECT_SOURCE_DIR}/include;$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
+          "-DEXPECT=satisfaction of [^A-Za-z]*Controller<|not satisfy [^A-Za-z]*Controller[^A-Za-z]"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/expect_compile_error.cmake)
+
 # README's C++ snippets are lines of test files that CI compiles.
 add_test(NAME readme_snippets
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_readme_snippets.py

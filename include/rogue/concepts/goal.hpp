@@ -11,9 +11,10 @@
 /// - `g.heuristic(x)` -> double >= 0: a lower bound on the time, in seconds, from x into the
 ///   region (admissible: DIRT's branch and bound relies on it).
 /// - `g.describe()` -> std::string: the goal test in words, printed with every result.
-/// Models: the default ball around a goal configuration that Problem holds itself (no GoalRegion
-/// type needed), StateGoal (a goal over the full state: arrive at rest, say) and GoalSet (any of
-/// several regions). Write your own for anything else.
+/// Models (problem/goals.hpp): ConfigBall (the ball around a goal configuration, every Problem's
+/// default, made from its goal, goal_radius and goal_metric), StateGoal (a goal over the full
+/// state: arrive at rest, say) and GoalSet (any of several regions); archetype::GoalRegion
+/// (concepts/archetypes.hpp). Write your own for anything else.
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 

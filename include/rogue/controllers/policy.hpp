@@ -47,6 +47,7 @@
 
 #include "rogue/base/binary_file.hpp"
 #include "rogue/base/fingerprint.hpp"
+#include "rogue/concepts/goal_observation.hpp"
 #include "rogue/concepts/system.hpp"
 #include "rogue/controllers/mlp.hpp"
 
@@ -125,17 +126,6 @@ struct Policy {
     net.evaluate(in, out);
     return scale_action(out.head(action_size()).array().tanh().matrix());
   }
-};
-
-/// An observation of the goal from the robot: `o.observe(x, q)` returns a fixed-size float vector
-/// (size O::size). Observations should be in the robot's frame, so that a policy trained at the
-/// origin works anywhere.
-template <class O, class S>
-concept GoalObservation = System<S> &&
-    requires(const O& o, const typename S::State& x, const typename S::Config& q) {
-  { O::size } -> std::convertible_to<int>;
-  { o.observe(x, q) } -> std::convertible_to<Eigen::Matrix<float, O::size, 1>>;
-  { o.name() } -> std::convertible_to<std::string_view>;
 };
 
 namespace detail {

@@ -36,6 +36,7 @@
 
 #include "rogue/base/finite.hpp"
 #include "rogue/concepts/controller.hpp"
+#include "rogue/concepts/roadmap_guide.hpp"
 #include "rogue/expansions/expansion.hpp"
 #include "rogue/expansions/random.hpp"
 
@@ -45,15 +46,6 @@ struct ControllerExpansionParams {
   double control_period = 1.0;  ///< s, how long each controller decision is held
   /// s; > 0: RoGuE's last leg (see above) lasts up to this long; 0: one decision, as the paper.
   double goal_leg = 0.0;
-};
-
-/// The guide RogueExpansion consults: `g.local_goal(x)` -> std::optional<Config> (the successor
-/// of x's nearest milestone; nullopt where the wavefront is infinite) and `g.cost_to_go(x)` ->
-/// double (the wavefront value there; infinity where undefined).
-template <class G, class State, class Config>
-concept RoadmapGuide = requires(const G& g, const State& x) {
-  { g.local_goal(x) } -> std::convertible_to<std::optional<Config>>;
-  { g.cost_to_go(x) } -> std::convertible_to<double>;
 };
 
 namespace detail {

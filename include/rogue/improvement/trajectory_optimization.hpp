@@ -43,22 +43,12 @@
 
 #include "rogue/base/angles.hpp"
 #include "rogue/base/random.hpp"
+#include "rogue/concepts/finite_differentiable.hpp"
 #include "rogue/improvement/ilqr.hpp"
 #include "rogue/improvement/shortcut.hpp"
 #include "rogue/problem/budget.hpp"
 
 namespace rogue {
-
-/// Systems the optimiser can differentiate: fixed-size Eigen State and Control, and a projection
-/// of controls onto their admissible set.
-template <class S>
-concept FiniteDifferentiable = requires(const S& s, const typename S::State& x,
-                                        const typename S::Control& u) {
-  requires(S::State::SizeAtCompileTime > 0);
-  requires(S::Control::SizeAtCompileTime > 0);
-  { s.step(x, u, 0.1) } -> std::convertible_to<typename S::State>;
-  { s.clamp_control(u) } -> std::convertible_to<typename S::Control>;
-};
 
 /// The admissible control nearest u at state x: the system's `admissible_control(x, u)` when it
 /// has one (controls that also keep the next state within its state bounds), else

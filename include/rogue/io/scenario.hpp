@@ -41,6 +41,7 @@
 #include <string>
 
 #include "rogue/base/fingerprint.hpp"
+#include "rogue/concepts/query_system.hpp"
 #include "rogue/concepts/system.hpp"
 #include "rogue/concepts/validity.hpp"
 #include "rogue/io/scenario_reader.hpp"
@@ -49,16 +50,6 @@
 namespace rogue {
 
 namespace detail {
-
-/// What start_state, goal_config and check_query use of a System: fixed-size State and Config
-/// and the configuration map both ways.
-template <class S>
-concept QuerySystem = requires(const S& s, const typename S::State& x,
-                               const typename S::Config& q) {
-  { s.to_config(x) } -> std::convertible_to<typename S::Config>;
-  { s.from_config(q) } -> std::convertible_to<typename S::State>;
-}
-&&(S::State::SizeAtCompileTime > 0) && (S::Config::SizeAtCompileTime > 0);
 
 inline const Query& query_at(const Scenario& sc, std::size_t i) {
   if (i >= sc.queries.size())
@@ -123,7 +114,7 @@ std::string invalid_reason(const Validity& validity, const S& system, const type
 
 /// The start of query i as a State: 3 numbers (Config size) become `system.from_config(q)`, a
 /// State-sized vector is copied. Throws ScenarioError for a bad index, size or non-finite value.
-template <detail::QuerySystem S>
+template <QuerySystem S>
 typename S::State start_state(const Scenario& scenario, std::size_t i, const S& system) {
   return detail::state_of(scenario, query_key(scenario, i) + ".start",
                           detail::query_at(scenario, i).start, system);
@@ -132,7 +123,7 @@ typename S::State start_state(const Scenario& scenario, std::size_t i, const S& 
 /// The goal of query i as a Config: 3 numbers (Config size) are taken as they are; a State-sized
 /// vector (the Dynobench form) is mapped by `system.to_config`. Throws ScenarioError like
 /// start_state.
-template <detail::QuerySystem S>
+template <QuerySystem S>
 typename S::Config goal_config(const Scenario& scenario, std::size_t i, const S& system) {
   const Eigen::VectorXd& v = detail::query_at(scenario, i).goal;
   detail::check_vector<S>(scenario, query_key(scenario, i) + ".goal", v);
@@ -143,7 +134,7 @@ typename S::Config goal_config(const Scenario& scenario, std::size_t i, const S&
 /// The goal of query i as a full State: a State-sized vector (the Dynobench form: a goal state,
 /// e.g. at rest) is copied, 3 numbers (Config size) become `system.from_config(q)` (at rest).
 /// Throws ScenarioError like start_state.
-template <detail::QuerySystem S>
+template <QuerySystem S>
 typename S::State goal_state(const Scenario& scenario, std::size_t i, const S& system) {
   return detail::state_of(scenario, query_key(scenario, i) + ".goal",
                           detail::query_at(scenario, i).goal, system);
@@ -152,7 +143,7 @@ typename S::State goal_state(const Scenario& scenario, std::size_t i, const S& s
 /// Throws ScenarioError unless query i has a well-formed start and goal that are both valid: the
 /// start state, and the goal configuration at rest (`system.from_config(goal)`). With a
 /// PlanarValidity the message says which obstacle is hit or that the footprint leaves the world.
-template <class Validity, detail::QuerySystem S>
+template <class Validity, QuerySystem S>
 requires ValidityChecker<Validity, typename S::State>
 void check_query(const Scenario& scenario, std::size_t i, const Validity& validity,
                  const S& system) {
@@ -169,7 +160,7 @@ void check_query(const Scenario& scenario, std::size_t i, const Validity& validi
 }
 
 /// check_query for every query of the scenario, in order.
-template <class Validity, detail::QuerySystem S>
+template <class Validity, QuerySystem S>
 requires ValidityChecker<Validity, typename S::State>
 void check_queries(const Scenario& scenario, const Validity& validity, const S& system) {
   for (std::size_t i = 0; i < scenario.queries.size(); ++i)

@@ -21,6 +21,7 @@
 #include "rogue/base/random.hpp"
 #include "rogue/concepts/controller.hpp"
 #include "rogue/concepts/distance.hpp"
+#include "rogue/concepts/evaluation_episodes.hpp"
 #include "rogue/concepts/system.hpp"
 #include "rogue/environment/empty_world.hpp"
 #include "rogue/propagation/propagator.hpp"
@@ -90,12 +91,6 @@ struct SpatialGoalSampler {
                                        std::sin(elevation));
     return {system.from_config(start), goal};
   }
-};
-
-/// Samplers that name their evaluation episodes (a scene's queries) are judged on those.
-template <class Sampler, class State, class Config>
-concept EvaluationEpisodes = requires(const Sampler& s) {
-  { s.evaluation_episodes() } -> std::convertible_to<std::vector<std::pair<State, Config>>>;
 };
 
 /// How a controller did on the goal task.

@@ -4,11 +4,13 @@
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
-#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <vector>
+
+#include "rogue/base/stopwatch.hpp"
+#include "rogue/concepts/expansion.hpp"  // BlossomStop: what an expansion checks of the budget
 
 namespace rogue {
 
@@ -54,36 +56,6 @@ struct Improvement {
   std::uint64_t iterations;
   std::uint64_t dynamics_steps;
   double cost;
-};
-
-namespace detail {
-/// Wall-clock stopwatch for budgets and the anytime record.
-class Stopwatch {
- public:
-  Stopwatch() : start_(std::chrono::steady_clock::now()) {}
-  double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  std::chrono::steady_clock::time_point start_;
-};
-}  // namespace detail
-
-/// What an expansion checks between the candidates of a blossom, so that a blossom of any size
-/// ends with the run's budget: the wall-clock deadline on the run's stopwatch and the
-/// propagator's dynamics-step count at which the run stops.
-struct BlossomStop {
-  const detail::Stopwatch* clock = nullptr;
-  double seconds = std::numeric_limits<double>::infinity();
-  std::uint64_t dynamics_steps = std::numeric_limits<std::uint64_t>::max();
-
-  template <class Propagator>
-  bool reached(const Propagator& propagator) const {
-    if (propagator.dynamics_steps() >= dynamics_steps) return true;
-    return clock && seconds < std::numeric_limits<double>::infinity() &&
-           clock->seconds() >= seconds;
-  }
 };
 
 }  // namespace rogue

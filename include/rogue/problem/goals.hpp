@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// Goal regions beyond the default configuration ball (see concepts/goal.hpp): a goal over the
-/// full state, and a set of goals.
+/// Goal regions (GoalRegion models, concepts/goal.hpp): the ball around a goal configuration
+/// (every Problem's default), a goal over the full state, and a set of goals.
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
@@ -17,8 +17,49 @@
 #include "rogue/base/finite.hpp"
 #include "rogue/concepts/distance.hpp"
 #include "rogue/concepts/goal.hpp"
+#include "rogue/concepts/system.hpp"
 
 namespace rogue {
+
+/// The states whose configuration lies within `radius` of a goal configuration:
+/// { x : metric.distance(M(x), goal) < radius }, M the system's to_config. The default goal
+/// region of a Problem, made from its goal, goal_radius, goal_metric and heuristic_speed.
+/// `speed` bounds how fast metric.distance(M(x), goal) can shrink per second, which makes
+/// max(0, d - radius) / speed an admissible heuristic. The constructor does not check its
+/// numbers: Problem::check() does, naming the Problem's fields.
+template <System S, Distance<typename S::Config> Metric>
+class ConfigBall {
+ public:
+  using State = typename S::State;
+  using Config = typename S::Config;
+
+  ConfigBall(S system, Metric metric, Config goal, double radius, double speed)
+      : system_(std::move(system)),
+        metric_(std::move(metric)),
+        goal_(std::move(goal)),
+        radius_(radius),
+        speed_(speed) {}
+
+  bool contains(const State& x) const { return distance(x) < radius_; }
+  double distance(const State& x) const { return metric_.distance(system_.to_config(x), goal_); }
+  double heuristic(const State& x) const {
+    const double d = distance(x) - radius_;
+    return d > 0 ? d / speed_ : 0.0;
+  }
+  std::string describe() const {
+    return "d(M(x), " + detail::format_values(goal_) + ") < " + detail::format_double(radius_);
+  }
+  const Config& goal() const { return goal_; }
+  double radius() const { return radius_; }
+  double speed() const { return speed_; }
+
+ private:
+  S system_;
+  Metric metric_;
+  Config goal_;
+  double radius_;
+  double speed_;
+};
 
 /// The states within `tolerance` of a goal state under a state metric: Dynobench's goal test
 /// (position, heading and velocities weighted, e.g. arriving at rest).

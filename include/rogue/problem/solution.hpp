@@ -10,17 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "rogue/concepts/expansion.hpp"  // Segment: a plan is made of them
 #include "rogue/problem/budget.hpp"
 
 namespace rogue {
-
-/// Hold `control` for `steps` integration steps.
-template <class Control>
-struct Segment {
-  Control control;
-  int steps = 0;
-  bool operator==(const Segment& o) const { return steps == o.steps && control == o.control; }
-};
 
 template <class State, class Control>
 struct Solution {

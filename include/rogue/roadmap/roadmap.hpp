@@ -61,18 +61,6 @@
 
 namespace rogue {
 
-/// What building a roadmap cost. Filled by build_roadmap, saved and loaded with the roadmap.
-struct RoadmapStats {
-  std::uint64_t milestones = 0;           ///< milestones kept
-  std::uint64_t rejected_milestones = 0;  ///< grid configurations in collision, not kept
-  std::uint64_t edges = 0;                ///< edges found
-  std::uint64_t rollouts = 0;             ///< controller rollouts tried
-  std::uint64_t dynamics_steps = 0;       ///< calls to the dynamics over all rollouts
-  std::uint64_t controller_calls = 0;     ///< controller queries over all rollouts
-  double seconds = 0.0;                   ///< wall-clock build time
-  friend bool operator==(const RoadmapStats&, const RoadmapStats&) = default;
-};
-
 /// Vertex bundle: the milestone's configuration.
 template <class Config>
 struct MilestoneProperties {

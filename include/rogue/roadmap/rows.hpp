@@ -2,8 +2,9 @@
 /// \file
 /// A roadmap in rows: each milestone's out-edges in order, as a file stores them (12 bytes an
 /// edge) and as the CSR graph is built from them. Roadmap, RoadmapRows (a file's, read in place)
-/// and an update's result (UpdatedRoadmapRows) all read this way, so one encoder writes them all
-/// and an update can go from file to file without building a graph.
+/// and an update's result (UpdatedRoadmapRows) all read this way (the role, RoadmapInRows, and
+/// OutEdge are in concepts/roadmap_in_rows.hpp), so one encoder writes them all and an update
+/// can go from file to file without building a graph.
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
@@ -12,31 +13,9 @@
 #include <iterator>
 #include <type_traits>
 
-namespace rogue {
+#include "rogue/concepts/roadmap_in_rows.hpp"  // OutEdge and RoadmapInRows
 
-/// One out-edge of a milestone given in rows (Roadmap::assign_rows): its target and the
-/// rollout's duration in seconds.
-struct OutEdge {
-  std::size_t target = 0;
-  double duration = 0.0;
-};
-
-/// What reads like a roadmap in rows: Roadmap, RoadmapRows (a file's, roadmap_io.hpp), an
-/// update's result (UpdatedRoadmapRows, update.hpp). Milestone v's out-edges are out_edge(v, 0),
-/// ..., out_edge(v, out_degree(v) - 1); save_roadmap writes any of them.
-template <class R>
-concept RoadmapInRows = requires(const R& r, std::size_t v) {
-  { R::dimension } -> std::convertible_to<int>;
-  { r.num_milestones() } -> std::convertible_to<std::size_t>;
-  { r.num_edges() } -> std::convertible_to<std::size_t>;
-  r.milestone(v);
-  { r.out_degree(v) } -> std::convertible_to<std::size_t>;
-  { r.out_edge(v, v) } -> std::convertible_to<OutEdge>;
-  r.stats();
-  r.fingerprint();
-};
-
-namespace detail {
+namespace rogue::detail {
 
 /// A forward iterator over the edges of a roadmap given in rows (Roadmap::assign_rows), for the
 /// CSR graph's constructor, which reads its input twice (degrees, then placement): edge j of
@@ -83,6 +62,4 @@ class RowIterator {
   const Yield* yield_ = nullptr;
 };
 
-}  // namespace detail
-
-}  // namespace rogue
+}  // namespace rogue::detail
