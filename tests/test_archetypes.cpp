@@ -5,9 +5,12 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Core>
+#include <cmath>
+#include <concepts>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 
 #include "rogue/concepts/archetypes.hpp"
 #include "rogue/expansions/controller_expansions.hpp"
@@ -164,4 +167,24 @@ TEST_CASE("save_roadmap writes the RoadmapInRows archetype") {
   CHECK(loaded.out_edge(0, 0).target == 1);
   CHECK(loaded.out_edge(0, 0).duration == 12.0);
   CHECK(loaded.stats().edges == 1);
+}
+
+TEST_CASE("ConfigBall is every problem's default goal region, made from its fields") {
+  P p = problem();
+  using Ball = rogue::ConfigBall<archetype::System, ConfigMetric>;
+  static_assert(std::same_as<P::RegionType, Ball>);
+  CHECK(p.goal_region.goal() == Config(5, 0));
+  CHECK(p.goal_region.radius() == 0.5);
+  CHECK(p.in_goal(State(5.4, 0, 1, 1)));  // a configuration ball: the velocity does not count
+  CHECK_FALSE(p.in_goal(State(5.5, 0, 0, 0)));
+  CHECK(p.goal_distance(State(-5, 0, 0, 0)) == 10.0);
+  CHECK(p.heuristic(State(-5, 0, 0, 0)) == doctest::Approx(9.5 / std::sqrt(2.0)));
+  CHECK(p.heuristic(State(5.2, 0, 0, 0)) == 0.0);
+  // A field assigned after the problem was made would not be the goal test: refused.
+  p.goal = Config(4, 0);
+  CHECK_THROWS_WITH_AS(p.check(), doctest::Contains("Problem.goal_region: the goal ball differs"),
+                       std::invalid_argument);
+  p.goal_region = Ball(p.system, p.goal_metric, p.goal, p.goal_radius, p.heuristic_speed);
+  CHECK_NOTHROW(p.check());
+  CHECK(p.in_goal(State(4.2, 0, 0, 0)));
 }
