@@ -11,17 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "rogue/concepts/expansion.hpp"  // Segment: a plan is made of them
 #include "rogue/problem/budget.hpp"
 
 namespace rogue {
-
-/// Hold `control` for `steps` integration steps.
-template <class Control>
-struct Segment {
-  Control control;
-  int steps = 0;
-  bool operator==(const Segment& o) const { return steps == o.steps && control == o.control; }
-};
 
 /// The time at integration step `k` of a plan with step `dt`, s, computed from the step index: when
 /// a second holds a whole number n of steps (dt = 0.1, 0.05, 0.01 s, ...) it is k / n, the double
