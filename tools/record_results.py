@@ -20,7 +20,10 @@ TIMES = {"seconds", "time_to_first", "wavefront_seconds", "elapsed", "roadmap_se
 
 def without_times(value):
     if isinstance(value, dict):
-        return {k: without_times(v) for k, v in value.items() if k not in TIMES}
+        # A plan's step times are printed from the step index (0.3, not 0.30000000000000004):
+        # compared at 1e-9 s so that records from before and after that change compare equal.
+        return {k: (round(v, 9) if k in ("t", "duration") and isinstance(v, float)
+                    else without_times(v)) for k, v in value.items() if k not in TIMES}
     if isinstance(value, list):
         return [without_times(v) for v in value]
     return value
