@@ -176,8 +176,8 @@ class TreePlannerBase {
     if (!problem_.in_goal(nodes_[i].state)) return false;
     if (has_solution() && !(nodes_[i].cost < best_cost())) return false;
     best_goal_ = i;
-    improvements_.push_back({elapsed_ + clock.seconds(), stats_.iterations,
-                             propagator_.dynamics_steps(), nodes_[i].cost});
+    record_improvement(improvements_, {elapsed_ + clock.seconds(), stats_.iterations,
+                                       propagator_.dynamics_steps(), nodes_[i].cost});
     return true;
   }
 

@@ -4,6 +4,7 @@
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -57,5 +58,21 @@ struct Improvement {
   std::uint64_t dynamics_steps;
   double cost;
 };
+
+/// The anytime record counts a cheaper solution as an improvement only when it is cheaper by more
+/// than this fraction of the last recorded cost: plans that differ by rounding (46.5 s and
+/// 46.49999999999999 s, one re-propagation apart) are one entry, whose cost follows the best.
+inline constexpr double kImprovementRelativeThreshold = 1e-9;
+
+/// Appends `next` to an anytime record, or, when it is within kImprovementRelativeThreshold of the
+/// last entry's cost, lowers that entry's cost to next.cost (keeping when it was first reached).
+inline void record_improvement(std::vector<Improvement>& record, const Improvement& next) {
+  if (!record.empty() &&
+      !(next.cost < record.back().cost * (1.0 - kImprovementRelativeThreshold))) {
+    record.back().cost = std::min(record.back().cost, next.cost);
+    return;
+  }
+  record.push_back(next);
+}
 
 }  // namespace rogue
