@@ -48,6 +48,20 @@ add_library(rogue_io INTERFACE)
 add_library(rogue::io ALIAS rogue_io)
 set_target_properties(rogue_io PROPERTIES EXPORT_NAME io)
 target_link_libraries(rogue_io INTERFACE rogue yaml-cpp nlohmann_json::nlohmann_json)
+# rogue::cli: the `rogue` program as a library over a list of robots (include/rogue/cli/,
+# rogue::cli::main<Robots...>): rogue::io, CLI11 and threads. Only where CLI11 is found.
+find_package(CLI11 CONFIG QUIET)
+find_package(Threads REQUIRED)
+if(TARGET CLI11::CLI11)
+  add_library(rogue_cli_lib INTERFACE)
+  add_library(rogue::cli ALIAS rogue_cli_lib)
+  set_target_properties(rogue_cli_lib PROPERTIES EXPORT_NAME cli)
+  target_link_libraries(rogue_cli_lib INTERFACE rogue_io CLI11::CLI11 Threads::Threads)
+  set(ROGUE_HAS_CLI ON)
+else()
+  message(STATUS "rogue: CLI11 not found, rogue::cli and the rogue program are skipped "
+                 "(apt-get install libcli11-dev)")
+endif()
 
 # Optional: the MuJoCo adapter (include/rogue/mujoco/) is usable when MuJoCo is found. It is a
 # separate target so that users who do not want MuJoCo never link it.
@@ -125,6 +139,10 @@ install(DIRECTORY include/rogue DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS rogue rogue_io EXPORT rogueTargets)
 set(ROGUE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rogue)
 install(EXPORT rogueTargets NAMESPACE rogue:: DESTINATION ${ROGUE_CMAKE_DIR})
+if(ROGUE_HAS_CLI)
+  install(TARGETS rogue_cli_lib EXPORT rogueCliTargets)
+  install(EXPORT rogueCliTargets NAMESPACE rogue:: DESTINATION ${ROGUE_CMAKE_DIR})
+endif()
 if(ROGUE_HAS_MUJOCO)
   set_target_properties(rogue_mujoco PROPERTIES EXPORT_NAME mujoco)
   install(TARGETS rogue_mujoco EXPORT rogueMujocoTargets)
@@ -237,13 +255,16 @@ if(ROGUE_BUILD_TESTS OR ROGUE_BUILD_EXAMPLES OR ROGUE_BUILD_BENCHMARKS)
   add_library(rogue_examples INTERFACE)
   target_include_directories(rogue_examples INTERFACE ${PROJECT_SOURCE_DIR}/examples)
   # The source tree's data, for programs run from the build tree; an installed program finds its
-  # own copy first (examples/planning/data_dirs.hpp).
+  # own copy first (include/rogue/cli/data_dirs.hpp).
   target_compile_definitions(rogue_examples INTERFACE
     ROGUE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/examples/scenarios"
     ROGUE_CONTROLLER_DIR="${PROJECT_SOURCE_DIR}/examples/controllers"
     ROGUE_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools"
     $<$<BOOL:${ROGUE_PYTHON}>:ROGUE_PYTHON_DEFAULT="${ROGUE_PYTHON}">)
   target_link_libraries(rogue_examples INTERFACE rogue::io rogue_project_options)
+  if(ROGUE_HAS_CLI)
+    target_link_libraries(rogue_examples INTERFACE rogue::cli)
+  endif()
   if(ROGUE_HAS_MUJOCO)
     target_link_libraries(rogue_examples INTERFACE rogue::mujoco)
   endif()

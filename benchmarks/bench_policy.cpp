@@ -8,10 +8,10 @@
 
 #include <Eigen/Core>
 
-#include "controllers/learned.hpp"
 #include "rogue/controllers/mlp.hpp"
 #include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/learning/sac.hpp"
+#include "systems/robots.hpp"
 
 namespace ex = rogue::examples;
 

@@ -2,15 +2,40 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 
-add_executable(rogue_cli rogue_main.cpp)
+# The program is rogue::cli over our robots (program.hpp). main.cpp wires the commands, which
+# commands_*.cpp add; the bodies that hold each robot's planners, roadmap builders and trainers
+# are compiled one robot and group at a time in generated translation units, and the planar
+# systems' improver parts one part at a time, so that no unit needs all of them at once
+# (docs/architecture.md, "The program", has the figures).
+set(rogue_cli_robots Treaded Unicycle2 CarRobot)
+if(ROGUE_HAS_MUJOCO)
+  list(APPEND rogue_cli_robots MushrRobot X2Robot)
+endif()
+set(rogue_cli_sources main.cpp commands_planning.cpp commands_roadmap.cpp commands_learning.cpp)
+foreach(GROUP RANDOM RLG ROGUE ROADMAP LEARN)
+  foreach(ROBOT IN LISTS rogue_cli_robots)
+    string(TOLOWER "${GROUP}_${ROBOT}" unit)
+    set(tu ${CMAKE_CURRENT_BINARY_DIR}/instances/${unit}.cpp)
+    configure_file(instance.cpp.in ${tu} @ONLY)
+    list(APPEND rogue_cli_sources ${tu})
+  endforeach()
+endforeach()
+foreach(GROUP SHORTCUT_UNICYCLE FREETIME_UNICYCLE TRAJOPT_UNICYCLE SHORTCUT_CAR FREETIME_CAR
+              TRAJOPT_CAR)
+  string(TOLOWER "part_${GROUP}" unit)
+  set(tu ${CMAKE_CURRENT_BINARY_DIR}/instances/${unit}.cpp)
+  configure_file(part.cpp.in ${tu} @ONLY)
+  list(APPEND rogue_cli_sources ${tu})
+endforeach()
+add_executable(rogue_cli ${rogue_cli_sources})
 set_target_properties(rogue_cli PROPERTIES OUTPUT_NAME rogue)
-target_link_libraries(rogue_cli PRIVATE rogue_examples CLI11::CLI11 nlohmann_json::nlohmann_json
-                      Threads::Threads)
+target_include_directories(rogue_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rogue_cli PRIVATE rogue_examples rogue::cli nlohmann_json::nlohmann_json)
 if(ROGUE_HAS_MPI)  # `mpirun -np N rogue roadmap build ...`
   target_link_libraries(rogue_cli PRIVATE rogue::mpi)
 endif()
 
-# The program and the data it reads, laid out as examples/planning/data_dirs.hpp looks for them
+# The program and the data it reads, laid out as include/rogue/cli/data_dirs.hpp looks for them
 # next to the executable: bin/rogue, share/rogue/{scenarios,controllers,tools,systems}. The MuJoCo
 # scenes include ../../systems/mujoco/*.xml, hence systems/ beside scenarios/.
 install(TARGETS rogue_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,17 +1,22 @@
 #pragma once
 /// \file
-/// The example program's robots, one description each: its name (and the names other tools give
-/// it), how to make it for a scenario, what its roadmaps are built with, its goal-reaching
-/// controllers (the analytic "pose" law; what its learned policy observes and commands, and the
-/// goal task that policy is trained on). The CLI, the suite, training and the tests find a robot
-/// here by name (`with_robot`, `with_system`) or by system type (`RobotOf<S>`).
+/// The robots of our `rogue` program, one description each (cli/robot.hpp says what a description
+/// has): its name (and the names other tools give it), how to make it for a scenario, what its
+/// roadmaps are built with, its goal-reaching controllers (the analytic "pose" law; what its
+/// learned policy observes and commands, and the goal task that policy is trained on), and for
+/// the MuJoCo robots their worlds (scenes), problems, milestone grids and pictures. The program
+/// (examples/apps/) is rogue::cli over `Robots`; a robot is added by writing its description here
+/// and listing it in `Robots`. Its shipped policy, if any, is examples/controllers/<name>.weights.
 ///
-/// Adding a robot: write its description below (the members every description has are those of
-/// `Treaded` with its bases) and add it to `Robots`. Its shipped policy, if any, is
-/// examples/controllers/<name>.weights.
+/// The tests of the program's parts find a robot here by name (`with_robot`, `with_system`) or by
+/// system type (`RobotOf<S>`), through the wrappers at the end.
+
+#include "rogue/base/cxx20.hpp"
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -20,76 +25,26 @@
 #include <type_traits>
 #include <utility>
 
-#include "controllers/mujoco_controllers.hpp"
-#include "controllers/mujoco_observations.hpp"
-#include "planning/data_dirs.hpp"
-#include "planning/roadmap_options.hpp"
-#include "rogue/controllers/planar_observation.hpp"
-#include "rogue/controllers/policy.hpp"
-#include "rogue/controllers/pose_reaching.hpp"
-#include "rogue/io/scenario.hpp"
-#include "rogue/learning/goal_task.hpp"
-#include "rogue/spaces/weighted_metric.hpp"
+#include "rogue/cli/learned.hpp"
+#include "rogue/cli/robot.hpp"
+#include "rogue/io/dynobench_problem.hpp"
 #include "rogue/systems/car.hpp"
 #include "rogue/systems/unicycle.hpp"
+
+#if ROGUE_HAS_MUJOCO
+#include "controllers/mujoco_controllers.hpp"
+#include "controllers/mujoco_observations.hpp"
+#include "planning/draw_mujoco.hpp"
+#include "rogue/mujoco/validity.hpp"
 #include "systems/mujoco_robots.hpp"
+#endif
 
 namespace rogue::examples {
 
-/// A policy template from scales: observation entries divided by `obs_scale`, actions in
-/// [low, high]. The fingerprint is added by policy_template (controllers/learned.hpp).
-inline Policy scaled_policy(const Eigen::VectorXd& obs_scale, const Eigen::VectorXd& low,
-                            const Eigen::VectorXd& high) {
-  Policy pol;
-  pol.obs_offset = Eigen::VectorXd::Zero(obs_scale.size());
-  pol.obs_scale = obs_scale.cwiseInverse();
-  pol.action_low = low;
-  pol.action_high = high;
-  return pol;
-}
-
-/// What a robot's roadmaps are built with and its policy is trained on, unless a scenario file or
-/// the user says otherwise. The decisions (how long each is held, T_max) are the same for both.
-struct RobotDefaults {
-  double control_period = 1.0;     ///< s: each controller decision is held this long
-  double t_max = 10.0;             ///< s: the longest roadmap edge and training episode
-  double spacing = 1.0;            ///< m: milestone grid, in x and y
-  double z_spacing = 2.0;          ///< m: between a flying robot's grid levels
-  double reach_radius = 0.0;       ///< m: roadmap pairs tried; 0: the exact bound
-  double min_goal_distance = 1.0;  ///< m: training goals this far away at least
-  double max_goal_distance = 5.0;  ///< m: ... and at most
-};
-
-/// What the planar vehicles share: a planar world, (x, y, heading) configurations, the paper's
-/// roadmap and goal task, the pose-reaching law, a PlanarObservation policy.
-template <class S>
-struct PlanarRobot {
-  using System = S;
-  static constexpr bool mujoco_scene = false;  ///< needs a MuJoCo scene (else a planar world)
-  static constexpr std::string_view empty_world = "";  ///< MuJoCo robots: their training scene
-  static constexpr RobotDefaults defaults{};  ///< the paper's: decisions 1 s, T_max 10 s, 1 m grid
-  /// Dynobench's name for the robot, whose model file (models/<name>.yaml) describes it; empty
-  /// for robots Dynobench does not have.
-  static constexpr std::string_view dynobench_model = "";
-  static PoseReaching<S> pose_controller(const S& s) { return PoseReaching<S>(s); }
-
-  using Observation = PlanarObservation<S>;
-  using GoalSampler = PlanarGoalSampler;
-  static Observation observation(const S&) { return {}; }
-  static WeightedMetric<3> goal_metric(const S&) { return se2_metric(1.0, 0.5); }
-  /// A policy depends on all of the vehicle's parameters.
-  static std::string policy_system_params(const S& s) { return s.describe(); }
-
- protected:
-  /// Positions scaled by the largest goal distance, sin/cos as they are, the two other state
-  /// entries by `rest_bounds`; actions in +-`action_bounds`.
-  static Policy planar_policy(const GoalTaskParams& task, const Eigen::Vector2d& rest_bounds,
-                              const Eigen::Vector2d& action_bounds) {
-    Eigen::VectorXd scale(6);
-    scale << task.max_distance, task.max_distance, 1, 1, rest_bounds[0], rest_bounds[1];
-    return scaled_policy(scale, -action_bounds, action_bounds);
-  }
-};
+using cli::PlanarRobot;
+using cli::RoadmapOptions;
+using cli::RobotDefaults;
+using cli::scaled_policy;
 
 /// Observation (x, y, heading error, v, omega); actions (a, alpha) in the body bounds, or for the
 /// wheel model the box around the wheel-acceleration diamond.
@@ -116,6 +71,11 @@ struct Unicycle2 : UnicycleRobot {
   static constexpr std::array<std::string_view, 1> aliases{"unicycle2_v0"};
   static constexpr std::string_view dynobench_model = "unicycle2_v0";
   static Unicycle make(const Scenario&) { return Unicycle(UnicycleParams::unicycle2()); }
+  /// Dynobench's goal (the full state, at rest, within `tolerance`): plan --goal-state-tolerance.
+  static DynobenchProblem dynobench_problem(const Scenario& sc, std::size_t i,
+                                            const DynobenchModel& model, double tolerance) {
+    return rogue::dynobench_problem(sc, i, model, tolerance);
+  }
 };
 
 /// The second-order car (steering rate and acceleration).
@@ -131,21 +91,70 @@ struct CarRobot : PlanarRobot<Car> {
 };
 
 #if ROGUE_HAS_MUJOCO
-/// What the MuJoCo robots share: a MuJoCo scene; a policy depends on the robot, not on the scene
-/// it was trained in.
-template <class S>
+/// What the MuJoCo robots share: a MuJoCo scene (its contacts, the world rectangle and z_range,
+/// the robot's tilt limit); a policy depends on the robot, not on the scene it was trained in. A
+/// ground robot's goal is its position (heading weighted by goal.heading_weight), its milestones
+/// (x, y, heading); a flying robot's are positions in space (X2Robot's hooks).
+template <class S, class Self>
 struct MujocoRobot {
   using System = S;
+  using Config = typename S::Config;
+  using Metric = WeightedMetric<3>;
+  using MujocoProblem =
+      rogue::Problem<S, mujoco::MujocoValidity<S::State::SizeAtCompileTime>, Metric>;
   static constexpr bool mujoco_scene = true;
   static constexpr std::string_view dynobench_model = "";
+  static constexpr bool ground = true;
+  /// Their finite differences cost 2 (n_x + n_u) engine steps per plan step: shortcuts only.
+  static constexpr bool trajectory_optimization = false;
   static std::string policy_system_params(const S& s) {
     return std::string(s.name()) + " robot=" + s.robot_hash();
+  }
+
+  static auto validity(const Scenario& sc, const S& s) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    mujoco::ValidityParams p;
+    p.lower = {sc.world.min().x(), sc.world.min().y(), sc.z_range ? (*sc.z_range)[0] : -inf};
+    p.upper = {sc.world.max().x(), sc.world.max().y(), sc.z_range ? (*sc.z_range)[1] : inf};
+    p.max_tilt = Self::max_tilt;
+    return mujoco::MujocoValidity<S::State::SizeAtCompileTime>(s.model(), s.params().robot, p);
+  }
+  static MujocoProblem problem(const Scenario& sc, std::size_t i, const S& s, GoalTest goal) {
+    auto validity = Self::validity(sc, s);
+    check_query(sc, i, validity, s);
+    const bool planar = s.params().config == mujoco::ConfigMap::planar;
+    const auto lower = validity.params().lower, upper = validity.params().upper;
+    return MujocoProblem{
+        .system = s,
+        .validity = validity,
+        .goal_metric = planar ? se2_metric(1.0, goal.heading_weight) : s.config_metric(),
+        .start = start_state(sc, i, s),
+        .goal = goal_config(sc, i, s),
+        .goal_radius = goal.radius,
+        .sample_lower = {lower.x(), lower.y(), planar ? -M_PI : lower.z()},
+        .sample_upper = {upper.x(), upper.y(), planar ? M_PI : upper.z()},
+        .heuristic_speed = planar
+                               ? std::hypot(s.max_speed(), goal.heading_weight * s.max_turn_rate())
+                               : s.max_speed()};
+  }
+  static std::string goal_test(const GoalTest& goal) { return goal.describe(); }
+  static Metric roadmap_metric(const S&, const RoadmapOptions& o) {
+    return se2_metric(1.0, o.heading_weight);
+  }
+  static MilestoneGrid<Config> milestone_grid(const Scenario& sc, const S&,
+                                              const RoadmapOptions& o) {
+    return se2_grid(sc.world.min(), sc.world.max(), o.spacing, o.headings);
+  }
+  static Footprint footprint(const S& s) { return footprint_of(s); }
+  /// The scene's geoms from above.
+  static SvgCanvas canvas(const Scenario& sc, const S& s) {
+    return mujoco_scene_canvas(sc, s.model(), s.layout());
   }
 };
 
 /// The MuSHR-like car. Shorter decisions and T_max than the paper's planar vehicles: it is
 /// faster, and slips.
-struct MushrRobot : MujocoRobot<Mushr> {
+struct MushrRobot : MujocoRobot<Mushr, MushrRobot> {
   static constexpr std::string_view name = "mushr";
   static constexpr std::array<std::string_view, 0> aliases{};
   static constexpr std::string_view empty_world = "mujoco/empty_car.xml";
@@ -173,7 +182,7 @@ struct MushrRobot : MujocoRobot<Mushr> {
 
 /// The X2-like quadrotor: unstable between decisions, so they are short (0.05 s); its milestones
 /// are a 3-D grid, its goals points in space.
-struct X2Robot : MujocoRobot<X2> {
+struct X2Robot : MujocoRobot<X2, X2Robot> {
   static constexpr std::string_view name = "x2";
   static constexpr std::array<std::string_view, 0> aliases{};
   static constexpr std::string_view empty_world = "mujoco/empty_quadrotor.xml";
@@ -184,6 +193,22 @@ struct X2Robot : MujocoRobot<X2> {
                                           .spacing = 2.0,
                                           .z_spacing = 2.0,
                                           .max_goal_distance = 4.0};
+  static constexpr bool ground = false;  ///< configurations (x, y, z)
+  static std::string goal_test(const GoalTest& goal) {
+    return "||p - p_goal|| < " + detail::format_double(goal.radius) + " m (3-D)";
+  }
+  static Metric roadmap_metric(const X2& s, const RoadmapOptions&) { return s.config_metric(); }
+  /// (x, y, z) over the world and the scenario's z_range, z_spacing apart in height.
+  static MilestoneGrid<Config> milestone_grid(const Scenario& sc, const X2&,
+                                              const RoadmapOptions& o) {
+    const Eigen::Vector2d lo = sc.world.min(), hi = sc.world.max();
+    if (!sc.z_range)
+      throw ScenarioError(sc.file, "z_range", "a flying robot's scenario needs z_range: [lo, hi]");
+    MilestoneGrid<Config> g;
+    g.axes = {GridAxis::open(lo.x(), hi.x(), o.spacing), GridAxis::open(lo.y(), hi.y(), o.spacing),
+              GridAxis::open((*sc.z_range)[0], (*sc.z_range)[1], o.z_spacing)};
+    return g;
+  }
   static X2PositionControl pose_controller(const X2& s) { return X2PositionControl(s); }
 
   using Observation = X2Observation;
@@ -203,75 +228,17 @@ struct X2Robot : MujocoRobot<X2> {
 };
 #endif
 
-/// Every robot the example programs know, in the order they are listed to users.
-using Robots = std::tuple<Treaded, Unicycle2, CarRobot
+/// Every robot our program knows, in the order they are listed to users.
+using Robots = cli::RobotList<Treaded, Unicycle2, CarRobot
 #if ROGUE_HAS_MUJOCO
-                          ,
-                          MushrRobot, X2Robot
+                              ,
+                              MushrRobot, X2Robot
 #endif
-                          >;
+                              >;
 
-/// True when `name` is robot R's name or one of its aliases.
-template <class R>
-bool is_called(std::string_view name) {
-  if (name == R::name) return true;
-  for (std::string_view a : R::aliases)
-    if (name == a) return true;
-  return false;
-}
+// ---- by name and by system type, for the tests of the program's parts -------------------------
 
-/// "treaded, unicycle2 (or unicycle2_v0), car (planar worlds); mushr, x2 (MuJoCo scenes)".
-inline std::string system_names() {
-  std::string planar, mujoco;
-  std::apply(
-      [&](auto... robot) {
-        auto add = [&](auto r) {
-          using R = decltype(r);
-          std::string& list = R::mujoco_scene ? mujoco : planar;
-          if (!list.empty()) list += ", ";
-          list += R::name;
-          for (std::string_view a : R::aliases) list += " (or " + std::string(a) + ")";
-        };
-        (add(robot), ...);
-      },
-      Robots{});
-#if ROGUE_HAS_MUJOCO
-  return planar + " (planar worlds); " + mujoco + " (MuJoCo scenes)";
-#else
-  return planar + " (this build has no MuJoCo: its robots are unavailable)";
-#endif
-}
-
-/// Calls f with the description (a value of type R) of the robot called `name`; throws
-/// std::invalid_argument naming the known robots for an unknown name.
-template <std::size_t I = 0, class F>
-decltype(auto) with_robot(std::string_view name, F&& f) {
-  if constexpr (I == std::tuple_size_v<Robots>) {
-    throw std::invalid_argument("unknown system '" + std::string(name) +
-                                "' (expected one of: " + system_names() + ")");
-    return f(std::tuple_element_t<0, Robots>{});  // unreachable: gives the return type
-  } else {
-    using R = std::tuple_element_t<I, Robots>;
-    if (is_called<R>(name)) return f(R{});
-    return with_robot<I + 1>(name, std::forward<F>(f));
-  }
-}
-
-/// True when `name` names a robot of this build.
-inline bool is_known_robot(std::string_view name) {
-  return std::apply([&](auto... r) { return (is_called<decltype(r)>(name) || ...); }, Robots{});
-}
-
-/// True when `name` is a robot that needs a MuJoCo scene (false for unknown names).
-inline bool is_mujoco_system(std::string_view name) {
-  return std::apply(
-      [&](auto... r) {
-        return ((is_called<decltype(r)>(name) && decltype(r)::mujoco_scene) || ...);
-      },
-      Robots{});
-}
-
-template <class S, class List>
+template <class S, class Tuple>
 struct robot_of_impl {};  // not a robot's system: no `type`
 template <class S, class R, class... Rs>
 struct robot_of_impl<S, std::tuple<R, Rs...>>
@@ -281,82 +248,81 @@ struct robot_of_impl<S, std::tuple<R, Rs...>>
 /// The description of the first robot whose system type is S (treaded for Unicycle: what depends
 /// on the type only, such as the policy template, is shared by the robots of one type).
 template <class S>
-using RobotOf = typename robot_of_impl<S, Robots>::type;
+using RobotOf = typename robot_of_impl<S, Robots::Tuple>::type;
 
-/// The name of the robot called `name` (an alias gives the robot's own name).
+inline std::string system_names() {
+  return Robots::names();
+}
+template <class F>
+decltype(auto) with_robot(std::string_view name, F&& f) {
+  return Robots::with_robot(name, std::forward<F>(f));
+}
+inline bool is_known_robot(std::string_view name) {
+  return Robots::is_known(name);
+}
+inline bool is_mujoco_system(std::string_view name) {
+  return Robots::needs_scene(name);
+}
 inline std::string robot_name(std::string_view name) {
-  return with_robot(name, [](auto r) { return std::string(decltype(r)::name); });
+  return Robots::robot_name(name);
 }
-
-/// The robot a scenario file asks for (`robots[0].type`, e.g. Dynobench's unicycle2_v0), refused
-/// when this build does not know it.
 inline std::string scenario_robot(const Scenario& sc) {
-  if (!is_known_robot(sc.robot_type))
-    throw ScenarioError(
-        sc.file, "robots[0].type",
-        "unknown robot type '" + sc.robot_type + "' (expected one of: " + system_names() + ")");
-  return robot_name(sc.robot_type);
+  return Robots::scenario_robot(sc);
 }
-
-/// The goal task a robot's policy is trained and evaluated on (eps 0.5, as the roadmap's).
-inline GoalTaskParams goal_task(const RobotDefaults& d) {
-  return {.control_period = d.control_period,
-          .max_duration = d.t_max,
-          .goal_radius = 0.5,
-          .min_distance = d.min_goal_distance,
-          .max_distance = d.max_goal_distance};
-}
-
-/// The goal task of the robot called `name`.
 inline GoalTaskParams goal_task_for(std::string_view name) {
-  return with_robot(name, [](auto r) { return goal_task(decltype(r)::defaults); });
+  return Robots::goal_task_for(name);
 }
-
-/// The roadmap options of a robot's defaults (the rest as RoadmapOptions has them).
-inline RoadmapOptions roadmap_options(const RobotDefaults& d) {
-  RoadmapOptions o;
-  o.control_period = d.control_period;
-  o.t_max = d.t_max;
-  o.spacing = d.spacing;
-  o.z_spacing = d.z_spacing;
-  o.reach_radius = d.reach_radius;
-  return o;
-}
-
-/// Calls f with the system called `name` for scenario sc: a planar system for a planar world, a
-/// MuJoCo system made from the scenario's MuJoCo scene. Throws ScenarioError when the two do not
-/// match (a planar system would ignore a MuJoCo scene's obstacles) and std::invalid_argument for
-/// an unknown name.
+/// Calls f(system) with the system called `name` for scenario sc (Robots::with_system).
 template <class F>
 decltype(auto) with_system(const std::string& name, const Scenario& sc, F&& f) {
-  return with_robot(name, [&](auto robot) -> decltype(auto) {
-    using R = decltype(robot);
-    const bool mujoco_scene = !sc.mujoco_model.empty();
-    if (R::mujoco_scene && !mujoco_scene)
-      throw ScenarioError(sc.file, "mujoco_model",
-                          "system '" + name +
-                              "' needs a MuJoCo scene, and this scenario is a planar "
-                              "world (try maze, terrain, friction or pillars)");
-    if (!R::mujoco_scene && mujoco_scene)
-      throw ScenarioError(sc.file, "mujoco_model",
-                          "this scenario is a MuJoCo scene (" + sc.mujoco_model +
-                              "); plan with a MuJoCo robot, not the planar system '" + name + "'");
-    return f(R::make(sc));
-  });
+  return Robots::with_system(name, sc, [&](auto, const auto& s) -> decltype(auto) { return f(s); });
 }
-
-/// Calls f with the system called `name` in its empty world: the planar systems as they are, the
-/// MuJoCo ones in the flat empty scene their controllers are trained in.
+/// Calls f(system) with the system called `name` in its empty world.
 template <class F>
 decltype(auto) with_system(const std::string& name, F&& f) {
-  return with_robot(name, [&](auto robot) -> decltype(auto) {
-    using R = decltype(robot);
-    Scenario empty;
-    empty.file = "(empty world)";
-    if constexpr (R::mujoco_scene)
-      empty.mujoco_model = scenario_dir() + "/" + R::empty_world.data();
-    return f(R::make(empty));
-  });
+  return Robots::with_system(name, [&](auto, const auto& s) -> decltype(auto) { return f(s); });
 }
+/// for_scenario of the robot called `system`.
+inline RoadmapOptions for_scenario(const RoadmapOptions& o, const Scenario& sc,
+                                   const std::string& system) {
+  return cli::for_scenario<Robots>(o, sc, system);
+}
+inline RoadmapOptions read_scenario_roadmap(const std::string& file, const RoadmapOptions& d) {
+  return cli::read_scenario_roadmap(file, d);
+}
+template <class S>
+auto validity_for(const Scenario& sc, const S& s) {
+  return RobotOf<S>::validity(sc, s);
+}
+template <class S>
+auto make_problem(const Scenario& sc, std::size_t i, const S& s, GoalTest goal = {}) {
+  return RobotOf<S>::problem(sc, i, s, goal);
+}
+template <class S>
+using LearnedController = cli::LearnedController<RobotOf<S>>;
+template <class S>
+LearnedController<S> load_learned_controller(const std::filesystem::path& path, const S& s) {
+  return cli::load_learned_controller<RobotOf<S>>(path, s);
+}
+template <class S>
+WeightedMetric<3> goal_metric_for(const S& s) {
+  return RobotOf<S>::goal_metric(s);
+}
+template <class S>
+Policy policy_template(const S& s) {
+  return cli::policy_template<RobotOf<S>>(s);
+}
+template <class S, class F>
+decltype(auto) with_controller(const std::string& name, const S& s, F&& f) {
+  return cli::with_controller<RobotOf<S>>(name, s, std::forward<F>(f));
+}
+template <class S, class C>
+auto build_planar_roadmap(const Scenario& sc, const S& s, const C& c, const RoadmapOptions& o) {
+  return cli::build_robot_roadmap<RobotOf<S>>(sc, s, c, o);
+}
+using PlanarRoadmap = cli::RoadmapOf<Treaded>;
+using cli::default_goal_task;
+using cli::learned_goal_metric;
+using cli::shipped_policy_path;
 
 }  // namespace rogue::examples

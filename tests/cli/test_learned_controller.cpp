@@ -5,12 +5,12 @@
 
 #include <string>
 
-#include "controllers/learned.hpp"
-#include "planning/roadmap_setup.hpp"
+#include "rogue/cli/roadmap_setup.hpp"
 #include "rogue/expansions/controller_expansions.hpp"
 #include "rogue/planners/dirt.hpp"
 #include "rogue/rogue_tree.hpp"
 #include "rogue/testing/conformance.hpp"
+#include "systems/robots.hpp"
 
 using namespace rogue;
 using namespace rogue::examples;

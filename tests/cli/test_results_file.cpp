@@ -1,4 +1,4 @@
-// The bench's results file (examples/planning/results_file.hpp): whole lines appended, and a
+// The bench's results file (include/rogue/cli/results_file.hpp): whole lines appended, and a
 // resume after a cut-off last line (what kill -9 or a power loss during a write leaves) removes
 // that line once, so the next append starts on a fresh line and every later resume reads the
 // file cleanly.
@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "planning/results_file.hpp"
+#include "rogue/cli/results_file.hpp"
 
-using namespace rogue::examples;
+using namespace rogue::cli;
 
 namespace {
 std::string temp_path(const char* name) {

@@ -6,7 +6,7 @@
 #include <string>
 #include <type_traits>
 
-#include "planning/roadmap_setup.hpp"
+#include "rogue/cli/roadmap_setup.hpp"
 #include "systems/robots.hpp"
 
 using namespace rogue;

@@ -1,4 +1,4 @@
-// A scenario file's `roadmap:` map (examples/planning/roadmap_setup.hpp, read_scenario_roadmap):
+// A scenario file's `roadmap:` map (include/rogue/cli/roadmap_setup.hpp, read_scenario_roadmap):
 // each value goes through its command-line flag's rule, and a wrong one is refused naming the
 // file, the key path and the line.
 #include <doctest/doctest.h>
@@ -7,7 +7,8 @@
 #include <fstream>
 #include <string>
 
-#include "planning/roadmap_setup.hpp"
+#include "rogue/cli/roadmap_setup.hpp"
+#include "systems/robots.hpp"
 
 using namespace rogue;
 using namespace rogue::examples;

@@ -7,6 +7,7 @@ add_test(NAME consumer_find_package
     -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/installed
     -DWORK=${consumer_work}/installed
     -DMODE=install
+    -DREQUIRE_CLI=${ROGUE_HAS_CLI}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 add_test(NAME consumer_add_subdirectory
   COMMAND ${CMAKE_COMMAND}
@@ -14,6 +15,7 @@ add_test(NAME consumer_add_subdirectory
     -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/subdirectory
     -DWORK=${consumer_work}/subdirectory
     -DMODE=subdirectory
+    -DREQUIRE_CLI=${ROGUE_HAS_CLI}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(consumer_find_package consumer_add_subdirectory PROPERTIES TIMEOUT 600)
 

@@ -10,3 +10,8 @@ if(TARGET rogue::ompl)
   add_executable(ompl_consumer ../ompl_consumer.cpp)
   target_link_libraries(ompl_consumer PRIVATE rogue::ompl)
 endif()
+# The rogue program over a robot of the consumer's own (rogue::cli), when CLI11 is found.
+if(TARGET rogue::cli)
+  add_executable(cli_consumer ../cli_consumer.cpp)
+  target_link_libraries(cli_consumer PRIVATE rogue::cli)
+endif()

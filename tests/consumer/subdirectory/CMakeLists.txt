@@ -8,3 +8,8 @@ add_executable(consumer ../consumer.cpp)
 target_link_libraries(consumer PRIVATE rogue::rogue)
 add_executable(rogue_tree_consumer ../rogue_tree_consumer.cpp)
 target_link_libraries(rogue_tree_consumer PRIVATE rogue::io)
+# The rogue program over a robot of the consumer's own (rogue::cli), when CLI11 is found.
+if(TARGET rogue::cli)
+  add_executable(cli_consumer ../cli_consumer.cpp)
+  target_link_libraries(cli_consumer PRIVATE rogue::cli)
+endif()

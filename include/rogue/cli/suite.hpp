@@ -7,6 +7,8 @@
 /// the run ends, and a stopped suite resumed where it stopped (runs already in the file are
 /// skipped). tools/plot_suite.py turns the file into figures and tables.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -23,12 +25,12 @@
 #include <thread>
 #include <vector>
 
-#include "planning/results_file.hpp"
-#include "planning/run.hpp"
 #include "rogue/base/parallel_for.hpp"
 #include "rogue/base/progress.hpp"
+#include "rogue/cli/results_file.hpp"
+#include "rogue/cli/run.hpp"
 
-namespace rogue::examples {
+namespace rogue::cli {
 
 struct SuiteOptions {
   std::vector<std::string> scenarios{"narrow", "indoor", "warehouse"};
@@ -55,7 +57,7 @@ struct SuiteRun {
   /// What identifies a run in the results file (resume skips a run whose key is there).
   std::string key() const {
     return run_key(scenario, cfg.system, cfg.planner, cfg.expansion,
-                   cfg.expansion == "random" ? "none" : cfg.controller, cfg.improve, cfg.query,
+                   recorded_controller(cfg.expansion, cfg.controller), cfg.improve, cfg.query,
                    cfg.seed, cfg.budget.seconds, effective_front_share(cfg));
   }
   /// A run without improvement (or front selection) keeps the key it had before the option.
@@ -86,16 +88,19 @@ inline std::set<std::string> finished_runs(const std::string& path) {
   return done;
 }
 
-/// Whether a system belongs in a scenario: planar systems in planar worlds; in a MuJoCo scene only
-/// the robot it was made for (robots[0].type), since the scene includes that robot.
-inline bool suits(const Scenario& sc, const std::string& system) {
-  if (sc.mujoco_model.empty()) return !is_mujoco_system(system);
+/// Whether a system (of list L) belongs in a scenario: planar systems in planar worlds; in a
+/// MuJoCo scene only the robot it was made for (robots[0].type), since the scene includes that
+/// robot.
+template <class L>
+bool suits(const Scenario& sc, const std::string& system) {
+  if (sc.mujoco_model.empty()) return !L::needs_scene(system);
   return system == sc.robot_type;
 }
 
 /// Every run of the matrix, scenario-major (so the roadmaps of one scenario are used together).
-inline std::vector<SuiteRun> suite_runs(const SuiteOptions& o,
-                                        const std::map<std::string, Scenario>& scenarios) {
+template <class L>
+std::vector<SuiteRun> suite_runs(const SuiteOptions& o,
+                                 const std::map<std::string, Scenario>& scenarios) {
   std::vector<SuiteRun> runs;
   for (const auto& name : o.scenarios) {
     const Scenario& sc = scenarios.at(name);
@@ -103,9 +108,9 @@ inline std::vector<SuiteRun> suite_runs(const SuiteOptions& o,
     if (qs.empty())
       for (std::size_t q = 0; q < sc.queries.size(); ++q) qs.push_back(q);
     for (const auto& system : o.systems) {
-      if (!suits(sc, system)) continue;
+      if (!suits<L>(sc, system)) continue;
       // Once per scenario and system: for_scenario reads the scenario file's `roadmap:` map.
-      RoadmapOptions roadmap = for_scenario(o.roadmap, sc, system);
+      RoadmapOptions roadmap = for_scenario<L>(o.roadmap, sc, system);
       roadmap.progress = false;
       for (const std::size_t q : qs) {
         if (q >= sc.queries.size())
@@ -152,11 +157,33 @@ struct SuiteReport {
   bool interrupted = false;
 };
 
-/// Runs the suite; `stop` (may be null) is checked between runs. Progress on stderr.
-inline SuiteReport run_suite(const SuiteOptions& o,
-                             const std::map<std::string, Scenario>& scenarios,
-                             const std::atomic<bool>* stop) {
-  const auto all = suite_runs(o, scenarios);
+/// Robot R's roadmap for scenario sc with the controller called `controller`: loaded from `path`
+/// when it exists (and matches), else built and saved there; its offline cost said on stderr.
+template <class R>
+AnyRoadmap suite_roadmap_as(const std::string& path, const Scenario& sc, const std::string& system,
+                            const std::string& controller, const RoadmapOptions& ro) {
+  const typename R::System s = make_system<R>(system, sc);
+  return with_controller<R>(controller, s, [&](const auto& c) {
+    auto rm = load_or_build_roadmap<R>(path, sc, s, c, ro);
+    // The offline cost of the guide, as the paper's table reports it (engine calls).
+    const RoadmapStats& st = rm->stats();
+    std::fprintf(stderr,
+                 "bench: roadmap %s: %llu milestones, %llu edges, %llu rollouts, %llu "
+                 "dynamics steps, built in %.1f s\n",
+                 path.c_str(), static_cast<unsigned long long>(st.milestones),
+                 static_cast<unsigned long long>(st.edges),
+                 static_cast<unsigned long long>(st.rollouts),
+                 static_cast<unsigned long long>(st.dynamics_steps), st.seconds);
+    return AnyRoadmap(std::move(rm));
+  });
+}
+
+/// Runs the suite over the robots of list L; `stop` (may be null) is checked between runs.
+/// Progress on stderr.
+template <class L>
+SuiteReport run_suite(const SuiteOptions& o, const std::map<std::string, Scenario>& scenarios,
+                      const std::atomic<bool>* stop) {
+  const auto all = suite_runs<L>(o, scenarios);
   const auto done = finished_runs(o.out);
   SuiteReport rep;
   rep.total = all.size();
@@ -168,31 +195,20 @@ inline SuiteReport run_suite(const SuiteOptions& o,
       todo.push_back(&r);
   // Roadmaps first, one per (scenario, system) that a pending RoGuE run needs; each build uses
   // every core.
-  std::map<std::string, std::shared_ptr<const PlanarRoadmap>> roadmaps;
+  std::map<std::string, AnyRoadmap> roadmaps;
   for (const SuiteRun* r : todo) {
-    if (r->cfg.expansion != "rogue") continue;
+    if (!needs_roadmap(r->cfg.expansion)) continue;
     const std::string path = suite_roadmap_path(o, r->scenario, r->cfg.system);
     if (roadmaps.count(path)) continue;
     const Scenario& sc = scenarios.at(r->scenario);
-    RoadmapOptions ro = for_scenario(o.roadmap, sc, r->cfg.system);
+    RoadmapOptions ro = for_scenario<L>(o.roadmap, sc, r->cfg.system);
     ro.progress = true;
     std::fprintf(stderr, "bench: roadmap %s\n", path.c_str());
     const bool existed = std::filesystem::exists(path);
-    with_system(r->cfg.system, sc, [&](const auto& s) {
-      with_controller(o.controller, s, [&](const auto& c) {
-        const auto& rm =
-            roadmaps.emplace(path, load_or_build_roadmap(path, sc, s, c, ro)).first->second;
-        // The offline cost of the guide, as the paper's table reports it (engine calls).
-        const RoadmapStats& st = rm->stats();
-        std::fprintf(stderr,
-                     "bench: roadmap %s: %llu milestones, %llu edges, %llu rollouts, %llu "
-                     "dynamics steps, built in %.1f s\n",
-                     path.c_str(), static_cast<unsigned long long>(st.milestones),
-                     static_cast<unsigned long long>(st.edges),
-                     static_cast<unsigned long long>(st.rollouts),
-                     static_cast<unsigned long long>(st.dynamics_steps), st.seconds);
-      });
-    });
+    roadmaps.emplace(path, L::with_robot(r->cfg.system, [&](auto robot) {
+                       return suite_roadmap_as<decltype(robot)>(path, sc, r->cfg.system,
+                                                                o.controller, ro);
+                     }));
     if (!existed) report_written(path);
   }
   std::fprintf(stderr, "bench: %zu runs of %s, %zu already in %s, %zu to go\n", rep.total,
@@ -210,10 +226,10 @@ inline SuiteReport run_suite(const SuiteOptions& o,
     RunRecord j;
     std::string error;
     try {
-      std::shared_ptr<const PlanarRoadmap> rm;
-      if (r.cfg.expansion == "rogue")
+      AnyRoadmap rm;
+      if (needs_roadmap(r.cfg.expansion))
         rm = roadmaps.at(suite_roadmap_path(o, r.scenario, r.cfg.system));
-      j = run_query(sc, r.cfg, rm);
+      j = run_query<L>(sc, r.cfg, rm);
       j.budget = r.cfg.budget.seconds;
     } catch (const std::exception& e) {
       error = e.what();
@@ -247,4 +263,4 @@ inline SuiteReport run_suite(const SuiteOptions& o,
   return rep;
 }
 
-}  // namespace rogue::examples
+}  // namespace rogue::cli

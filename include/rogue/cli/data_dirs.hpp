@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Where the example program finds its data: the built-in scenarios, the shipped policies and the
+/// Where the program finds its data: the built-in scenarios, the shipped policies and the
 /// plotting tools. One place, so that how the program locates them is decided here only.
 ///
 /// Each directory is looked up in this order (the first that applies wins):
@@ -11,18 +11,32 @@
 ///  3. `<dir of the executable>/../share/rogue/...`: the installed layout (`cmake --install`, the
 ///     .deb), found through /proc/self/exe, so a copied or moved prefix still works;
 ///  4. the source tree's directories compiled in (ROGUE_SCENARIO_DIR, ... definitions): running
-///     the program from its build tree.
+///     the program from its build tree. A program of a user's own that defines none of them
+///     finds the data by 1 to 3 only (and names scenarios by their files).
 /// The plotting interpreter: `$ROGUE_PYTHON`, else the one CMake found when it configured the
 /// build (ROGUE_PYTHON_DEFAULT, a python3 that imports matplotlib), else tools/python.sh searches.
+
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <system_error>
 
-namespace rogue::examples {
+// The build tree's data directories, compiled in by our build (rogue_examples); empty elsewhere.
+#ifndef ROGUE_SCENARIO_DIR
+#define ROGUE_SCENARIO_DIR ""
+#endif
+#ifndef ROGUE_CONTROLLER_DIR
+#define ROGUE_CONTROLLER_DIR ""
+#endif
+#ifndef ROGUE_TOOLS_DIR
+#define ROGUE_TOOLS_DIR ""
+#endif
 
-// (No namespace `detail` here: inside rogue::examples it would hide rogue::detail.)
+namespace rogue::cli {
+
+// (No namespace `detail` here: inside rogue::cli it would hide rogue::detail.)
 
 /// `$name` when it is set and not empty, else null.
 inline const char* env_or_null(const char* name) {
@@ -72,4 +86,4 @@ inline std::string python_interpreter() {
 #endif
 }
 
-}  // namespace rogue::examples
+}  // namespace rogue::cli

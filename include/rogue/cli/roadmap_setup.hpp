@@ -1,7 +1,11 @@
 #pragma once
 /// \file
-/// Roadmaps for the example programs: build one for a scenario, system and controller, save it,
-/// load it back checked against what it is asked for, and prepare the per-query guide.
+/// Roadmaps for the program: build one for a scenario, robot and controller, save it, load it back
+/// checked against what it is asked for, and prepare the per-query guide. What a robot's
+/// roadmap is made of (its configurations, metric and milestone grid) comes from its
+/// description (cli/robot.hpp).
+
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
 #include <yaml-cpp/yaml.h>
 #include <Eigen/Core>
@@ -14,9 +18,9 @@
 #include <string>
 #include <utility>
 
-#include "controllers/learned.hpp"
-#include "planning/roadmap_options.hpp"
-#include "planning/setup.hpp"
+#include "rogue/cli/learned.hpp"
+#include "rogue/cli/roadmap_options.hpp"
+#include "rogue/cli/robot.hpp"
 #include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/io/obstacle_lines.hpp"
 #include "rogue/io/scenario_reader.hpp"
@@ -28,9 +32,15 @@
 #include "rogue/roadmap/sparse.hpp"
 #include "rogue/roadmap/wavefront.hpp"
 
-namespace rogue::examples {
+namespace rogue::cli {
 
-using PlanarRoadmap = Roadmap<Eigen::Vector3d, WeightedMetric<3>>;
+/// The roadmap of robot R: milestones in its configurations, its roadmap metric.
+template <class R>
+using RoadmapOf = Roadmap<typename R::Config, typename R::Metric>;
+
+/// One query over robot R's roadmap (prepare_query, RogueTree).
+template <class R>
+using QueryOf = RoadmapQuery<typename R::Config, typename R::Metric>;
 
 /// The scenario file's `roadmap:` map over `d`, e.g. `roadmap: {spacing: 2}` for a large scene.
 /// Each value goes through the rule of its command-line flag (NumberRule, base/finite.hpp); a
@@ -86,13 +96,11 @@ inline RoadmapOptions read_scenario_roadmap(const std::string& file, RoadmapOpti
   return d;
 }
 
-/// The options a system and scenario call for: the robot's defaults (its description's
-/// `defaults` in systems/robots.hpp), then the scenario file's `roadmap:` map
-/// (read_scenario_roadmap), then whatever the user set, which wins.
-inline RoadmapOptions for_scenario(RoadmapOptions o, const Scenario& sc,
-                                   const std::string& system) {
-  RoadmapOptions d =
-      with_robot(system, [](auto robot) { return roadmap_options(decltype(robot)::defaults); });
+/// The options a robot and scenario call for: the robot's defaults (its description's
+/// `defaults`), then the scenario file's `roadmap:` map (read_scenario_roadmap), then whatever
+/// the user set, which wins.
+inline RoadmapOptions for_scenario(RoadmapOptions o, const Scenario& sc, const RobotDefaults& r) {
+  RoadmapOptions d = roadmap_options(r);
   if (!sc.file.empty() && std::filesystem::is_regular_file(sc.file))
     d = read_scenario_roadmap(sc.file, d);
   if (!(o.given & RoadmapOptions::kSpacing)) o.spacing = d.spacing;
@@ -105,20 +113,28 @@ inline RoadmapOptions for_scenario(RoadmapOptions o, const Scenario& sc,
   return o;
 }
 
+/// for_scenario for the robot of list L called `system`.
+template <class L>
+RoadmapOptions for_scenario(const RoadmapOptions& o, const Scenario& sc,
+                            const std::string& system) {
+  return L::with_robot(system,
+                       [&](auto robot) { return for_scenario(o, sc, decltype(robot)::defaults); });
+}
+
 inline const char* controller_names() {
   return "pose, learned (the shipped policy for the system), learned:FILE";
 }
 
-/// Calls f with the controller called `name` for system s: "pose" (the analytic law), "learned"
-/// (examples/controllers/<system>.weights) or "learned:FILE" (a weights file of `rogue train`).
-template <class S, class F>
-decltype(auto) with_controller(const std::string& name, const S& s, F&& f) {
-  if (name == "pose" || name == "pose_reaching") return f(RobotOf<S>::pose_controller(s));
-  if constexpr (requires { policy_template(s); }) {
+/// Calls f with the controller called `name` for robot R's system s: "pose" (the analytic law),
+/// "learned" (<controllers>/<system>.weights) or "learned:FILE" (a weights file of `rogue train`).
+template <class R, class F>
+decltype(auto) with_controller(const std::string& name, const typename R::System& s, F&& f) {
+  if (name == "pose" || name == "pose_reaching") return f(R::pose_controller(s));
+  if constexpr (HasPolicy<R>) {
     if (name == "learned")
-      return f(
-          load_learned_controller(shipped_policy_path(controller_dir(), std::string(s.name())), s));
-    if (name.rfind("learned:", 0) == 0) return f(load_learned_controller(name.substr(8), s));
+      return f(load_learned_controller<R>(
+          shipped_policy_path(controller_dir(), std::string(s.name())), s));
+    if (name.rfind("learned:", 0) == 0) return f(load_learned_controller<R>(name.substr(8), s));
   } else if (name == "learned" || name.rfind("learned:", 0) == 0) {
     throw std::invalid_argument("no learned controller for system '" + std::string(s.name()) +
                                 "' yet: use --controller pose");
@@ -134,44 +150,6 @@ inline std::string world_hash(const PlanarWorld& w) {
   return h.hex();
 }
 
-/// The roadmap metric: se2_metric(1, heading_weight) for (x, y, heading) configurations; plain
-/// Euclidean for a flying robot's (x, y, z).
-template <class S>
-WeightedMetric<3> roadmap_metric(const S& s, const RoadmapOptions& o) {
-#if ROGUE_HAS_MUJOCO
-  if constexpr (requires { s.params().config; })
-    if (s.params().config == mujoco::ConfigMap::spatial) return s.config_metric();
-#endif
-  (void)s;
-  return se2_metric(1.0, o.heading_weight);
-}
-
-/// True for systems whose configuration is (x, y, z): their milestones are a 3-D grid.
-template <class S>
-bool is_spatial(const S& s) {
-#if ROGUE_HAS_MUJOCO
-  if constexpr (requires { s.params().config; })
-    return s.params().config == mujoco::ConfigMap::spatial;
-#endif
-  (void)s;
-  return false;
-}
-
-/// The milestone grid of system s in scenario sc: (x, y, heading) over the world for ground
-/// robots (se2_grid); for a flying robot (x, y, z) over the world and the scenario's z_range,
-/// z_spacing apart in height.
-template <class S>
-MilestoneGrid<Eigen::Vector3d> grid_for(const Scenario& sc, const S& s, const RoadmapOptions& o) {
-  const Eigen::Vector2d lo = sc.world.min(), hi = sc.world.max();
-  if (!is_spatial(s)) return se2_grid(lo, hi, o.spacing, o.headings);
-  if (!sc.z_range)
-    throw ScenarioError(sc.file, "z_range", "a flying robot's scenario needs z_range: [lo, hi]");
-  MilestoneGrid<Eigen::Vector3d> g;
-  g.axes = {GridAxis::open(lo.x(), hi.x(), o.spacing), GridAxis::open(lo.y(), hi.y(), o.spacing),
-            GridAxis::open((*sc.z_range)[0], (*sc.z_range)[1], o.z_spacing)};
-  return g;
-}
-
 inline RoadmapBuildParams build_params(const RoadmapOptions& o) {
   RoadmapBuildParams p;
   p.rollout = {.control_period = o.control_period, .max_duration = o.t_max, .goal_radius = o.eps};
@@ -184,28 +162,29 @@ inline RoadmapBuildParams build_params(const RoadmapOptions& o) {
 /// The milestones besides the grid's: with o.passages, those in the passages narrower than the
 /// grid (rogue::passage_milestones, bridges up to the spacing long, points merged within half of
 /// it); none otherwise.
-template <class S>
-std::vector<Eigen::Vector3d> extra_milestones_for(const Scenario& sc, const S& s,
-                                                  const RoadmapOptions& o) {
+template <class R>
+std::vector<typename R::Config> extra_milestones_for(const Scenario& sc,
+                                                     const typename R::System& s,
+                                                     const RoadmapOptions& o) {
   if (!o.passages) return {};
-  if (is_spatial(s))
+  if (!R::ground)
     throw std::invalid_argument("--passages: for robots that drive on (x, y, heading); " +
                                 std::string(s.name()) + " flies");
   PassageParams p;
   p.bridge_length = o.spacing;
   p.separation = 0.5 * o.spacing;
-  return passage_milestones(s, validity_for(sc, s), grid_for(sc, s, o), p);
+  return passage_milestones(s, R::validity(sc, s), R::milestone_grid(sc, s, o), p);
 }
 
 /// Everything a roadmap file must match to be reused: the builder's own keys (its extra
 /// milestones `extras`, extra_milestones_for's) plus the scenario, its world, the system's
 /// parameters and the controller's.
-template <class S, class C>
-Fingerprint expected_fingerprint(const Scenario& sc, const S& s, const C& controller,
-                                 const RoadmapOptions& o,
-                                 const std::vector<Eigen::Vector3d>& extras) {
-  Fingerprint fp =
-      roadmap_fingerprint(s, roadmap_metric(s, o), grid_for(sc, s, o), build_params(o), extras);
+template <class R, class C>
+Fingerprint expected_fingerprint(const Scenario& sc, const typename R::System& s,
+                                 const C& controller, const RoadmapOptions& o,
+                                 const std::vector<typename R::Config>& extras) {
+  Fingerprint fp = roadmap_fingerprint(s, R::roadmap_metric(s, o), R::milestone_grid(sc, s, o),
+                                       build_params(o), extras);
   if (o.sparse > 0) fp.set("sparse_stretch", o.sparse);
   fp.set("scenario", sc.name);
   fp.set("world", world_hash(sc.world));
@@ -214,66 +193,66 @@ Fingerprint expected_fingerprint(const Scenario& sc, const S& s, const C& contro
   return fp;
 }
 
-template <class S, class C>
-Fingerprint expected_fingerprint(const Scenario& sc, const S& s, const C& controller,
-                                 const RoadmapOptions& o) {
-  return expected_fingerprint(sc, s, controller, o, extra_milestones_for(sc, s, o));
+template <class R, class C>
+Fingerprint expected_fingerprint(const Scenario& sc, const typename R::System& s,
+                                 const C& controller, const RoadmapOptions& o) {
+  return expected_fingerprint<R>(sc, s, controller, o, extra_milestones_for<R>(sc, s, o));
 }
 
 /// The roadmap thinned with stretch o.sparse, the edges kept said on stderr.
-inline PlanarRoadmap sparsify(const PlanarRoadmap& dense, const RoadmapOptions& o) {
-  PlanarRoadmap sparse = sparsify_roadmap(dense, o.sparse);
+template <class Map>
+Map sparsify(const Map& dense, const RoadmapOptions& o) {
+  Map sparse = sparsify_roadmap(dense, o.sparse);
   if (o.progress)
     std::cerr << "roadmap: sparse (stretch " << o.sparse << "): " << sparse.num_edges() << " of "
               << dense.num_edges() << " edges kept\n";
   return sparse;
 }
 
-template <class S, class C>
-PlanarRoadmap build_planar_roadmap(const Scenario& sc, const S& s, const C& controller,
-                                   const RoadmapOptions& o) {
-  const auto validity = validity_for(sc, s);
-  const auto extras = extra_milestones_for(sc, s, o);
+/// Builds robot R's roadmap for scenario sc with `controller` and options o (thinned when
+/// o.sparse > 0), its fingerprint what load_or_build_roadmap checks.
+template <class R, class C>
+RoadmapOf<R> build_robot_roadmap(const Scenario& sc, const typename R::System& s,
+                                 const C& controller, const RoadmapOptions& o) {
+  const auto validity = R::validity(sc, s);
+  const auto extras = extra_milestones_for<R>(sc, s, o);
   if (o.progress && o.passages)
     std::cerr << "roadmap: " << extras.size() << " passage milestones\n";
-  auto roadmap = build_roadmap(s, validity, controller, roadmap_metric(s, o), grid_for(sc, s, o),
-                               build_params(o), extras);
+  auto roadmap = build_roadmap(s, validity, controller, R::roadmap_metric(s, o),
+                               R::milestone_grid(sc, s, o), build_params(o), extras);
   if (o.sparse > 0) roadmap = sparsify(roadmap, o);
-  const Fingerprint expected = expected_fingerprint(sc, s, controller, o, extras);
+  const Fingerprint expected = expected_fingerprint<R>(sc, s, controller, o, extras);
   for (const auto& [k, v] : expected.entries()) roadmap.fingerprint().set(k, v);
   return roadmap;
 }
 
 /// Loads `path` when it exists (refusing a file built for something else), otherwise builds the
 /// roadmap and saves it there (atomically). An empty path only builds.
-template <class S, class C>
-std::shared_ptr<const PlanarRoadmap> load_or_build_roadmap(const std::string& path,
-                                                           const Scenario& sc, const S& s,
-                                                           const C& controller,
-                                                           const RoadmapOptions& o) {
+template <class R, class C>
+std::shared_ptr<const RoadmapOf<R>> load_or_build_roadmap(const std::string& path,
+                                                          const Scenario& sc,
+                                                          const typename R::System& s,
+                                                          const C& controller,
+                                                          const RoadmapOptions& o) {
   if (!path.empty() && std::filesystem::exists(path)) {
-    return std::make_shared<const PlanarRoadmap>(load_roadmap<Eigen::Vector3d>(
-        path, expected_fingerprint(sc, s, controller, o), roadmap_metric(s, o)));
+    return std::make_shared<const RoadmapOf<R>>(load_roadmap<typename R::Config>(
+        path, expected_fingerprint<R>(sc, s, controller, o), R::roadmap_metric(s, o)));
   }
-  auto roadmap = build_planar_roadmap(sc, s, controller, o);
+  auto roadmap = build_robot_roadmap<R>(sc, s, controller, o);
   if (!path.empty()) {
     if (const auto dir = std::filesystem::path(path).parent_path(); !dir.empty())
       std::filesystem::create_directories(dir);
     save_roadmap(path, roadmap);
   }
-  return std::make_shared<const PlanarRoadmap>(std::move(roadmap));
+  return std::make_shared<const RoadmapOf<R>>(std::move(roadmap));
 }
 
-/// One query of the example programs over a shared roadmap (prepare_query, RogueTree).
-using PlanarQuery = RoadmapQuery<Eigen::Vector3d, WeightedMetric<3>>;
-
 /// prepare_query with the connection a roadmap of options `o` was built with.
-template <class P, class C>
-std::shared_ptr<const PlanarQuery> prepare_planar_query(
-    const std::shared_ptr<const PlanarRoadmap>& roadmap, const P& problem, const C& controller,
-    const RoadmapOptions& o) {
+template <class Map, class P, class C>
+auto prepare_robot_query(const std::shared_ptr<const Map>& roadmap, const P& problem,
+                         const C& controller, const RoadmapOptions& o) {
   return prepare_query(roadmap, problem.system, problem.validity, controller, problem.start,
                        problem.goal, build_params(o));
 }
 
-}  // namespace rogue::examples
+}  // namespace rogue::cli

@@ -21,6 +21,8 @@
 /// (<out>.ckpt) like `rogue train`; every query's plan is re-propagated by the planners'
 /// propagator before it counts, and its record is the planners' run record.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -35,18 +37,18 @@
 #include <utility>
 #include <vector>
 
-#include "controllers/learned.hpp"
-#include "planning/results_file.hpp"
-#include "planning/roadmap_setup.hpp"
-#include "planning/run.hpp"
-#include "planning/setup.hpp"
 #include "rogue/base/angles.hpp"
+#include "rogue/cli/learned.hpp"
+#include "rogue/cli/results_file.hpp"
+#include "rogue/cli/roadmap_setup.hpp"
+#include "rogue/cli/robot.hpp"
+#include "rogue/cli/run.hpp"
 #include "rogue/io/run_record.hpp"
 #include "rogue/learning/sac_her.hpp"
 #include "rogue/learning/scene_task.hpp"
 #include "rogue/problem/solution.hpp"
 
-namespace rogue::examples {
+namespace rogue::cli {
 
 struct BaselineOptions {
   std::string kind;  ///< sac-her | h-sac-her | controller
@@ -96,11 +98,11 @@ inline void find_plateau(const std::vector<LearningCurvePoint>& curve, BaselineS
 }
 
 /// The problem of every query of the scenario, with its eps as the goal radius.
-template <class S>
-auto query_problems(const Scenario& sc, const S& system) {
-  std::vector<decltype(make_problem(sc, 0, system))> problems;
+template <class R>
+auto query_problems(const Scenario& sc, const typename R::System& system) {
+  std::vector<decltype(R::problem(sc, 0, system, GoalTest{}))> problems;
   for (std::size_t i = 0; i < sc.queries.size(); ++i)
-    problems.push_back(make_problem(sc, i, system, GoalTest{.radius = sc.eps}));
+    problems.push_back(R::problem(sc, i, system, GoalTest{.radius = sc.eps}));
   return problems;
 }
 
@@ -114,14 +116,14 @@ GoalTaskParams baseline_drive_task(const Scenario& sc, const BaselineOptions& o)
   return task;
 }
 
-template <class S, class P, class Act, class F>
-auto with_baseline_trainer(const Scenario& sc, const S& system, const std::vector<P>& problems,
-                           const BaselineOptions& o, Act act, Eigen::VectorXd action_low,
-                           Eigen::VectorXd action_high, F&& f) {
-  using R = RobotOf<S>;
+template <class R, class P, class Act, class F>
+auto with_baseline_trainer(const Scenario& sc, const typename R::System& system,
+                           const std::vector<P>& problems, const BaselineOptions& o, Act act,
+                           Eigen::VectorXd action_low, Eigen::VectorXd action_high, F&& f) {
+  using S = typename R::System;
   constexpr bool planar = !std::is_same_v<typename R::GoalSampler, SpatialGoalSampler>;
-  using O = SceneObservation<S, typename ObservationFor<S>::type, planar>;
-  using V = decltype(validity_for(sc, system));
+  using O = SceneObservation<S, typename R::Observation, planar>;
+  using V = decltype(R::validity(sc, system));
   using Metric = WeightedMetric<3>;
   using Sampler = SceneGoalSampler<S, V>;
   using Trainer = HerTrainer<S, O, Metric, Sampler, Act, V>;
@@ -135,11 +137,11 @@ auto with_baseline_trainer(const Scenario& sc, const S& system, const std::vecto
   task.min_distance = 0;
   constexpr int position_dims = planar ? 2 : 3;
   task.max_distance = (upper - lower).head<position_dims>().norm();
-  Policy pol = scene_policy_template(policy_template(system, task), O::extra);
+  Policy pol = scene_policy_template(policy_template<R>(system, task), O::extra);
   pol.action_low = std::move(action_low);
   pol.action_high = std::move(action_high);
   pol.fingerprint.set("observation",
-                      std::string(O(system, ObservationFor<S>::make(system), lower, upper).name()));
+                      std::string(O(system, R::observation(system), lower, upper).name()));
   task.describe(pol.fingerprint);  // a loaded policy must have been trained for this task
   pol.fingerprint.set("baseline", o.kind);
   pol.fingerprint.set("scene", sc.name);
@@ -160,37 +162,26 @@ auto with_baseline_trainer(const Scenario& sc, const S& system, const std::vecto
     hp.checkpoint.clear();
   else if (std::filesystem::exists(hp.checkpoint))
     std::fprintf(stderr, "baseline: resuming from %s\n", hp.checkpoint.string().c_str());
-  Trainer trainer(system, O(system, ObservationFor<S>::make(system), lower, upper),
-                  first.goal_metric, pol, sac, task, hp,
-                  Sampler(validity_for(sc, system), typename S::Config(lower),
+  Trainer trainer(system, O(system, R::observation(system), lower, upper), first.goal_metric, pol,
+                  sac, task, hp,
+                  Sampler(R::validity(sc, system), typename S::Config(lower),
                           typename S::Config(upper), queries, planar ? 2 : -1,
                           {.free_min_distance = R::defaults.min_goal_distance,
                            .free_max_distance = R::defaults.max_goal_distance}),
-                  std::move(act), validity_for(sc, system));
+                  std::move(act), R::validity(sc, system));
   return f(trainer, pol);
 }
 
-/// Trains (or loads) the baseline for the scenario and runs every query; appends the records to
-/// o.records when given. Returns the summary (bugs: plans that reached the goal in training's
-/// environment but failed re-propagation).
-inline BaselineSummary baseline_command(const Scenario& sc, const BaselineOptions& o) {
-  if (o.kind != "sac-her" && o.kind != "h-sac-her" && o.kind != "controller")
-    throw std::invalid_argument("baseline: unknown baseline '" + o.kind +
-                                "' (expected one of: " + baseline_names() + ")");
-  const bool trained = o.kind != "controller";
-  if (trained && o.out.empty() && o.load.empty())
-    throw std::invalid_argument("baseline: give --out FILE (train) or --load FILE (run a policy)");
-  if (!trained && !(o.out.empty() && o.load.empty()))
-    throw std::invalid_argument(
-        "baseline controller: nothing is trained or loaded (no --out or --load); --controller "
-        "names the controller");
-  const std::string system_name = scenario_robot(sc);
+/// baseline_command with robot R, the scenario's robot called `system_name`.
+template <class R>
+BaselineSummary baseline_as(const Scenario& sc, const BaselineOptions& o,
+                            const std::string& system_name) {
   BaselineSummary summary;
-  with_system(system_name, sc, [&](const auto& system) {
-    using S = std::decay_t<decltype(system)>;
-    using R = RobotOf<S>;
+  {
+    const typename R::System system = make_system<R>(system_name, sc);
+    using S = typename R::System;
     constexpr bool planar = !std::is_same_v<typename R::GoalSampler, SpatialGoalSampler>;
-    const auto problems = query_problems(sc, system);
+    const auto problems = query_problems<R>(sc, system);
     // Every query driven once by drive(start, goal), an EpisodeOutcome: re-validated, recorded.
     auto run_queries = [&](auto&& drive) {
       for (std::size_t i = 0; i < problems.size(); ++i) {
@@ -261,18 +252,23 @@ inline BaselineSummary baseline_command(const Scenario& sc, const BaselineOption
       run_queries([&](const auto& x0, const auto& g) { return trainer.drive(policy, x0, g); });
     };
     if (o.kind == "sac-her") {
-      Policy base = policy_template(system, goal_task(R::defaults));
-      with_baseline_trainer(sc, system, problems, o, DirectControl{}, base.action_low,
-                            base.action_high, run);
-      return;
+      if constexpr (HasPolicy<R>) {
+        Policy base = policy_template<R>(system, goal_task(R::defaults));
+        with_baseline_trainer<R>(sc, system, problems, o, DirectControl{}, base.action_low,
+                                 base.action_high, run);
+        return summary;
+      } else {
+        throw std::invalid_argument("baseline sac-her: no policy template for system '" +
+                                    system_name + "'");
+      }
     }
-    with_controller(o.controller, system, [&](const auto& c) {
+    with_controller<R>(o.controller, system, [&](const auto& c) {
       using Act = LocalGoalControl<std::decay_t<decltype(c)>>;
       const Act act{c, planar ? 2 : -1};
       if (o.kind == "controller") {
         // The local goal is the query's goal itself: the offset from where the robot is.
         const GoalEnvironment scene(system, problems.front().goal_metric,
-                                    baseline_drive_task<R>(sc, o), act, validity_for(sc, system));
+                                    baseline_drive_task<R>(sc, o), act, R::validity(sc, system));
         run_queries([&](const auto& x0, const auto& goal) {
           auto env = scene;  // its controller may hold state: a fresh copy per drive
           return env.drive(x0, goal, [&](const auto& x, const auto& g) {
@@ -283,13 +279,38 @@ inline BaselineSummary baseline_command(const Scenario& sc, const BaselineOption
         });
         return;
       }
-      const double r = R::defaults.max_goal_distance;
-      Eigen::VectorXd high = Eigen::VectorXd::Constant(3, r);
-      if (planar) high[2] = std::numbers::pi;
-      with_baseline_trainer(sc, system, problems, o, act, -high, high, run);
+      if constexpr (HasPolicy<R>) {
+        const double r = R::defaults.max_goal_distance;
+        Eigen::VectorXd high = Eigen::VectorXd::Constant(3, r);
+        if (planar) high[2] = std::numbers::pi;
+        with_baseline_trainer<R>(sc, system, problems, o, act, -high, high, run);
+      } else {
+        throw std::invalid_argument("baseline " + o.kind + ": no policy template for system '" +
+                                    system_name + "'");
+      }
     });
-  });
+  }
   return summary;
 }
 
-}  // namespace rogue::examples
+/// Trains (or loads) the baseline for the scenario and runs every query with the scenario's robot
+/// (of list L); appends the records to o.records when given. Returns the summary (bugs: plans
+/// that reached the goal in training's environment but failed re-propagation).
+template <class L>
+BaselineSummary baseline_command(const Scenario& sc, const BaselineOptions& o) {
+  if (o.kind != "sac-her" && o.kind != "h-sac-her" && o.kind != "controller")
+    throw std::invalid_argument("baseline: unknown baseline '" + o.kind +
+                                "' (expected one of: " + baseline_names() + ")");
+  const bool trained = o.kind != "controller";
+  if (trained && o.out.empty() && o.load.empty())
+    throw std::invalid_argument("baseline: give --out FILE (train) or --load FILE (run a policy)");
+  if (!trained && !(o.out.empty() && o.load.empty()))
+    throw std::invalid_argument(
+        "baseline controller: nothing is trained or loaded (no --out or --load); --controller "
+        "names the controller");
+  const std::string system_name = L::scenario_robot(sc);
+  return L::with_robot(
+      system_name, [&](auto robot) { return baseline_as<decltype(robot)>(sc, o, system_name); });
+}
+
+}  // namespace rogue::cli

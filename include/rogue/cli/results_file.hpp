@@ -9,6 +9,8 @@
 ///   belonged to is redone once and the next append starts on a fresh line. Any other unreadable
 ///   line is an error naming the file and the line: it was not written by us.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -24,7 +26,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace rogue::examples {
+namespace rogue::cli {
 
 /// Calls `on_line(json, line_number)` for every line of `path` (missing file: no call) and
 /// returns how many bytes of a cut-off last line it truncated (0: none). `who` prefixes the
@@ -105,4 +107,4 @@ class AppendOnlyLines {
   int fd_;
 };
 
-}  // namespace rogue::examples
+}  // namespace rogue::cli

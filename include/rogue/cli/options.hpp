@@ -1,9 +1,12 @@
 #pragma once
-// The program's numeric options go through the library's one number check (rogue::NumberRule in
-// base/finite.hpp), as CLI11 validators: CLI11 puts the flag in front of the message, e.g.
-// "--time: expected a number > 0 or inf, got nan". CLI11's own PositiveNumber lets NaN through,
-// and its unsigned conversion wraps "-1" and saturates 2^64: whole numbers are checked here as
-// text, before any conversion.
+/// \file
+/// The program's numeric options go through the library's one number check (rogue::NumberRule in
+/// base/finite.hpp), as CLI11 validators: CLI11 puts the flag in front of the message, e.g.
+/// "--time: expected a number > 0 or inf, got nan". CLI11's own PositiveNumber lets NaN through,
+/// and its unsigned conversion wraps "-1" and saturates 2^64: whole numbers are checked here as
+/// text, before any conversion.
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <CLI/CLI.hpp>
 
 #include <charconv>
@@ -13,7 +16,7 @@
 
 #include "rogue/base/finite.hpp"
 
-namespace rogue::examples {
+namespace rogue::cli {
 
 /// A real-valued option admitted by `rule`.
 inline CLI::Validator number_option(const NumberRule& rule) {
@@ -48,4 +51,4 @@ inline CLI::Validator whole_option(std::uint64_t lo,
 inline constexpr std::uint64_t kIntMax = std::numeric_limits<int>::max();
 inline constexpr std::uint64_t kUnsignedMax = std::numeric_limits<unsigned>::max();
 
-}  // namespace rogue::examples
+}  // namespace rogue::cli

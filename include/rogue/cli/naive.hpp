@@ -8,13 +8,15 @@
 /// arrives somewhere in the eps-ball with some velocity (the gaps), and in narrow passages that
 /// difference ends in a wall.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <Eigen/Core>
 #include <memory>
 #include <string>
 
-#include "planning/roadmap_setup.hpp"
+#include "rogue/cli/roadmap_setup.hpp"
 
-namespace rogue::examples {
+namespace rogue::cli {
 
 struct NaiveExecution {
   bool path_found = false;  ///< the wavefront reaches the start
@@ -27,12 +29,11 @@ struct NaiveExecution {
 };
 
 /// Runs the naive execution for one query of `roadmap` with `controller`.
-template <class P, class C>
-NaiveExecution execute_roadmap_path(const std::shared_ptr<const PlanarRoadmap>& roadmap,
-                                    const P& problem, const C& controller,
-                                    const RoadmapOptions& o) {
+template <class Map, class P, class C>
+NaiveExecution execute_roadmap_path(const std::shared_ptr<const Map>& roadmap, const P& problem,
+                                    const C& controller, const RoadmapOptions& o) {
   NaiveExecution r;
-  const auto data = prepare_planar_query(roadmap, problem, controller, o);
+  const auto data = prepare_robot_query(roadmap, problem, controller, o);
   const auto path = wavefront_path(data->wavefront, data->start.vertex);
   r.milestones = path.size();
   if (path.empty()) {
@@ -46,7 +47,7 @@ NaiveExecution execute_roadmap_path(const std::shared_ptr<const PlanarRoadmap>& 
       .control_period = o.control_period, .max_duration = o.t_max, .goal_radius = o.eps};
   auto x = problem.start;
   for (std::size_t i = 1; i < path.size(); ++i) {
-    const Eigen::Vector3d q = data->milestone(path[i]);
+    const auto q = data->milestone(path[i]);
     const auto roll = prop.rollout(x, controller, q, metric, rp);
     r.duration += roll.duration;
     x = roll.end;
@@ -68,4 +69,4 @@ NaiveExecution execute_roadmap_path(const std::shared_ptr<const PlanarRoadmap>& 
   return r;
 }
 
-}  // namespace rogue::examples
+}  // namespace rogue::cli

@@ -5,17 +5,19 @@
 /// (rogue/roadmap/update.hpp); the result is the roadmap `rogue roadmap build` makes for the
 /// changed scenario.
 
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
-#include "planning/roadmap_setup.hpp"
+#include "rogue/cli/roadmap_setup.hpp"
 #include "rogue/roadmap/roadmap_io.hpp"
 #include "rogue/roadmap/update.hpp"
 
-namespace rogue::examples {
+namespace rogue::cli {
 
 /// What an update wrote: the new roadmap's statistics and how much of it was redone.
 struct UpdateSummary {
@@ -29,12 +31,13 @@ struct UpdateSummary {
 /// for `after` has, written to `out`. The old roadmap is read and the new one written in rows,
 /// without building either graph (a large roadmap's update is mostly that memory). Planar worlds
 /// only: the worlds must have the same bounds.
-template <class S, class C>
+template <class R, class C>
 UpdateSummary update_planar_roadmap(const Scenario& before, const Scenario& after,
-                                    const std::string& from, const S& s, const C& controller,
-                                    const RoadmapOptions& built_with, const RoadmapOptions& o,
-                                    const std::string& out) {
-  if constexpr (!std::is_same_v<decltype(validity_for(after, s)), PlanarValidity<S>>) {
+                                    const std::string& from, const typename R::System& s,
+                                    const C& controller, const RoadmapOptions& built_with,
+                                    const RoadmapOptions& o, const std::string& out) {
+  using S = typename R::System;
+  if constexpr (!std::is_same_v<decltype(R::validity(after, s)), PlanarValidity<S>>) {
     throw std::invalid_argument("roadmap update: " + std::string(s.name()) +
                                 " does not plan in a planar world of boxes; build afresh");
   } else {
@@ -46,14 +49,14 @@ UpdateSummary update_planar_roadmap(const Scenario& before, const Scenario& afte
       throw std::invalid_argument("roadmap update: " + after.file +
                                   ": the world's bounds differ from " + before.file +
                                   "'s; only obstacles may change (build afresh)");
-    const auto metric = roadmap_metric(s, built_with);
-    const auto old = load_roadmap_rows<Eigen::Vector3d>(
-        from, expected_fingerprint(before, s, controller, built_with), metric);
+    const auto metric = R::roadmap_metric(s, built_with);
+    const auto old = load_roadmap_rows<typename R::Config>(
+        from, expected_fingerprint<R>(before, s, controller, built_with), metric);
     const auto changed = changed_boxes(before.world.boxes(), after.world.boxes());
-    auto update = update_roadmap_rows(old, s, validity_for(after, s), controller,
-                                      roadmap_metric(s, o), grid_for(after, s, o), changed,
-                                      footprint_of(s).bounding_radius(), build_params(o));
-    const Fingerprint expected = expected_fingerprint(after, s, controller, o);
+    auto update = update_roadmap_rows(old, s, R::validity(after, s), controller,
+                                      R::roadmap_metric(s, o), R::milestone_grid(after, s, o),
+                                      changed, R::footprint(s).bounding_radius(), build_params(o));
+    const Fingerprint expected = expected_fingerprint<R>(after, s, controller, o);
     for (const auto& [k, v] : expected.entries()) update.fingerprint().set(k, v);
     std::fprintf(stderr, "roadmap update: %zu boxes changed, %zu of %zu milestones redone\n",
                  changed.size(), update.sources_redone(), update.num_milestones());
@@ -64,4 +67,4 @@ UpdateSummary update_planar_roadmap(const Scenario& before, const Scenario& afte
   }
 }
 
-}  // namespace rogue::examples
+}  // namespace rogue::cli

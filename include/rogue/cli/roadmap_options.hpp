@@ -1,9 +1,11 @@
 #pragma once
 /// \file
-/// How the example programs build a roadmap: the options a user, a scenario file and a robot's
-/// description (systems/robots.hpp) set.
+/// How the program builds a roadmap: the options a user, a scenario file and a robot's
+/// description (cli/robot.hpp) set.
 
-namespace rogue::examples {
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
+namespace rogue::cli {
 
 /// How a roadmap is built (the paper's defaults: 1 m grid, 4 headings, T_max 10 s, eps 0.5, each
 /// controller decision held 1 s).
@@ -40,4 +42,4 @@ struct RoadmapOptions {
   unsigned given = 0;
 };
 
-}  // namespace rogue::examples
+}  // namespace rogue::cli

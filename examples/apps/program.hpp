@@ -1,0 +1,107 @@
+#pragma once
+// Our `rogue` program: rogue::cli over the shipped robots (systems/robots.hpp), with the MPI
+// roadmap build where rogue was built with MPI. The per-robot bodies of the commands (planning,
+// roadmaps, learning) are compiled in translation units of their own, one per robot and group
+// (CMakeLists.txt generates them from ROGUE_EXAMPLES_INSTANTIATE below), so that no translation
+// unit holds every robot's planners at once: main.cpp declares them extern and only wires the
+// commands.
+#include "rogue/cli/main.hpp"
+#include "systems/robots.hpp"
+
+#if ROGUE_HAS_MPI
+#include "rogue/mpi/cli.hpp"
+#endif
+
+namespace rogue::examples {
+
+#if ROGUE_HAS_MPI
+using RoadmapBuild = mpi::MpiRoadmapBuild;
+#else
+using RoadmapBuild = cli::LocalRoadmapBuild;
+#endif
+
+}  // namespace rogue::examples
+
+// The bodies of one group for robot R; PREFIX is `extern` (a declaration) or empty (the
+// instantiation).
+#define ROGUE_EXAMPLES_RUN_BODY(PREFIX, R, E)                                              \
+  PREFIX template rogue::RunRecord rogue::cli::run_query_with<R, E>(                       \
+      const rogue::Scenario&, const rogue::cli::RunConfig&, const rogue::cli::AnyRoadmap&, \
+      const rogue::DynobenchModel*, const R::System&);
+#define ROGUE_EXAMPLES_RANDOM_BODIES(PREFIX, R) \
+  ROGUE_EXAMPLES_RUN_BODY(PREFIX, R, rogue::cli::RandomExpansionEntry)
+#define ROGUE_EXAMPLES_RLG_BODIES(PREFIX, R) \
+  ROGUE_EXAMPLES_RUN_BODY(PREFIX, R, rogue::cli::RlgExpansionEntry)
+#define ROGUE_EXAMPLES_ROGUE_BODIES(PREFIX, R) \
+  ROGUE_EXAMPLES_RUN_BODY(PREFIX, R, rogue::cli::RogueExpansionEntry)
+// The improver parts (cli/run.hpp, improve_part) of the planar systems, one part a unit: the
+// optimisers of one system take about as much to compile as all its planners.
+#define ROGUE_EXAMPLES_PART(PREFIX, X, P)                                                        \
+  PREFIX template bool rogue::cli::improve_part<X, P>(                                           \
+      X&, const P&, rogue::cli::PlannerPropagator<P>&, rogue::Rng&, rogue::cli::PlannerPath<P>&, \
+      int, rogue::PlannerStats&);
+#define ROGUE_EXAMPLES_UNICYCLE_PART(PREFIX, X)                         \
+  ROGUE_EXAMPLES_PART(PREFIX, X, rogue::PlanarProblem<rogue::Unicycle>) \
+  ROGUE_EXAMPLES_PART(PREFIX, X, rogue::DynobenchProblem)
+#define ROGUE_EXAMPLES_SHORTCUT_UNICYCLE_PARTS(PREFIX) \
+  ROGUE_EXAMPLES_UNICYCLE_PART(PREFIX, rogue::cli::ShortcutOf<rogue::examples::Treaded>)
+#define ROGUE_EXAMPLES_FREETIME_UNICYCLE_PARTS(PREFIX) \
+  ROGUE_EXAMPLES_UNICYCLE_PART(PREFIX, rogue::FreeTimeOptimizer<rogue::Unicycle>)
+#define ROGUE_EXAMPLES_TRAJOPT_UNICYCLE_PARTS(PREFIX) \
+  ROGUE_EXAMPLES_UNICYCLE_PART(PREFIX, rogue::TrajectoryOptimizer<rogue::Unicycle>)
+#define ROGUE_EXAMPLES_SHORTCUT_CAR_PARTS(PREFIX)                                \
+  ROGUE_EXAMPLES_PART(PREFIX, rogue::cli::ShortcutOf<rogue::examples::CarRobot>, \
+                      rogue::PlanarProblem<rogue::Car>)
+#define ROGUE_EXAMPLES_FREETIME_CAR_PARTS(PREFIX)                   \
+  ROGUE_EXAMPLES_PART(PREFIX, rogue::FreeTimeOptimizer<rogue::Car>, \
+                      rogue::PlanarProblem<rogue::Car>)
+#define ROGUE_EXAMPLES_TRAJOPT_CAR_PARTS(PREFIX)                      \
+  ROGUE_EXAMPLES_PART(PREFIX, rogue::TrajectoryOptimizer<rogue::Car>, \
+                      rogue::PlanarProblem<rogue::Car>)
+#define ROGUE_EXAMPLES_ALL_PARTS(PREFIX)         \
+  ROGUE_EXAMPLES_SHORTCUT_UNICYCLE_PARTS(PREFIX) \
+  ROGUE_EXAMPLES_FREETIME_UNICYCLE_PARTS(PREFIX) \
+  ROGUE_EXAMPLES_TRAJOPT_UNICYCLE_PARTS(PREFIX)  \
+  ROGUE_EXAMPLES_SHORTCUT_CAR_PARTS(PREFIX)      \
+  ROGUE_EXAMPLES_FREETIME_CAR_PARTS(PREFIX)      \
+  ROGUE_EXAMPLES_TRAJOPT_CAR_PARTS(PREFIX)
+
+#define ROGUE_EXAMPLES_LEARN_BODIES(PREFIX, R)                                           \
+  PREFIX template int rogue::cli::train_as<R>(const rogue::cli::TrainOptions&);          \
+  PREFIX template int rogue::cli::controller_eval_as<R>(const rogue::cli::EvalOptions&); \
+  PREFIX template rogue::cli::BaselineSummary rogue::cli::baseline_as<R>(                \
+      const rogue::Scenario&, const rogue::cli::BaselineOptions&, const std::string&);
+#define ROGUE_EXAMPLES_ROADMAP_BODIES(PREFIX, R)                                                \
+  PREFIX template rogue::cli::AnyRoadmap rogue::cli::roadmap_for_as<R>(                         \
+      const rogue::Scenario&, const rogue::cli::RunConfig&, const std::string&);                \
+  PREFIX template rogue::cli::AnyRoadmap rogue::cli::suite_roadmap_as<R>(                       \
+      const std::string&, const rogue::Scenario&, const std::string&, const std::string&,       \
+      const rogue::cli::RoadmapOptions&);                                                       \
+  PREFIX template int rogue::cli::roadmap_build_as<R, rogue::examples::RoadmapBuild>(           \
+      const rogue::Scenario&, const rogue::cli::RunConfig&, const std::string&);                \
+  PREFIX template int rogue::cli::roadmap_update_as<R>(                                         \
+      const rogue::Scenario&, const rogue::Scenario&, const rogue::cli::RoadmapCommandOptions&, \
+      const rogue::cli::RoadmapOptions&);                                                       \
+  PREFIX template void rogue::cli::naive_as<R>(const rogue::Scenario&, const std::string&,      \
+                                               const rogue::cli::SuiteOptions&, std::size_t&,   \
+                                               std::size_t&, std::size_t&);                     \
+  PREFIX template int rogue::cli::bound_as<R>(const rogue::Scenario&, const std::string&);
+
+#define ROGUE_EXAMPLES_ALL_BODIES(PREFIX, R) \
+  ROGUE_EXAMPLES_RANDOM_BODIES(PREFIX, R)    \
+  ROGUE_EXAMPLES_RLG_BODIES(PREFIX, R)       \
+  ROGUE_EXAMPLES_ROGUE_BODIES(PREFIX, R)     \
+  ROGUE_EXAMPLES_LEARN_BODIES(PREFIX, R)     \
+  ROGUE_EXAMPLES_ROADMAP_BODIES(PREFIX, R)
+
+// Every robot's bodies and the improver parts are compiled elsewhere (the generated translation
+// units); unicycle2's improver runs on Dynobench's problems too (plan --goal-state-tolerance).
+#define ROGUE_EXAMPLES_EXTERN extern
+ROGUE_EXAMPLES_ALL_PARTS(ROGUE_EXAMPLES_EXTERN)
+ROGUE_EXAMPLES_ALL_BODIES(ROGUE_EXAMPLES_EXTERN, rogue::examples::Treaded)
+ROGUE_EXAMPLES_ALL_BODIES(ROGUE_EXAMPLES_EXTERN, rogue::examples::Unicycle2)
+ROGUE_EXAMPLES_ALL_BODIES(ROGUE_EXAMPLES_EXTERN, rogue::examples::CarRobot)
+#if ROGUE_HAS_MUJOCO
+ROGUE_EXAMPLES_ALL_BODIES(ROGUE_EXAMPLES_EXTERN, rogue::examples::MushrRobot)
+ROGUE_EXAMPLES_ALL_BODIES(ROGUE_EXAMPLES_EXTERN, rogue::examples::X2Robot)
+#endif
