@@ -22,7 +22,7 @@ expect_refusal() {
 # Budgets: NaN is never "unlimited"; the blossom is a whole number.
 expect_refusal "--time: expected a number > 0 or inf, got nan" plan --time nan --iterations 10
 expect_refusal "--time: expected a number > 0, got nan" bench --time nan --out "$out/b.jsonl"
-expect_refusal "--blossom: expected a whole number in [0, 2147483647], got '-5'" plan --blossom -5
+expect_refusal "--blossom: expected a whole number >= 0 (at most 2147483647), got '-5'" plan --blossom -5
 expect_refusal "--iterations: expected a whole number" plan --iterations 0
 # Roadmap build knobs.
 for flag in --tmax --eps --control-period --spacing --z-spacing; do
@@ -30,7 +30,7 @@ for flag in --tmax --eps --control-period --spacing --z-spacing; do
 done
 expect_refusal "--reach: expected a number > 0 or inf, got nan" roadmap build --reach nan --out "$out/r.roadmap"
 expect_refusal "spacing 1e-300 gives more than 1e9 milestones on one axis" roadmap build --spacing 1e-300 --out "$out/r.roadmap"
-expect_refusal "--headings: expected a whole number in [1, 2147483647], got '0'" roadmap build --headings 0 --out "$out/r.roadmap"
+expect_refusal "--headings: expected a whole number >= 1 (at most 2147483647), got '0'" roadmap build --headings 0 --out "$out/r.roadmap"
 # Silent accepts: a negative goal radius, seeds that wrapped around.
 expect_refusal "--goal-radius: expected a number > 0, got -1" plan --goal-radius -1
 expect_refusal "--goal-leg: expected a number >= 0, got -1" plan --goal-leg -1
@@ -39,8 +39,8 @@ expect_refusal "--sparse: expected 0 (dense) or a stretch >= 1, got nan" roadmap
 expect_refusal "--goal-leg: expected a number >= 0, got nan" plan --goal-leg nan
 expect_refusal "--goal-radius: expected a number > 0, got nan" plan --goal-radius nan
 expect_refusal "--goal-heading-weight: expected a number >= 0, got nan" plan --goal-heading-weight nan
-expect_refusal "--seed: expected a whole number in [0, 18446744073709551615], got '-1'" plan --seed -1
-expect_refusal "--seed: expected a whole number in [0, 18446744073709551615], got '18446744073709551616'" plan --seed 18446744073709551616
+expect_refusal "--seed: expected a whole number >= 0 (at most 18446744073709551615), got '-1'" plan --seed -1
+expect_refusal "--seed: expected a whole number >= 0 (at most 18446744073709551615), got '18446744073709551616'" plan --seed 18446744073709551616
 expect_refusal "--seed: expected a whole number" train --seed 1e3 --out "$out/w.weights"
 expect_refusal "--lr: expected a number > 0, got nan" train --lr nan --out "$out/w.weights"
 expect_refusal "--tmax: expected a number > 0, got inf" controller eval --tmax inf

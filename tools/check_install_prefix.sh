@@ -65,7 +65,8 @@ unset ROGUE_DATA_DIR ROGUE_SCENARIO_DIR ROGUE_CONTROLLER_DIR ROGUE_PYTHON
   fail "rogue demo"
 }
 grep -q "^wrote demo/narrow_dirt_rogue.svg$" demo.err || fail "demo: no 'wrote' line for its SVG"
-grep -q "^wrote demo/narrow_treaded.roadmap$" demo.err || fail "demo: no 'wrote' line for its roadmap"
+grep -q "^wrote out/roadmaps/narrow_treaded_[0-9a-f]*\.roadmap$" demo.err ||
+  fail "demo: no 'wrote' line for its roadmap (in the cache bench shares)"
 [ "$(grep -c '^wrote .*\.svg$' demo.err)" -eq 6 ] || fail "demo: not six 'wrote ...svg' lines"
 [ -s demo/narrow_rrt_random.svg ] || fail "demo: no picture"
 step "rogue demo"
@@ -82,7 +83,7 @@ grep -q "^# rogue-plan" plan.csv || fail "plan: plan.csv is not a plan"
 step "rogue plan --controller learned"
 
 if [ "$mujoco" = mujoco ]; then
-  "$rogue" plan --scenario maze --iterations 20 >maze.out 2>maze.err || {
+  "$rogue" plan --scenario maze --expansion random --iterations 20 >maze.out 2>maze.err || {
     cat maze.err >&2
     fail "rogue plan --scenario maze (MuJoCo)"
   }

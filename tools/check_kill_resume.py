@@ -189,7 +189,9 @@ def check_bench(rogue, out, rng):
     ref_path, ref_roadmaps = os.path.join(out, "bench_ref.jsonl"), os.path.join(out, "ref_roadmaps")
     seconds, _ = run(args(ref_path, ref_roadmaps), os.path.join(out, "bench_ref.log"), ref_path)
     reference = {run_identity(r): deterministic(r) for r in bench_lines(ref_path, "bench")}
-    roadmap_name = "narrow_treaded_pose.roadmap"
+    # The cache names a roadmap by scenario, system and its fingerprint's hash: one file here.
+    cached = sorted(os.listdir(ref_roadmaps)) if os.path.isdir(ref_roadmaps) else []
+    roadmap_name = cached[0] if len(cached) == 1 else "narrow_treaded_?.roadmap"
     ref_roadmap = read_bytes(os.path.join(ref_roadmaps, roadmap_name))
     if not reference or ref_roadmap is None:
         return fail("bench: the uninterrupted run wrote no results or no roadmap")

@@ -38,6 +38,9 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(rogue_cli PRIVATE --param=ggc-min-expand=20 --param=ggc-min-heapsize=32768)
 endif()
 target_link_libraries(rogue_cli PRIVATE rogue_examples rogue::cli nlohmann_json::nlohmann_json)
+# Every unit includes program.hpp, whose headers are most of each unit's compile time: parsed once
+# into a precompiled header that the units load.
+target_precompile_headers(rogue_cli PRIVATE program.hpp)
 if(ROGUE_HAS_MPI)  # `mpirun -np N rogue roadmap build ...`
   target_link_libraries(rogue_cli PRIVATE rogue::mpi)
 endif()

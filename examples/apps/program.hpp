@@ -73,7 +73,8 @@ using RoadmapBuild = cli::LocalRoadmapBuild;
       const rogue::Scenario&, const rogue::cli::BaselineOptions&, const std::string&);
 #define ROGUE_EXAMPLES_ROADMAP_BODIES(PREFIX, R)                                                \
   PREFIX template rogue::cli::AnyRoadmap rogue::cli::roadmap_for_as<R>(                         \
-      const rogue::Scenario&, const rogue::cli::RunConfig&, const std::string&);                \
+      const rogue::Scenario&, const rogue::cli::RunConfig&, const std::string&,                 \
+      const std::string&);                                                                      \
   PREFIX template rogue::cli::AnyRoadmap rogue::cli::suite_roadmap_as<R>(                       \
       const std::string&, const rogue::Scenario&, const std::string&, const std::string&,       \
       const rogue::cli::RoadmapOptions&);                                                       \

@@ -42,6 +42,9 @@ namespace rogue::cli {
 /// The program's description and version flag on `app`; one subcommand is required.
 inline void setup_app(CLI::App& app) {
   app.description("rogue: kinodynamic planning with Roadmaps with Gaps over Controllers");
+  // Every option's default in --help ("[10]"), subcommands included: CLI11 copies these option
+  // defaults into each subcommand made after this call.
+  app.option_defaults()->always_capture_default();
   app.require_subcommand(1);
   app.set_version_flag("--version", "rogue " ROGUE_VERSION);
 }

@@ -32,16 +32,23 @@ inline CLI::Validator number_option(const NumberRule& rule) {
 /// A whole-number option in [lo, hi], digits only (no sign, no exponent, no wrap-around).
 inline CLI::Validator whole_option(std::uint64_t lo,
                                    std::uint64_t hi = std::numeric_limits<std::uint64_t>::max()) {
+  // The type's own limit is no range a user chose: "a whole number >= 0" reads better in --help
+  // than "[0, 18446744073709551615]"; the limit is still named when a value passes it.
+  const bool type_limit = hi == std::numeric_limits<std::uint64_t>::max() ||
+                          hi == std::numeric_limits<unsigned>::max() ||
+                          hi == static_cast<std::uint64_t>(std::numeric_limits<int>::max());
   const std::string range =
-      "a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+      type_limit ? "a whole number >= " + std::to_string(lo)
+                 : "a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  const std::string limit = type_limit ? " (at most " + std::to_string(hi) + ")" : "";
   return CLI::Validator(
-      [lo, hi, range](std::string& text) -> std::string {
+      [lo, hi, range, limit](std::string& text) -> std::string {
         std::uint64_t v = 0;
         const char* end = text.data() + text.size();
         const auto r = std::from_chars(text.data(), end, v);
         const bool digits = !text.empty() && text.find_first_not_of("0123456789") == text.npos;
         if (!digits || r.ec != std::errc{} || r.ptr != end || v < lo || v > hi)
-          return "expected " + range + ", got '" + text + "'";
+          return "expected " + range + limit + ", got '" + text + "'";
         return "";
       },
       range);

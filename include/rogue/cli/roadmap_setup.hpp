@@ -9,6 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 #include <Eigen/Core>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -224,6 +225,32 @@ RoadmapOf<R> build_robot_roadmap(const Scenario& sc, const typename R::System& s
   const Fingerprint expected = expected_fingerprint<R>(sc, s, controller, o, extras);
   for (const auto& [k, v] : expected.entries()) roadmap.fingerprint().set(k, v);
   return roadmap;
+}
+
+/// The file of cache folder `dir` that holds the roadmap of fingerprint `fp`: named by scenario
+/// and system for people to read, keyed by the fingerprint's hash, so that every command asking
+/// for the same roadmap (demo, bench, naive) finds the same file, and any change of world, robot,
+/// controller or roadmap option names another. A name's characters other than letters, digits,
+/// '-' and '_' become '_' (a scenario name is no path).
+inline std::string cached_roadmap_path(const std::string& dir, std::string scenario,
+                                       std::string system, const Fingerprint& fp) {
+  for (std::string* part : {&scenario, &system})
+    for (char& ch : *part)
+      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
+  Fnv1a h;
+  for (const auto& [k, v] : fp.entries())
+    h.add_string(k).add_string("=").add_string(v).add_string(";");
+  return (std::filesystem::path(dir) /
+          (scenario + "_" + system + "_" + h.hex().substr(2, 12) + ".roadmap"))
+      .string();
+}
+
+/// cached_roadmap_path for robot R's roadmap of scenario sc with `controller` and options `o`.
+template <class R, class C>
+std::string cached_roadmap_path(const std::string& dir, const Scenario& sc,
+                                const std::string& system, const typename R::System& s,
+                                const C& controller, const RoadmapOptions& o) {
+  return cached_roadmap_path(dir, sc.name, system, expected_fingerprint<R>(sc, s, controller, o));
 }
 
 /// Loads `path` when it exists (refusing a file built for something else), otherwise builds the

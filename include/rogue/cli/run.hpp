@@ -36,9 +36,11 @@
 namespace rogue::cli {
 struct RunConfig {
   std::string system = "treaded";
-  std::string planner = "dirt";      ///< a name of Planners (dirt | rrt)
-  std::string expansion = "random";  ///< a name of Expansions (random | rlg | rogue)
-  std::string controller = "pose";   ///< the controller RLG and RoGuE hand local goals to
+  std::string planner = "dirt";  ///< a name of Planners (dirt | rrt)
+  /// A name of Expansions (random | rlg | rogue): the method, RoGuE, by default; Random and RLG
+  /// are the paper's comparisons.
+  std::string expansion = "rogue";
+  std::string controller = "pose";  ///< the controller RLG and RoGuE hand local goals to
   /// Plan improvement between growth phases, a name of Improvements: shortcut (with the system's
   /// pose controller) | optimize (free-time, then fixed-horizon trajectory optimisation) | both
   /// (in turn) | none.

@@ -141,30 +141,25 @@ std::vector<SuiteRun> suite_runs(const SuiteOptions& o,
   return runs;
 }
 
-/// Where the roadmap of (scenario, system, controller) is cached.
-inline std::string suite_roadmap_path(const SuiteOptions& o, const std::string& scenario,
-                                      const std::string& system) {
-  std::string c = o.controller;
-  for (char& ch : c)
-    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  return (std::filesystem::path(o.roadmap_dir) / (scenario + "_" + system + "_" + c + ".roadmap"))
-      .string();
-}
-
 /// What a suite did.
 struct SuiteReport {
   std::size_t total = 0, skipped = 0, ran = 0, solved = 0, invalid = 0, failed = 0;
   bool interrupted = false;
 };
 
-/// Robot R's roadmap for scenario sc with the controller called `controller`: loaded from `path`
-/// when it exists (and matches), else built and saved there; its offline cost said on stderr.
+/// Robot R's roadmap for scenario sc with the controller called `controller`: loaded from its file
+/// in the cache `dir` (cached_roadmap_path) when it exists, else built and saved there; its
+/// offline cost said on stderr.
 template <class R>
-AnyRoadmap suite_roadmap_as(const std::string& path, const Scenario& sc, const std::string& system,
+AnyRoadmap suite_roadmap_as(const std::string& dir, const Scenario& sc, const std::string& system,
                             const std::string& controller, const RoadmapOptions& ro) {
   const typename R::System s = make_system<R>(system, sc);
   return with_controller<R>(controller, s, [&](const auto& c) {
+    const std::string path = cached_roadmap_path<R>(dir, sc, system, s, c, ro);
+    std::fprintf(stderr, "bench: roadmap %s\n", path.c_str());
+    const bool existed = std::filesystem::exists(path);
     auto rm = load_or_build_roadmap<R>(path, sc, s, c, ro);
+    if (!existed) report_written(path);
     // The offline cost of the guide, as the paper's table reports it (engine calls).
     const RoadmapStats& st = rm->stats();
     std::fprintf(stderr,
@@ -198,18 +193,16 @@ SuiteReport run_suite(const SuiteOptions& o, const std::map<std::string, Scenari
   std::map<std::string, AnyRoadmap> roadmaps;
   for (const SuiteRun* r : todo) {
     if (!needs_roadmap(r->cfg.expansion)) continue;
-    const std::string path = suite_roadmap_path(o, r->scenario, r->cfg.system);
-    if (roadmaps.count(path)) continue;
+    // One roadmap per (scenario, system): the suite's roadmap options and controller are fixed.
+    const std::string key = r->scenario + "\n" + r->cfg.system;
+    if (roadmaps.count(key)) continue;
     const Scenario& sc = scenarios.at(r->scenario);
     RoadmapOptions ro = for_scenario<L>(o.roadmap, sc, r->cfg.system);
     ro.progress = true;
-    std::fprintf(stderr, "bench: roadmap %s\n", path.c_str());
-    const bool existed = std::filesystem::exists(path);
-    roadmaps.emplace(path, L::with_robot(r->cfg.system, [&](auto robot) {
-                       return suite_roadmap_as<decltype(robot)>(path, sc, r->cfg.system,
+    roadmaps.emplace(key, L::with_robot(r->cfg.system, [&](auto robot) {
+                       return suite_roadmap_as<decltype(robot)>(o.roadmap_dir, sc, r->cfg.system,
                                                                 o.controller, ro);
                      }));
-    if (!existed) report_written(path);
   }
   std::fprintf(stderr, "bench: %zu runs of %s, %zu already in %s, %zu to go\n", rep.total,
                format_duration(o.budget).c_str(), rep.skipped, o.out.c_str(), todo.size());
@@ -227,8 +220,7 @@ SuiteReport run_suite(const SuiteOptions& o, const std::map<std::string, Scenari
     std::string error;
     try {
       AnyRoadmap rm;
-      if (needs_roadmap(r.cfg.expansion))
-        rm = roadmaps.at(suite_roadmap_path(o, r.scenario, r.cfg.system));
+      if (needs_roadmap(r.cfg.expansion)) rm = roadmaps.at(r.scenario + "\n" + r.cfg.system);
       j = run_query<L>(sc, r.cfg, rm);
       j.budget = r.cfg.budget.seconds;
     } catch (const std::exception& e) {

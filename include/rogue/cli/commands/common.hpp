@@ -166,9 +166,13 @@ void file_robot(CLI::App* sub, const std::string& scenario, std::string& system)
 /// Robot R's roadmap for a run: loaded from `path` when it exists (and matches), else built (and
 /// saved to `path` when one is given).
 template <class R>
-AnyRoadmap roadmap_for_as(const Scenario& sc, const RunConfig& cfg, const std::string& path) {
+AnyRoadmap roadmap_for_as(const Scenario& sc, const RunConfig& cfg, const std::string& file,
+                          const std::string& cache_dir) {
   const typename R::System s = make_system<R>(cfg.system, sc);
   return with_controller<R>(cfg.controller, s, [&](const auto& c) {
+    const std::string path =
+        cache_dir.empty() ? file
+                          : cached_roadmap_path<R>(cache_dir, sc, cfg.system, s, c, cfg.roadmap);
     if (path.empty() || !std::filesystem::exists(path))
       std::fprintf(stderr, "building the %s roadmap for %s (%s)%s\n", sc.name.c_str(),
                    cfg.system.c_str(), cfg.controller.c_str(),
@@ -186,12 +190,15 @@ AnyRoadmap roadmap_for_as(const Scenario& sc, const RunConfig& cfg, const std::s
   });
 }
 
-/// The roadmap a run needs (none unless its expansion needs one), for the robot of list L.
+/// The roadmap a run needs (none unless its expansion needs one), for the robot of list L: the
+/// file `file`, or with `cache_dir` the cache file of its fingerprint (cached_roadmap_path).
 template <class L>
-AnyRoadmap roadmap_for(const Scenario& sc, const RunConfig& cfg, const std::string& path) {
+AnyRoadmap roadmap_for(const Scenario& sc, const RunConfig& cfg, const std::string& file,
+                       const std::string& cache_dir = "") {
   if (!needs_roadmap(cfg.expansion)) return {};
-  return L::with_robot(cfg.system,
-                       [&](auto robot) { return roadmap_for_as<decltype(robot)>(sc, cfg, path); });
+  return L::with_robot(cfg.system, [&](auto robot) {
+    return roadmap_for_as<decltype(robot)>(sc, cfg, file, cache_dir);
+  });
 }
 
 }  // namespace rogue::cli

@@ -30,6 +30,7 @@ struct DemoOptions {
     return c;
   }();
   std::string scenario = "narrow", out = "out";
+  std::string roadmap_dir = "out/roadmaps";  ///< the cache bench uses by default too
   int seeds = 3;
 };
 
@@ -41,8 +42,8 @@ int demo_command(DemoOptions o) {
   std::filesystem::create_directories(o.out);
   RunConfig guided = base;
   guided.expansion = RogueExpansionEntry::name;
-  const auto roadmap =
-      roadmap_for<L>(sc, guided, o.out + "/" + sc.name + "_" + base.system + ".roadmap");
+  // The roadmap cache bench uses too (--roadmap-dir), keyed by the roadmap's fingerprint.
+  const auto roadmap = roadmap_for<L>(sc, guided, "", o.roadmap_dir);
   std::vector<RunConfig> runs;
   for (const auto& planner : Planners::name_list())
     for (const auto& expansion :
@@ -109,6 +110,8 @@ CLI::App* add_demo(CLI::App& app, Commands& commands) {
   demo->add_option("--query", o->cfg.query, "query index")->check(whole_option(0));
   demo->add_option("--seeds", o->seeds, "seeds per planner")->check(whole_option(1, kIntMax));
   demo->add_option("--out", o->out, "directory for the pictures");
+  demo->add_option("--roadmap-dir", o->roadmap_dir,
+                   "roadmap cache, shared with bench (one file per roadmap fingerprint)");
   add_common_options<L>(*demo, o->cfg);
   add_budget_options(*demo, o->cfg);
   add_roadmap_options(*demo, o->cfg.roadmap);
