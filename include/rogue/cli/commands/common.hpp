@@ -67,10 +67,13 @@ inline void stop_on_interrupt() {
 inline void add_budget_options(CLI::App& app, RunConfig& cfg) {
   app.add_option("--time", cfg.budget.seconds, "wall-clock budget per run, seconds (inf: none)")
       ->check(number_option(kPositiveOrUnlimited));
+  // No limit is the default: said as such, not as 18446744073709551615.
   app.add_option("--iterations", cfg.budget.iterations, "iteration budget per run")
-      ->check(whole_option(1));
+      ->check(whole_option(1))
+      ->default_str("none");
   app.add_option("--steps", cfg.budget.dynamics_steps, "dynamics-step budget per run")
-      ->check(whole_option(1));
+      ->check(whole_option(1))
+      ->default_str("none");
   app.add_flag("--first", cfg.budget.stop_at_first_solution, "stop at the first solution");
 }
 
@@ -130,8 +133,10 @@ void add_common_options(CLI::App& app, RunConfig& cfg) {
   app.add_option("--system", cfg.system, std::string("vehicle: ") + L::names());
   app.add_option("--planner", cfg.planner, std::string("planner: ") + planner_names());
   app.add_option("--expansion", cfg.expansion, std::string("expansion: ") + expansion_names());
-  app.add_option("--blossom", cfg.blossom, "candidates at a node's first expansion (0: default)")
-      ->check(whole_option(0, kIntMax));
+  app.add_option("--blossom", cfg.blossom,
+                 "candidates at a node's first expansion (0: the planner's default)")
+      ->check(whole_option(0, kIntMax))
+      ->default_str("0: DIRT 5 with random and rlg, else 1");
   app.add_option("--improve", cfg.improve,
                  std::string("plan improvement between growth phases: ") + improve_names())
       ->check(CLI::IsMember(Improvements::name_list()));
@@ -144,8 +149,9 @@ void add_common_options(CLI::App& app, RunConfig& cfg) {
                  "nearest the goal along the roadmap (its cost-to-go plus 1 s per try it had) "
                  "instead of sampling; 0: DIRT's sampling alone, the paper's")
       ->check(number_option({.min = 0.0, .max = 1.0}));
-  app.add_option("--goal-radius", cfg.goal.radius, "goal radius (default: the scenario's eps)")
-      ->check(number_option(kPositive));
+  app.add_option("--goal-radius", cfg.goal.radius, "goal radius")
+      ->check(number_option(kPositive))
+      ->default_str("the scenario's eps");
   app.add_option("--goal-heading-weight", cfg.goal.heading_weight,
                  "metres per radian of heading error in the goal test (0: position only)")
       ->check(number_option(kNonNegative));
