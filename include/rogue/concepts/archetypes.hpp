@@ -250,14 +250,8 @@ class RegionNearestNeighbors : public NearestNeighbors<Point, Metric> {
 };
 
 /// Nearest-neighbour strategies (the planners' `nearest<...>` option) over the archetypes.
-struct nearest_neighbors {
-  template <class Point, class Metric>
-  using type = NearestNeighbors<Point, Metric>;
-};
-struct region_nearest_neighbors {
-  template <class Point, class Metric>
-  using type = RegionNearestNeighbors<Point, Metric>;
-};
+struct nearest_neighbors : nearest_strategy<NearestNeighbors> {};
+struct region_nearest_neighbors : nearest_strategy<RegionNearestNeighbors> {};
 
 /// Propagator: checks every integration state with the validity checker; with only the
 /// concept's members (and construction from the system and the validity checker, which the

@@ -62,4 +62,12 @@ concept RegionNearestNeighbors = NearestNeighbors<N, Point> &&
   cn.containing(p, out);
 };
 
+/// A nearest-neighbour strategy: the tag the planners' `nearest<...>` option takes, naming the
+/// structure `NN<Point, Metric>` for the points and metric a planner has (nigh-style tags).
+template <template <class, class> class NN>
+struct nearest_strategy {
+  template <class Point, class Metric>
+  using type = NN<Point, Metric>;
+};
+
 }  // namespace rogue

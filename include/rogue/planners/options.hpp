@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "rogue/concepts/nearest_neighbors.hpp"
 #include "rogue/expansions/random.hpp"
 #include "rogue/nn/kd_tree.hpp"
 #include "rogue/nn/linear_scan.hpp"
@@ -44,15 +45,9 @@ struct no_improvement {
   static constexpr int attempts(bool /*new_solution*/, std::uint64_t /*iterations*/) { return 0; }
 };
 
-/// Nearest-neighbour strategies (nigh-style tags).
-struct kd_tree {
-  template <class Point, class Metric>
-  using type = KdTree<Point, Metric>;
-};
-struct linear_scan {
-  template <class Point, class Metric>
-  using type = LinearScan<Point, Metric>;
-};
+/// Nearest-neighbour strategies.
+struct kd_tree : nearest_strategy<KdTree> {};
+struct linear_scan : nearest_strategy<LinearScan> {};
 
 namespace detail {
 
