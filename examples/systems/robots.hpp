@@ -26,6 +26,7 @@
 #include <utility>
 
 #include "rogue/cli/learned.hpp"
+#include "rogue/cli/roadmap_setup.hpp"
 #include "rogue/cli/robot.hpp"
 #include "rogue/io/dynobench_problem.hpp"
 #include "rogue/systems/car.hpp"
