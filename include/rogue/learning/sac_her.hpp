@@ -25,8 +25,6 @@
 /// as the uninterrupted run would (checkpoints are taken between episodes and hold every network,
 /// optimiser, the replay buffer and the generator state). Checkpoints are written atomically.
 
-#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
-
 #include <Eigen/Core>
 #include <algorithm>
 #include <atomic>
