@@ -1,0 +1,440 @@
+#pragma once
+/// \file
+/// Pose-reaching controller for Dynobench's first-order planar vehicles: Unicycle1 (models
+/// unicycle1_v0, v1, v2) and CarWithTrailer (car1_v0), whose controls are velocities (speed and
+/// turn rate, or speed and steering angle).
+///
+/// The law, evaluated afresh at every call from the current state (a feedback law, not a stored
+/// plan): find the fastest path to the goal pose made of at most three constant-control pieces
+/// that the vehicle can drive, and return the ONE constant control that, held for the next
+/// `control_period`, changes the heading and covers the distance that the path does over that
+/// time. Held, the control ends the period with the path's heading; the next call corrects what
+/// is left. Under a rollout that queries every period this converges instead of orbiting, the
+/// failure of a continuous polar law whose commands are held (controllers/pose_reaching.hpp).
+/// The control is an average of the pieces' controls, each within the bounds, so it is within
+/// them too (a box is convex); the car's steering is the average curvature's.
+///
+/// The paths, by what the vehicle can do:
+/// - It can stop and turn on the spot (the speed range holds 0: unicycle1_v0): turn to face the
+///   goal position, drive straight, turn to the goal heading; or the same backwards when the
+///   speed range holds negative speeds; each turn the quicker way round at that side's turn rate
+///   (the rates may differ).
+/// - It cannot stop (a minimum forward speed: unicycle1_v1, v2), or cannot turn on the spot (the
+///   car): a Dubins path (the shortest of LSL, RSR, LSR, RSL, LRL, RLR) whose left and right turns
+///   may have different radii. Unicycle1 turns at its minimum speed and that side's largest turn
+///   rate (radius min_vel / rate: 0.5 m, and 1 m to the right for unicycle1_v2) and drives the
+///   straights at max_vel; the path minimises time, not length.
+/// - The car with trailer: forward only (reversing a trailer is unstable, and the car reverses at
+///   0.1 m/s), all at max_vel, turning no tighter than the radius R at which the trailer's
+///   steady hitch angle asin(d / R) is `hitch_margin` of its limit (0.8 x pi/4: R = 0.77 m for
+///   d = 0.5 m; the car itself could turn at 0.14 m). With the curvature bounded by 1/R the hitch
+///   angle never exceeds the larger of its start value and asin(d / R), since
+///   (theta0 - theta1)' = v (kappa - sin(theta0 - theta1) / d); so a trailer that starts within its
+///   limit stays within it and state_in_bounds holds. The trailer is not steered: it follows the
+///   car, and straightens behind it on every straight.
+///
+/// Measured (tests/test_dynobench_firstorder.cpp, "first-order pose reaching", run with -s to
+/// print): 50 seeded random start and goal poses in a 6 x 6 m empty world (as Dynobench's
+/// problems), the car's trailer starting in line, reached = inside eps in se2_metric(1, 0.5) over
+/// the car's pose, T_max = 60 s, the controller's control_period equal to the rollout's:
+///
+///   model          period   eps 0.5   eps 0.1   eps 0.03
+///   (filled in from the test's output)
+
+#include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <concepts>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "rogue/base/angles.hpp"
+#include "rogue/base/finite.hpp"
+#include "rogue/concepts/controller.hpp"
+#include "rogue/systems/dynobench/car1.hpp"
+#include "rogue/spaces/weighted_metric.hpp"
+#include "rogue/systems/dynobench/unicycle1.hpp"
+
+namespace rogue {
+
+/// Options of FirstOrderPoseReaching.
+struct FirstOrderPoseParams {
+  /// How long the rollout holds each control, s: set it to the rollout's control period (the
+  /// returned control reproduces the path over this time; a longer hold overshoots the path's
+  /// switching points, a shorter one lags behind them).
+  double control_period = 1.0;
+  /// Unicycles: the planned paths turn at this fraction of each side's largest rate (in (0, 1]);
+  /// the candidate controls use the full rate, which corrects the drift that a path planned at
+  /// the limit could not (a goal on a tightest circle that the robot has drifted off is reached
+  /// only after another full loop).
+  double turn_margin = 0.8;
+  /// Car only: the planned turns keep the trailer's steady hitch angle at this fraction of the
+  /// system's limit, the candidate controls at half-way between it and the limit (in (0, 1)).
+  double hitch_margin = 0.8;
+  /// The rollout's goal radius in the system's config_metric() (se2_metric(1, 0.5): m, and 0.5 m
+  /// per radian): scoring a candidate control, a hold that enters this ball ends there, as the
+  /// rollout does. Set it to the rollout's; a larger one would count near misses as arrivals.
+  double goal_radius = 0.5;
+  /// Vehicles that can stop: also consider driving to the goal backwards.
+  bool allow_reverse = true;
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const {
+    checked(control_period, kPositive, "FirstOrderPoseParams.control_period");
+    checked(goal_radius, kNonNegative, "FirstOrderPoseParams.goal_radius");
+    checked(turn_margin, {.min = 0, .max = 1, .min_exclusive = true},
+            "FirstOrderPoseParams.turn_margin");
+    checked(hitch_margin, {.min = 0, .max = 1, .min_exclusive = true, .max_exclusive = true},
+            "FirstOrderPoseParams.hitch_margin");
+  }
+};
+
+namespace detail {
+
+/// A constant (speed, heading rate) held for a duration.
+struct PathPiece {
+  double v = 0.0;
+  double omega = 0.0;
+  double duration = 0.0;
+};
+
+/// At most three pieces and their total duration (infinite when no path was found).
+struct PiecewisePath {
+  std::array<PathPiece, 3> pieces{};
+  int count = 0;
+  double duration = std::numeric_limits<double>::infinity();
+
+  void add(double v, double omega, double duration_s) {
+    pieces[static_cast<std::size_t>(count++)] = {v, omega, duration_s};
+  }
+  double total() const {
+    double t = 0.0;
+    for (int i = 0; i < count; ++i) t += pieces[static_cast<std::size_t>(i)].duration;
+    return t;
+  }
+};
+
+/// An angle in [0, 2 pi), with values within 1e-9 of a full turn taken as 0: the arcs below are
+/// differences of headings that should be equal, and rounding must not turn "no turn" into a
+/// loop.
+inline double ccw_angle(double a) {
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  a = std::fmod(a, two_pi);
+  if (a < 0) a += two_pi;
+  return a > two_pi - 1e-9 ? 0.0 : a;
+}
+
+/// How a vehicle turns and drives, for the path search. Left and right each have a speed and a
+/// (positive) heading rate; their ratio is that side's turn radius.
+struct TurnModel {
+  double left_speed = 0.0, left_rate = 0.0;    ///< arcs to the left (counter-clockwise)
+  double right_speed = 0.0, right_rate = 0.0;  ///< arcs to the right (clockwise)
+  double straight_speed = 0.0;                 ///< forward speed on straights, > 0
+  double reverse_speed = 0.0;                  ///< backward speed (< 0), 0 when none
+
+  double speed(int side) const { return side > 0 ? left_speed : right_speed; }
+  double rate(int side) const { return side > 0 ? left_rate : right_rate; }
+  double radius(int side) const { return speed(side) / rate(side); }
+};
+
+/// Turn on the spot by `delta` (rad, either sign), the quicker way round; appends the piece.
+inline void turn_on_spot(PiecewisePath& path, const TurnModel& m, double delta) {
+  const double left = ccw_angle(delta), right = ccw_angle(-delta);
+  if (left == 0.0 || right == 0.0) return;
+  constexpr double never = std::numeric_limits<double>::infinity();
+  const double t_left = m.left_rate > 0 ? left / m.left_rate : never;
+  const double t_right = m.right_rate > 0 ? right / m.right_rate : never;
+  if (t_left <= t_right)
+    path.add(0.0, m.left_rate, t_left);
+  else
+    path.add(0.0, -m.right_rate, t_right);
+}
+
+/// Turn, straight, turn (forward, and backward when the model has a reverse speed): the fastest.
+inline PiecewisePath turn_drive_turn(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                                     const TurnModel& m) {
+  PiecewisePath best;
+  const double dx = to[0] - from[0], dy = to[1] - from[1];
+  const double distance = std::hypot(dx, dy);
+  if (distance < 1e-12) {
+    PiecewisePath p;
+    turn_on_spot(p, m, to[2] - from[2]);
+    p.duration = p.total();
+    return p;
+  }
+  const double line = std::atan2(dy, dx);
+  for (const double speed : {m.straight_speed, m.reverse_speed}) {
+    if (speed == 0.0) continue;
+    // Backwards, the vehicle faces away from the goal.
+    const double facing = speed > 0 ? line : line + std::numbers::pi;
+    PiecewisePath p;
+    turn_on_spot(p, m, facing - from[2]);
+    p.add(speed, 0.0, distance / std::abs(speed));
+    turn_on_spot(p, m, to[2] - facing);
+    p.duration = p.total();
+    if (p.duration < best.duration) best = p;
+  }
+  return best;
+}
+
+/// Centre of the turning circle of `side` (+1 left, -1 right) of radius r at pose p.
+inline Eigen::Vector2d turn_centre(const Eigen::Vector3d& p, int side, double r) {
+  return {p[0] - side * r * std::sin(p[2]), p[1] + side * r * std::cos(p[2])};
+}
+
+/// Heading psi whose right normal (sin psi, -cos psi) is the unit vector n.
+inline double heading_of_normal(const Eigen::Vector2d& n) {
+  return std::atan2(n[0], -n[1]);
+}
+
+/// The fastest Dubins path (forward only) from `from` to `to`, left and right turns each of the
+/// model's radius. A point on a circle of centre c, radius r, turning `side`, moving with heading
+/// psi, is c + side r (sin psi, -cos psi); every tangency below follows from that.
+inline PiecewisePath dubins(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                            const TurnModel& m) {
+  PiecewisePath best;
+  auto arc = [&](PiecewisePath& p, int side, double angle) {
+    if (angle > 0) p.add(m.speed(side), side * m.rate(side), angle / m.rate(side));
+  };
+  // Circle, straight, circle.
+  for (const int s1 : {1, -1}) {
+    for (const int s2 : {1, -1}) {
+      const double r1 = m.radius(s1), r2 = m.radius(s2);
+      const Eigen::Vector2d c1 = turn_centre(from, s1, r1), c2 = turn_centre(to, s2, r2);
+      const Eigen::Vector2d d = c2 - c1;
+      const double k = s1 * r1 - s2 * r2;  // d = L h(psi) + k n(psi)
+      const double dd = d.squaredNorm() - k * k;
+      if (dd < 0) continue;
+      const double straight = std::sqrt(dd);
+      const double psi = std::atan2(d[1], d[0]) + std::atan2(k, straight);
+      PiecewisePath p;
+      arc(p, s1, ccw_angle(s1 * (psi - from[2])));
+      if (straight > 0) p.add(m.straight_speed, 0.0, straight / m.straight_speed);
+      arc(p, s2, ccw_angle(s2 * (to[2] - psi)));
+      p.duration = p.total();
+      if (p.duration < best.duration) best = p;
+    }
+  }
+  // Circle, circle, circle: outer arcs on one side, the middle on the other.
+  for (const int s : {1, -1}) {
+    const double r = m.radius(s), rm = m.radius(-s);
+    const Eigen::Vector2d c1 = turn_centre(from, s, r), c2 = turn_centre(to, s, r);
+    const Eigen::Vector2d d = c2 - c1;
+    const double reach = r + rm, half = 0.5 * d.norm();
+    if (half > reach || half < 1e-12) continue;
+    const Eigen::Vector2d mid = c1 + 0.5 * d, across = Eigen::Vector2d(-d[1], d[0]) / d.norm();
+    const double offset = std::sqrt(reach * reach - half * half);
+    for (const double sign : {1.0, -1.0}) {
+      const Eigen::Vector2d c3 = mid + sign * offset * across;
+      // First tangency: c3 = c1 + (s r + s rm) n(psi1); second: c2 = c3 - (s rm + s r) n(psi2).
+      const double psi1 = heading_of_normal((c3 - c1) / (s * reach));
+      const double psi2 = heading_of_normal((c2 - c3) / (-s * reach));
+      PiecewisePath p;
+      arc(p, s, ccw_angle(s * (psi1 - from[2])));
+      arc(p, -s, ccw_angle(-s * (psi2 - psi1)));
+      arc(p, s, ccw_angle(s * (to[2] - psi2)));
+      p.duration = p.total();
+      if (p.duration < best.duration) best = p;
+    }
+  }
+  return best;
+}
+
+/// The constant (speed, heading rate) that covers the path's distance and heading change over
+/// its first `period` seconds (the whole path when shorter): the time-weighted mean of its pieces.
+inline PathPiece mean_over(const PiecewisePath& path, double period) {
+  const double window = std::min(period, path.total());
+  if (!(window > 0)) return {};
+  double left = window, distance = 0.0, turn = 0.0;
+  for (int i = 0; i < path.count && left > 0; ++i) {
+    const PathPiece& piece = path.pieces[static_cast<std::size_t>(i)];
+    const double t = std::min(left, piece.duration);
+    distance += piece.v * t;
+    turn += piece.omega * t;
+    left -= t;
+  }
+  return {distance / window, turn / window, window};
+}
+
+}  // namespace detail
+
+/// Pose-reaching law for Unicycle1 and CarWithTrailer (see the file comment); models
+/// rogue::Controller. Holds its parameters, a copy of the system and its candidate controls;
+/// copies are independent.
+template <class S>
+requires std::same_as<S, Unicycle1> || std::same_as<S, CarWithTrailer>
+class FirstOrderPoseReaching {
+ public:
+  using System = S;
+  using State = typename S::State;
+  using Control = typename S::Control;
+  using Config = typename S::Config;
+
+  /// Throws std::invalid_argument for bad parameters, or (Unicycle1) for a vehicle that cannot
+  /// turn both ways, which no path here serves.
+  explicit FirstOrderPoseReaching(S system, FirstOrderPoseParams p = {})
+      : system_(std::move(system)), p_(p) {
+    p_.validate();
+    hold_steps_ = std::max(1, static_cast<int>(std::lround(p_.control_period / system_.time_step())));
+    setup();
+  }
+
+  /// The control toward the goal pose q (the car's pose for the car) from x; within the bounds.
+  Control control(const State& x, const Config& q) const {
+    const detail::PiecewisePath path = plan(system_.to_config(x), q);
+    Control best = path_control(path);
+    if (candidates_.empty()) return best;
+    double best_cost = hold_cost(x, best, q);
+    for (const Control& u : candidates_) {
+      const double c = hold_cost(x, u, q);
+      if (c < best_cost - 1e-9) {
+        best_cost = c;
+        best = u;
+      }
+    }
+    return best;
+  }
+
+  /// The path time from pose `from` to pose `to` (s) that scores the controls: the fastest
+  /// planned path's duration (infinite when none).
+  double path_time(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+    return plan(from, to).duration;
+  }
+
+  static constexpr std::string_view name() { return "first_order_pose"; }
+  /// Name and every parameter, for fingerprints.
+  std::string describe() const {
+    std::string s(name());
+    auto add = [&s](const char* key, double v) {
+      char buf[32];
+      const auto res = std::to_chars(buf, buf + sizeof buf, v);
+      s += ' ';
+      s += key;
+      s += '=';
+      s.append(buf, res.ptr);
+    };
+    add("control_period", p_.control_period);
+    add("goal_radius", p_.goal_radius);
+    if constexpr (std::same_as<S, CarWithTrailer>)
+      add("hitch_margin", p_.hitch_margin);
+    else
+      add("turn_margin", p_.turn_margin);
+    s += p_.allow_reverse ? " reverse=1" : " reverse=0";
+    return s;
+  }
+  const FirstOrderPoseParams& params() const { return p_; }
+  const S& system() const { return system_; }
+  /// The turn radii the planned paths use, left and right, m (0 for turns on the spot).
+  std::pair<double, double> turn_radii() const {
+    if (can_turn_on_spot_) return {0.0, 0.0};
+    return {model_.radius(1), model_.radius(-1)};
+  }
+  /// The constant controls tried besides the path's own (see the file comment).
+  const std::vector<Control>& candidates() const { return candidates_; }
+
+ private:
+  detail::PiecewisePath plan(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+    return can_turn_on_spot_ ? detail::turn_drive_turn(from, to, model_)
+                             : detail::dubins(from, to, model_);
+  }
+
+  /// The constant control that reproduces the path's first period (its heading change and
+  /// length), within the bounds: the mean of pieces that each are.
+  Control path_control(const detail::PiecewisePath& path) const {
+    const detail::PathPiece mean = detail::mean_over(path, p_.control_period);
+    if constexpr (std::same_as<S, Unicycle1>) {
+      // At the goal, or no path: the slowest admissible straight.
+      if (!(mean.duration > 0)) return system_.clamp_control(Control(0.0, 0.0));
+      return system_.clamp_control(Control(mean.v, mean.omega));
+    } else {
+      const auto& cp = system_.params();
+      if (!(mean.duration > 0) || !(mean.v > 0)) return Control(cp.max_vel, 0.0);
+      // Curvature omega / v as a steering angle: tan(phi) = l omega / v.
+      return system_.clamp_control(Control(mean.v, std::atan(cp.wheelbase * mean.omega / mean.v)));
+    }
+  }
+
+  /// Time to the goal when u is held for a period from x: the step at which the pose enters
+  /// the goal ball, if it does (the rollout stops there), else the period plus the path time
+  /// from where the period ends; infinite when a state on the way leaves the system's bounds (the
+  /// car's hitch limit). A state that is merely on a good path does not end the score early:
+  /// the hold goes on past it.
+  double hold_cost(const State& x, const Control& u, const Config& q) const {
+    const double dt = system_.time_step();
+    State y = x;
+    for (int k = 1; k <= hold_steps_; ++k) {
+      y = system_.step(y, u, dt);
+      if (!system_.state_in_bounds(y)) return std::numeric_limits<double>::infinity();
+      if (goal_metric_.distance(system_.to_config(y), q) < p_.goal_radius) return k * dt;
+    }
+    return hold_steps_ * dt + path_time(system_.to_config(y), q);
+  }
+
+  void setup() {
+    auto grid = [](double lo, double hi, int n) {
+      std::vector<double> v;
+      for (int i = 0; i < n; ++i) v.push_back(lo + (hi - lo) * i / (n - 1));
+      return v;
+    };
+    if constexpr (std::same_as<S, Unicycle1>) {
+      const auto& up = system_.params();
+      if (!(up.min_angular_vel < 0 && up.max_angular_vel > 0))
+        throw std::invalid_argument(std::string(system_.name()) +
+                                    ": FirstOrderPoseReaching needs turn rates of both signs");
+      model_.left_rate = p_.turn_margin * up.max_angular_vel;
+      model_.right_rate = -p_.turn_margin * up.min_angular_vel;
+      model_.straight_speed = up.max_vel;
+      can_turn_on_spot_ = up.min_vel <= 0.0;
+      if (can_turn_on_spot_)
+        model_.reverse_speed = p_.allow_reverse && up.min_vel < 0 ? up.min_vel : 0.0;
+      else  // tightest planned turns: the minimum speed
+        model_.left_speed = model_.right_speed = up.min_vel;
+      // Candidates span the whole box: the full turn rate corrects what the planned one cannot.
+      // A vehicle that turns on the spot needs none (its paths have no tightest circle to drift
+      // off), and its path time jumps at the goal position (facing a centimetre's offset is a
+      // half turn), which would make a greedy choice among them chatter.
+      if (!can_turn_on_spot_)
+        for (double v : grid(up.min_vel, up.max_vel, 3))
+          for (double w : grid(up.min_angular_vel, up.max_angular_vel, 7))
+            candidates_.push_back(system_.clamp_control(Control(v, w)));
+    } else {
+      const auto& cp = system_.params();
+      // Turns whose steady hitch angle is a fraction of the limit; see the file comment.
+      auto radius_for = [&](double fraction) {
+        const double steady = fraction * cp.max_hitch_angle;
+        const double r = steady < std::numbers::pi / 2 ? cp.hitch_length / std::sin(steady) : 0.0;
+        return std::max(system_.min_turn_radius(), r);
+      };
+      const double planned = radius_for(p_.hitch_margin);
+      const double tightest = radius_for(0.5 * (1.0 + p_.hitch_margin));
+      can_turn_on_spot_ = false;
+      model_.straight_speed = model_.left_speed = model_.right_speed = cp.max_vel;
+      model_.left_rate = model_.right_rate = cp.max_vel / planned;
+      for (double v : {cp.max_vel, 0.5 * cp.max_vel})
+        for (double kappa : grid(-1.0 / tightest, 1.0 / tightest, 7))
+          candidates_.push_back(system_.clamp_control(Control(v, std::atan(cp.wheelbase * kappa))));
+    }
+  }
+
+  S system_;
+  FirstOrderPoseParams p_;
+  int hold_steps_ = 1;
+  WeightedMetric<3> goal_metric_ = system_.config_metric();
+  detail::TurnModel model_;
+  bool can_turn_on_spot_ = false;
+  std::vector<Control> candidates_;
+};
+
+static_assert(Controller<FirstOrderPoseReaching<Unicycle1>, Unicycle1>);
+static_assert(Controller<FirstOrderPoseReaching<CarWithTrailer>, CarWithTrailer>);
+
+}  // namespace rogue
