@@ -28,7 +28,9 @@ namespace {
 const std::string dyno_dir = std::string(ROGUE_SCENARIO_DIR) + "/dynobench";
 const std::string fixture_dir = std::string(ROGUE_TEST_DATA_DIR) + "/dynobench";
 
-std::string model_path(const std::string& model) { return dyno_dir + "/models/" + model + ".yaml"; }
+std::string model_path(const std::string& model) {
+  return dyno_dir + "/models/" + model + ".yaml";
+}
 Scenario problem_file(const std::string& robot, const std::string& problem) {
   return load_scenario(dyno_dir + "/" + robot + "/" + problem + ".yaml");
 }
@@ -41,7 +43,8 @@ DynobenchTrajectory reference(const std::string& robot, const std::string& probl
 template <class V>
 double max_difference(const V& a, const V& b) {
   double worst = std::max(std::abs(a[0] - b[0]), std::abs(a[1] - b[1]));
-  for (int i = 2; i < a.size(); ++i) worst = std::max(worst, std::abs(angle_difference(a[i], b[i])));
+  for (int i = 2; i < a.size(); ++i)
+    worst = std::max(worst, std::abs(angle_difference(a[i], b[i])));
   return worst;
 }
 
@@ -55,13 +58,13 @@ double bound_violation(const V& v, const V& lo, const V& hi) {
 
 /// What replaying one reference solution measured.
 struct Replay {
-  double per_step = 0.0;    ///< max |step(x_k, u_k) - x_{k+1}|, componentwise
-  double open_loop = 0.0;   ///< max |x_k - replayed x_k| from x_0, componentwise
-  double max_jump = 0.0;    ///< Dynobench's max_jump: per-step error in its distance
-  double control_out = 0.0; ///< largest violation of our control bounds
-  double position_out = 0.0;///< largest violation of the world rectangle by (x, y)
+  double per_step = 0.0;      ///< max |step(x_k, u_k) - x_{k+1}|, componentwise
+  double open_loop = 0.0;     ///< max |x_k - replayed x_k| from x_0, componentwise
+  double max_jump = 0.0;      ///< Dynobench's max_jump: per-step error in its distance
+  double control_out = 0.0;   ///< largest violation of our control bounds
+  double position_out = 0.0;  ///< largest violation of the world rectangle by (x, y)
   double start_distance = 0.0, goal_distance = 0.0;  ///< in Dynobench's distance
-  int collisions = 0;       ///< states where one of our placed shapes overlaps an obstacle
+  int collisions = 0;  ///< states where one of our placed shapes overlaps an obstacle
 };
 
 template <class S, class D>
@@ -80,13 +83,14 @@ Replay replay(const S& s, const D& distance, const Scenario& sc, const Dynobench
     r.max_jump = std::max(r.max_jump, distance.distance(stepped, next));
     open = s.step(open, u, dt);
     r.open_loop = std::max(r.open_loop, max_difference(open, next));
-    r.control_out = std::max(r.control_out, bound_violation(u, s.control_lower(), s.control_upper()));
+    r.control_out =
+        std::max(r.control_out, bound_violation(u, s.control_lower(), s.control_upper()));
   }
   for (const auto& row : t.states) {
     const State x(row);
-    r.position_out = std::max(
-        r.position_out, bound_violation(Eigen::Vector2d(x[0], x[1]), Eigen::Vector2d(sc.world.min()),
-                                        Eigen::Vector2d(sc.world.max())));
+    r.position_out = std::max(r.position_out, bound_violation(Eigen::Vector2d(x[0], x[1]),
+                                                              Eigen::Vector2d(sc.world.min()),
+                                                              Eigen::Vector2d(sc.world.max())));
     bool hit = false;
     for (const PlacedShape& shape : collision_shapes(s, x))
       hit = hit || sc.world.first_collision(shape.footprint, shape.pose).has_value();
@@ -124,10 +128,14 @@ void check_replay(const std::string& name, const Replay& r, double open_loop_bou
 /// empty).
 std::string unicycle1_text_with(const std::string& key, const std::string& line) {
   const std::vector<std::pair<std::string, std::string>> lines = {
-      {"dynamics", "dynamics: \"unicycle1\""}, {"max_vel", "max_vel: 0.5"},
-      {"min_vel", "min_vel: 0.25"},           {"max_angular_vel", "max_angular_vel: 0.5"},
-      {"min_angular_vel", "min_angular_vel: -0.25"}, {"size", "size: [.5, .25]"},
-      {"distance_weights", "distance_weights: [1, .5]"}, {"shape", "shape: \"box\""},
+      {"dynamics", "dynamics: \"unicycle1\""},
+      {"max_vel", "max_vel: 0.5"},
+      {"min_vel", "min_vel: 0.25"},
+      {"max_angular_vel", "max_angular_vel: 0.5"},
+      {"min_angular_vel", "min_angular_vel: -0.25"},
+      {"size", "size: [.5, .25]"},
+      {"distance_weights", "distance_weights: [1, .5]"},
+      {"shape", "shape: \"box\""},
       {"dt", "dt: .1"}};
   std::string text;
   for (const auto& [k, l] : lines) text += (k == key ? line : l) + "\n";
@@ -170,9 +178,10 @@ void refused(Parse parse, const std::string& text, const std::string& expect) {
 }  // namespace
 
 TEST_CASE("dynobench unicycle1: the shipped model files parse to the presets") {
-  const std::pair<const char*, Unicycle1Params> models[] = {{"unicycle1_v0", Unicycle1Params::v0()},
-                                                            {"unicycle1_v1", Unicycle1Params::v1()},
-                                                            {"unicycle1_v2", Unicycle1Params::v2()}};
+  const std::pair<const char*, Unicycle1Params> models[] = {
+      {"unicycle1_v0", Unicycle1Params::v0()},
+      {"unicycle1_v1", Unicycle1Params::v1()},
+      {"unicycle1_v2", Unicycle1Params::v2()}};
   for (const auto& [name, preset] : models) {
     CAPTURE(name);
     const Unicycle1Params p = load_unicycle1_model(model_path(name));
@@ -457,28 +466,46 @@ TEST_CASE("dynobench car1: the trailer placement is what the reference solutions
 
 namespace {
 
-/// Rate at which FirstOrderPoseReaching brings `s` from 50 seeded random poses to 50 random goal
-/// poses in a 6 x 6 m empty world, within eps of the goal pose in se2_metric(1, 0.5), holding
-/// each control for `period` (the controller told the same), in at most t_max seconds. Every
-/// rollout must stay valid (the car's hitch limit) and every control within bounds (the
-/// propagator throws otherwise).
+struct ReachStats {
+  double rate = 0.0;       ///< fraction of the 50 goals reached
+  double mean_time = 0.0;  ///< mean duration of the reaching rollouts, s
+  double mean_path = 0.0;  ///< mean planned path time at the start of those, s
+  int invalid = 0;         ///< rollouts that left the state bounds (the car's hitch limit)
+};
+
+/// FirstOrderPoseReaching driving `s` from 50 seeded random poses to 50 random goal poses in a
+/// 6 x 6 m empty world, within eps of the goal pose in se2_metric(1, 0.5), holding each control
+/// for `period` (the controller told the same period and eps), in at most 60 s. `bent`: the
+/// car's trailer starts at a random angle within its limit (sample_state), else in line. Every
+/// control must be within bounds (the propagator throws otherwise).
 template <class S>
-double reach_rate(const S& s, double period, double eps, double t_max, int* invalid) {
+ReachStats reach(const S& s, double period, double eps, bool bent) {
   const FirstOrderPoseReaching<S> c(s, {.control_period = period, .goal_radius = eps});
   StepPropagator<S, EmptyWorld> prop(s, EmptyWorld{});
-  const RolloutParams rp{.control_period = period, .max_duration = t_max, .goal_radius = eps};
+  const RolloutParams rp{.control_period = period, .max_duration = 60.0, .goal_radius = eps};
   const auto metric = se2_metric(1.0, 0.5);
   Rng rng(20240220);
+  ReachStats st;
   int reached = 0;
   for (int i = 0; i < 50; ++i) {
     const Eigen::Vector3d start(rng.uniform(0, 6), rng.uniform(0, 6), rng.angle());
     const Eigen::Vector3d goal(rng.uniform(0, 6), rng.uniform(0, 6), rng.angle());
+    const auto x0 = bent ? s.sample_state(start, rng) : s.from_config(start);
     auto controller = c;
-    const auto r = prop.rollout(s.from_config(start), controller, goal, metric, rp);
-    reached += r.reached ? 1 : 0;
-    *invalid += r.valid ? 0 : 1;
+    const auto r = prop.rollout(x0, controller, goal, metric, rp);
+    if (r.reached) {
+      ++reached;
+      st.mean_time += r.duration;
+      st.mean_path += c.path_time(start, goal);
+    }
+    st.invalid += r.valid ? 0 : 1;
   }
-  return reached / 50.0;
+  st.rate = reached / 50.0;
+  if (reached > 0) {
+    st.mean_time /= reached;
+    st.mean_path /= reached;
+  }
+  return st;
 }
 
 }  // namespace
@@ -486,33 +513,118 @@ double reach_rate(const S& s, double period, double eps, double t_max, int* inva
 TEST_CASE("first-order pose reaching: 50 random starts and goals in an empty world") {
   struct Row {
     const char* model;
+    bool bent;  // car: trailer starts at a random angle
     double period, eps, at_least;
   };
-  // at_least sits a little under what was measured (see controllers/first_order_pose.hpp).
-  const Row rows[] = {
-      {"unicycle1_v0", 1.0, 0.5, 0.0}, {"unicycle1_v0", 1.0, 0.1, 0.0},
-      {"unicycle1_v0", 0.1, 0.1, 0.0}, {"unicycle1_v0", 0.1, 0.03, 0.0},
-      {"unicycle1_v1", 1.0, 0.5, 0.0}, {"unicycle1_v1", 1.0, 0.1, 0.0},
-      {"unicycle1_v1", 0.1, 0.1, 0.0}, {"unicycle1_v1", 0.1, 0.03, 0.0},
-      {"unicycle1_v2", 1.0, 0.5, 0.0}, {"unicycle1_v2", 1.0, 0.1, 0.0},
-      {"unicycle1_v2", 0.1, 0.1, 0.0}, {"unicycle1_v2", 0.1, 0.03, 0.0},
-      {"car1_v0", 1.0, 0.5, 0.0},      {"car1_v0", 1.0, 0.1, 0.0},
-      {"car1_v0", 0.1, 0.1, 0.0},      {"car1_v0", 0.1, 0.03, 0.0},
-  };
+  // Measured: every row 100% but the car's 1 s holds into a 3 cm ball, 86% (the table is in
+  // controllers/first_order_pose.hpp); at_least leaves room for harmless retuning, not for a
+  // controller that orbits.
+  std::vector<Row> rows;
+  for (const char* model : {"unicycle1_v0", "unicycle1_v1", "unicycle1_v2", "car1_v0"})
+    for (const double period : {1.0, 0.1})
+      for (const double eps : {0.5, 0.1, 0.03}) {
+        const bool hardest = std::string(model) == "car1_v0" && period == 1.0 && eps == 0.03;
+        rows.push_back({model, false, period, eps, hardest ? 0.8 : 0.9});
+      }
+  for (const double period : {1.0, 0.1}) rows.push_back({"car1_v0", true, period, 0.1, 0.9});
   for (const Row& row : rows) {
-    int invalid = 0;
     const std::string model = row.model;
-    double rate;
-    if (model == "car1_v0")
-      rate = reach_rate(CarWithTrailer(load_car1_model(model_path(model))), row.period, row.eps,
-                        60.0, &invalid);
-    else
-      rate = reach_rate(Unicycle1(load_unicycle1_model(model_path(model))), row.period, row.eps,
-                        60.0, &invalid);
-    char line[160];
-    std::snprintf(line, sizeof line, "%s period %.1f s eps %.2f: reached %.0f%% (%d invalid)",
-                  row.model, row.period, row.eps, 100.0 * rate, invalid);
-    CHECK_MESSAGE(rate >= row.at_least, line);  // -s prints every line
-    CHECK(invalid == 0);
+    const ReachStats st = model == "car1_v0"
+                              ? reach(CarWithTrailer(load_car1_model(model_path(model))),
+                                      row.period, row.eps, row.bent)
+                              : reach(Unicycle1(load_unicycle1_model(model_path(model))),
+                                      row.period, row.eps, row.bent);
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "%s%s period %.1f s eps %.2f: reached %.0f%%, mean %.1f s (planned path %.1f s), "
+                  "%d invalid",
+                  row.model, row.bent ? " (trailer bent)" : "", row.period, row.eps,
+                  100.0 * st.rate, st.mean_time, st.mean_path, st.invalid);
+    CHECK_MESSAGE(st.rate >= row.at_least, line);  // -s prints every line
+    CHECK_MESSAGE(st.invalid == 0, line);
+  }
+}
+
+TEST_CASE("first-order pose reaching: controls within bounds from random states") {
+  // Random states (the car's trailer bent within its limit), goals far, near and on the start.
+  Rng rng(17);
+  auto check = [&](const auto& system, double period) {
+    using S = std::decay_t<decltype(system)>;
+    const FirstOrderPoseReaching<S> c(system, {.control_period = period});
+    for (int i = 0; i < 300; ++i) {
+      const Eigen::Vector3d q0(rng.uniform(0, 6), rng.uniform(0, 6), rng.angle());
+      const auto x = system.sample_state(q0, rng);
+      const double scale = i % 3 == 0 ? 6.0 : (i % 3 == 1 ? 0.2 : 0.0);
+      const Eigen::Vector3d q(q0[0] + scale * rng.uniform(-1, 1),
+                              q0[1] + scale * rng.uniform(-1, 1), i % 5 == 0 ? q0[2] : rng.angle());
+      const auto u = c.control(x, q);
+      REQUIRE_MESSAGE(system.control_in_bounds(u), system.name(), " control ", u.transpose(),
+                      " from ", x.transpose(), " toward ", q.transpose());
+    }
+  };
+  for (const double period : {1.0, 0.1}) {
+    check(Unicycle1(Unicycle1Params::v0()), period);
+    check(Unicycle1(Unicycle1Params::v1()), period);
+    check(Unicycle1(Unicycle1Params::v2()), period);
+    check(CarWithTrailer{}, period);
+  }
+  // v1 and v2 never stop; the car drives forwards; v0 reverses toward a goal right behind it.
+  const FirstOrderPoseReaching<Unicycle1> v0(Unicycle1(Unicycle1Params::v0()));
+  CHECK(v0.control({0, 0, 0}, {-2, 0, 0})[0] < 0);
+  const FirstOrderPoseReaching<Unicycle1> v2(Unicycle1(Unicycle1Params::v2()));
+  CHECK(v2.control({0, 0, 0}, {-2, 0, 0})[0] >= 0.25);
+  CHECK(v2.turn_radii().first == doctest::Approx(0.25 / (0.8 * 0.5)));
+  CHECK(v2.turn_radii().second == doctest::Approx(0.25 / (0.8 * 0.25)));
+  const FirstOrderPoseReaching<CarWithTrailer> car(CarWithTrailer{});
+  CHECK(car.control({0, 0, 0, 0}, {-2, 0, 0})[0] > 0);
+  // The car's planned radius: steady hitch angle 0.8 x pi/4, asin(d / R) = 0.2 pi.
+  CHECK(car.turn_radii().first == doctest::Approx(0.5 / std::sin(0.2 * std::numbers::pi)));
+  CHECK_THROWS_AS(FirstOrderPoseReaching<Unicycle1>(Unicycle1{}, {.control_period = 0.0}),
+                  std::invalid_argument);
+}
+
+TEST_CASE("first-order pose reaching: Dubins paths with unequal turn radii") {
+  // A straight goal ahead: the path is one straight piece at full speed.
+  const detail::TurnModel m{.left_speed = 0.25,
+                            .left_rate = 0.5,
+                            .right_speed = 0.25,
+                            .right_rate = 0.25,
+                            .straight_speed = 0.5};
+  const auto ahead = detail::dubins({0, 0, 0}, {2, 0, 0}, m);
+  CHECK(ahead.duration == doctest::Approx(4.0));
+  // A quarter turn left onto a circle of radius 0.5: a quarter of it at 0.5 rad/s, pi s.
+  const auto left = detail::dubins({0, 0, 0}, {0.5, 0.5, std::numbers::pi / 2}, m);
+  CHECK(left.duration == doctest::Approx(std::numbers::pi));
+  CHECK(left.count == 1);
+  // The same to the right: radius 1 m at 0.25 rad/s, 2 pi s.
+  const auto right = detail::dubins({0, 0, 0}, {1.0, -1.0, -std::numbers::pi / 2}, m);
+  CHECK(right.duration == doctest::Approx(2 * std::numbers::pi));
+  CHECK(right.pieces[0].omega == doctest::Approx(-0.25));
+  // Turning back to the start pose the long way is never chosen: a full left loop is 4 pi s.
+  const auto loop = detail::dubins({0, 0, 0}, {0, 0, 0}, m);
+  CHECK(loop.duration == doctest::Approx(0.0));
+  // Every path's pieces, integrated exactly, end at the goal pose.
+  Rng rng(9);
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector3d a(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.angle());
+    const Eigen::Vector3d b(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.angle());
+    const auto p = detail::dubins(a, b, m);
+    REQUIRE(std::isfinite(p.duration));
+    Eigen::Vector3d x = a;
+    for (int k = 0; k < p.count; ++k) {
+      const auto& piece = p.pieces[static_cast<std::size_t>(k)];
+      if (piece.omega == 0.0) {
+        x[0] += piece.v * piece.duration * std::cos(x[2]);
+        x[1] += piece.v * piece.duration * std::sin(x[2]);
+      } else {
+        const double r = piece.v / piece.omega, th = x[2] + piece.omega * piece.duration;
+        x[0] += r * (std::sin(th) - std::sin(x[2]));
+        x[1] -= r * (std::cos(th) - std::cos(x[2]));
+        x[2] = th;
+      }
+    }
+    CHECK_MESSAGE(std::hypot(x[0] - b[0], x[1] - b[1]) < 1e-9, a.transpose(), " -> ",
+                  b.transpose());
+    CHECK(std::abs(angle_difference(x[2], b[2])) < 1e-9);
   }
 }

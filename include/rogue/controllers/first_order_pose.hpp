@@ -4,42 +4,67 @@
 /// unicycle1_v0, v1, v2) and CarWithTrailer (car1_v0), whose controls are velocities (speed and
 /// turn rate, or speed and steering angle).
 ///
-/// The law, evaluated afresh at every call from the current state (a feedback law, not a stored
-/// plan): find the fastest path to the goal pose made of at most three constant-control pieces
-/// that the vehicle can drive, and return the ONE constant control that, held for the next
-/// `control_period`, changes the heading and covers the distance that the path does over that
-/// time. Held, the control ends the period with the path's heading; the next call corrects what
-/// is left. Under a rollout that queries every period this converges instead of orbiting, the
-/// failure of a continuous polar law whose commands are held (controllers/pose_reaching.hpp).
-/// The control is an average of the pieces' controls, each within the bounds, so it is within
-/// them too (a box is convex); the car's steering is the average curvature's.
+/// The law, evaluated afresh at every call from the current state (a feedback law; nothing is
+/// stored between calls, so copies on several threads need no locks):
+/// 1. Plan the fastest path from the current pose to the goal pose made of at most three
+///    constant-control pieces the vehicle can drive (below). Its duration is the path time.
+/// 2. The path's own control: the ONE constant control that, held for `control_period`, covers
+///    the path's distance and heading change over that time (the time-weighted mean of its
+///    pieces; within the bounds because each piece is and the control set is a box; for the car,
+///    the mean curvature as a steering angle).
+/// 3. Vehicles that cannot turn on the spot also score a grid of constant controls over the
+///    whole control box (21 for a unicycle, 14 for the car), each held for the period through the
+///    system's own step: the time until the hold enters the goal ball (`goal_radius`, as the
+///    rollout's), else the period plus the path time from where it ends; a hold that leaves the
+///    state bounds (the car's hitch limit) is out. The best score wins, the path's own control on
+///    ties. This is what makes the law converge: paths are planned at `turn_margin` (0.8) of the
+///    largest turn rate, and a vehicle that drifted off a final circle of the planned radius (the
+///    Euler steps alone shift it by about r omega dt / 2) gets back with the full rate, where a
+///    path planned at the limit could only start another loop. Measured with the path's control
+///    alone, planned at the full rate: unicycle1_v1 reached 84% of the goals below at eps 0.5
+///    with 1 s holds, 62% at eps 0.1 with 0.1 s holds (100% and 100% with this step).
 ///
 /// The paths, by what the vehicle can do:
 /// - It can stop and turn on the spot (the speed range holds 0: unicycle1_v0): turn to face the
-///   goal position, drive straight, turn to the goal heading; or the same backwards when the
-///   speed range holds negative speeds; each turn the quicker way round at that side's turn rate
-///   (the rates may differ).
-/// - It cannot stop (a minimum forward speed: unicycle1_v1, v2), or cannot turn on the spot (the
-///   car): a Dubins path (the shortest of LSL, RSR, LSR, RSL, LRL, RLR) whose left and right turns
-///   may have different radii. Unicycle1 turns at its minimum speed and that side's largest turn
-///   rate (radius min_vel / rate: 0.5 m, and 1 m to the right for unicycle1_v2) and drives the
-///   straights at max_vel; the path minimises time, not length.
+///   goal position, drive straight at full speed, turn to the goal heading; or the same backwards
+///   when the speed range holds negative speeds; each turn the quicker way round at that side's
+///   rate. Step 3 is skipped: these paths have no tightest circle to drift off, and their time
+///   jumps at the goal position (facing a centimetre's offset is a half turn), which would make a
+///   greedy choice chatter.
+/// - It cannot stop (a minimum forward speed: unicycle1_v1, v2): a Dubins path (the fastest of
+///   LSL, RSR, LSR, RSL, LRL, RLR) whose left and right turns may have different radii: arcs at
+///   the minimum speed and turn_margin of that side's largest rate (radius 0.25 / 0.4 = 0.625 m,
+///   and 1.25 m to the right for unicycle1_v2), straights at max_vel.
 /// - The car with trailer: forward only (reversing a trailer is unstable, and the car reverses at
-///   0.1 m/s), all at max_vel, turning no tighter than the radius R at which the trailer's
-///   steady hitch angle asin(d / R) is `hitch_margin` of its limit (0.8 x pi/4: R = 0.77 m for
-///   d = 0.5 m; the car itself could turn at 0.14 m). With the curvature bounded by 1/R the hitch
-///   angle never exceeds the larger of its start value and asin(d / R), since
-///   (theta0 - theta1)' = v (kappa - sin(theta0 - theta1) / d); so a trailer that starts within its
-///   limit stays within it and state_in_bounds holds. The trailer is not steered: it follows the
-///   car, and straightens behind it on every straight.
+///   0.1 m/s), all at max_vel, no turn tighter than the radius R at which the trailer's steady
+///   hitch angle asin(d / R) is `hitch_margin` of its limit (0.8 x pi/4: R = 0.85 m for d = 0.5 m;
+///   the car alone could turn at 0.14 m); the scored controls reach half-way from there to the
+///   limit (R = 0.77 m). With the curvature within 1/R the hitch angle never exceeds the larger of
+///   its start value and asin(d / R), since (theta0 - theta1)' = v (kappa - sin(theta0 - theta1) /
+///   d); so a trailer that starts within its limit stays within it. The trailer is not steered: it
+///   follows the car, and straightens behind it on every straight.
 ///
-/// Measured (tests/test_dynobench_firstorder.cpp, "first-order pose reaching", run with -s to
-/// print): 50 seeded random start and goal poses in a 6 x 6 m empty world (as Dynobench's
-/// problems), the car's trailer starting in line, reached = inside eps in se2_metric(1, 0.5) over
-/// the car's pose, T_max = 60 s, the controller's control_period equal to the rollout's:
+/// Measured (tests/test_dynobench_firstorder.cpp, "first-order pose reaching: 50 random starts
+/// and goals", run with -s to print): 50 seeded random start and goal poses in a 6 x 6 m empty
+/// world (the size of Dynobench's problems), the car's trailer starting in line, reached = inside
+/// eps of the goal pose (the car's) in se2_metric(1, 0.5), T_max = 60 s, the controller's
+/// control_period and goal_radius equal to the rollout's. Mean time of the reaching rollouts in
+/// brackets.
 ///
-///   model          period   eps 0.5   eps 0.1   eps 0.03
-///   (filled in from the test's output)
+///   model          period   eps 0.5        eps 0.1        eps 0.03
+///   unicycle1_v0   1 s      100% (9.6 s)   100% (11.4 s)  100% (11.8 s)
+///   unicycle1_v0   0.1 s    100% (9.6 s)   100% (11.4 s)  100% (11.7 s)
+///   unicycle1_v1   1 s      100% (13.0 s)  100% (17.9 s)  100% (21.3 s)
+///   unicycle1_v1   0.1 s    100% (10.3 s)  100% (11.6 s)  100% (11.7 s)
+///   unicycle1_v2   1 s      100% (14.4 s)  100% (17.0 s)  100% (19.0 s)
+///   unicycle1_v2   0.1 s    100% (12.9 s)  100% (14.2 s)  100% (14.4 s)
+///   car1_v0        1 s      100% (11.9 s)  100% (14.9 s)   86% (23.0 s)
+///   car1_v0        0.1 s    100% (11.8 s)  100% (13.6 s)  100% (19.3 s)
+///
+/// With the trailer starting bent (uniform within its limit), eps 0.1: 100% at both periods.
+/// No rollout ever left the hitch limit. A call costs one path plan, plus (step 3) one hold of a
+/// period and one plan per scored control (22 for a unicycle, 15 for the car): the 1300 rollouts
+/// of the table take about a second (-O1).
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
@@ -60,8 +85,8 @@
 #include "rogue/base/angles.hpp"
 #include "rogue/base/finite.hpp"
 #include "rogue/concepts/controller.hpp"
-#include "rogue/systems/dynobench/car1.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
+#include "rogue/systems/dynobench/car1.hpp"
 #include "rogue/systems/dynobench/unicycle1.hpp"
 
 namespace rogue {
@@ -284,7 +309,8 @@ class FirstOrderPoseReaching {
   explicit FirstOrderPoseReaching(S system, FirstOrderPoseParams p = {})
       : system_(std::move(system)), p_(p) {
     p_.validate();
-    hold_steps_ = std::max(1, static_cast<int>(std::lround(p_.control_period / system_.time_step())));
+    hold_steps_ =
+        std::max(1, static_cast<int>(std::lround(p_.control_period / system_.time_step())));
     setup();
   }
 

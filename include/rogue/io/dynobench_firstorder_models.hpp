@@ -121,8 +121,7 @@ inline Unicycle1Params read_unicycle1_model(const YAML::Node& root, const std::s
   p.max_vel = r.number("max_vel", kPositive);
   p.min_vel = r.number("min_vel");
   if (!(p.min_vel < p.max_vel))
-    r.fail("min_vel", "a number < max_vel = " + format_double(p.max_vel),
-           format_double(p.min_vel));
+    r.fail("min_vel", "a number < max_vel = " + format_double(p.max_vel), format_double(p.min_vel));
   p.max_angular_vel = r.number("max_angular_vel");
   p.min_angular_vel = r.number("min_angular_vel");
   if (!(p.min_angular_vel < p.max_angular_vel))
@@ -156,15 +155,14 @@ inline CarWithTrailerParams read_car1_model(const YAML::Node& root, const std::s
   p.max_vel = r.number("max_vel", kPositive);
   p.min_vel = r.number("min_vel");
   if (!(p.min_vel < p.max_vel))
-    r.fail("min_vel", "a number < max_vel = " + format_double(p.max_vel),
-           format_double(p.min_vel));
+    r.fail("min_vel", "a number < max_vel = " + format_double(p.max_vel), format_double(p.min_vel));
   p.max_steering = r.number(
       "max_steering_abs",
       {.min = 0, .max = std::numbers::pi / 2, .min_exclusive = true, .max_exclusive = true});
   p.max_angular_vel = r.number("max_angular_vel", kPositive);
   if (r.has("diff_max_abs"))
-    p.max_hitch_angle = r.number("diff_max_abs", {.min = 0, .max = std::numbers::pi,
-                                                  .min_exclusive = true});
+    p.max_hitch_angle =
+        r.number("diff_max_abs", {.min = 0, .max = std::numbers::pi, .min_exclusive = true});
   const Eigen::VectorXd car =
       r.numbers("size", 2, kPositive, "a list of 2 numbers (car length, width)");
   p.car_length = car[0];
@@ -207,8 +205,7 @@ inline Unicycle1Params load_unicycle1_model(const std::string& path) {
 inline CarWithTrailerParams parse_car1_model(const std::string& yaml_text,
                                              const std::string& file_label,
                                              const std::string& model_name = "car1_v0") {
-  return detail::read_car1_model(detail::parse_yaml(yaml_text, file_label), file_label,
-                                 model_name);
+  return detail::read_car1_model(detail::parse_yaml(yaml_text, file_label), file_label, model_name);
 }
 /// Reads models/car1_v0.yaml; the model is named after the file. Throws ScenarioError.
 inline CarWithTrailerParams load_car1_model(const std::string& path) {

@@ -66,21 +66,21 @@ namespace rogue {
 /// Parameters of CarWithTrailer; the defaults are models/car1_v0.yaml (and, for
 /// max_hitch_angle, which that file does not set, Dynobench's Car_params default).
 struct CarWithTrailerParams {
-  std::string name = "car1_v0";  ///< the Dynobench model name, reported by name()
-  double wheelbase = 0.25;       ///< l, m
-  double hitch_length = 0.5;     ///< d, m (hitch_lengths[0]): reference point to trailer centre
-  double min_vel = -0.1;         ///< lower bound of v, m/s (reverse)
-  double max_vel = 0.5;          ///< upper bound of v, m/s
+  std::string name = "car1_v0";    ///< the Dynobench model name, reported by name()
+  double wheelbase = 0.25;         ///< l, m
+  double hitch_length = 0.5;       ///< d, m (hitch_lengths[0]): reference point to trailer centre
+  double min_vel = -0.1;           ///< lower bound of v, m/s (reverse)
+  double max_vel = 0.5;            ///< upper bound of v, m/s
   double max_steering = 1.047198;  ///< |phi| bound, rad (max_steering_abs)
   /// Dynobench's max_angular_vel (10 rad/s): only its time lower bound reads it; no bound of the
   /// motion (the car turns at most max_vel tan(max_steering) / l = 3.46 rad/s). Kept to report.
   double max_angular_vel = 10.0;
   double max_hitch_angle = std::numbers::pi / 4;  ///< |theta0 - theta1| < this (diff_max_abs)
-  double car_length = 0.5;       ///< car box along theta0, m (size[0])
-  double car_width = 0.25;       ///< car box across, m (size[1])
-  double trailer_length = 0.3;   ///< trailer box along theta1, m (size_trailer[0])
-  double trailer_width = 0.25;   ///< trailer box across, m (size_trailer[1])
-  double time_step = 0.1;        ///< dt, s
+  double car_length = 0.5;                        ///< car box along theta0, m (size[0])
+  double car_width = 0.25;                        ///< car box across, m (size[1])
+  double trailer_length = 0.3;                    ///< trailer box along theta1, m (size_trailer[0])
+  double trailer_width = 0.25;                    ///< trailer box across, m (size_trailer[1])
+  double time_step = 0.1;                         ///< dt, s
   /// Dynobench's distance: position, car heading, trailer heading.
   std::array<double, 3> distance_weights{1.0, 0.5, 0.5};
 
@@ -95,8 +95,8 @@ struct CarWithTrailerParams {
     checked(min_vel, kFinite, name + ": min_vel");
     positive(max_vel, "max_vel");
     if (!(min_vel < max_vel)) throw std::invalid_argument(name + ": min_vel must be < max_vel");
-    checked(max_steering, {.min = 0, .max = std::numbers::pi / 2, .min_exclusive = true,
-                           .max_exclusive = true},
+    checked(max_steering,
+            {.min = 0, .max = std::numbers::pi / 2, .min_exclusive = true, .max_exclusive = true},
             name + ": max_steering");
     positive(max_angular_vel, "max_angular_vel");
     checked(max_hitch_angle, {.min = 0, .max = std::numbers::pi, .min_exclusive = true},
