@@ -286,16 +286,18 @@ TEST_CASE("dynobench unicycle1 and car1 model files: errors name the file and th
 }
 
 TEST_CASE("dynobench unicycle1 reference solutions replay through our step") {
-  // Measured (max over each solution; errors componentwise in m and rad):
-  //   problem                      per-step  open-loop  goal distance
-  //   unicycle1_v0/bugtrap_0       9.5e-6    5.3e-6     3.9e-5
-  //   unicycle1_v0/kink_0          8.7e-6    5.1e-6     ...
-  //   unicycle1_v0/parallelpark_0  6.6e-6    5.0e-6
-  //   unicycle1_v1/kink_0          9.6e-6    5.0e-6
-  //   unicycle1_v2/wall_0          9.7e-6    5.2e-6
-  // The files print 6 significant digits, so x_k and x_{k+1} are each rounded by up to 5e-6 for
-  // coordinates between 1 and 10: the per-step error is that rounding, not a model difference
-  // (a wrong sign, a missing wrap or a swapped control would be 1e-2 or more).
+  // Measured (max over each solution; errors componentwise in m and rad; max_jump and the goal
+  // distance in Dynobench's distance):
+  //   problem                      per-step  open-loop  max_jump  goal distance
+  //   unicycle1_v0/bugtrap_0       9.5e-6    5.3e-6     1.3e-5    3.5e-5
+  //   unicycle1_v0/kink_0          8.7e-6    5.1e-6     1.1e-5    1.0e-4
+  //   unicycle1_v0/parallelpark_0  6.6e-6    5.0e-6     6.6e-6    9.6e-4
+  //   unicycle1_v1/kink_0          9.6e-6    5.0e-6     1.1e-5    7.6e-5
+  //   unicycle1_v2/wall_0          9.7e-6    5.2e-6     1.1e-5    1.2e-5
+  // Controls: none outside our bounds (v1 and v2 sit on their minimum speed 0.25 for long
+  // stretches). The files print 6 significant digits, so x_k and x_{k+1} are each rounded by up
+  // to 5e-6 for coordinates between 1 and 10: the per-step error is that rounding, not a model
+  // difference (a wrong sign, a missing wrap or a swapped control would be 1e-2 or more).
   const std::pair<const char*, const char*> problems[] = {{"unicycle1_v0", "bugtrap_0"},
                                                           {"unicycle1_v0", "kink_0"},
                                                           {"unicycle1_v0", "parallelpark_0"},
@@ -313,16 +315,19 @@ TEST_CASE("dynobench unicycle1 reference solutions replay through our step") {
 }
 
 TEST_CASE("dynobench car1 reference solutions replay through our step") {
-  // Measured (componentwise, m and rad):
-  //   problem                  per-step  open-loop  max hitch angle
-  //   car1_v0/bugtrap_0        9.6e-6    6.4e-6     0.536
-  //   car1_v0/kink_0           9.7e-6    2.1e-5     0.790
-  //   car1_v0/parallelpark_0   7.8e-6    6.3e-6     0.816
+  // Measured (componentwise, m and rad; max_jump and the goal distance in Dynobench's
+  // distance; the hitch angle |wrap(theta0 - theta1)|, limit pi/4 = 0.785):
+  //   problem                  per-step  open-loop  max_jump  goal     max hitch angle
+  //   car1_v0/bugtrap_0        9.6e-6    6.4e-6     1.5e-5    7.8e-5   0.536
+  //   car1_v0/kink_0           9.7e-6    2.1e-5     1.3e-5    7.4e-4   0.790 (32 states past)
+  //   car1_v0/parallelpark_0   7.8e-6    6.3e-6     8.2e-6    9.5e-3   0.816 (11 states past)
+  // Controls: the steering reaches 1.0472 in kink_0 and parallelpark_0, 2e-6 past the file's
+  // max_steering_abs 1.047198 (the solutions print pi/3 to 6 digits): within Dynobench's 0.01.
   // Per step the error is the files' 6-digit rounding, as for the unicycles. Open loop, kink_0
-  // drifts to 2.1e-5: its long tight turns (phi up to 1.047, tan(phi) / l = 6.9 per metre)
-  // turn the actions' own rounding (5e-7 in phi) into heading, and heading into position, over
-  // 143 steps; Dynobench checks per step (max_jump, < 0.01 in its distance), which holds with
-  // five orders of magnitude to spare. So the open-loop bound is 5e-5 for the car.
+  // drifts to 2.1e-5: its long tight turns (tan(phi) / l up to 6.9 per metre) turn the actions'
+  // own rounding (5e-7 in phi) into heading, and heading into position, over 143 steps; Dynobench
+  // checks per step (max_jump < 0.01 in its distance), which holds with three orders of magnitude
+  // to spare. So the open-loop bound is 5e-5 for the car.
   const CarWithTrailer s(load_car1_model(model_path("car1_v0")));
   for (const char* problem : {"bugtrap_0", "kink_0", "parallelpark_0"}) {
     CAPTURE(problem);

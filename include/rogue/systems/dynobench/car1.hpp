@@ -20,7 +20,7 @@
 /// |wrap(theta0 - theta1)| < diff_max_abs = pi/4 (Model_car_with_trailers::check_state and the
 /// optimiser's inequality constraint; the model file does not set it, the code's default holds);
 /// state_in_bounds enforces it, so a plan never jackknifes. Dynobench's trajectory checker does
-/// NOT test it, and two of its own reference solutions exceed it (by 0.005 rad in kink_0 and
+/// NOT test it, and two of its own reference solutions exceed it (by 0.004 rad in kink_0 and
 /// 0.031 rad in parallelpark_0: tests/test_dynobench_firstorder.cpp); set max_hitch_angle to pi
 /// to accept what its checker accepts.
 ///
