@@ -36,8 +36,9 @@
 /// Every key shown is required (a misspelt one is reported missing, never silently defaulted,
 /// where Dynobench's reader keeps its built-in default); other keys are ignored. The car also
 /// takes `diff_max_abs` (the hitch-angle limit, rad), which Dynobench reads when present and
-/// which its file leaves at the default pi/4; so do we. Dynobench's own reader also takes a
-/// `radius` for `shape: sphere` unicycles (models/unicycle1_sphere_v0.yaml); we read boxes only.
+/// which its file leaves at the default pi/4; so do we. Dynobench also ships a disc unicycle
+/// (models/unicycle1_sphere_v0.yaml, `shape: sphere`, `radius: 0.4`), whose `radius` its reader
+/// never reads (it keeps its built-in 0.4, which the file happens to equal); we read boxes only.
 ///
 /// The files hold no model name; load_* take it from the file name (unicycle1_v1.yaml ->
 /// "unicycle1_v1"), which is how Dynobench names its models, and parse_* take it as an argument.
