@@ -249,9 +249,23 @@ void check_references(const S& s, const std::string& robot, const std::vector<st
     CHECK(r.step_distance < 0.01);
     // Ours, much stronger: 6-digit printing explains every entry's residual of every step.
     CHECK(r.printing_ratio <= 1.0);
-    // Measured (see the MESSAGE): one-step residuals 7e-6 to 2.1e-5 per entry, 2.5e-6 to
-    // 1.5e-5 in the distance: above 1e-5 only because the files print 6 significant digits
-    // (values near 10 carry 5e-5 of printing error), which printing_ratio <= 1 proves.
+    // Why not "below 1e-5": the files print 6 significant digits, so a value near 10 is off by
+    // up to 5e-6 before any step, and a residual is the sum of several such errors. Measured
+    // (g++ 12, x86-64; the MESSAGE above prints them), one step from each state:
+    //   robot/problem                    steps  max |entry|  max distance  printing ratio
+    //   quad2d_v0/empty_0                   96     9.3e-6       3.0e-6        0.95
+    //   quad2d_v0/empty_1                  128     2.1e-5       5.2e-6        0.95
+    //   quad2d_v0/fall_through             343     1.5e-5       1.3e-5        0.96
+    //   quad2d_v0/quad2d_recovery_obs      444     1.7e-5       1.2e-5        0.97
+    //   quad2d_v0/quad2d_recovery_wo_obs   311     1.7e-5       1.2e-5        0.98
+    //   quad2d_v0/quad_bugtrap             515     1.6e-5       1.3e-5        0.98
+    //   quad2d_v0/quad_obs_column          331     1.5e-5       1.3e-5        0.96
+    //   quad2dpole_v0/* (8 problems)   241-448  7.4e-6..1.0e-5  2.5e-6..1.5e-5  0.96..0.99
+    //   acrobot_v0/* (5 problems)      219-568  9.5e-6..9.9e-6  6.4e-6..9.3e-6  0.95..0.98
+    // Rolled out from the start with the printed actions alone, the states drift from the file's
+    // by up to 0.008 (quad2d bugtrap), 1.5e-4 (quad2dpole) and 0.26 (acrobot swing_up_obs_hard,
+    // a chaotic system amplifying the 6-digit actions): the files are optimiser output, one
+    // printed state per step, not a rollout, so the per-step test is the one that can hold.
     CHECK(r.step_error < 5e-5);
     // The start as printed (3.141593 prints 3.14159), the goal within Dynobench's tolerance.
     CHECK(r.start_distance < 1e-5);
