@@ -691,7 +691,7 @@ bool inside(const Eigen::Vector3d& p, const Box3& b) {
 TEST_CASE("sphere against boxes: the exact test agrees with sampled points of the sphere") {
   Rng rng(20240220);
   const double h = 0.02;  // grid spacing of the oracle, relative to radii of 0.1 to 0.5
-  int collisions = 0, free = 0, grazing = 0;
+  int collisions = 0, free_cases = 0, grazing = 0;
   for (int trial = 0; trial < 400; ++trial) {
     CAPTURE(trial);
     std::vector<Box3> boxes;
@@ -726,14 +726,14 @@ TEST_CASE("sphere against boxes: the exact test agrees with sampled points of th
     }
     CHECK(exact == (world.clearance(s) <= 0.0));
     CHECK(exact == world.first_collision(s).has_value());
-    (exact ? collisions : free) += 1;
+    (exact ? collisions : free_cases) += 1;
     for (std::size_t k = 0; k < boxes.size(); ++k)
       CHECK(overlaps(s, boxes[k]) == (distance_to_box(s.center, boxes[k]) <= s.radius));
   }
-  MESSAGE(collisions << " colliding, " << free << " free, " << grazing
+  MESSAGE(collisions << " colliding, " << free_cases << " free, " << grazing
                      << " grazes below the oracle's resolution");
   CHECK(collisions > 100);
-  CHECK(free > 100);
+  CHECK(free_cases > 100);
 }
 
 TEST_CASE("3-D world: touching is a collision, bounds bound the centre (Dynobench's rule)") {

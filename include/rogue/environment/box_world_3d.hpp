@@ -177,31 +177,35 @@ class BoxWorld3dValidity {
   bool is_valid(const State& x) const {
     if (!all_finite(x)) return false;
     for (const Sphere& s : system_.collision_shapes(x))
-      if (!free(s, 0.0)) return false;
+      if (!sphere_free(s, 0.0)) return false;
     return true;
   }
 
   /// The motion from a to b, sphere centres interpolated linearly, stays free (class comment).
   bool is_valid_motion(const State& a, const State& b) const {
     if (!all_finite(a) || !all_finite(b)) return false;
-    std::vector<Sphere> from, to;
-    for (const Sphere& s : system_.collision_shapes(a)) from.push_back(s);
-    for (const Sphere& s : system_.collision_shapes(b)) to.push_back(s);
-    if (from.size() != to.size()) return false;  // not one body moving: nothing to sweep
+    // Held by value: a system that returns a std::array (Quad3d) costs no allocation here.
+    const auto from = system_.collision_shapes(a);
+    const auto to = system_.collision_shapes(b);
+    if (std::ranges::distance(from) != std::ranges::distance(to))
+      return false;  // not one body moving: nothing to sweep
     double d = 0.0;
-    for (std::size_t i = 0; i < from.size(); ++i)
-      d = std::max(d, (to[i].center - from[i].center).norm());
+    for (auto f = std::ranges::begin(from), t = std::ranges::begin(to); f != std::ranges::end(from);
+         ++f, ++t)
+      d = std::max(d, (Sphere(*t).center - Sphere(*f).center).norm());
     if (d == 0.0) return is_valid(b);
     const double pieces = std::ceil(d / (2.0 * sweep_resolution_));
     if (!(pieces < 1e6)) return false;  // a jump this long is not a motion between two steps
     const int k = std::max(1, static_cast<int>(pieces));
     const double growth = d / (2.0 * k);
     for (int j = 0; j <= k; ++j) {
-      const double t = static_cast<double>(j) / k;
-      for (std::size_t i = 0; i < from.size(); ++i) {
-        const Sphere s{from[i].center + t * (to[i].center - from[i].center),
-                       from[i].radius + t * (to[i].radius - from[i].radius)};
-        if (!free(s, growth)) return false;
+      const double s = static_cast<double>(j) / k;
+      for (auto f = std::ranges::begin(from), t = std::ranges::begin(to);
+           f != std::ranges::end(from); ++f, ++t) {
+        const Sphere sf(*f), st(*t);
+        const Sphere between{sf.center + s * (st.center - sf.center),
+                             sf.radius + s * (st.radius - sf.radius)};
+        if (!sphere_free(between, growth)) return false;
       }
     }
     return true;
@@ -221,7 +225,7 @@ class BoxWorld3dValidity {
   BoundsRule bounds_rule() const { return bounds_; }
 
  private:
-  bool free(const Sphere& s, double growth) const {
+  bool sphere_free(const Sphere& s, double growth) const {
     const Sphere grown{s.center, s.radius + growth};
     // The centre rule needs no growth: the swept centres lie on the segment between checked
     // centres, and the world box is convex.

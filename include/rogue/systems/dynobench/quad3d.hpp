@@ -73,6 +73,7 @@
 
 namespace rogue {
 
+/// A quad3d model's parameters; the defaults are models/quad3d_v0.yaml's values.
 struct Quad3dParams {
   /// What the four controls are (Dynobench's `motor_control`: true, false).
   enum class ControlMode {
@@ -193,6 +194,8 @@ class Quad3dDistance {
 
 static_assert(Distance<Quad3dDistance, Quad3dDistance::State>);
 
+/// Dynobench's quad3d (see the file comment): a System, with Dynobench's bounds, distance and
+/// collision sphere.
 class Quad3d {
  public:
   using State = Eigen::Matrix<double, 13, 1>;  ///< p (3), q xyzw (4), v (3), w body (3)
