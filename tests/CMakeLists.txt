@@ -163,6 +163,9 @@ if(TARGET rogue_cli)
   add_test(NAME demo_pictures
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_demo_pictures.sh $<TARGET_FILE:rogue_cli>
             ${CMAKE_CURRENT_BINARY_DIR}/demo_pictures)
+  add_test(NAME demo_program
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_demo_program.sh $<TARGET_FILE:rogue_cli>
+            $<TARGET_FILE:rogue_demo> ${CMAKE_CURRENT_BINARY_DIR}/demo_program)
   # Hostile inputs: each refused by name before any work (a few seconds).
   add_test(NAME cli_refusals
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_cli_refusals.sh $<TARGET_FILE:rogue_cli>

@@ -11,44 +11,68 @@ set(rogue_cli_robots Treaded Unicycle2 CarRobot)
 if(ROGUE_HAS_MUJOCO)
   list(APPEND rogue_cli_robots MushrRobot X2Robot)
 endif()
-set(rogue_cli_sources main.cpp commands_planning.cpp commands_roadmap.cpp commands_learning.cpp)
+# The generated units, in two object libraries: the demo's (the treaded robot's planners and
+# roadmap, the unicycle's improver parts) and the rest. `rogue` links both; `rogue-demo`, what
+# the Quick start's first command builds, only the demo's: a third of the program's compile time.
+set(rogue_demo_units random_treaded rlg_treaded rogue_treaded roadmap_treaded
+                     part_shortcut_unicycle part_freetime_unicycle part_trajopt_unicycle)
+set(rogue_demo_sources)
+set(rogue_cli_sources commands_planning.cpp commands_roadmap.cpp commands_learning.cpp)
+function(rogue_cli_unit template unit)
+  set(tu ${CMAKE_CURRENT_BINARY_DIR}/instances/${unit}.cpp)
+  configure_file(${template} ${tu} @ONLY)
+  if(unit IN_LIST rogue_demo_units)
+    set(rogue_demo_sources ${rogue_demo_sources} ${tu} PARENT_SCOPE)
+  else()
+    set(rogue_cli_sources ${rogue_cli_sources} ${tu} PARENT_SCOPE)
+  endif()
+endfunction()
 foreach(GROUP RANDOM RLG ROGUE ROADMAP LEARN)
   foreach(ROBOT IN LISTS rogue_cli_robots)
     string(TOLOWER "${GROUP}_${ROBOT}" unit)
-    set(tu ${CMAKE_CURRENT_BINARY_DIR}/instances/${unit}.cpp)
-    configure_file(instance.cpp.in ${tu} @ONLY)
-    list(APPEND rogue_cli_sources ${tu})
+    rogue_cli_unit(instance.cpp.in ${unit})
   endforeach()
 endforeach()
 foreach(GROUP SHORTCUT_UNICYCLE FREETIME_UNICYCLE TRAJOPT_UNICYCLE SHORTCUT_CAR FREETIME_CAR
               TRAJOPT_CAR)
   string(TOLOWER "part_${GROUP}" unit)
-  set(tu ${CMAKE_CURRENT_BINARY_DIR}/instances/${unit}.cpp)
-  configure_file(part.cpp.in ${tu} @ONLY)
-  list(APPEND rogue_cli_sources ${tu})
+  rogue_cli_unit(part.cpp.in ${unit})
 endforeach()
-add_executable(rogue_cli ${rogue_cli_sources})
+
+add_library(rogue_demo_objects OBJECT ${rogue_demo_sources})
+add_library(rogue_cli_objects OBJECT ${rogue_cli_sources})
+add_executable(rogue_cli main.cpp)
 set_target_properties(rogue_cli PROPERTIES OUTPUT_NAME rogue)
-target_include_directories(rogue_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# GCC's collector lets its heap grow by 100% past 1 GB before collecting again (the defaults for a
-# machine with much memory): a unit whose live data is 1.2 GB then peaks near 1.6 GB. Collecting
-# at 20% growth keeps the heaviest unit at 1.42 GB (1.59 GB without) for some compile time; the
-# code generated is the same.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(rogue_cli PRIVATE --param=ggc-min-expand=20 --param=ggc-min-heapsize=32768)
-endif()
-target_link_libraries(rogue_cli PRIVATE rogue_examples rogue::cli nlohmann_json::nlohmann_json)
+add_executable(rogue_demo demo_main.cpp)
+set_target_properties(rogue_demo PROPERTIES OUTPUT_NAME rogue-demo)
+target_link_libraries(rogue_cli PRIVATE rogue_demo_objects rogue_cli_objects)
+target_link_libraries(rogue_demo PRIVATE rogue_demo_objects)
+foreach(t rogue_demo_objects rogue_cli_objects rogue_cli rogue_demo)
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # GCC's collector lets its heap grow by 100% past 1 GB before collecting again (the defaults
+  # for a machine with much memory): a unit whose live data is 1.2 GB then peaks near 1.6 GB.
+  # Collecting at 20% growth keeps the heaviest unit at 1.45 GB for some compile time; the code
+  # generated is the same.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${t} PRIVATE --param=ggc-min-expand=20 --param=ggc-min-heapsize=32768)
+  endif()
+  target_link_libraries(${t} PRIVATE rogue_examples rogue::cli nlohmann_json::nlohmann_json)
+  if(ROGUE_HAS_MPI)  # `mpirun -np N rogue roadmap build ...`
+    target_link_libraries(${t} PRIVATE rogue::mpi)
+  endif()
+endforeach()
 # Every unit includes program.hpp, whose headers are most of each unit's compile time: parsed once
 # into a precompiled header that the units load.
-target_precompile_headers(rogue_cli PRIVATE program.hpp)
-if(ROGUE_HAS_MPI)  # `mpirun -np N rogue roadmap build ...`
-  target_link_libraries(rogue_cli PRIVATE rogue::mpi)
-endif()
+target_precompile_headers(rogue_demo_objects PRIVATE program.hpp)
+foreach(t rogue_cli_objects rogue_cli rogue_demo)
+  target_precompile_headers(${t} REUSE_FROM rogue_demo_objects)
+endforeach()
+
 
 # The program and the data it reads, laid out as include/rogue/cli/data_dirs.hpp looks for them
 # next to the executable: bin/rogue, share/rogue/{scenarios,controllers,tools,systems}. The MuJoCo
 # scenes include ../../systems/mujoco/*.xml, hence systems/ beside scenarios/.
-install(TARGETS rogue_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS rogue_cli rogue_demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set(rogue_data ${CMAKE_INSTALL_DATADIR}/rogue)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/scenarios/ DESTINATION ${rogue_data}/scenarios)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/systems/mujoco/

@@ -91,7 +91,10 @@ ConformanceReport check_system(const S& s, ConformanceParams p = {}) {
   const auto cm = s.config_metric();
   const auto sm = s.state_metric();
   using detail::law_number, detail::law_values;
+  // Only its shape is read (random_vector fills a copy), but an Eigen vector made with {} holds
+  // indeterminate values that GCC warns about: set them.
   typename S::Config like{};
+  for (auto& v : like) v = 0.0;
   for (int t = 0; t < p.trials; ++t) {
     const auto q = detail::random_vector(like, rng, p.config_extent);
     const auto x = s.sample_state(q, rng);
