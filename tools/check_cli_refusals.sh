@@ -79,5 +79,36 @@ assert len(b) == 8 and all(0 < r['lower_bound'] < math.inf for r in b), b" "$out
   echo "check_cli_refusals: 'rogue bound --scenario narrow' did not give 8 finite bounds" >&2
   failed=1
 fi
+# Silent accepts, second round (issue 36): a controller name or weights file that does not exist,
+# with an expansion that uses no controller; a plan file of an unknown format; a directory as
+# the roadmap file (refused before the build, not after it).
+expect_refusal "--controller: expected one of: pose, learned" plan --expansion random --controller bogus --iterations 10
+expect_refusal "--controller: learned:FILE: no weights file '/nonexistent'" plan --expansion random --controller learned:/nonexistent --iterations 10
+expect_refusal "--plan-out: expected a file name ending in .json, .csv, .yaml, .yml, got 'x.txt'" plan --plan-out x.txt --iterations 10
+mkdir -p "$out/adir"
+expect_refusal "--out: expected a file to write, got the directory '$out/adir'" roadmap build --out "$out/adir"
+# A scenario's name is not a path: `name: ../../escaped` writes the demo's pictures and roadmap
+# inside --out and --roadmap-dir.
+mkdir -p "$out/esc"
+sed 's/^name: .*/name: ..\/..\/escaped_name/' "${ROGUE_SCENARIO:-$(dirname "$0")/../examples/scenarios/narrow.yaml}" > "$out/esc/esc.yaml"
+grep -q '^name: ../../escaped_name' "$out/esc/esc.yaml" || { echo "check_cli_refusals: no name line to replace" >&2; failed=1; }
+if ! "$bin" demo --scenario "$out/esc/esc.yaml" --seeds 1 --iterations 20 --time inf \
+     --out "$out/esc/a/b/pictures" --roadmap-dir "$out/esc/a/b/roadmaps" > "$out/esc/demo.log" 2>&1 ||
+   [ -n "$(find "$out" -name '*escaped_name*' ! -path "$out/esc/a/b/pictures/*" ! -path "$out/esc/a/b/roadmaps/*")" ] ||
+   [ "$(find "$out/esc/a/b/pictures" -name '*.svg' | wc -l)" -ne 6 ]; then
+  echo "check_cli_refusals: the demo of a scenario named ../../escaped_name wrote outside --out:" >&2
+  find "$out" -name '*escaped*' >&2
+  failed=1
+fi
+# rogue bound makes plan's query checks: a start inside a wall, a goal outside the world.
+narrow_file=${ROGUE_SCENARIO:-$(dirname "$0")/../examples/scenarios/narrow.yaml}
+sed 's/start: \[-8.5, 0, 0\]/start: [-6, -3, 0]/' "$narrow_file" > "$out/start_in_wall.yaml"
+sed 's/goal: \[8.5, 0, 0\]/goal: [30, 0, 0]/' "$narrow_file" > "$out/goal_outside.yaml"
+expect_refusal ".start" bound --scenario "$out/start_in_wall.yaml"
+expect_refusal ".goal" bound --scenario "$out/goal_outside.yaml"
+# roadmap update takes the changed scenario's robot, and refuses a world whose robot changed.
+sed 's/type: treaded/type: car/' "$narrow_file" > "$out/narrow_car.yaml"
+expect_refusal "is for robot 'treaded', --scenario $out/narrow_car.yaml for 'car'" roadmap update \
+  --scenario "$out/narrow_car.yaml" --before "$narrow_file" --roadmap "$out/none.roadmap" --out "$out/u.roadmap"
 [ "$failed" -eq 0 ] || exit 1
 echo "check_cli_refusals: ok"

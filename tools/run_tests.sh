@@ -28,12 +28,13 @@ stage "sanitizer tests"
 # ThreadSanitizer (g++): the multi-threaded roadmap builder and the suite runner's parallel runs,
 # through the program: a roadmap built with 2 threads, then a small bench with 2 jobs (whose own
 # roadmap build also uses 2 threads). Its own folder, the program alone, without the optional
-# adapters; -g1 (line tables, enough for the reports) compiles in 2/3 of -g's time. Any report
+# adapters, over the treaded robot only (the threaded code is the same for every robot: a third of
+# the units); -g1 (line tables, enough for the reports) compiles in 2/3 of -g's time. Any report
 # fails the job (halt_on_error, exit code 66). ~2 min on 2 cores (docs/reliability.md).
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
   -DCMAKE_CXX_FLAGS=-fsanitize=thread -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread \
   -DROGUE_BUILD_TESTS=OFF -DROGUE_BUILD_BENCHMARKS=OFF -DROGUE_WITH_OMPL=OFF -DROGUE_WITH_MPI=OFF \
-  -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON
+  -DCMAKE_DISABLE_FIND_PACKAGE_mujoco=ON -DROGUE_CLI_ROBOTS=Treaded
 cmake --build build-tsan -j"$jobs" --target rogue_cli
 tools/check_threads_tsan.sh build-tsan/bin/rogue build-tsan/runs
 stage "thread sanitizer"

@@ -11,6 +11,19 @@ set(rogue_cli_robots Treaded Unicycle2 CarRobot)
 if(ROGUE_HAS_MUJOCO)
   list(APPEND rogue_cli_robots MushrRobot X2Robot)
 endif()
+# A program over some robots only compiles in a fraction of the time (CI's ThreadSanitizer build
+# takes the treaded one); the demo's robot, Treaded, is always in.
+set(ROGUE_CLI_ROBOTS "" CACHE STRING
+    "The robots of the rogue program, e.g. 'Treaded;CarRobot' (empty: all; Treaded is always in)")
+if(ROGUE_CLI_ROBOTS)
+  foreach(robot IN LISTS ROGUE_CLI_ROBOTS)
+    if(NOT robot IN_LIST rogue_cli_robots)
+      message(FATAL_ERROR "ROGUE_CLI_ROBOTS: '${robot}' is not one of ${rogue_cli_robots}")
+    endif()
+  endforeach()
+  set(rogue_cli_robots Treaded ${ROGUE_CLI_ROBOTS})
+  list(REMOVE_DUPLICATES rogue_cli_robots)
+endif()
 # The generated units, in two object libraries: the demo's (the treaded robot's planners and
 # roadmap, the unicycle's improver parts) and the rest. `rogue` links both; `rogue-demo`, what
 # the Quick start's first command builds, only the demo's: a third of the program's compile time.
@@ -33,8 +46,11 @@ foreach(GROUP RANDOM RLG ROGUE ROADMAP LEARN)
     rogue_cli_unit(instance.cpp.in ${unit})
   endforeach()
 endforeach()
-foreach(GROUP SHORTCUT_UNICYCLE FREETIME_UNICYCLE TRAJOPT_UNICYCLE SHORTCUT_CAR FREETIME_CAR
-              TRAJOPT_CAR)
+set(rogue_cli_parts SHORTCUT_UNICYCLE FREETIME_UNICYCLE TRAJOPT_UNICYCLE)
+if(CarRobot IN_LIST rogue_cli_robots)
+  list(APPEND rogue_cli_parts SHORTCUT_CAR FREETIME_CAR TRAJOPT_CAR)
+endif()
+foreach(GROUP IN LISTS rogue_cli_parts)
   string(TOLOWER "part_${GROUP}" unit)
   rogue_cli_unit(part.cpp.in ${unit})
 endforeach()
@@ -57,6 +73,10 @@ foreach(t rogue_demo_objects rogue_cli_objects rogue_cli rogue_demo)
     target_compile_options(${t} PRIVATE --param=ggc-min-expand=20 --param=ggc-min-heapsize=32768)
   endif()
   target_link_libraries(${t} PRIVATE rogue_examples rogue::cli nlohmann_json::nlohmann_json)
+  if(ROGUE_CLI_ROBOTS)  # systems/robots.hpp: the program's Robots
+    string(REPLACE ";" "," robot_list "${rogue_cli_robots}")
+    target_compile_definitions(${t} PRIVATE ROGUE_EXAMPLES_ROBOT_LIST=${robot_list})
+  endif()
   if(ROGUE_HAS_MPI)  # `mpirun -np N rogue roadmap build ...`
     target_link_libraries(${t} PRIVATE rogue::mpi)
   endif()

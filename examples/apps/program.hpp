@@ -5,6 +5,7 @@
 // (CMakeLists.txt generates them from ROGUE_EXAMPLES_INSTANTIATE below), so that no translation
 // unit holds every robot's planners at once: main.cpp declares them extern and only wires the
 // commands.
+#include "rogue/cli/instantiate.hpp"
 #include "rogue/cli/main.hpp"
 #include "systems/robots.hpp"
 
@@ -22,18 +23,17 @@ using RoadmapBuild = cli::LocalRoadmapBuild;
 
 }  // namespace rogue::examples
 
-// The bodies of one group for robot R; PREFIX is `extern` (a declaration) or empty (the
-// instantiation).
-#define ROGUE_EXAMPLES_RUN_BODY(PREFIX, R, E)                                              \
-  PREFIX template rogue::RunRecord rogue::cli::run_query_with<R, E>(                       \
-      const rogue::Scenario&, const rogue::cli::RunConfig&, const rogue::cli::AnyRoadmap&, \
-      const rogue::DynobenchModel*, const R::System&);
+// The bodies of one group for robot R (rogue/cli/instantiate.hpp); PREFIX is `extern` (a
+// declaration) or empty (the instantiation). The generated units instantiate one group each.
 #define ROGUE_EXAMPLES_RANDOM_BODIES(PREFIX, R) \
-  ROGUE_EXAMPLES_RUN_BODY(PREFIX, R, rogue::cli::RandomExpansionEntry)
+  ROGUE_CLI_RUN_BODY(PREFIX, R, rogue::cli::RandomExpansionEntry)
 #define ROGUE_EXAMPLES_RLG_BODIES(PREFIX, R) \
-  ROGUE_EXAMPLES_RUN_BODY(PREFIX, R, rogue::cli::RlgExpansionEntry)
+  ROGUE_CLI_RUN_BODY(PREFIX, R, rogue::cli::RlgExpansionEntry)
 #define ROGUE_EXAMPLES_ROGUE_BODIES(PREFIX, R) \
-  ROGUE_EXAMPLES_RUN_BODY(PREFIX, R, rogue::cli::RogueExpansionEntry)
+  ROGUE_CLI_RUN_BODY(PREFIX, R, rogue::cli::RogueExpansionEntry)
+#define ROGUE_EXAMPLES_LEARN_BODIES(PREFIX, R) ROGUE_CLI_LEARNING_BODIES(PREFIX, R)
+#define ROGUE_EXAMPLES_ROADMAP_BODIES(PREFIX, R) \
+  ROGUE_CLI_ROADMAP_BODIES(PREFIX, R, rogue::examples::RoadmapBuild)
 // The improver parts (cli/run.hpp, improve_part) of the planar systems, one part a unit: the
 // optimisers of one system take about as much to compile as all its planners.
 #define ROGUE_EXAMPLES_PART(PREFIX, X, P)                                                        \
@@ -65,28 +65,6 @@ using RoadmapBuild = cli::LocalRoadmapBuild;
   ROGUE_EXAMPLES_SHORTCUT_CAR_PARTS(PREFIX)      \
   ROGUE_EXAMPLES_FREETIME_CAR_PARTS(PREFIX)      \
   ROGUE_EXAMPLES_TRAJOPT_CAR_PARTS(PREFIX)
-
-#define ROGUE_EXAMPLES_LEARN_BODIES(PREFIX, R)                                           \
-  PREFIX template int rogue::cli::train_as<R>(const rogue::cli::TrainOptions&);          \
-  PREFIX template int rogue::cli::controller_eval_as<R>(const rogue::cli::EvalOptions&); \
-  PREFIX template rogue::cli::BaselineSummary rogue::cli::baseline_as<R>(                \
-      const rogue::Scenario&, const rogue::cli::BaselineOptions&, const std::string&);
-#define ROGUE_EXAMPLES_ROADMAP_BODIES(PREFIX, R)                                                \
-  PREFIX template rogue::cli::AnyRoadmap rogue::cli::roadmap_for_as<R>(                         \
-      const rogue::Scenario&, const rogue::cli::RunConfig&, const std::string&,                 \
-      const std::string&);                                                                      \
-  PREFIX template rogue::cli::AnyRoadmap rogue::cli::suite_roadmap_as<R>(                       \
-      const std::string&, const rogue::Scenario&, const std::string&, const std::string&,       \
-      const rogue::cli::RoadmapOptions&);                                                       \
-  PREFIX template int rogue::cli::roadmap_build_as<R, rogue::examples::RoadmapBuild>(           \
-      const rogue::Scenario&, const rogue::cli::RunConfig&, const std::string&);                \
-  PREFIX template int rogue::cli::roadmap_update_as<R>(                                         \
-      const rogue::Scenario&, const rogue::Scenario&, const rogue::cli::RoadmapCommandOptions&, \
-      const rogue::cli::RoadmapOptions&);                                                       \
-  PREFIX template void rogue::cli::naive_as<R>(const rogue::Scenario&, const std::string&,      \
-                                               const rogue::cli::SuiteOptions&, std::size_t&,   \
-                                               std::size_t&, std::size_t&);                     \
-  PREFIX template int rogue::cli::bound_as<R>(const rogue::Scenario&, const std::string&);
 
 #define ROGUE_EXAMPLES_ALL_BODIES(PREFIX, R) \
   ROGUE_EXAMPLES_RANDOM_BODIES(PREFIX, R)    \

@@ -229,13 +229,18 @@ struct X2Robot : MujocoRobot<X2, X2Robot> {
 };
 #endif
 
-/// Every robot our program knows, in the order they are listed to users.
+/// Every robot our program knows, in the order they are listed to users (a build configured with
+/// ROGUE_CLI_ROBOTS names some only: examples/apps/CMakeLists.txt).
+#ifdef ROGUE_EXAMPLES_ROBOT_LIST
+using Robots = cli::RobotList<ROGUE_EXAMPLES_ROBOT_LIST>;
+#else
 using Robots = cli::RobotList<Treaded, Unicycle2, CarRobot
 #if ROGUE_HAS_MUJOCO
                               ,
                               MushrRobot, X2Robot
 #endif
                               >;
+#endif
 
 // ---- by name and by system type, for the tests of the program's parts -------------------------
 

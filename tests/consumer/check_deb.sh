@@ -47,7 +47,9 @@ cmake -S "$here/installed" -B "$work/consumer" -DCMAKE_BUILD_TYPE=Release \
   cat "$work/consumer.log" >&2
   fail "configuring the consumer against the package"
 }
-cmake --build "$work/consumer" >>"$work/consumer.log" 2>&1 || {
+# The library consumers only: cli_consumer, the one that takes minutes, is built against the
+# installed tree by consumer_find_package from the same files the package holds.
+cmake --build "$work/consumer" --target consumer rogue_tree_consumer >>"$work/consumer.log" 2>&1 || {
   cat "$work/consumer.log" >&2
   fail "building the consumer against the package"
 }

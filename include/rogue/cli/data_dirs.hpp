@@ -18,6 +18,7 @@
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -84,6 +85,15 @@ inline std::string python_interpreter() {
 #else
   return {};
 #endif
+}
+
+/// `name` (a scenario's or robot's, as a file gave it) made safe as part of a file name: every
+/// character but letters, digits, '-' and '_' becomes '_', so that `name: ../../x` or a '/' in it
+/// cannot put a file outside the folder it is written to; empty becomes "_".
+inline std::string file_name_part(std::string name) {
+  for (char& ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
+  return name.empty() ? std::string("_") : name;
 }
 
 }  // namespace rogue::cli

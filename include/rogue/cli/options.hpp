@@ -9,10 +9,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
+#include <filesystem>
+#include <initializer_list>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "rogue/base/finite.hpp"
 
@@ -52,6 +56,35 @@ inline CLI::Validator whole_option(std::uint64_t lo,
         return "";
       },
       range);
+}
+
+/// A file to write whose format the extension chooses: one of `extensions` (".json", ...), and
+/// not a directory (refused before any work, not after it when the file is renamed into place).
+inline CLI::Validator output_file_option(std::initializer_list<const char*> extensions) {
+  std::string names;
+  for (const char* e : extensions) names += std::string(names.empty() ? "" : ", ") + e;
+  std::vector<std::string> list(extensions.begin(), extensions.end());
+  return CLI::Validator(
+      [list, names](std::string& text) -> std::string {
+        const std::filesystem::path p(text);
+        if (std::filesystem::is_directory(p))
+          return "expected a file to write, got the directory '" + text + "'";
+        if (std::find(list.begin(), list.end(), p.extension().string()) == list.end())
+          return "expected a file name ending in " + names + ", got '" + text + "'";
+        return "";
+      },
+      "FILE (" + names + ")");
+}
+
+/// A file to write of any name: not a directory.
+inline CLI::Validator output_path_option() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (std::filesystem::is_directory(std::filesystem::path(text)))
+          return "expected a file to write, got the directory '" + text + "'";
+        return "";
+      },
+      "FILE");
 }
 
 /// The ranges of int-typed options.

@@ -234,9 +234,8 @@ RoadmapOf<R> build_robot_roadmap(const Scenario& sc, const typename R::System& s
 /// '-' and '_' become '_' (a scenario name is no path).
 inline std::string cached_roadmap_path(const std::string& dir, std::string scenario,
                                        std::string system, const Fingerprint& fp) {
-  for (std::string* part : {&scenario, &system})
-    for (char& ch : *part)
-      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
+  scenario = file_name_part(std::move(scenario));
+  system = file_name_part(std::move(system));
   Fnv1a h;
   for (const auto& [k, v] : fp.entries())
     h.add_string(k).add_string("=").add_string(v).add_string(";");

@@ -35,6 +35,10 @@ int bound_as(const Scenario& sc, const std::string& system) {
                                 " does not plan in a planar world of boxes");
   } else {
     const Footprint footprint = R::footprint(s);
+    const auto validity = R::validity(sc, s);
+    // The checks plan makes (start and goal inside the world and free, states within the
+    // system's bounds), for every query before any bound is printed.
+    for (std::size_t k = 0; k < sc.queries.size(); ++k) check_query(sc, k, validity, s);
     for (std::size_t k = 0; k < sc.queries.size(); ++k) {
       const auto x0 = start_state(sc, k, s);
       const auto goal = goal_config(sc, k, s);

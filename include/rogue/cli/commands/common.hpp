@@ -125,11 +125,29 @@ inline void add_roadmap_options(CLI::App& app, RoadmapOptions& o) {
       ->check(whole_option(0, kUnsignedMax));
 }
 
+/// A controller name (with_controller's): checked when given, also where the expansion uses none
+/// (a misspelt name or a missing weights file is a mistake either way).
+inline CLI::Validator controller_option() {
+  return CLI::Validator(
+      [](std::string& name) -> std::string {
+        if (name == "pose" || name == "pose_reaching" || name == "learned") return "";
+        if (name.rfind("learned:", 0) == 0) {
+          const std::string file = name.substr(8);
+          if (!std::filesystem::is_regular_file(file))
+            return "learned:FILE: no weights file '" + file + "'";
+          return "";
+        }
+        return std::string("expected one of: ") + controller_names() + ", got '" + name + "'";
+      },
+      "CONTROLLER");
+}
+
 /// The options of plan and demo that choose the robot, planner, expansion and goal.
 template <class L>
 void add_common_options(CLI::App& app, RunConfig& cfg) {
   app.add_option("--controller", cfg.controller,
-                 std::string("controller for rlg and rogue: ") + controller_names());
+                 std::string("controller for rlg and rogue: ") + controller_names())
+      ->check(controller_option());
   app.add_option("--system", cfg.system, std::string("vehicle: ") + L::names());
   app.add_option("--planner", cfg.planner, std::string("planner: ") + planner_names());
   app.add_option("--expansion", cfg.expansion, std::string("expansion: ") + expansion_names());

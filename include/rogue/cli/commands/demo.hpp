@@ -53,7 +53,9 @@ int demo_command(DemoOptions o) {
         c.planner = planner;
         c.expansion = expansion;
         c.seed = static_cast<std::uint64_t>(s);
-        if (s == 1) c.svg = o.out + "/" + sc.name + "_" + planner + "_" + c.expansion + ".svg";
+        if (s == 1)  // the scenario's name made safe: `name: ../x` stays inside --out
+          c.svg =
+              o.out + "/" + file_name_part(sc.name) + "_" + planner + "_" + c.expansion + ".svg";
         runs.push_back(c);
       }
   std::vector<RunRecord> results(runs.size());

@@ -71,7 +71,8 @@ CLI::App* add_plan(CLI::App& app, Commands& commands) {
   add_budget_options(*plan, cfg);
   plan->add_option("--svg", cfg.svg, "write a picture of the tree and the plan");
   plan->add_option("--plan-out", cfg.plan_out,
-                   "write the plan (.json, .csv, or .yaml: Dynobench's trajectory layout)");
+                   "write the plan (.json, .csv, or .yaml: Dynobench's trajectory layout)")
+      ->check(output_file_option({".json", ".csv", ".yaml", ".yml"}));
   plan->add_option("--goal-state-tolerance", cfg.goal_state_tolerance,
                    "Dynobench's goal: the full goal state (at rest) within this weighted state "
                    "distance (the model's distance_weights; Dynobench: 0.03)")

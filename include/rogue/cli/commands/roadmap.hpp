@@ -134,7 +134,9 @@ CLI::App* add_roadmap(CLI::App& app, Commands& commands) {
   build->add_option("--system", cfg.system, std::string("vehicle: ") + L::names());
   build->add_option("--controller", cfg.controller,
                     std::string("controller: ") + controller_names());
-  build->add_option("--out", o->out, "roadmap file to write")->required();
+  build->add_option("--out", o->out, "roadmap file to write")
+      ->required()
+      ->check(output_path_option());
   add_roadmap_options(*build, cfg.roadmap);
   auto* update = roadmap_cmd->add_subcommand(
       "update",
@@ -146,13 +148,30 @@ CLI::App* add_roadmap(CLI::App& app, Commands& commands) {
   update->add_option("--system", cfg.system, std::string("vehicle: ") + L::names());
   update->add_option("--controller", cfg.controller,
                      std::string("controller: ") + controller_names());
-  update->add_option("--out", o->out, "roadmap file to write")->required();
+  update->add_option("--out", o->out, "roadmap file to write")
+      ->required()
+      ->check(output_path_option());
   add_roadmap_options(*update, cfg.roadmap);
   commands.add(build, [o, build] {
     file_robot<L>(build, o->scenario, o->cfg.system);
     return roadmap_build_command<L, Build>(*o);
   });
-  commands.add(update, [o] { return roadmap_update_command<L>(*o); });
+  commands.add(update, [o, update] {
+    // The robot is the changed scenario's, as for build; a roadmap is one robot's, so a world
+    // whose robot changed needs a new one, not an update fingerprinted with the old robot.
+    file_robot<L>(update, o->scenario, o->cfg.system);
+    if (update->count("--system") == 0) {
+      const auto before = load(o->before_scenario);
+      const std::string was = L::scenario_robot(before);
+      if (L::robot_name(was) != L::robot_name(o->cfg.system))
+        throw std::invalid_argument("roadmap update: --before " + before.file + " is for robot '" +
+                                    was + "', --scenario " + load(o->scenario).file + " for '" +
+                                    o->cfg.system +
+                                    "': a roadmap is one robot's (build a new one with roadmap "
+                                    "build)");
+    }
+    return roadmap_update_command<L>(*o);
+  });
   return roadmap_cmd;
 }
 
