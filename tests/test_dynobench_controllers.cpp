@@ -329,6 +329,38 @@ TEST_CASE("quad2dpole_lqr: reach rates about the pole hanging down and standing 
   }
 }
 
+TEST_CASE("quad2dpole_lqr: Dynobench's quad2dpole problems in an empty world") {
+  // Each problem's start and goal (all at rest, level). The two that keep the pole where it is
+  // are reached; the rest need a swing the LQR does not have (printed, not asserted).
+  const Quad2dPole s;
+  const Quad2dPoleLqr c(s);
+  struct Case {
+    const char* name;
+    Quad2dPole::Config start, goal;
+    bool reached;
+  };
+  for (const Case& k : {Case{"move_with_down", {0, 0, 0, 0}, {1, 0, 0, 0}, true},
+                        Case{"move_with_up", {0, 0, 0, 3.14}, {1, 0, 0, 3.14}, true},
+                        Case{"down", {0, 0, 0, 3.14}, {0, 0, 0, 0}, false},
+                        Case{"up", {0, 0, 0, 0}, {0.6, 0, 0, 3.14}, false},
+                        Case{"up_obs", {0, 0, 0, 0.1}, {0, 2, 0, 3.14}, false},
+                        Case{"window", {0, 1, 0, 0}, {3.5, 1, 0, 3.14}, false},
+                        Case{"window_easy", {0, 0, 0, 0}, {3, 0, 0, 3.14}, false},
+                        Case{"window_hard", {0, 1, 0, 0}, {4, 1, 0, 3.14}, false}}) {
+    const Rollout r = roll(s, c, s.from_config(k.start), k.goal, c.target(k.goal), 15.0);
+    const std::string line = std::string("quad2dpole_v0 ") + k.name + ": reached 0.03 at " +
+                             std::to_string(r.goal_time) + " s (-1: not in 15 s); states " +
+                             (r.states_in_bounds ? "within" : "OUTSIDE") + " the bounds";
+    CHECK(r.controls_in_bounds);
+    if (k.reached) {
+      CHECK_MESSAGE(r.goal_time > 0, line);
+      CHECK(r.states_in_bounds);
+    } else {
+      MESSAGE(line);
+    }
+  }
+}
+
 TEST_CASE("acrobot_swing_up: reach rates for the upright and the hanging goal") {
   // Starts at rest; 60 s (the swing-up pumps for many periods, and the hanging LQR's slowest mode
   // decays in 11.7 s: see the report). Up: starts with |q1|, |q2| <= 0.3 (near Dynobench's

@@ -1,30 +1,44 @@
 #pragma once
 /// \file
 /// Goal-reaching controller for Dynobench's acrobot acrobot_v0 (systems/dynobench/acrobot.hpp):
-/// Spong's energy-based swing-up with partial feedback linearisation of the elbow, and an LQR
-/// about the goal equilibrium once the state is in its basin (M. W. Spong, "The swing up control
-/// problem for the Acrobot", IEEE Control Systems 15(1), 1995; the form of R. Tedrake's
-/// Underactuated Robotics notes, ch. "Acrobots, Cart-Poles, and Quadrotors").
+/// energy shaping through the elbow (after M. W. Spong, "The swing up control problem for the
+/// Acrobot", IEEE Control Systems 15(1), 1995), handing over to a discrete LQR about the goal
+/// equilibrium once the state is inside its basin. SLOW AND PARTIAL: see "Measured" below; it is
+/// a baseline, not a controller to plan with (a learned policy is trained for this robot).
 ///
 /// What "reaching q = (q1, q2)" means: coming to rest at one of the acrobot's two straight
 /// equilibria, UP (q1 = pi, q2 = 0) when q's first joint is nearer pi than 0, else DOWN (0, 0). A
-/// resting acrobot must have no gravity torque at the shoulder (unactuated), which other
-/// configurations with q2 = 0 do not satisfy; those two are what Dynobench's acrobot problems
-/// ask for (swing_up_*: (0, 0) to (pi, 0); swing_down*: to (0, 0)). q's second joint is ignored.
+/// resting acrobot needs no torque at the unactuated shoulder, which other configurations with
+/// q2 = 0 do not give; those two are what Dynobench's acrobot problems ask for (swing_up_*:
+/// (0, 0) to (pi, 0); swing_down*: to (0, 0)). q's second joint is ignored.
 ///
 /// The law, per control step (designed to be re-evaluated every dt):
-/// - In the basin of the goal's LQR (cost-to-go e'Pe below `lqr_basin`, e the state minus the
-///   target, angles wrapped): u = -K e, clamped to the torque bound. The gains come from the
-///   discrete Riccati equation for the system's own dt (controllers/lqr.hpp).
-/// - Elsewhere, energy shaping: with E the total energy and E* the goal's (the potential of the
-///   goal at rest), the elbow is asked for the acceleration
-///     q2''_ref = -k_p q2 - k_d q2' + k_e sat(q1' (E* - E))
-///   (pumping energy in when E < E*, out when E > E*: dE/dt = u q2'), realised exactly by partial
-///   feedback linearisation (solve the manipulator equation for the torque that gives q2''_ref),
-///   the acceleration first cut so that the next elbow rate stays within `rate_fraction` of its
-///   bound, the torque then clamped to its bound.
+/// - Inside the basin of the goal's LQR (cost-to-go e'Pe below lqr_basin_up / lqr_basin_down, e
+///   the state minus the target, angles wrapped): u = -K e. K and P come from the discrete
+///   Riccati equation for the system's own dt (controllers/lqr.hpp).
+/// - Elsewhere, energy shaping. E is the total energy, E* the goal's at rest. The elbow tracks,
+///   by a PD law (k_p, k_d), the reference
+///     q2_ref = amplitude sat((E* - E) / energy_scale) sat(q1' / swing_rate),
+///   bending in phase with the shoulder's swing. That pumps energy in while E < E* and, with the
+///   sign reversed, takes it out while E > E*. Below kick_rate the shoulder rate is taken at
+///   +-kick_rate, so a start at rest breaks into a relay oscillation instead of holding still.
+/// - Either way the torque is clamped to its bound and then, where it can be, to the interval
+///   that keeps both next joint rates within rate_fraction of their bound (each is affine in the
+///   torque under explicit Euler), the elbow's first.
 ///
-/// Measured: see tests/test_dynobench_controllers.cpp and the report (run with -s).
+/// Why not better (measured, see the report): Dynobench's bounds (|u| <= 10 N m, |q'| <= 8 rad/s)
+/// leave the LQR at the top a tiny basin (about 0.013 rad of q1 alone at rest), and at the
+/// bottom its slowest closed-loop mode decays with a time constant of 11.7 s whatever the
+/// weights (the elbow barely reaches that mode). Explicit Euler at dt = 0.01 also adds energy,
+/// about 1.5 J/s at a full swing, which energy removal has to beat. Spong's collocated partial
+/// feedback linearisation, tried first, saturated the torque and the elbow rate and pumped
+/// nothing.
+///
+/// Measured (tests/test_dynobench_controllers.cpp, 50 seeded starts at rest, 60 s, a run counts
+/// only while it stays within the rate bounds): up from |q1|, |q2| <= 0.3: 40/50 reach 0.03
+/// (mean 20 s); down from anywhere: 29/50 (mean 38 s; 21 runs leave the rate bounds while
+/// falling from high up). Dynobench's own problems, empty world: swing_up reached in 30.6 s,
+/// swing_down_easy in 45.8 s, swing_down not at all (its fall leaves the rate bounds).
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
@@ -53,18 +67,19 @@ struct AcrobotSwingUpParams {
   /// ... scaled by the energy error over this (J), saturated to +-1: negative above the goal's
   /// energy, which takes energy out.
   double energy_scale = 10.0;
-  /// Below this |q1'| (rad/s) the swing uses q1' = kick_rate: at rest it would not start.
+  /// Below this |q1'| (rad/s) the swing takes q1' as +-kick_rate (its sign; + at 0): at rest the
+  /// reference would vanish and the robot would not start.
   double kick_rate = 0.1;
-  /// The elbow-rate bound's fraction the swing-up's accelerations keep the next rate within.
+  /// The torque keeps both next joint rates within this fraction of their bound where it can.
   double rate_fraction = 0.9;
   double angle_weight = 10.0;  ///< LQR Q for both joint angles, 1/rad^2
   double rate_weight = 1.0;    ///< LQR Q for both joint rates, s^2/rad^2
   double torque_weight = 1.0;  ///< LQR R, 1/(N m)^2
-  /// The LQR about the top takes over below this cost-to-go e'Pe: its basin under the torque
-  /// bound is small (about 0.013 rad of q1 alone at rest), so a larger value hands it states it
-  /// drops.
+  /// The LQR about the top takes over below this cost-to-go e'Pe. Every sampled state below
+  /// about 300 (0.013 rad of q1 alone, at rest) is caught under the torque bound; 1e4 hands it
+  /// more states, some of which it drops, and reached the most goals (0.2e4 to 4e4 tried).
   double lqr_basin_up = 1e4;
-  /// The same for the LQR about the bottom, whose basin is much larger.
+  /// The same for the LQR about the bottom, whose basin is much larger (1e4 to 1e6 tried).
   double lqr_basin_down = 1e5;
 
   /// Throws std::invalid_argument naming the first parameter out of range.

@@ -29,9 +29,12 @@
 ///    velocity_guard times its bound, the collective within that range that keeps it inside best
 ///    is taken.
 ///
-/// Measured (tests/test_dynobench_controllers.cpp, run with -s to print): see the report table in
-/// the test; every control returned is within [0, max_f] and every state visited within the
-/// velocity bounds.
+/// Measured (tests/test_dynobench_controllers.cpp, run with -s to print; 50 seeded starts at
+/// rest, starts and goals uniform in [0, 5]^2 m, 10 s): starts level, 50/50 within 0.1 and 0.03
+/// of the target in Dynobench's distance (mean 2.6 s, worst 4.1 s); starts at a tilt uniform in
+/// [-pi, pi), 50/50 and 50/50 (mean 3.4 s, worst 5.8 s). Dynobench's seven quad2d problems'
+/// start and goal (empty world): all reached, the upside-down recoveries in 5.2 and 5.4 s. No
+/// control outside [0, max_f], no state outside the velocity bounds, in any of them.
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 

@@ -18,9 +18,28 @@
 /// [0, max_f].
 ///
 /// What it does NOT do: swing the pole over. It reaches goals whose pole angle is the start's
-/// (pole down to pole down, up to up, from a start near that equilibrium); a Dynobench problem
-/// that starts with the pole down and asks for it up (up, window*) needs a swing-up it does not
-/// have. See the measured rates in tests/test_dynobench_controllers.cpp and the report.
+/// (down to down from a wide range of starts, up to up only from starts very near up), so the
+/// Dynobench problems that start with the pole down and ask for it up (up, up_obs, window,
+/// window_easy, window_hard) are out of its reach, and so is down (which starts with the pole up
+/// at rest and lets it fall: the fall exceeds the pole-rate bound). A learned policy is trained
+/// for this robot.
+///
+/// Measured (tests/test_dynobench_controllers.cpp, 50 seeded starts at rest, starts and goals in
+/// [0, 3]^2 m, 15 s, a run counts only while it stays within the state bounds):
+///
+///   goal pole   start                                within 0.1   within 0.03   mean / worst
+///   down        level, |pole| <= 1.5                 50/50        50/50         6.5 / 8.9 s
+///   down        |yaw| <= 0.5, |pole| <= 0.5          50/50        50/50         6.4 / 10.2 s
+///   down        level, |pole| <= pi                  38/50        38/50         7.0 / 9.2 s
+///   up          level, pole within 0.05 of up        50/50        50/50         4.7 / 9.8 s
+///   up          level, pole within 0.15 of up        25/50        25/50         4.7 / 9.1 s
+///   up          level, pole down                      0/50         0/50         -
+///
+/// The balance about up is fragile because of the bounds: balancing a 0.15 rad lean asks for
+/// more differential thrust than the motors have (the gain asks each motor for about 52 hover
+/// units per radian of lean, against a range of [0, 3]), and a saturated LQR overshoots. The 12
+/// failures from |pole| <= pi are poles that start high and swing through faster than the 5 rad/s
+/// bound.
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 

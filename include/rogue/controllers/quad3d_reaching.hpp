@@ -28,7 +28,18 @@
 ///    what is left (torque before thrust). Thrust and torques: each clamped to its bound. Last, the
 ///    collective that keeps the next velocity within velocity_guard of its bound, when one does.
 ///
-/// Measured: see tests/test_dynobench_controllers.cpp and the report there (run with -s).
+/// Measured (tests/test_dynobench_controllers.cpp, run with -s; 50 seeded starts at rest,
+/// starts and goals uniform in [0, 5]^3 m with uniform yaw, 10 s; every run within 0.1 and 0.03
+/// of the target in Dynobench's distance, no control or state outside the bounds):
+///
+///   model            start              mean / worst time to 0.03
+///   quad3d_v0        level              3.4 / 4.5 s
+///   quad3d_v0        any attitude       4.1 / 7.2 s
+///   quad3d_omplapp   level              2.5 / 3.5 s
+///   quad3d_omplapp   any attitude       3.2 / 5.0 s
+///
+/// Dynobench's six problems' start and goal for each model (empty world): all reached, the
+/// upside-down recoveries in 3.8 to 4.7 s.
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
