@@ -32,7 +32,29 @@ struct Rollout {
   double goal_time = -1;   ///< first time within kGoal (the rollout stops there), s
   bool controls_in_bounds = true;
   bool states_in_bounds = true;  ///< every state visited up to the end
+  /// The largest |velocity or rate component| / its bound over the states visited (1 = at it).
+  double peak_share = 0;
 };
+
+/// |component| / bound, largest over the velocity-like components each system bounds.
+double velocity_share(const Quad2d& s, const Quad2d::State& x) {
+  const auto& p = s.params();
+  return std::max(
+      {std::abs(x[3]) / p.max_vel, std::abs(x[4]) / p.max_vel, std::abs(x[5]) / p.max_angular_vel});
+}
+double velocity_share(const Quad3d& s, const Quad3d::State& x) {
+  const auto& p = s.params();
+  return std::max(x.segment<3>(7).cwiseAbs().maxCoeff() / p.max_vel,
+                  x.segment<3>(10).cwiseAbs().maxCoeff() / p.max_angular_vel);
+}
+double velocity_share(const Quad2dPole& s, const Quad2dPole::State& x) {
+  const auto& p = s.params();
+  return std::max({std::abs(x[4]) / p.max_vel, std::abs(x[5]) / p.max_vel,
+                   std::abs(x[6]) / p.max_angular_vel, std::abs(x[7]) / p.max_angular_vel});
+}
+double velocity_share(const Acrobot& s, const Acrobot::State& x) {
+  return std::max(std::abs(x[2]), std::abs(x[3])) / s.params().max_angular_vel;
+}
 
 /// Runs controller c toward q from x for at most t_max, stopping inside kGoal of `target` in
 /// the system's Dynobench distance. A time counts only while every state so far was within the
@@ -48,6 +70,7 @@ Rollout roll(const S& s, const C& c, typename S::State x, const typename S::Conf
     const typename S::Control u = c.control(x, q);
     if (!s.control_in_bounds(u)) r.controls_in_bounds = false;
     x = s.step(x, u, dt);
+    r.peak_share = std::max(r.peak_share, velocity_share(s, x));
     if (!s.state_in_bounds(x)) r.states_in_bounds = false;
     if (!r.states_in_bounds) continue;
     const double e = d.distance(x, target);
@@ -64,8 +87,10 @@ Rollout roll(const S& s, const C& c, typename S::State x, const typename S::Conf
 struct Rates {
   int runs = 0, loose = 0, goal = 0, control_violations = 0, state_violations = 0;
   double worst_goal_time = 0, total_goal_time = 0;
+  double peak_share = 0;  ///< over the runs that stayed within the bounds
   void add(const Rollout& r) {
     ++runs;
+    if (r.states_in_bounds) peak_share = std::max(peak_share, r.peak_share);
     loose += r.loose_time >= 0;
     goal += r.goal_time >= 0;
     control_violations += !r.controls_in_bounds;
@@ -78,12 +103,12 @@ struct Rates {
   double loose_rate() const { return static_cast<double>(loose) / runs; }
   double goal_rate() const { return static_cast<double>(goal) / runs; }
   std::string line(const char* what) const {
-    char b[256];
+    char b[320];
     std::snprintf(b, sizeof b,
                   "%-44s within %.2f: %2d/%d  within %.2f: %2d/%d  (mean %.2f s, worst %.2f s)  "
-                  "runs leaving the state bounds: %d",
+                  "runs leaving the state bounds: %d; peak velocity / bound in the others %.2f",
                   what, kLoose, loose, runs, kGoal, goal, runs, goal ? total_goal_time / goal : 0.0,
-                  worst_goal_time, state_violations);
+                  worst_goal_time, state_violations, peak_share);
     return b;
   }
 };
@@ -235,6 +260,32 @@ TEST_CASE("quad3d_reaching: reach rates from rest, level and at any attitude, bo
       CHECK(rates.control_violations == 0);
       CHECK(rates.state_violations == 0);
     }
+  }
+}
+
+TEST_CASE("rotor controllers: a far goal is flown to at the capped speed, not faster") {
+  // The velocity reference saturates at speed_fraction (0.6) of max_vel per axis, so far goals
+  // keep the inner loops where they were tuned: the planar rotor cruises at 0.61 of the bound and
+  // takes 13.9 s for 30 m along x (30 / 2.4 = 12.5 s plus the braking); the 3-D ones, 37 m away,
+  // 15.2 s (v0) and 14.0 s (omplapp), their peak share (0.89, 0.88) the body rates of the first
+  // tilt.
+  const Quad2d s2;
+  const Quad2dReaching c2(s2);
+  const Quad2d::Config g2(30, -10, 0);
+  const Rollout r2 = roll(s2, c2, s2.from_config({0, 0, 0}), g2, c2.target(g2), 20.0);
+  CHECK(r2.goal_time > 0);
+  CHECK(r2.goal_time < 16.0);
+  CHECK(r2.peak_share < 0.7);
+  for (const Quad3dParams& p : {Quad3dParams::quad3d_v0(), Quad3dParams::quad3d_omplapp()}) {
+    CAPTURE(p.name);
+    const Quad3d s(p);
+    const Quad3dReaching c(s);
+    const Quad3d::Config g(30, -20, 10, 2.0);
+    const Rollout r = roll(s, c, s.from_config({0, 0, 0, 0}), g, c.target(g), 20.0);
+    CHECK(r.goal_time > 0);
+    CHECK(r.goal_time < 16.0);
+    CHECK(r.peak_share < 0.95);  // the body rates of the first turn reach 0.9 of their bound
+    CHECK(r.controls_in_bounds);
   }
 }
 

@@ -21,9 +21,10 @@
 /// 3. Tilt reference: the yaw that points the body axis along f. Collective thrust: f projected on
 ///    the CURRENT body axis, not below 0: upside down the rotor turns before it pushes, instead of
 ///    driving itself into the ground.
-/// 4. Tilt rate reference k_att (yaw_ref - yaw), within a fraction of max_angular_vel; the
-///    differential thrust reaches it in rate_time_constant, and is cut so that the next rate is
-///    within the bound.
+/// 4. Tilt rate reference, braking-limited as the velocities (detail::approach_speed on the tilt
+///    error, gain k_att) and within rate_fraction of max_angular_vel; the differential thrust
+///    reaches it in rate_time_constant, and is cut so that the next rate is within velocity_guard
+///    of the bound.
 /// 5. Mixing with the torque first: the collective is moved into what both motors' bounds leave.
 ///    Last, if the next velocity (explicit Euler: v + dt a, known exactly) would leave
 ///    velocity_guard times its bound, the collective within that range that keeps it inside best
@@ -127,8 +128,8 @@ class Quad2dReaching {
         detail::approach_speed(angle_difference(yaw_ref, yaw), p_.k_attitude,
                                p_.brake_fraction * torque_per_force * motor_max, w_limit);
     double differential = (w_ref - x[5]) / p_.rate_time_constant / torque_per_force;
-    // The next rate within the bound, whatever the rate command did.
-    const double w_max = sp.max_angular_vel;
+    // The next rate within velocity_guard of its bound, whatever the rate command did.
+    const double w_max = p_.velocity_guard * sp.max_angular_vel;
     differential = std::clamp(differential, (-w_max - x[5]) / (dt * torque_per_force),
                               (w_max - x[5]) / (dt * torque_per_force));
 

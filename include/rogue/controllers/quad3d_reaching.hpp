@@ -22,7 +22,7 @@
 ///    rate_fraction of max_angular_vel.
 /// 5. Torque = J (w_ref - w) / rate_time_constant - (J w) x w (cancelling the gyroscopic term of
 ///    Dynobench's wdot = J^-1 ((J w) x w + tau)), each axis cut so that the next body rate stays
-///    within its bound.
+///    within velocity_guard of its bound.
 /// 6. Controls. Motor forces: the torques through the inverse of Dynobench's mixer, roll and pitch
 ///    scaled down first to what the motors' range allows, then yaw, then the collective moved into
 ///    what is left (torque before thrust). Thrust and torques: each clamped to its bound. Last, the
@@ -158,9 +158,9 @@ class Quad3dReaching {
       const double brake = p_.brake_fraction * max_torque_[i] / inertia_[i];
       const double w_ref = detail::approach_speed(attitude_error[i], p_.k_attitude, brake, w_limit);
       double alpha = (w_ref - w[i]) / p_.rate_time_constant;
-      // The next rate within its bound: w + dt (gyroscopic + torque) / J.
+      // The next rate within velocity_guard of its bound: w + dt (gyroscopic + torque) / J.
       const double free = gyroscopic[i] / inertia_[i];
-      const double w_max = sp.max_angular_vel;
+      const double w_max = p_.velocity_guard * sp.max_angular_vel;
       alpha = std::clamp(alpha, (-w_max - w[i]) / dt, (w_max - w[i]) / dt);
       torque[i] = inertia_[i] * (alpha - free);
     }

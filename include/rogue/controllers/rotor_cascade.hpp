@@ -50,7 +50,7 @@ struct RotorCascadeParams {
   /// near 90 degrees would send a rotor that starts upside down through the long way round.
   double max_tilt = 0.6;
   /// Each velocity component is kept within this fraction of its bound by the last layer
-  /// (choosing the collective thrust), when the robot can.
+  /// (choosing the collective thrust), when the robot can; each body rate by the torque.
   double velocity_guard = 0.97;
 
   /// Throws std::invalid_argument naming the first parameter out of range.
