@@ -212,6 +212,42 @@ TEST_CASE("rotor controllers: at the target they return the hover control") {
   }
 }
 
+TEST_CASE("controllers: describe names every parameter; bad parameters are refused by name") {
+  RotorCascadeParams cascade;
+  const std::string before = Quad2dReaching(Quad2d{}, cascade).describe();
+  CHECK(before.rfind("quad2d_reaching k_position=1.5 ", 0) == 0);
+  cascade.max_tilt = 0.5;
+  CHECK(Quad2dReaching(Quad2d{}, cascade).describe() != before);
+  CHECK(Quad3dReaching(Quad3d{}).describe().find("velocity_guard=0.97") != std::string::npos);
+  CHECK(Quad2dPoleLqr(Quad2dPole{}).describe().find("max_position_error=0.5") != std::string::npos);
+  CHECK(AcrobotSwingUp(Acrobot{}).describe().find("lqr_basin_down=1e+05") != std::string::npos);
+
+  cascade.speed_fraction = 1.5;
+  CHECK_THROWS_WITH_AS(Quad2dReaching(Quad2d{}, cascade),
+                       doctest::Contains("RotorCascadeParams.speed_fraction"),
+                       std::invalid_argument);
+  RotorCascadeParams slow_rate;
+  slow_rate.rate_time_constant = 0.005;  // below the 0.01 s step: one step would overshoot
+  CHECK_THROWS_AS(Quad3dReaching(Quad3d{}, slow_rate), std::invalid_argument);
+  Quad2dPoleLqrParams pole;
+  pole.control_weight = 0;
+  CHECK_THROWS_WITH_AS(Quad2dPoleLqr(Quad2dPole{}, pole),
+                       doctest::Contains("Quad2dPoleLqrParams.control_weight"),
+                       std::invalid_argument);
+  AcrobotSwingUpParams acrobot;
+  acrobot.energy_scale = std::nan("");
+  CHECK_THROWS_WITH_AS(AcrobotSwingUp(Acrobot{}, acrobot),
+                       doctest::Contains("AcrobotSwingUpParams.energy_scale"),
+                       std::invalid_argument);
+  // A rotor that cannot lift itself has no hover to aim at.
+  Quad2dParams weak;
+  weak.max_thrust = 0.9;
+  CHECK_THROWS_AS(Quad2dReaching(Quad2d(weak)), std::invalid_argument);
+  Quad2dPoleParams weak_pole;
+  weak_pole.max_thrust = 1.05;  // below (m + m_p) / m = 1.1
+  CHECK_THROWS_AS(Quad2dPoleLqr(Quad2dPole(weak_pole)), std::invalid_argument);
+}
+
 TEST_CASE("quad2d_reaching: reach rates from rest, level and at any tilt") {
   // Starts and goals uniform in [0, 5]^2 m, starts at rest with yaw 0 or uniform in [-pi, pi)
   // (the yaw is free in quad2d's state bounds), 10 s. Measured (seed 1): level 50/50 within 0.1

@@ -82,6 +82,27 @@ struct AcrobotSwingUpParams {
   /// The same for the LQR about the bottom, whose basin is much larger (1e4 to 1e6 tried).
   double lqr_basin_down = 1e5;
 
+  /// Every parameter, "k_p=60 ...", for fingerprints.
+  std::string describe() const {
+    std::string s;
+    auto add = [&s](const char* key, double v) {
+      s += (s.empty() ? "" : " ") + std::string(key) + "=" + detail::format_double(v);
+    };
+    add("k_p", k_p);
+    add("k_d", k_d);
+    add("amplitude", amplitude);
+    add("swing_rate", swing_rate);
+    add("energy_scale", energy_scale);
+    add("kick_rate", kick_rate);
+    add("rate_fraction", rate_fraction);
+    add("angle_weight", angle_weight);
+    add("rate_weight", rate_weight);
+    add("torque_weight", torque_weight);
+    add("lqr_basin_up", lqr_basin_up);
+    add("lqr_basin_down", lqr_basin_down);
+    return s;
+  }
+
   /// Throws std::invalid_argument naming the first parameter out of range.
   void validate() const {
     auto check = [](double v, const NumberRule& rule, const char* field) {
@@ -153,6 +174,8 @@ class AcrobotSwingUp {
   }
 
   static constexpr std::string_view name() { return "acrobot_swing_up"; }
+  /// Name and every parameter, for fingerprints.
+  std::string describe() const { return std::string(name()) + " " + p_.describe(); }
   const AcrobotSwingUpParams& params() const { return p_; }
   const Acrobot& system() const { return system_; }
 

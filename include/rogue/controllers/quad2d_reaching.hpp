@@ -44,6 +44,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <string_view>
 
 #include "rogue/base/angles.hpp"
@@ -147,6 +148,8 @@ class Quad2dReaching {
   }
 
   static constexpr std::string_view name() { return "quad2d_reaching"; }
+  /// Name and every parameter, for fingerprints.
+  std::string describe() const { return std::string(name()) + " " + p_.describe(); }
   const RotorCascadeParams& params() const { return p_; }
   const Quad2d& system() const { return system_; }
 

@@ -69,6 +69,22 @@ struct Quad2dPoleLqrParams {
   double control_weight = 1.0;      ///< R for each motor
   double max_position_error = 0.5;  ///< m: the position error the gain sees is clamped to this
 
+  /// Every parameter, "position_weight=10 ...", for fingerprints.
+  std::string describe() const {
+    std::string s;
+    auto add = [&s](const char* key, double v) {
+      s += (s.empty() ? "" : " ") + std::string(key) + "=" + detail::format_double(v);
+    };
+    add("position_weight", position_weight);
+    add("yaw_weight", yaw_weight);
+    add("pole_weight", pole_weight);
+    add("velocity_weight", velocity_weight);
+    add("rate_weight", rate_weight);
+    add("control_weight", control_weight);
+    add("max_position_error", max_position_error);
+    return s;
+  }
+
   /// Throws std::invalid_argument naming the first parameter out of range.
   void validate() const {
     auto check = [](double v, const NumberRule& rule, const char* field) {
@@ -143,6 +159,8 @@ class Quad2dPoleLqr {
   const Gain& gain_down() const { return down_; }
   const Gain& gain_up() const { return up_; }
   static constexpr std::string_view name() { return "quad2dpole_lqr"; }
+  /// Name and every parameter, for fingerprints.
+  std::string describe() const { return std::string(name()) + " " + p_.describe(); }
   const Quad2dPoleLqrParams& params() const { return p_; }
   const Quad2dPole& system() const { return system_; }
 

@@ -48,6 +48,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 #include <string_view>
 
 #include "rogue/concepts/controller.hpp"
@@ -209,6 +210,8 @@ class Quad3dReaching {
   }
 
   static constexpr std::string_view name() { return "quad3d_reaching"; }
+  /// Name and every parameter, for fingerprints.
+  std::string describe() const { return std::string(name()) + " " + p_.describe(); }
   const RotorCascadeParams& params() const { return p_; }
   const Quad3d& system() const { return system_; }
 

@@ -53,6 +53,26 @@ struct RotorCascadeParams {
   /// (choosing the collective thrust), when the robot can; each body rate by the torque.
   double velocity_guard = 0.97;
 
+  /// Every parameter, "k_position=1.5 k_velocity=4 ...", for fingerprints.
+  std::string describe() const {
+    std::string s;
+    auto add = [&s](const char* key, double v) {
+      s += (s.empty() ? "" : " ") + std::string(key) + "=" + detail::format_double(v);
+    };
+    add("k_position", k_position);
+    add("k_velocity", k_velocity);
+    add("k_attitude", k_attitude);
+    add("rate_time_constant", rate_time_constant);
+    add("speed_fraction", speed_fraction);
+    add("rate_fraction", rate_fraction);
+    add("brake_fraction", brake_fraction);
+    add("thrust_fraction", thrust_fraction);
+    add("min_lift_fraction", min_lift_fraction);
+    add("max_tilt", max_tilt);
+    add("velocity_guard", velocity_guard);
+    return s;
+  }
+
   /// Throws std::invalid_argument naming the first parameter out of range.
   void validate() const {
     auto check = [](double v, const NumberRule& rule, const char* field) {
