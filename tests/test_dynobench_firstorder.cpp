@@ -92,7 +92,7 @@ Replay replay(const S& s, const D& distance, const Scenario& sc, const Dynobench
                                                               Eigen::Vector2d(sc.world.min()),
                                                               Eigen::Vector2d(sc.world.max())));
     bool hit = false;
-    for (const PlacedShape& shape : collision_shapes(s, x))
+    for (const PlacedShape& shape : s.collision_shapes(x))
       hit = hit || sc.world.first_collision(shape.footprint, shape.pose).has_value();
     r.collisions += hit ? 1 : 0;
   }
@@ -392,7 +392,7 @@ TEST_CASE("dynobench unicycle1: one step by hand") {
   CHECK(s.dynobench_distance().distance({0, 0, 3.0}, {1, 0, 3.0 + 0.5 - 2 * std::numbers::pi}) ==
         doctest::Approx(1.25));
   // The body: one 0.5 x 0.25 box at the pose.
-  const auto shapes = collision_shapes(s, Unicycle1::State(1, 2, 0.3));
+  const auto shapes = s.collision_shapes(Unicycle1::State(1, 2, 0.3));
   CHECK(shapes[0].footprint.length() == 0.5);
   CHECK(shapes[0].footprint.width() == 0.25);
   CHECK(shapes[0].pose.x == 1.0);
@@ -439,7 +439,7 @@ TEST_CASE("dynobench car1: two steps by hand, the trailer uses the old car headi
   CHECK(s.dynobench_distance().distance({0, 0, 0.1, 0.2}, {0.3, 0.4, -0.1, -0.2}) ==
         doctest::Approx(0.8));
   // The shapes: the car at its pose, the trailer d = 0.5 m behind along theta1.
-  const auto shapes = collision_shapes(s, CarWithTrailer::State(1, 2, 0.0, std::numbers::pi / 2));
+  const auto shapes = s.collision_shapes(CarWithTrailer::State(1, 2, 0.0, std::numbers::pi / 2));
   CHECK(shapes[0].pose.x == 1.0);
   CHECK(shapes[0].pose.y == 2.0);
   CHECK(shapes[0].pose.theta == 0.0);

@@ -92,7 +92,6 @@
 #include "rogue/systems/body.hpp"
 #include "rogue/systems/car.hpp"
 #include "rogue/systems/dynobench/car1.hpp"
-#include "rogue/systems/dynobench/placed_shape.hpp"
 #include "rogue/systems/dynobench/unicycle1.hpp"
 #include "rogue/systems/dynobench/acrobot.hpp"
 #include "rogue/systems/dynobench/planar_shapes.hpp"

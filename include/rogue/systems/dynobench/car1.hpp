@@ -59,7 +59,7 @@
 #include "rogue/concepts/system.hpp"
 #include "rogue/environment/geometry.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
-#include "rogue/systems/dynobench/placed_shape.hpp"
+#include "rogue/systems/dynobench/planar_shapes.hpp"
 
 namespace rogue {
 
@@ -246,21 +246,19 @@ class CarWithTrailer {
     return {{{"v", "m/s"}, {"steering", "rad"}}};
   }
 
+  /// Dynobench's collision geometry for a car1 state, in its order: the car, then the trailer
+  /// (see the file comment for where each is).
+  std::array<PlacedShape, 2> collision_shapes(const State& x) const {
+    const double d = p_.hitch_length;
+    return {{{Footprint::rectangle(p_.car_length, p_.car_width), Pose2{x[0], x[1], x[2]}, "car"},
+             {Footprint::rectangle(p_.trailer_length, p_.trailer_width),
+              Pose2{x[0] - d * std::cos(x[3]), x[1] - d * std::sin(x[3]), x[3]}, "trailer"}}};
+  }
+
  private:
   CarWithTrailerParams p_;
 };
 
 static_assert(System<CarWithTrailer>);
-
-/// Dynobench's collision geometry for a car1 state, in its order: the car, then the trailer
-/// (see the file comment for where each is).
-inline std::array<PlacedShape, 2> collision_shapes(const CarWithTrailer& s,
-                                                   const CarWithTrailer::State& x) {
-  const auto& p = s.params();
-  const double d = p.hitch_length;
-  return {{{"car", Footprint::rectangle(p.car_length, p.car_width), Pose2{x[0], x[1], x[2]}},
-           {"trailer", Footprint::rectangle(p.trailer_length, p.trailer_width),
-            Pose2{x[0] - d * std::cos(x[3]), x[1] - d * std::sin(x[3]), x[3]}}}};
-}
 
 }  // namespace rogue

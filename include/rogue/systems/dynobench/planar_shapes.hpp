@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <initializer_list>
 #include <optional>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -32,6 +33,7 @@ namespace rogue {
 struct PlacedShape {
   Footprint footprint;
   Pose2 pose;
+  std::string_view body = "";  ///< which body, for messages: "car", "trailer" (static strings)
 };
 
 /// Whether one shape overlaps one obstacle box (touching counts).

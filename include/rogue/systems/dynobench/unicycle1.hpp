@@ -42,7 +42,7 @@
 #include "rogue/concepts/system.hpp"
 #include "rogue/environment/geometry.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
-#include "rogue/systems/dynobench/placed_shape.hpp"
+#include "rogue/systems/dynobench/planar_shapes.hpp"
 
 namespace rogue {
 
@@ -211,18 +211,18 @@ class Unicycle1 {
     return {{{"v", "m/s"}, {"omega", "rad/s"}}};
   }
 
+  /// Dynobench's collision geometry for a unicycle1 state (Model_robot's default
+  /// transformation_collision_geometries): one box of the model's size, centred at (x, y) and
+  /// turned by the heading.
+  std::array<PlacedShape, 1> collision_shapes(const State& x) const {
+    return {
+        {{Footprint::rectangle(p_.body_length, p_.body_width), Pose2{x[0], x[1], x[2]}, "body"}}};
+  }
+
  private:
   Unicycle1Params p_;
 };
 
 static_assert(System<Unicycle1>);
-
-/// Dynobench's collision geometry for a unicycle1 state (Model_robot's default
-/// transformation_collision_geometries): one box of the model's size, centred at (x, y) and
-/// turned by the heading.
-inline std::array<PlacedShape, 1> collision_shapes(const Unicycle1& s, const Unicycle1::State& x) {
-  return {{{"body", Footprint::rectangle(s.params().body_length, s.params().body_width),
-            Pose2{x[0], x[1], x[2]}}}};
-}
 
 }  // namespace rogue
