@@ -1,43 +1,94 @@
 #pragma once
 /// \file
-/// Dynobench's feasibility rules for a unicycle2 trajectory (what its Trajectory::check and
-/// update_feasibility decide, re-implemented here), and which rule a trajectory breaks.
+/// Dynobench's feasibility rules for a trajectory of any of its models (what its
+/// Trajectory::check and update_feasibility decide, quimortiz/dynobench src/motions.cpp,
+/// re-implemented here), and which rule a trajectory breaks.
 ///
-/// For states x_0 ... x_N, actions u_0 ... u_{N-1}, the model's distance d (io/dynobench_model.hpp)
-/// and the model's step dt, a trajectory is feasible when every rule holds:
-/// - `layout`: N >= 0 states present, one action fewer than states, 5 numbers a state and 2 an
-///   action (Dynobench aborts on these);
+/// For states x_0 ... x_N, actions u_0 ... u_{N-1}, the model's distance d (its
+/// Model_robot::distance: `dynobench_distance()` of our systems) and the model's step dt, a
+/// trajectory is feasible when every rule holds:
+/// - `layout`: N >= 0 states present, one action fewer than states, each state and action of the
+///   model's length with finite numbers, and (quad3d) each state's quaternion within 1e-5 of unit
+///   length (Dynobench aborts on all of these; its so3_distance refuses other quaternions);
 /// - `start`: d(x_0, start) < 0.03;
 /// - `goal`: d(x_N, goal) < 0.03;
-/// - `dynamics`: max_k d(step(x_k, u_k, dt), x_{k+1}) < 0.01, step being explicit Euler without
-///   any clamping (Dynobench's "max_jump"; its check_trajectory only records the jump when run
-///   verbose, a defect we do not copy: every step counts here);
+/// - `dynamics`: max_k d(step(x_k, u_k, dt), x_{k+1}) < 0.01, step being our system's, which
+///   integrates as Dynobench's does (explicit Euler, angles wrapped, nothing clamped): its
+///   "max_jump". Dynobench's check_trajectory records a jump only when run verbose and above
+///   1e-3; its checker program runs verbose, so a jump of 1e-3 or more counts there as here, and
+///   a smaller one, which it drops, is below the tolerance anyway. (The `max_jump: 0` its
+///   solution files record comes from quiet runs.)
 /// - `state_bounds`: every state's bound violation max(x - x_ub, x_lb - x, 0) over its entries is
-///   < 0.01, the bounds being the velocity bounds and, for the position, the world rectangle
-///   (Dynobench's x_lb / x_ub, set from the environment's min / max: the reference point only);
-/// - `control_bounds`: likewise for the actions, |a| <= max_accel, |alpha| <= max_turn_accel;
-/// - `collision`: the footprint (a box of the model's size at (x, y, heading)) overlaps no
-///   obstacle at any state. Dynobench accepts a penetration below 0.01 (signed distance from
-///   FCL); we have no penetration depth and accept none, which is stricter by at most that.
+///   < 0.01, with Dynobench's x_lb / x_ub for the model (dynobench_bounds below) and, for the
+///   position entries, the world's min / max (see "Position bounds");
+/// - `control_bounds`: likewise for the actions with u_lb / u_ub;
+/// - `collision`: the model's collision shapes at each state (`collision_shapes(x)`: boxes placed
+///   in the plane for the planar models, a sphere for the quadrotors) overlap no obstacle.
+///   Dynobench accepts a penetration below 0.01 (FCL's signed distance); we accept none, which is
+///   stricter by at most that.
 /// All comparisons are strict, as Dynobench's. The report keeps, per rule, the worst value, the
 /// index where it occurs and the first index over the tolerance.
+///
+/// Dynobench's x_lb / x_ub and u_lb / u_ub per model (each model's constructor; an entry not
+/// listed is unbounded):
+///
+///   model           state bounds                                    control bounds
+///   unicycle1_v*    position                                        [min_vel, max_vel], [min_w,
+///   max_w] unicycle2_v0    position, |v| <= max_vel, |w| <= max_w          |a| <= max_acc, |alpha|
+///   <= .. car1_v0         position (the hitch angle is not bounded here)  v in [min, max], |phi|
+///   <= .. quad2d_v0       position, |vx|, |vz| <= max_vel, |w| <= max_w   [0, max_f] each
+///   quad2dpole_v0   position, |yaw| <= yaw_max, velocities, rates   [0, max_f] each
+///   acrobot_v0      |q1'|, |q2'| <= max_angular_vel (no position)   |torque| <= max_torque
+///   quad3d_*        position, |v_i| <= max_vel, |w_i| <= max_w      [0, max_f] or [u_lb, u_ub]
+///
+/// Position bounds: every model but the acrobot sets x_lb / x_ub of its position entries to the
+/// environment's min / max when it is built with them (Model_robot::set_position_lb / _ub, the
+/// reference point or centre only, not the whole shape). Dynobench's planners build it so and
+/// the existing unicycle2 rule did too, so we do; its stand-alone checker (check_trajectory.cpp)
+/// builds the model without them and so checks no position bound at all. The acrobot ignores
+/// them (its pivot is fixed). The car's hitch-angle limit (diff_max_abs) is enforced by its
+/// check_state, never by the trajectory checker, and two of Dynobench's own car1 solutions exceed
+/// it: not checked here either.
+///
+/// A model of the check is a type with (concept DynobenchCheckModel) `State` and `Control`
+/// (fixed-size vectors), `step(x, u, dt)`, `time_step()`, `dynobench_distance()` with
+/// `distance(a, b)`, `collision_shapes(x)` (a range of PlacedShape or of Sphere), `name()`, and
+/// a `dynobench_bounds(model)` found by argument-dependent lookup. Our Dynobench systems are such
+/// models as they are (bounds below); unicycle2_v0's is DynobenchUnicycle2, the Unicycle with
+/// the model file's distance.
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <concepts>
 #include <cstddef>
+#include <limits>
 #include <optional>
-#include <sstream>
+#include <ranges>
 #include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
+#include "rogue/environment/box_world_3d.hpp"
 #include "rogue/environment/planar_world.hpp"
 #include "rogue/io/dynobench_model.hpp"
 #include "rogue/io/dynobench_problem.hpp"
 #include "rogue/io/dynobench_trajectory.hpp"
+#include "rogue/io/dynobench_world_3d.hpp"
 #include "rogue/io/scenario.hpp"
+#include "rogue/systems/body.hpp"
+#include "rogue/systems/dynobench/acrobot.hpp"
+#include "rogue/systems/dynobench/car1.hpp"
+#include "rogue/systems/dynobench/planar_shapes.hpp"
+#include "rogue/systems/dynobench/quad2d.hpp"
+#include "rogue/systems/dynobench/quad2dpole.hpp"
+#include "rogue/systems/dynobench/quad3d.hpp"
+#include "rogue/systems/dynobench/unicycle1.hpp"
 
 namespace rogue {
 
@@ -129,6 +180,182 @@ struct DynobenchReport {
   }
 };
 
+/// A model's x_lb / x_ub and u_lb / u_ub as Dynobench sets them, without the world: the first
+/// `position_size` state entries (2 in the plane, 3 in space; 0 when the model ignores the world)
+/// are bounded by the world's min / max when checked (see the file comment).
+struct DynobenchBounds {
+  Eigen::VectorXd state_lower, state_upper, control_lower, control_upper;
+  int position_size = 0;
+
+  /// Every entry unbounded.
+  static DynobenchBounds unbounded(int state_size, int control_size, int position_size) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    return {Eigen::VectorXd::Constant(state_size, -inf), Eigen::VectorXd::Constant(state_size, inf),
+            Eigen::VectorXd::Constant(control_size, -inf),
+            Eigen::VectorXd::Constant(control_size, inf), position_size};
+  }
+  /// |x_i| <= bound for i in [first, first + count).
+  void symmetric_state(int first, int count, double bound) {
+    state_lower.segment(first, count).setConstant(-bound);
+    state_upper.segment(first, count).setConstant(bound);
+  }
+};
+
+/// unicycle2_v0 as the checker sees it: our Unicycle with the model file's parameters, stepped
+/// as Dynobench does (explicit Euler, the velocities never clamped: `constrain`), the model
+/// file's distance, its body box at (x, y, heading). Models DynobenchCheckModel.
+class DynobenchUnicycle2 {
+ public:
+  using State = Unicycle::State;
+  using Control = Unicycle::Control;
+
+  explicit DynobenchUnicycle2(DynobenchModel model)
+      : model_(std::move(model)), euler_(never_clamped(model_.params)) {}
+
+  const DynobenchModel& model() const { return model_; }
+  std::string_view name() const { return "unicycle2_v0"; }
+  double time_step() const { return model_.params.time_step; }
+  State step(const State& x, const Control& u, double dt) const { return euler_.step(x, u, dt); }
+  DynobenchDistance dynobench_distance() const { return model_.distance(); }
+  std::array<PlacedShape, 1> collision_shapes(const State& x) const {
+    return {{{footprint_of(euler_), Pose2{x[0], x[1], x[2]}, "body"}}};
+  }
+  /// The start or goal of a scenario query: 3 numbers are a pose at rest (our own scenarios'
+  /// queries), 5 a full state (Dynobench's files).
+  const Unicycle& system() const { return euler_; }
+  static constexpr auto state_components() { return Unicycle::state_components(); }
+
+ private:
+  static UnicycleParams never_clamped(UnicycleParams p) {
+    p.velocity_bounds = UnicycleParams::VelocityBounds::constrain;
+    return p;
+  }
+  DynobenchModel model_;
+  Unicycle euler_;
+};
+
+/// Dynobench's bounds of each model (the table in the file comment, from each model's
+/// constructor in quimortiz/dynobench src/*.cpp).
+inline DynobenchBounds dynobench_bounds(const DynobenchUnicycle2& m) {
+  const UnicycleParams& p = m.model().params;
+  DynobenchBounds b = DynobenchBounds::unbounded(5, 2, 2);
+  b.symmetric_state(3, 1, p.max_speed);
+  b.symmetric_state(4, 1, p.max_turn_rate);
+  b.control_lower << -p.max_accel, -p.max_turn_accel;
+  b.control_upper << p.max_accel, p.max_turn_accel;
+  return b;
+}
+inline DynobenchBounds dynobench_bounds(const Unicycle1& s) {
+  DynobenchBounds b = DynobenchBounds::unbounded(3, 2, 2);
+  b.control_lower = s.control_lower();
+  b.control_upper = s.control_upper();
+  return b;
+}
+inline DynobenchBounds dynobench_bounds(const CarWithTrailer& s) {
+  DynobenchBounds b = DynobenchBounds::unbounded(4, 2, 2);
+  b.control_lower = s.control_lower();
+  b.control_upper = s.control_upper();
+  return b;
+}
+inline DynobenchBounds dynobench_bounds(const Quad2d& s) {
+  const Quad2dParams& p = s.params();
+  DynobenchBounds b = DynobenchBounds::unbounded(6, 2, 2);
+  b.symmetric_state(3, 2, p.max_vel);
+  b.symmetric_state(5, 1, p.max_angular_vel);
+  b.control_lower.setZero();
+  b.control_upper.setConstant(p.max_thrust);
+  return b;
+}
+inline DynobenchBounds dynobench_bounds(const Quad2dPole& s) {
+  const Quad2dPoleParams& p = s.params();
+  DynobenchBounds b = DynobenchBounds::unbounded(8, 2, 2);
+  b.symmetric_state(2, 1, p.max_yaw);
+  b.symmetric_state(4, 2, p.max_vel);
+  b.symmetric_state(6, 2, p.max_angular_vel);
+  b.control_lower.setZero();
+  b.control_upper.setConstant(p.max_thrust);
+  return b;
+}
+inline DynobenchBounds dynobench_bounds(const Acrobot& s) {
+  const AcrobotParams& p = s.params();
+  DynobenchBounds b = DynobenchBounds::unbounded(4, 1, 0);
+  b.symmetric_state(2, 2, p.max_angular_vel);
+  b.control_lower.setConstant(-p.max_torque);
+  b.control_upper.setConstant(p.max_torque);
+  return b;
+}
+inline DynobenchBounds dynobench_bounds(const Quad3d& s) {
+  const Quad3dParams& p = s.params();
+  DynobenchBounds b = DynobenchBounds::unbounded(13, 4, 3);
+  b.symmetric_state(7, 3, p.max_vel);
+  b.symmetric_state(10, 3, p.max_angular_vel);
+  b.control_lower = s.control_lower();
+  b.control_upper = s.control_upper();
+  return b;
+}
+
+/// What, besides its length and finiteness, makes a quad3d state unreadable for Dynobench: a
+/// quaternion (entries 3 to 6) more than 1e-5 from unit length, which its so3_distance refuses.
+inline std::optional<std::string> dynobench_state_problem(const Quad3d&, const Quad3d::State& x) {
+  const double norm = x.segment<4>(3).norm();
+  if (std::abs(norm - 1.0) <= 1e-5) return std::nullopt;
+  return "its quaternion (entries 3 to 6) has length " + detail::format_double(norm) +
+         " (expected within 1e-5 of 1, as Dynobench's so3_distance requires)";
+}
+/// A quad3d problem's start or goal as Dynobench's Problem::read_from_yaml makes it: the
+/// quaternion normalised (recovery.yaml's start is 2e-8 short of unit length).
+inline std::optional<std::string> dynobench_normalize_problem_state(const Quad3d&,
+                                                                    Quad3d::State& x) {
+  const double norm = x.segment<4>(3).norm();
+  if (!(norm > 1e-9))
+    return "expected a quaternion (entries 3 to 6) of non-zero length, got " +
+           detail::format_values(x.segment<4>(3));
+  x.segment<4>(3) /= norm;
+  return std::nullopt;
+}
+
+namespace detail {
+
+template <class M>
+using DynobenchShapeOf = std::remove_cvref_t<std::ranges::range_reference_t<
+    decltype(std::declval<const M&>().collision_shapes(std::declval<const typename M::State&>()))>>;
+
+}  // namespace detail
+
+/// What the check needs of a model (see the file comment).
+template <class M>
+concept DynobenchCheckModel = requires(const M& m, const typename M::State& x,
+                                       const typename M::Control& u) {
+  requires(M::State::SizeAtCompileTime > 0);
+  requires(M::Control::SizeAtCompileTime > 0);
+  { m.step(x, u, 0.1) } -> std::convertible_to<typename M::State>;
+  { m.time_step() } -> std::convertible_to<double>;
+  { m.dynobench_distance().distance(x, x) } -> std::convertible_to<double>;
+  { m.collision_shapes(x) } -> std::ranges::range;
+  { m.name() } -> std::convertible_to<std::string_view>;
+  { dynobench_bounds(m) } -> std::convertible_to<DynobenchBounds>;
+}
+&&(std::same_as<detail::DynobenchShapeOf<M>, PlacedShape> ||
+   std::same_as<detail::DynobenchShapeOf<M>, Sphere>);
+
+/// A model whose shapes are placed in the plane (checked in a PlanarWorld).
+template <class M>
+concept DynobenchPlanarModel =
+    DynobenchCheckModel<M> && std::same_as<detail::DynobenchShapeOf<M>, PlacedShape>;
+
+/// The world a model's trajectories are checked in: a PlanarWorld for planar shapes, a
+/// BoxWorld3d for spheres.
+template <DynobenchCheckModel M>
+using DynobenchWorldOf = std::conditional_t<DynobenchPlanarModel<M>, PlanarWorld, BoxWorld3d>;
+
+static_assert(DynobenchCheckModel<DynobenchUnicycle2>);
+static_assert(DynobenchCheckModel<Unicycle1>);
+static_assert(DynobenchCheckModel<CarWithTrailer>);
+static_assert(DynobenchCheckModel<Quad2d>);
+static_assert(DynobenchCheckModel<Quad2dPole>);
+static_assert(DynobenchCheckModel<Acrobot>);
+static_assert(DynobenchCheckModel<Quad3d> && !DynobenchPlanarModel<Quad3d>);
+
 namespace detail {
 
 /// Largest amount by which v leaves [lo, hi] per entry (0 inside), and at which entry.
@@ -156,17 +383,8 @@ inline void observe(DynobenchRuleResult& r, std::size_t k, double v) {
   if (!(v < r.tolerance) && !r.first) r.first = k;
 }
 
-}  // namespace detail
-
-/// Applies Dynobench's rules (file comment) to `t` for the problem (start, goal) in `world` with
-/// `model`. Never throws for a bad trajectory: a malformed one breaks `layout` and the other rules
-/// are then not evaluated (reported ok with value 0).
-inline DynobenchReport check_dynobench_trajectory(const DynobenchModel& model,
-                                                  const PlanarWorld& world,
-                                                  const Unicycle::State& start,
-                                                  const Unicycle::State& goal,
-                                                  const DynobenchTrajectory& t,
-                                                  const DynobenchTolerances& tol = {}) {
+/// A report with every rule ok and its tolerance set.
+inline DynobenchReport fresh_dynobench_report(const DynobenchTolerances& tol) {
   DynobenchReport rep;
   const std::array<double, 7> tols{
       0.0, tol.start, tol.goal, tol.dynamics, tol.state_bounds, tol.control_bounds, 0.0};
@@ -174,113 +392,199 @@ inline DynobenchReport check_dynobench_trajectory(const DynobenchModel& model,
     rep.rules[i].rule = static_cast<DynobenchRule>(i);
     rep.rules[i].tolerance = tols[i];
   }
+  return rep;
+}
+
+/// "a quad2d_v0 state: x, z, yaw, vx, vz, yaw_rate" from the model's component names.
+template <class Components>
+std::string vector_named(std::string_view model, const char* what, const Components& names) {
+  std::string s = "a " + std::string(model) + " " + what + ":";
+  bool first = true;
+  for (const auto& c : names) {
+    s += std::string(first ? " " : ", ") + std::string(c.name);
+    first = false;
+  }
+  return s;
+}
+template <class M>
+std::string state_named(const M& m) {
+  if constexpr (requires { m.state_components(); })
+    return vector_named(m.name(), "state", m.state_components());
+  else
+    return "a " + std::string(m.name()) + " state";
+}
+template <class M>
+std::string control_named(const M& m) {
+  if constexpr (requires { m.control_components(); })
+    return vector_named(m.name(), "action", m.control_components());
+  else if constexpr (requires { m.system().control_components(); })
+    return vector_named(m.name(), "action", m.system().control_components());
+  else
+    return "a " + std::string(m.name()) + " action";
+}
+
+/// Why row k of `rows` (states or actions) breaks the layout, or empty.
+inline std::string row_layout_problem(const std::vector<Eigen::VectorXd>& rows, const char* what,
+                                      Eigen::Index size, const std::string& named) {
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const std::string at = std::string(what) + "[" + std::to_string(k) + "]";
+    if (rows[k].size() != size)
+      return at + " has " + std::to_string(rows[k].size()) + " numbers (expected " +
+             std::to_string(size) + ", " + named + ")";
+    if (!rows[k].allFinite()) return at + " = " + format_values(rows[k]) + " is not finite";
+  }
+  return {};
+}
+
+/// The start and goal rules: d(x_0, start) and d(x_N, goal).
+inline void endpoint_rule(DynobenchRuleResult& r, std::size_t index, const Eigen::VectorXd& x,
+                          double distance, const Eigen::VectorXd& target, const char* what) {
+  r.index = index;
+  r.value = distance;
+  r.ok = r.value < r.tolerance;
+  if (!r.ok) {
+    r.first = index;
+    r.detail = "states[" + std::to_string(index) + "] = " + format_values(x) + " is " +
+               format_double(r.value) + " from the " + what + " " + format_values(target) +
+               " (expected < " + format_double(r.tolerance) + ")";
+  }
+}
+
+/// The state_bounds and control_bounds rules over `rows` within [lo, hi].
+inline void bounds_rule(DynobenchRuleResult& r, const std::vector<Eigen::VectorXd>& rows,
+                        const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const char* what) {
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    observe(r, k, bound_violation(rows[k], lo, hi).first);
+  r.ok = !r.first;
+  if (!r.ok) {
+    const std::size_t k = *r.first;
+    const auto [by, e] = bound_violation(rows[k], lo, hi);
+    r.detail = std::string(what) + "[" + std::to_string(k) + "] = " + format_values(rows[k]) +
+               ": entry " + std::to_string(e) + " outside [" + format_double(lo[e]) + ", " +
+               format_double(hi[e]) + "] by " + format_double(by) + " (worst " +
+               format_double(r.value) + " at " + std::to_string(r.index) + ", expected < " +
+               format_double(r.tolerance) + ")";
+  }
+}
+
+inline std::optional<std::size_t> first_obstacle(const PlanarWorld& world, const PlacedShape& s) {
+  return world.first_collision(s.footprint, s.pose);
+}
+inline std::optional<std::size_t> first_obstacle(const BoxWorld3d& world, const Sphere& s) {
+  return world.first_collision(s);
+}
+inline std::string obstacle_text(const PlanarWorld& world, std::size_t k) {
+  const Box& b = world.boxes()[k];
+  return "obstacle " + std::to_string(k) + " (centre " + format_values(b.center) + ", size " +
+         format_values(b.size) + ")";
+}
+inline std::string obstacle_text(const BoxWorld3d& world, std::size_t k) {
+  const Box3& b = world.boxes()[k];
+  return "obstacle " + std::to_string(k) + " (centre " + format_values(b.center) + ", size " +
+         format_values(b.size) + ")";
+}
+inline std::string_view shape_name(const PlacedShape& s) {
+  return s.body;
+}
+inline std::string_view shape_name(const Sphere&) {
+  return "sphere";
+}
+
+}  // namespace detail
+
+/// Applies Dynobench's rules (file comment) to `t` for the problem (start, goal) in `world`
+/// (a PlanarWorld for planar models, a BoxWorld3d for the quadrotors) with `model`. Never throws
+/// for a bad trajectory: a malformed one breaks `layout` and the other rules are then not
+/// evaluated (reported ok with value 0).
+template <DynobenchCheckModel M>
+DynobenchReport check_dynobench_trajectory(const M& model, const DynobenchWorldOf<M>& world,
+                                           const typename M::State& start,
+                                           const typename M::State& goal,
+                                           const DynobenchTrajectory& t,
+                                           const DynobenchTolerances& tol = {}) {
+  using State = typename M::State;
+  using Control = typename M::Control;
+  DynobenchReport rep = detail::fresh_dynobench_report(tol);
+
   auto& layout = rep.rules[0];
-  std::ostringstream why;
+  std::string why;
   if (t.states.empty())
-    why << "no states";
+    why = "no states";
   else if (t.actions.size() + 1 != t.states.size())
-    why << t.states.size() << " states for " << t.actions.size()
-        << " actions (expected one state more than actions)";
-  for (std::size_t k = 0; why.str().empty() && k < t.states.size(); ++k)
-    if (t.states[k].size() != 5 || !t.states[k].allFinite())
-      why << "states[" << k << "] has " << t.states[k].size()
-          << " entries or a non-finite one (expected 5 finite numbers)";
-  for (std::size_t k = 0; why.str().empty() && k < t.actions.size(); ++k)
-    if (t.actions[k].size() != 2 || !t.actions[k].allFinite())
-      why << "actions[" << k << "] has " << t.actions[k].size()
-          << " entries or a non-finite one (expected 2 finite numbers)";
-  if (!why.str().empty()) {
+    why = std::to_string(t.states.size()) + " states for " + std::to_string(t.actions.size()) +
+          " actions (expected one state more than actions)";
+  if (why.empty())
+    why = detail::row_layout_problem(t.states, "states", State::SizeAtCompileTime,
+                                     detail::state_named(model));
+  if (why.empty())
+    why = detail::row_layout_problem(t.actions, "actions", Control::SizeAtCompileTime,
+                                     detail::control_named(model));
+  if constexpr (requires(const State& x) { dynobench_state_problem(model, x); })
+    for (std::size_t k = 0; why.empty() && k < t.states.size(); ++k)
+      if (const std::optional<std::string> p = dynobench_state_problem(model, State(t.states[k])))
+        why = "states[" + std::to_string(k) + "]: " + *p;
+  if (!why.empty()) {
     layout.ok = false;
     layout.value = 1.0;
-    layout.detail = why.str();
+    layout.detail = why;
     return rep;
   }
 
-  const Unicycle sys(model.params);
-  UnicycleParams free = model.params;
-  free.velocity_bounds = UnicycleParams::VelocityBounds::constrain;  // Euler, never clamped
-  const Unicycle euler(free);
-  const DynobenchDistance d = model.distance();
-  const double dt = model.params.time_step;
-  auto state = [](const Eigen::VectorXd& v) { return Unicycle::State(v); };
-  auto fmt = [](const auto& v) { return detail::format_values(v); };
-
-  auto& s = rep.rules[1];
-  s.value = d.distance(state(t.states.front()), start);
-  s.ok = s.value < s.tolerance;
-  if (!s.ok) {
-    s.first = 0;
-    s.detail = "states[0] = " + fmt(t.states.front()) + " is " + detail::format_double(s.value) +
-               " from the start " + fmt(start) + " (expected < " +
-               detail::format_double(s.tolerance) + ")";
-  }
-  auto& g = rep.rules[2];
-  g.index = t.states.size() - 1;
-  g.value = d.distance(state(t.states.back()), goal);
-  g.ok = g.value < g.tolerance;
-  if (!g.ok) {
-    g.first = g.index;
-    g.detail = "states[" + std::to_string(g.index) + "] = " + fmt(t.states.back()) + " is " +
-               detail::format_double(g.value) + " from the goal " + fmt(goal) + " (expected < " +
-               detail::format_double(g.tolerance) + ")";
-  }
+  const auto d = model.dynobench_distance();
+  const double dt = model.time_step();
+  const std::size_t last = t.states.size() - 1;
+  detail::endpoint_rule(rep.rules[1], 0, t.states.front(),
+                        d.distance(State(t.states.front()), start), start, "start");
+  detail::endpoint_rule(rep.rules[2], last, t.states.back(),
+                        d.distance(State(t.states.back()), goal), goal, "goal");
 
   auto& jump = rep.rules[3];
-  for (std::size_t k = 0; k < t.actions.size(); ++k) {
-    const Unicycle::State next =
-        euler.step(state(t.states[k]), Unicycle::Control(t.actions[k]), dt);
-    detail::observe(jump, k, d.distance(next, state(t.states[k + 1])));
-  }
+  auto next_of = [&](std::size_t k) {
+    return State(model.step(State(t.states[k]), Control(t.actions[k]), dt));
+  };
+  for (std::size_t k = 0; k < t.actions.size(); ++k)
+    detail::observe(jump, k, d.distance(next_of(k), State(t.states[k + 1])));
   jump.ok = !jump.first;
   if (!jump.ok) {
     const std::size_t k = *jump.first;
-    jump.detail =
-        "step(states[" + std::to_string(k) + "], actions[" + std::to_string(k) +
-        "]) = " + fmt(euler.step(state(t.states[k]), Unicycle::Control(t.actions[k]), dt)) +
-        " but states[" + std::to_string(k + 1) + "] = " + fmt(t.states[k + 1]) + " (worst jump " +
-        detail::format_double(jump.value) + " at action " + std::to_string(jump.index) +
-        ", expected < " + detail::format_double(jump.tolerance) + ")";
+    jump.detail = "step(states[" + std::to_string(k) + "], actions[" + std::to_string(k) +
+                  "]) = " + detail::format_values(next_of(k)) + " but states[" +
+                  std::to_string(k + 1) + "] = " + detail::format_values(t.states[k + 1]) +
+                  " (worst jump " + detail::format_double(jump.value) + " at action " +
+                  std::to_string(jump.index) + ", expected < " +
+                  detail::format_double(jump.tolerance) + ")";
   }
 
-  const auto& p = model.params;
-  Eigen::VectorXd xlo(5), xhi(5), ulo(2), uhi(2);
-  xlo << world.min().x(), world.min().y(), -1e300, -p.max_speed, -p.max_turn_rate;
-  xhi << world.max().x(), world.max().y(), 1e300, p.max_speed, p.max_turn_rate;
-  ulo << -p.max_accel, -p.max_turn_accel;
-  uhi << p.max_accel, p.max_turn_accel;
-  auto bounds = [&](DynobenchRuleResult& r, const std::vector<Eigen::VectorXd>& rows,
-                    const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const char* what) {
-    for (std::size_t k = 0; k < rows.size(); ++k)
-      detail::observe(r, k, detail::bound_violation(rows[k], lo, hi).first);
-    r.ok = !r.first;
-    if (!r.ok) {
-      const std::size_t k = *r.first;
-      const int e = detail::bound_violation(rows[k], lo, hi).second;
-      r.detail = std::string(what) + "[" + std::to_string(k) + "] = " + fmt(rows[k]) + ": entry " +
-                 std::to_string(e) + " outside [" + detail::format_double(lo[e]) + ", " +
-                 detail::format_double(hi[e]) + "] by " +
-                 detail::format_double(detail::bound_violation(rows[k], lo, hi).first) +
-                 " (worst " + detail::format_double(r.value) + " at " + std::to_string(r.index) +
-                 ", expected < " + detail::format_double(r.tolerance) + ")";
-    }
-  };
-  bounds(rep.rules[4], t.states, xlo, xhi, "states");
-  bounds(rep.rules[5], t.actions, ulo, uhi, "actions");
+  DynobenchBounds b = dynobench_bounds(model);
+  if (b.position_size > 0) {
+    if (b.position_size != world.min().size())
+      throw std::invalid_argument(std::string(model.name()) + ": " +
+                                  std::to_string(b.position_size) + " position bounds for a " +
+                                  std::to_string(world.min().size()) + "-D world");
+    b.state_lower.head(b.position_size) = world.min();
+    b.state_upper.head(b.position_size) = world.max();
+  }
+  detail::bounds_rule(rep.rules[4], t.states, b.state_lower, b.state_upper, "states");
+  detail::bounds_rule(rep.rules[5], t.actions, b.control_lower, b.control_upper, "actions");
 
   auto& col = rep.rules[6];
-  const Footprint box = footprint_of(sys);
   std::size_t hits = 0;
   for (std::size_t k = 0; k < t.states.size(); ++k) {
-    const auto& x = t.states[k];
-    if (const auto obstacle = world.first_collision(box, Pose2{x[0], x[1], x[2]})) {
-      if (!col.first) {
-        col.first = k;
-        const Box& b = world.boxes()[*obstacle];
-        col.detail = "states[" + std::to_string(k) + "] = " + fmt(x) + " overlaps obstacle " +
-                     std::to_string(*obstacle) + " (centre " + fmt(b.center) + ", size " +
-                     fmt(b.size) + ")";
+    std::size_t shape_index = 0;
+    for (const auto& shape : model.collision_shapes(State(t.states[k]))) {
+      if (const auto obstacle = detail::first_obstacle(world, shape)) {
+        if (!col.first) {
+          col.first = k;
+          const std::string_view name = detail::shape_name(shape);
+          col.detail = "states[" + std::to_string(k) + "] = " + detail::format_values(t.states[k]) +
+                       " overlaps " + detail::obstacle_text(world, *obstacle) + " with shape " +
+                       std::to_string(shape_index) +
+                       (name.empty() ? std::string() : " (" + std::string(name) + ")");
+        }
+        ++hits;
+        break;  // a state counts once, whichever of its shapes collides
       }
-      ++hits;
+      ++shape_index;
     }
   }
   col.value = static_cast<double>(hits);
@@ -290,15 +594,80 @@ inline DynobenchReport check_dynobench_trajectory(const DynobenchModel& model,
   return rep;
 }
 
-/// check_dynobench_trajectory for query `i` of a scenario: its world, the query's start and
-/// goal (full states, as Dynobench files give them; 3 numbers are taken at rest).
+/// Query i's start or goal `v` (at `key` of `file`) as the model's full state: exactly as many
+/// numbers as the model's state has (Dynobench's problems give full states), with unicycle2's
+/// exception: 3 numbers are a pose at rest there, as our own scenarios write queries. Quad3d's
+/// quaternion is normalised as Dynobench's reader does. Throws ScenarioError naming the file, the
+/// key, what was expected and what was found.
+template <DynobenchCheckModel M>
+typename M::State dynobench_problem_state(const M& model, const std::string& file,
+                                          const std::string& key, const Eigen::VectorXd& v) {
+  using State = typename M::State;
+  constexpr Eigen::Index n = State::SizeAtCompileTime;
+  if constexpr (std::same_as<M, DynobenchUnicycle2>) {
+    if (v.size() == 3 && v.allFinite()) return model.system().from_config(Unicycle::Config(v));
+  }
+  if (v.size() != n)
+    throw ScenarioError(file, key,
+                        "expected " + std::to_string(n) + " numbers (" +
+                            detail::state_named(model) + "), got " + std::to_string(v.size()));
+  if (!v.allFinite())
+    throw ScenarioError(file, key, "expected finite numbers, got " + detail::format_values(v));
+  State x(v);
+  if constexpr (requires { dynobench_normalize_problem_state(model, x); })
+    if (const std::optional<std::string> why = dynobench_normalize_problem_state(model, x))
+      throw ScenarioError(file, key, *why);
+  return x;
+}
+
+/// check_dynobench_trajectory for query `i` of a planar scenario (a Dynobench problem read by
+/// load_scenario): its world and the query's start and goal (dynobench_problem_state). Throws
+/// ScenarioError for a bad query index or a start or goal of the wrong length.
+template <DynobenchPlanarModel M>
+DynobenchReport check_dynobench_trajectory(const M& model, const Scenario& scenario, std::size_t i,
+                                           const DynobenchTrajectory& t,
+                                           const DynobenchTolerances& tol = {}) {
+  if (i >= scenario.queries.size())
+    throw ScenarioError(scenario.file, scenario.queries_from_robot ? "robots[0]" : "queries",
+                        "expected a query index below " + std::to_string(scenario.queries.size()) +
+                            ", got " + std::to_string(i));
+  const std::string key = query_key(scenario, i);
+  const Query& q = scenario.queries[i];
+  return check_dynobench_trajectory(
+      model, scenario.world, dynobench_problem_state(model, scenario.file, key + ".start", q.start),
+      dynobench_problem_state(model, scenario.file, key + ".goal", q.goal), t, tol);
+}
+
+/// check_dynobench_trajectory for a 3-D Dynobench problem (io/dynobench_world_3d.hpp): its world
+/// and its robot's start and goal. Throws ScenarioError for a start or goal of the wrong length.
+template <DynobenchCheckModel M>
+requires(!DynobenchPlanarModel<M>) DynobenchReport
+    check_dynobench_trajectory(const M& model, const DynobenchWorld3d& problem,
+                               const DynobenchTrajectory& t, const DynobenchTolerances& tol = {}) {
+  return check_dynobench_trajectory(
+      model, problem.world(),
+      dynobench_problem_state(model, problem.file, "robots[0].start", problem.start),
+      dynobench_problem_state(model, problem.file, "robots[0].goal", problem.goal), t, tol);
+}
+
+/// unicycle2_v0 (the model file read by load_dynobench_model): the rules for the problem
+/// (start, goal) in `world`.
+inline DynobenchReport check_dynobench_trajectory(const DynobenchModel& model,
+                                                  const PlanarWorld& world,
+                                                  const Unicycle::State& start,
+                                                  const Unicycle::State& goal,
+                                                  const DynobenchTrajectory& t,
+                                                  const DynobenchTolerances& tol = {}) {
+  return check_dynobench_trajectory(DynobenchUnicycle2(model), world, start, goal, t, tol);
+}
+
+/// unicycle2_v0 for query `i` of a scenario: its world, the query's start and goal (full states,
+/// as Dynobench files give them; 3 numbers are taken at rest).
 inline DynobenchReport check_dynobench_trajectory(const DynobenchModel& model,
                                                   const Scenario& scenario, std::size_t i,
                                                   const DynobenchTrajectory& t,
                                                   const DynobenchTolerances& tol = {}) {
-  const Unicycle sys(model.params);
-  return check_dynobench_trajectory(model, scenario.world, start_state(scenario, i, sys),
-                                    goal_state(scenario, i, sys), t, tol);
+  return check_dynobench_trajectory(DynobenchUnicycle2(model), scenario, i, t, tol);
 }
 
 }  // namespace rogue
