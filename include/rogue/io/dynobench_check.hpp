@@ -395,10 +395,10 @@ inline DynobenchReport fresh_dynobench_report(const DynobenchTolerances& tol) {
   return rep;
 }
 
-/// "a quad2d_v0 state: x, z, yaw, vx, vz, yaw_rate" from the model's component names.
+/// "quad2d_v0's state: x, z, yaw, vx, vz, yaw_rate" from the model's component names.
 template <class Components>
 std::string vector_named(std::string_view model, const char* what, const Components& names) {
-  std::string s = "a " + std::string(model) + " " + what + ":";
+  std::string s = std::string(model) + "'s " + what + ":";
   bool first = true;
   for (const auto& c : names) {
     s += std::string(first ? " " : ", ") + std::string(c.name);
@@ -411,7 +411,7 @@ std::string state_named(const M& m) {
   if constexpr (requires { m.state_components(); })
     return vector_named(m.name(), "state", m.state_components());
   else
-    return "a " + std::string(m.name()) + " state";
+    return std::string(m.name()) + "'s state";
 }
 template <class M>
 std::string control_named(const M& m) {
@@ -420,7 +420,7 @@ std::string control_named(const M& m) {
   else if constexpr (requires { m.system().control_components(); })
     return vector_named(m.name(), "action", m.system().control_components());
   else
-    return "a " + std::string(m.name()) + " action";
+    return std::string(m.name()) + "'s action";
 }
 
 /// Why row k of `rows` (states or actions) breaks the layout, or empty.
