@@ -123,7 +123,7 @@ Eigen::VectorXd into_obstacle(const M& m, const DynobenchWorldOf<M>& world, Eige
       x[0] = -3.14 + 6.28 * i / 64;
       x[1] = -3.14 + 6.28 * j / 64;
       for (const auto& s : m.collision_shapes(typename M::State(x)))
-        if (detail::first_obstacle(world, s) == std::size_t{0}) return x;
+        if (dynobench_first_obstacle(world, s) == std::size_t{0}) return x;
     }
   FAIL("no joint angles put the robot into obstacle 0");
   return x;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The program on Dynobench's unicycle2 problems as they are: each file plans with its own robot,
-# `rogue check` accepts Dynobench's reference solutions and refuses broken ones (exit 1, naming
-# the rule), and a plan written with --plan-out X.yaml under Dynobench's goal passes the check.
+# The program on Dynobench's problems as they are: `rogue check` accepts every shipped reference
+# solution of every model (43: tests/data/dynobench/**), refuses damaged ones (exit 1, naming the
+# rule) and bad input (exit 2, naming the file and key); each unicycle2 file plans with its own
+# robot, and a plan written with --plan-out X.yaml under Dynobench's goal passes the check.
 # Iteration-capped runs: the outcome does not depend on the machine's speed.
 # Usage: check_cli_dynobench.sh ROGUE_BINARY SOURCE_DIR WORK_DIR
 set -euo pipefail
@@ -11,11 +12,88 @@ envs=$src/examples/scenarios/dynobench
 refs=$src/tests/data/dynobench
 fail() { echo "check_cli_dynobench: $*" >&2; exit 1; }
 
-for p in bugtrap_0 kink_0 parallelpark_0; do
-  out=$("$rogue" check --scenario "$envs/$p.yaml" --plan "$refs/${p}_idbastar_v0_solution_v0.yaml") ||
-    fail "rogue check refuses Dynobench's reference solution of $p: $out"
-  [[ $out == *": feasible" ]] || fail "unexpected check output for $p: $out"
+# The problem of a reference solution: <p>_idbastar_v0_solution_v0.yaml (unicycle2's, flat, and
+# <robot>/<p>_...) or <robot>/<p>/idbastar_v0_solution_v0.yaml, as each family shipped them.
+problem_of() {
+  local rel=${1#"$refs"/}
+  case $rel in
+    */idbastar_v0_solution_v0.yaml) echo "$envs/${rel%/idbastar_v0_solution_v0.yaml}.yaml" ;;
+    *) echo "$envs/${rel%_idbastar_v0_solution_v0.yaml}.yaml" ;;
+  esac
+}
+# rc_of VAR ARGS...: runs rogue ARGS, its stdout and stderr in $out, its exit code in VAR.
+rc_of() {
+  local var=$1; shift
+  set +e
+  out=$("$rogue" "$@" 2>&1)
+  printf -v "$var" '%s' $?
+  set -e
+}
+
+# Every shipped reference solution, each with the model its problem's robot names.
+n=0
+while IFS= read -r sol; do
+  p=$(problem_of "$sol")
+  [ -f "$p" ] || fail "no problem file $p for $sol"
+  out=$("$rogue" check --scenario "$p" --plan "$sol") ||
+    fail "rogue check refuses Dynobench's reference solution $sol: $out"
+  [[ $out == *": feasible" ]] || fail "unexpected check output for $sol: $out"
+  n=$((n + 1))
+done < <(find "$refs" -name '*idbastar_v0_solution_v0.yaml' | sort)
+[ "$n" -eq 43 ] || fail "checked $n reference solutions, expected 43"
+
+# One solution of each model damaged (1 added to each entry of an action of the middle):
+# refused with exit code 1, the dynamics rule named.
+for sol in "$refs/unicycle1_v0/kink_0/idbastar_v0_solution_v0.yaml" \
+           "$refs/car1_v0/kink_0/idbastar_v0_solution_v0.yaml" \
+           "$refs/kink_0_idbastar_v0_solution_v0.yaml" \
+           "$refs/quad2d_v0/quad_obs_column_idbastar_v0_solution_v0.yaml" \
+           "$refs/quad2dpole_v0/up_obs_idbastar_v0_solution_v0.yaml" \
+           "$refs/acrobot_v0/swing_up_obs_idbastar_v0_solution_v0.yaml" \
+           "$refs/quadrotor_v0/window/idbastar_v0_solution_v0.yaml" \
+           "$refs/quadrotor_v1/window/idbastar_v0_solution_v0.yaml"; do
+  bad=$work/damaged.yaml
+  python3 - "$sol" "$bad" <<'PY'
+import sys, yaml
+d = yaml.safe_load(open(sys.argv[1]))
+k = len(d["actions"]) // 2
+d["actions"][k] = [a + 1.0 for a in d["actions"][k]]
+yaml.safe_dump({"states": d["states"], "actions": d["actions"]}, open(sys.argv[2], "w"))
+PY
+  rc_of rc check --scenario "$(problem_of "$sol")" --plan "$bad"
+  [ "$rc" -eq 1 ] || fail "a damaged $sol gave exit code $rc, expected 1: $out"
+  [[ $out == *"dynamics: step(states["* ]] || fail "the refusal of a damaged $sol does not name the dynamics: $out"
 done
+
+# --system and --model replace the file's robot: unicycle1_v0's kink_0 solution reverses and
+# crawls, which unicycle1_v1 (v >= 0.25) does not allow.
+kink1=$envs/unicycle1_v0/kink_0.yaml sol1=$refs/unicycle1_v0/kink_0/idbastar_v0_solution_v0.yaml
+for how in "--system unicycle1_v1" "--model $envs/models/unicycle1_v1.yaml"; do
+  # shellcheck disable=SC2086
+  rc_of rc check --scenario "$kink1" --plan "$sol1" $how
+  [ "$rc" -eq 1 ] || fail "$how: exit code $rc, expected 1: $out"
+  [[ $out == *"control_bounds: actions["* && $out == *"unicycle1_v1.yaml"* ]] ||
+    fail "$how: the refusal does not name the control bounds of unicycle1_v1: $out"
+done
+
+# Bad input: exit code 2, the file, the key and what was expected named.
+mkdir -p "$work/quad2d_v0"
+sed 's/start: \[0, 0, 0, 0, 0, 0\]/start: [0, 0, 0, 0, 0]/' "$envs/quad2d_v0/empty_0.yaml" >"$work/quad2d_v0/short.yaml"
+rc_of rc check --scenario "$work/quad2d_v0/short.yaml" --plan "$refs/quad2d_v0/empty_0_idbastar_v0_solution_v0.yaml"
+[ "$rc" -eq 2 ] || fail "a 5-number quad2d start gave exit code $rc, expected 2: $out"
+[[ $out == *"short.yaml: robots[0].start: expected 6 numbers (quad2d_v0's state: x, z, yaw, vx, vz, yaw_rate), got 5"* ]] ||
+  fail "unclear refusal of a short start: $out"
+sed 's/type: quad2d_v0/type: hovercraft_v0/' "$envs/quad2d_v0/empty_0.yaml" >"$work/boat.yaml"
+rc_of rc check --scenario "$work/boat.yaml" --plan "$refs/quad2d_v0/empty_0_idbastar_v0_solution_v0.yaml"
+[ "$rc" -eq 2 ] || fail "an unknown robot type gave exit code $rc, expected 2: $out"
+[[ $out == *"boat.yaml: robots[0].type: unknown robot type 'hovercraft_v0'"*"give one with --model"* ]] ||
+  fail "unclear refusal of an unknown robot type: $out"
+rc_of rc check --scenario "$envs/quad2d_v0/empty_0.yaml" --plan "$refs/quad2d_v0/empty_0_idbastar_v0_solution_v0.yaml" --model "$work/none.yaml"
+[ "$rc" -eq 2 ] || fail "a missing model file gave exit code $rc, expected 2: $out"
+[[ $out == *"none.yaml: cannot read the model file: no such file"* ]] || fail "unclear refusal of a missing model file: $out"
+rc_of rc check --scenario "$envs/quadrotor_v0/window.yaml" --plan "$refs/quad2d_v0/empty_0_idbastar_v0_solution_v0.yaml"
+[ "$rc" -eq 1 ] || fail "a quad2d trajectory for a quadrotor problem gave exit code $rc, expected 1: $out"
+[[ $out == *"layout: states[0] has 6 numbers (expected 13, quad3d_v0's state"* ]] || fail "unclear layout refusal: $out"
 
 # A solution for another problem: refused, with exit code 1 and the broken rules named.
 set +e

@@ -1,6 +1,8 @@
-// check, bound, roadmap, naive and world for our robots (program.hpp).
+// check, bound, roadmap, naive and world for our robots (program.hpp); check's body, which
+// brings every Dynobench model, here only (rogue/cli/commands/check_body.hpp).
 #include "commands.hpp"
 #include "program.hpp"
+#include "rogue/cli/commands/check_body.hpp"
 
 namespace rogue::examples {
 

@@ -10,7 +10,7 @@
 //
 // rogue::cli::run<Robots, RoadmapBuild>(argc, argv) is the whole program in one call; here its
 // commands are added one by one from the units that compile them (commands.hpp), in its order.
-#include "rogue/cli/main.hpp"
+#include "rogue/cli/app.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {

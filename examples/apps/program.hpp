@@ -5,7 +5,7 @@
 // (CMakeLists.txt generates them from ROGUE_EXAMPLES_INSTANTIATE below), so that no translation
 // unit holds every robot's planners at once: main.cpp declares them extern and only wires the
 // commands.
-#include "rogue/cli/main.hpp"
+#include "rogue/cli/app.hpp"
 #include "systems/robots.hpp"
 
 #if ROGUE_HAS_MPI

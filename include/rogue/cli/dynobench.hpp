@@ -14,6 +14,7 @@
 #include "rogue/cli/robot.hpp"
 #include "rogue/io/dynobench_check.hpp"
 #include "rogue/io/dynobench_model.hpp"
+#include "rogue/io/dynobench_model_file.hpp"
 #include "rogue/io/dynobench_problem.hpp"
 #include "rogue/io/dynobench_trajectory.hpp"
 
@@ -25,34 +26,46 @@ inline bool is_dynobench_trajectory_path(const std::string& path) {
   return ext == ".yaml" || ext == ".yml";
 }
 
-/// The Dynobench model file of robot `system` for scenario sc: `given` when not empty; otherwise
-/// models/<model>.yaml beside the scenario, then Dynobench's own tree (a problem in
-/// envs/<robot>/, its models in models/), then the shipped examples/scenarios/dynobench/models/.
-/// Throws std::invalid_argument for a robot Dynobench does not have (of list L), or when no file
-/// is found.
+/// Dynobench's robot type for `system`: a robot of list L stands for its description's
+/// dynobench_model (unicycle2 -> unicycle2_v0); any other name is taken as a Dynobench robot type
+/// (e.g. quad2d_v0, whose model file then decides). Throws std::invalid_argument for a robot of L
+/// that Dynobench does not have, its message ending with `more` (what else the command takes).
+template <class L>
+std::string dynobench_robot_type(const std::string& system, const std::string& more = "") {
+  if (!L::is_known(system)) return system;
+  const std::string model =
+      L::with_robot(system, [](auto r) { return std::string(decltype(r)::dynobench_model); });
+  if (!model.empty()) return model;
+  std::string have;
+  L::with_each([&](auto r) {
+    if (!decltype(r)::dynobench_model.empty())
+      have += (have.empty() ? "" : ", ") + std::string(decltype(r)::name);
+  });
+  throw std::invalid_argument("system '" + L::robot_name(system) +
+                              "' has no Dynobench model (Dynobench's robots here: " + have + more +
+                              ")");
+}
+
+/// The model file of Dynobench robot `type` for the problem or scenario `file`
+/// (find_dynobench_model_file: models/<type>.yaml beside it, in ../models, in ../../models, then
+/// the shipped examples/scenarios/dynobench/models/). Throws std::invalid_argument (the
+/// ScenarioError's message, which names the file and key, and --model) when there is none.
+inline std::string dynobench_model_file(const std::string& file, const std::string& type) {
+  try {
+    return find_dynobench_model_file(file, type, {scenario_dir() + "/dynobench/models"});
+  } catch (const ScenarioError& e) {
+    throw std::invalid_argument(std::string(e.what()) + " (give one with --model)");
+  }
+}
+
+/// The Dynobench model file of robot `system` (of list L) for scenario sc: `given` when not
+/// empty, else dynobench_model_file for the robot's dynobench_model. Throws
+/// std::invalid_argument for a robot Dynobench does not have or when no file is found.
 template <class L>
 std::string dynobench_model_path(const Scenario& sc, const std::string& system,
                                  const std::string& given = "") {
   if (!given.empty()) return given;
-  const std::string model =
-      L::with_robot(system, [](auto r) { return std::string(decltype(r)::dynobench_model); });
-  if (model.empty()) {
-    std::string have;
-    L::with_each([&](auto r) {
-      if (!decltype(r)::dynobench_model.empty())
-        have += (have.empty() ? "" : ", ") + std::string(decltype(r)::name);
-    });
-    throw std::invalid_argument("system '" + L::robot_name(system) +
-                                "' has no Dynobench model (Dynobench's robots here: " + have + ")");
-  }
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::path(sc.file).parent_path();
-  const fs::path name = fs::path("models") / (model + ".yaml");
-  for (const fs::path& p :
-       {dir / name, dir / ".." / ".." / name, fs::path(scenario_dir()) / "dynobench" / name})
-    if (fs::is_regular_file(p)) return p.lexically_normal().string();
-  throw std::invalid_argument("no Dynobench model file " + name.string() + " beside " + sc.file +
-                              " or in " + scenario_dir() + "/dynobench (give one with --model)");
+  return dynobench_model_file(sc.file, dynobench_robot_type<L>(L::robot_name(system)));
 }
 
 }  // namespace rogue::cli

@@ -12,42 +12,17 @@
 ///
 /// The pieces are public too, for a program that wants some commands only, or its own
 /// (add_commands, and each add_NAME of cli/commands/), or that builds its commands in several
-/// translation units (our examples/apps/ does: each one instantiates a few of them).
+/// translation units (our examples/apps/ does: each one instantiates a few of them; cli/app.hpp
+/// is this without check's body, cli/commands/check_body.hpp).
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
 #include <CLI/CLI.hpp>
 
-#include <exception>
-#include <iostream>
-#include <string>
-
-#include "rogue/cli/commands/baseline.hpp"
-#include "rogue/cli/commands/bench.hpp"
-#include "rogue/cli/commands/bound.hpp"
-#include "rogue/cli/commands/check.hpp"
-#include "rogue/cli/commands/common.hpp"
-#include "rogue/cli/commands/controller.hpp"
-#include "rogue/cli/commands/demo.hpp"
-#include "rogue/cli/commands/naive.hpp"
-#include "rogue/cli/commands/plan.hpp"
-#include "rogue/cli/commands/roadmap.hpp"
-#include "rogue/cli/commands/train.hpp"
-#include "rogue/cli/commands/world.hpp"
-#include "rogue/cli/robot.hpp"
-#include "rogue/version.hpp"
+#include "rogue/cli/app.hpp"
+#include "rogue/cli/commands/check_body.hpp"
 
 namespace rogue::cli {
-
-/// The program's description and version flag on `app`; one subcommand is required.
-inline void setup_app(CLI::App& app) {
-  app.description("rogue: kinodynamic planning with Roadmaps with Gaps over Controllers");
-  // Every option's default in --help ("[10]"), subcommands included: CLI11 copies these option
-  // defaults into each subcommand made after this call.
-  app.option_defaults()->always_capture_default();
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "rogue " ROGUE_VERSION);
-}
 
 /// Every subcommand, in the order `--help` lists them, for the robots of list L; roadmaps built
 /// by `Build` (cli/commands/roadmap.hpp).
@@ -64,22 +39,6 @@ void add_commands(CLI::App& app, Commands& commands) {
   add_bench<L>(app, commands);
   add_naive<L>(app, commands);
   add_world<L>(app, commands);
-}
-
-/// Parses the command line and runs the chosen subcommand: its exit code; a command-line error
-/// exits as CLI11 does (its message and usage), any other error with "rogue: error: ..." and 2.
-inline int parse_and_run(CLI::App& app, const Commands& commands, int argc, char** argv) {
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  try {
-    return commands.run();
-  } catch (const std::exception& e) {
-    std::cerr << "rogue: error: " << e.what() << '\n';
-    return 2;
-  }
 }
 
 /// The whole program for the robots of list L (RobotList<...>), roadmaps built by `Build`.

@@ -52,10 +52,15 @@
 ///
 /// A model of the check is a type with (concept DynobenchCheckModel) `State` and `Control`
 /// (fixed-size vectors), `step(x, u, dt)`, `time_step()`, `dynobench_distance()` with
-/// `distance(a, b)`, `collision_shapes(x)` (a range of PlacedShape or of Sphere), `name()`, and
-/// a `dynobench_bounds(model)` found by argument-dependent lookup. Our Dynobench systems are such
-/// models as they are (bounds below); unicycle2_v0's is DynobenchUnicycle2, the Unicycle with
-/// the model file's distance.
+/// `distance(a, b)`, `collision_shapes(x)` (a range of shapes), `name()`, and a
+/// `dynobench_bounds(model)` found by argument-dependent lookup; it is checked in a world
+/// (concept DynobenchCheckWorld) whose collision tests for its shapes are found likewise.
+/// unicycle2_v0's model, DynobenchUnicycle2 (the Unicycle with the model file's distance), and
+/// the planar world (PlacedShape against boxes) are here; io/dynobench_check_models.hpp makes
+/// our other Dynobench systems models as they are (their bounds) and adds the 3-D world (a
+/// Sphere against boxes); io/dynobench_check_problem.hpp checks a problem file with the model its
+/// robot names. The split keeps what plans with unicycle2 (every unit of the program) from
+/// compiling the other models.
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
@@ -68,27 +73,20 @@
 #include <limits>
 #include <optional>
 #include <ranges>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
-#include "rogue/environment/box_world_3d.hpp"
 #include "rogue/environment/planar_world.hpp"
 #include "rogue/io/dynobench_model.hpp"
 #include "rogue/io/dynobench_problem.hpp"
 #include "rogue/io/dynobench_trajectory.hpp"
-#include "rogue/io/dynobench_world_3d.hpp"
 #include "rogue/io/scenario.hpp"
 #include "rogue/systems/body.hpp"
-#include "rogue/systems/dynobench/acrobot.hpp"
-#include "rogue/systems/dynobench/car1.hpp"
 #include "rogue/systems/dynobench/planar_shapes.hpp"
-#include "rogue/systems/dynobench/quad2d.hpp"
-#include "rogue/systems/dynobench/quad2dpole.hpp"
-#include "rogue/systems/dynobench/quad3d.hpp"
-#include "rogue/systems/dynobench/unicycle1.hpp"
 
 namespace rogue {
 
@@ -245,75 +243,6 @@ inline DynobenchBounds dynobench_bounds(const DynobenchUnicycle2& m) {
   b.control_upper << p.max_accel, p.max_turn_accel;
   return b;
 }
-inline DynobenchBounds dynobench_bounds(const Unicycle1& s) {
-  DynobenchBounds b = DynobenchBounds::unbounded(3, 2, 2);
-  b.control_lower = s.control_lower();
-  b.control_upper = s.control_upper();
-  return b;
-}
-inline DynobenchBounds dynobench_bounds(const CarWithTrailer& s) {
-  DynobenchBounds b = DynobenchBounds::unbounded(4, 2, 2);
-  b.control_lower = s.control_lower();
-  b.control_upper = s.control_upper();
-  return b;
-}
-inline DynobenchBounds dynobench_bounds(const Quad2d& s) {
-  const Quad2dParams& p = s.params();
-  DynobenchBounds b = DynobenchBounds::unbounded(6, 2, 2);
-  b.symmetric_state(3, 2, p.max_vel);
-  b.symmetric_state(5, 1, p.max_angular_vel);
-  b.control_lower.setZero();
-  b.control_upper.setConstant(p.max_thrust);
-  return b;
-}
-inline DynobenchBounds dynobench_bounds(const Quad2dPole& s) {
-  const Quad2dPoleParams& p = s.params();
-  DynobenchBounds b = DynobenchBounds::unbounded(8, 2, 2);
-  b.symmetric_state(2, 1, p.max_yaw);
-  b.symmetric_state(4, 2, p.max_vel);
-  b.symmetric_state(6, 2, p.max_angular_vel);
-  b.control_lower.setZero();
-  b.control_upper.setConstant(p.max_thrust);
-  return b;
-}
-inline DynobenchBounds dynobench_bounds(const Acrobot& s) {
-  const AcrobotParams& p = s.params();
-  DynobenchBounds b = DynobenchBounds::unbounded(4, 1, 0);
-  b.symmetric_state(2, 2, p.max_angular_vel);
-  b.control_lower.setConstant(-p.max_torque);
-  b.control_upper.setConstant(p.max_torque);
-  return b;
-}
-inline DynobenchBounds dynobench_bounds(const Quad3d& s) {
-  const Quad3dParams& p = s.params();
-  DynobenchBounds b = DynobenchBounds::unbounded(13, 4, 3);
-  b.symmetric_state(7, 3, p.max_vel);
-  b.symmetric_state(10, 3, p.max_angular_vel);
-  b.control_lower = s.control_lower();
-  b.control_upper = s.control_upper();
-  return b;
-}
-
-/// What, besides its length and finiteness, makes a quad3d state unreadable for Dynobench: a
-/// quaternion (entries 3 to 6) more than 1e-5 from unit length, which its so3_distance refuses.
-inline std::optional<std::string> dynobench_state_problem(const Quad3d&, const Quad3d::State& x) {
-  const double norm = x.segment<4>(3).norm();
-  if (std::abs(norm - 1.0) <= 1e-5) return std::nullopt;
-  return "its quaternion (entries 3 to 6) has length " + detail::format_double(norm) +
-         " (expected within 1e-5 of 1, as Dynobench's so3_distance requires)";
-}
-/// A quad3d problem's start or goal as Dynobench's Problem::read_from_yaml makes it: the
-/// quaternion normalised (recovery.yaml's start is 2e-8 short of unit length).
-inline std::optional<std::string> dynobench_normalize_problem_state(const Quad3d&,
-                                                                    Quad3d::State& x) {
-  const double norm = x.segment<4>(3).norm();
-  if (!(norm > 1e-9))
-    return "expected a quaternion (entries 3 to 6) of non-zero length, got " +
-           detail::format_values(x.segment<4>(3));
-  x.segment<4>(3) /= norm;
-  return std::nullopt;
-}
-
 namespace detail {
 
 template <class M>
@@ -334,27 +263,26 @@ concept DynobenchCheckModel = requires(const M& m, const typename M::State& x,
   { m.collision_shapes(x) } -> std::ranges::range;
   { m.name() } -> std::convertible_to<std::string_view>;
   { dynobench_bounds(m) } -> std::convertible_to<DynobenchBounds>;
-}
-&&(std::same_as<detail::DynobenchShapeOf<M>, PlacedShape> ||
-   std::same_as<detail::DynobenchShapeOf<M>, Sphere>);
+};
 
 /// A model whose shapes are placed in the plane (checked in a PlanarWorld).
 template <class M>
 concept DynobenchPlanarModel =
     DynobenchCheckModel<M> && std::same_as<detail::DynobenchShapeOf<M>, PlacedShape>;
 
-/// The world a model's trajectories are checked in: a PlanarWorld for planar shapes, a
-/// BoxWorld3d for spheres.
-template <DynobenchCheckModel M>
-using DynobenchWorldOf = std::conditional_t<DynobenchPlanarModel<M>, PlanarWorld, BoxWorld3d>;
-
-static_assert(DynobenchCheckModel<DynobenchUnicycle2>);
-static_assert(DynobenchCheckModel<Unicycle1>);
-static_assert(DynobenchCheckModel<CarWithTrailer>);
-static_assert(DynobenchCheckModel<Quad2d>);
-static_assert(DynobenchCheckModel<Quad2dPole>);
-static_assert(DynobenchCheckModel<Acrobot>);
-static_assert(DynobenchCheckModel<Quad3d> && !DynobenchPlanarModel<Quad3d>);
+/// A world model M's trajectories can be checked in: its bounds (min(), max(), as many numbers as
+/// the model's position_size) and, by argument-dependent lookup, the first obstacle one of M's
+/// shapes overlaps, the obstacle in words and the shape's name (PlanarWorld below; BoxWorld3d in
+/// io/dynobench_check_models.hpp).
+template <class W, class M>
+concept DynobenchCheckWorld = DynobenchCheckModel<M> &&
+    requires(const W& w, const detail::DynobenchShapeOf<M>& shape, std::size_t k) {
+  { w.min().size() } -> std::convertible_to<Eigen::Index>;
+  { w.max().size() } -> std::convertible_to<Eigen::Index>;
+  { dynobench_first_obstacle(w, shape) } -> std::convertible_to<std::optional<std::size_t>>;
+  { dynobench_obstacle_text(w, k) } -> std::convertible_to<std::string>;
+  { dynobench_shape_name(shape) } -> std::convertible_to<std::string_view>;
+};
 
 namespace detail {
 
@@ -467,44 +395,73 @@ inline void bounds_rule(DynobenchRuleResult& r, const std::vector<Eigen::VectorX
   }
 }
 
-inline std::optional<std::size_t> first_obstacle(const PlanarWorld& world, const PlacedShape& s) {
-  return world.first_collision(s.footprint, s.pose);
-}
-inline std::optional<std::size_t> first_obstacle(const BoxWorld3d& world, const Sphere& s) {
-  return world.first_collision(s);
-}
-inline std::string obstacle_text(const PlanarWorld& world, std::size_t k) {
-  const Box& b = world.boxes()[k];
-  return "obstacle " + std::to_string(k) + " (centre " + format_values(b.center) + ", size " +
-         format_values(b.size) + ")";
-}
-inline std::string obstacle_text(const BoxWorld3d& world, std::size_t k) {
-  const Box3& b = world.boxes()[k];
-  return "obstacle " + std::to_string(k) + " (centre " + format_values(b.center) + ", size " +
-         format_values(b.size) + ")";
-}
-inline std::string_view shape_name(const PlacedShape& s) {
-  return s.body;
-}
-inline std::string_view shape_name(const Sphere&) {
-  return "sphere";
-}
-
 }  // namespace detail
 
-/// Applies Dynobench's rules (file comment) to `t` for the problem (start, goal) in `world`
-/// (a PlanarWorld for planar models, a BoxWorld3d for the quadrotors) with `model`. Never throws
-/// for a bad trajectory: a malformed one breaks `layout` and the other rules are then not
-/// evaluated (reported ok with value 0).
-template <DynobenchCheckModel M>
-DynobenchReport check_dynobench_trajectory(const M& model, const DynobenchWorldOf<M>& world,
-                                           const typename M::State& start,
-                                           const typename M::State& goal,
-                                           const DynobenchTrajectory& t,
-                                           const DynobenchTolerances& tol = {}) {
-  using State = typename M::State;
-  using Control = typename M::Control;
-  DynobenchReport rep = detail::fresh_dynobench_report(tol);
+/// The collision tests of the planar models' world, found by argument-dependent lookup as a
+/// world of the check must have them (io/dynobench_check_models.hpp has the 3-D world's): the
+/// first obstacle a placed shape overlaps, an obstacle in words, a shape's name.
+inline std::optional<std::size_t> dynobench_first_obstacle(const PlanarWorld& world,
+                                                           const PlacedShape& s) {
+  return world.first_collision(s.footprint, s.pose);
+}
+inline std::string dynobench_obstacle_text(const PlanarWorld& world, std::size_t k) {
+  const Box& b = world.boxes()[k];
+  return "obstacle " + std::to_string(k) + " (centre " + detail::format_values(b.center) +
+         ", size " + detail::format_values(b.size) + ")";
+}
+inline std::string_view dynobench_shape_name(const PlacedShape& s) {
+  return s.body;
+}
+
+namespace detail {
+
+/// A non-owning reference to a callable, valid while the callable lives (what C++26's
+/// std::function_ref is): the per-model part of a check is four of them, so the rules are
+/// compiled once for all models.
+template <class Signature>
+class CallableRef;
+template <class R, class... Args>
+class CallableRef<R(Args...)> {
+ public:
+  template <class F>
+  requires(!std::same_as<std::remove_cvref_t<F>, CallableRef>)
+      CallableRef(F& f)  // NOLINT: implicit, as a reference
+      : object_(static_cast<const void*>(&f)), call_([](const void* o, Args... a) -> R {
+          return (*static_cast<const F*>(o))(std::forward<Args>(a)...);
+        }) {}
+  R operator()(Args... a) const { return call_(object_, std::forward<Args>(a)...); }
+
+ private:
+  const void* object_;
+  R (*call_)(const void*, Args...);
+};
+
+/// Where a state collides: which of its shapes (index and name) overlaps which obstacle (in
+/// words).
+struct DynobenchOverlap {
+  std::size_t shape = 0;
+  std::string shape_name;
+  std::string obstacle;
+};
+
+/// What the rules need of a model, on Eigen::VectorXd rows of the model's sizes.
+struct DynobenchCheckOps {
+  Eigen::Index state_size = 0, control_size = 0;
+  std::string state_named, control_named;  ///< "quad2d_v0's state: x, z, ..." for messages
+  CallableRef<std::optional<std::string>(const Eigen::VectorXd&)> state_problem;
+  CallableRef<double(const Eigen::VectorXd&, const Eigen::VectorXd&)> distance;
+  CallableRef<Eigen::VectorXd(const Eigen::VectorXd&, const Eigen::VectorXd&)> step;
+  CallableRef<std::optional<DynobenchOverlap>(const Eigen::VectorXd&)> overlap;
+  DynobenchBounds bounds;  ///< with the world's rectangle on the position entries
+};
+
+/// The rules of the file comment with the model's operations.
+inline DynobenchReport check_dynobench_rules(const DynobenchCheckOps& ops,
+                                             const Eigen::VectorXd& start,
+                                             const Eigen::VectorXd& goal,
+                                             const DynobenchTrajectory& t,
+                                             const DynobenchTolerances& tol) {
+  DynobenchReport rep = fresh_dynobench_report(tol);
 
   auto& layout = rep.rules[0];
   std::string why;
@@ -513,16 +470,12 @@ DynobenchReport check_dynobench_trajectory(const M& model, const DynobenchWorldO
   else if (t.actions.size() + 1 != t.states.size())
     why = std::to_string(t.states.size()) + " states for " + std::to_string(t.actions.size()) +
           " actions (expected one state more than actions)";
+  if (why.empty()) why = row_layout_problem(t.states, "states", ops.state_size, ops.state_named);
   if (why.empty())
-    why = detail::row_layout_problem(t.states, "states", State::SizeAtCompileTime,
-                                     detail::state_named(model));
-  if (why.empty())
-    why = detail::row_layout_problem(t.actions, "actions", Control::SizeAtCompileTime,
-                                     detail::control_named(model));
-  if constexpr (requires(const State& x) { dynobench_state_problem(model, x); })
-    for (std::size_t k = 0; why.empty() && k < t.states.size(); ++k)
-      if (const std::optional<std::string> p = dynobench_state_problem(model, State(t.states[k])))
-        why = "states[" + std::to_string(k) + "]: " + *p;
+    why = row_layout_problem(t.actions, "actions", ops.control_size, ops.control_named);
+  for (std::size_t k = 0; why.empty() && k < t.states.size(); ++k)
+    if (const std::optional<std::string> p = ops.state_problem(t.states[k]))
+      why = "states[" + std::to_string(k) + "]: " + *p;
   if (!why.empty()) {
     layout.ok = false;
     layout.value = 1.0;
@@ -530,68 +483,104 @@ DynobenchReport check_dynobench_trajectory(const M& model, const DynobenchWorldO
     return rep;
   }
 
-  const auto d = model.dynobench_distance();
-  const double dt = model.time_step();
   const std::size_t last = t.states.size() - 1;
-  detail::endpoint_rule(rep.rules[1], 0, t.states.front(),
-                        d.distance(State(t.states.front()), start), start, "start");
-  detail::endpoint_rule(rep.rules[2], last, t.states.back(),
-                        d.distance(State(t.states.back()), goal), goal, "goal");
+  endpoint_rule(rep.rules[1], 0, t.states.front(), ops.distance(t.states.front(), start), start,
+                "start");
+  endpoint_rule(rep.rules[2], last, t.states.back(), ops.distance(t.states.back(), goal), goal,
+                "goal");
 
   auto& jump = rep.rules[3];
-  auto next_of = [&](std::size_t k) {
-    return State(model.step(State(t.states[k]), Control(t.actions[k]), dt));
-  };
   for (std::size_t k = 0; k < t.actions.size(); ++k)
-    detail::observe(jump, k, d.distance(next_of(k), State(t.states[k + 1])));
+    observe(jump, k, ops.distance(ops.step(t.states[k], t.actions[k]), t.states[k + 1]));
   jump.ok = !jump.first;
   if (!jump.ok) {
     const std::size_t k = *jump.first;
     jump.detail = "step(states[" + std::to_string(k) + "], actions[" + std::to_string(k) +
-                  "]) = " + detail::format_values(next_of(k)) + " but states[" +
-                  std::to_string(k + 1) + "] = " + detail::format_values(t.states[k + 1]) +
-                  " (worst jump " + detail::format_double(jump.value) + " at action " +
-                  std::to_string(jump.index) + ", expected < " +
-                  detail::format_double(jump.tolerance) + ")";
+                  "]) = " + format_values(ops.step(t.states[k], t.actions[k])) + " but states[" +
+                  std::to_string(k + 1) + "] = " + format_values(t.states[k + 1]) +
+                  " (worst jump " + format_double(jump.value) + " at action " +
+                  std::to_string(jump.index) + ", expected < " + format_double(jump.tolerance) +
+                  ")";
   }
 
-  DynobenchBounds b = dynobench_bounds(model);
-  if (b.position_size > 0) {
-    if (b.position_size != world.min().size())
-      throw std::invalid_argument(std::string(model.name()) + ": " +
-                                  std::to_string(b.position_size) + " position bounds for a " +
-                                  std::to_string(world.min().size()) + "-D world");
-    b.state_lower.head(b.position_size) = world.min();
-    b.state_upper.head(b.position_size) = world.max();
-  }
-  detail::bounds_rule(rep.rules[4], t.states, b.state_lower, b.state_upper, "states");
-  detail::bounds_rule(rep.rules[5], t.actions, b.control_lower, b.control_upper, "actions");
+  const DynobenchBounds& b = ops.bounds;
+  bounds_rule(rep.rules[4], t.states, b.state_lower, b.state_upper, "states");
+  bounds_rule(rep.rules[5], t.actions, b.control_lower, b.control_upper, "actions");
 
   auto& col = rep.rules[6];
   std::size_t hits = 0;
   for (std::size_t k = 0; k < t.states.size(); ++k) {
-    std::size_t shape_index = 0;
-    for (const auto& shape : model.collision_shapes(State(t.states[k]))) {
-      if (const auto obstacle = detail::first_obstacle(world, shape)) {
-        if (!col.first) {
-          col.first = k;
-          const std::string_view name = detail::shape_name(shape);
-          col.detail = "states[" + std::to_string(k) + "] = " + detail::format_values(t.states[k]) +
-                       " overlaps " + detail::obstacle_text(world, *obstacle) + " with shape " +
-                       std::to_string(shape_index) +
-                       (name.empty() ? std::string() : " (" + std::string(name) + ")");
-        }
-        ++hits;
-        break;  // a state counts once, whichever of its shapes collides
-      }
-      ++shape_index;
+    const std::optional<DynobenchOverlap> o = ops.overlap(t.states[k]);
+    if (!o) continue;
+    if (!col.first) {
+      col.first = k;
+      col.detail = "states[" + std::to_string(k) + "] = " + format_values(t.states[k]) +
+                   " overlaps " + o->obstacle + " with shape " + std::to_string(o->shape) +
+                   (o->shape_name.empty() ? std::string() : " (" + o->shape_name + ")");
     }
+    ++hits;
   }
   col.value = static_cast<double>(hits);
   col.index = col.first.value_or(0);
   col.ok = hits == 0;
   if (!col.ok) col.detail += "; " + std::to_string(hits) + " state(s) in collision";
   return rep;
+}
+
+}  // namespace detail
+
+/// Applies Dynobench's rules (file comment) to `t` for the problem (start, goal) in `world`
+/// (a PlanarWorld for planar models, a BoxWorld3d for the quadrotors) with `model`. Never throws
+/// for a bad trajectory: a malformed one breaks `layout` and the other rules are then not
+/// evaluated (reported ok with value 0). Throws std::invalid_argument when the model's position
+/// has another dimension than the world.
+template <DynobenchCheckModel M, class World>
+requires DynobenchCheckWorld<World, M> DynobenchReport
+check_dynobench_trajectory(const M& model, const World& world, const typename M::State& start,
+                           const typename M::State& goal, const DynobenchTrajectory& t,
+                           const DynobenchTolerances& tol = {}) {
+  using State = typename M::State;
+  using Control = typename M::Control;
+  using V = Eigen::VectorXd;
+  const auto d = model.dynobench_distance();
+  const double dt = model.time_step();
+  auto state_problem = [&](const V& x) -> std::optional<std::string> {
+    if constexpr (requires { dynobench_state_problem(model, State(x)); })
+      return dynobench_state_problem(model, State(x));
+    else
+      return std::nullopt;
+  };
+  auto distance = [&](const V& a, const V& b) { return d.distance(State(a), State(b)); };
+  auto step = [&](const V& x, const V& u) { return V(model.step(State(x), Control(u), dt)); };
+  auto overlap = [&](const V& x) -> std::optional<detail::DynobenchOverlap> {
+    std::size_t i = 0;
+    for (const auto& shape : model.collision_shapes(State(x))) {
+      if (const auto obstacle = dynobench_first_obstacle(world, shape))
+        return detail::DynobenchOverlap{i, std::string(dynobench_shape_name(shape)),
+                                        dynobench_obstacle_text(world, *obstacle)};
+      ++i;
+    }
+    return std::nullopt;
+  };
+  DynobenchBounds bounds = dynobench_bounds(model);
+  if (bounds.position_size > 0) {
+    if (bounds.position_size != world.min().size())
+      throw std::invalid_argument(std::string(model.name()) + ": " +
+                                  std::to_string(bounds.position_size) + " position bounds for a " +
+                                  std::to_string(world.min().size()) + "-D world");
+    bounds.state_lower.head(bounds.position_size) = world.min();
+    bounds.state_upper.head(bounds.position_size) = world.max();
+  }
+  const detail::DynobenchCheckOps ops{State::SizeAtCompileTime,
+                                      Control::SizeAtCompileTime,
+                                      detail::state_named(model),
+                                      detail::control_named(model),
+                                      state_problem,
+                                      distance,
+                                      step,
+                                      overlap,
+                                      std::move(bounds)};
+  return detail::check_dynobench_rules(ops, start, goal, t, tol);
 }
 
 /// Query i's start or goal `v` (at `key` of `file`) as the model's full state: exactly as many
@@ -638,18 +627,6 @@ DynobenchReport check_dynobench_trajectory(const M& model, const Scenario& scena
       dynobench_problem_state(model, scenario.file, key + ".goal", q.goal), t, tol);
 }
 
-/// check_dynobench_trajectory for a 3-D Dynobench problem (io/dynobench_world_3d.hpp): its world
-/// and its robot's start and goal. Throws ScenarioError for a start or goal of the wrong length.
-template <DynobenchCheckModel M>
-requires(!DynobenchPlanarModel<M>) DynobenchReport
-    check_dynobench_trajectory(const M& model, const DynobenchWorld3d& problem,
-                               const DynobenchTrajectory& t, const DynobenchTolerances& tol = {}) {
-  return check_dynobench_trajectory(
-      model, problem.world(),
-      dynobench_problem_state(model, problem.file, "robots[0].start", problem.start),
-      dynobench_problem_state(model, problem.file, "robots[0].goal", problem.goal), t, tol);
-}
-
 /// unicycle2_v0 (the model file read by load_dynobench_model): the rules for the problem
 /// (start, goal) in `world`.
 inline DynobenchReport check_dynobench_trajectory(const DynobenchModel& model,
@@ -669,5 +646,8 @@ inline DynobenchReport check_dynobench_trajectory(const DynobenchModel& model,
                                                   const DynobenchTolerances& tol = {}) {
   return check_dynobench_trajectory(DynobenchUnicycle2(model), scenario, i, t, tol);
 }
+
+static_assert(DynobenchCheckModel<DynobenchUnicycle2> && DynobenchPlanarModel<DynobenchUnicycle2>);
+static_assert(DynobenchCheckWorld<PlanarWorld, DynobenchUnicycle2>);
 
 }  // namespace rogue

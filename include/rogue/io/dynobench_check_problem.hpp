@@ -5,11 +5,8 @@
 /// src/check_trajectory.cpp: the problem's robots[0].type names models/<type>.yaml, whose
 /// `dynamics` key chooses the model, robot_factory in src/robot_models.cpp).
 ///
-/// - read_dynobench_robot_type: robots[0].type of a planar or 3-D problem file;
-/// - find_dynobench_model_file: models/<type>.yaml beside the problem, in ../models/ (our
-///   examples/scenarios/dynobench/<robot>/ layout), in ../../models/ (Dynobench's own
-///   envs/<robot>/ tree), then in the directories given (the program gives its shipped
-///   examples/scenarios/dynobench/models/);
+/// - read_dynobench_robot_type, find_dynobench_model_file (io/dynobench_model_file.hpp): the
+///   problem's robot and its model file;
 /// - with_dynobench_model: calls f with the model a model file describes, chosen by its
 ///   `dynamics` (unicycle1, unicycle2, car_with_trailers, quad2d, quad2dpole, acrobot, quad3d):
 ///   Unicycle1, DynobenchUnicycle2, CarWithTrailer, Quad2d, Quad2dPole, Acrobot, Quad3d, each a
@@ -22,19 +19,18 @@
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
-#include <algorithm>
 #include <array>
 #include <cstddef>
-#include <filesystem>
 #include <string>
 #include <string_view>
-#include <system_error>
-#include <utility>
+#include <type_traits>
 #include <vector>
 
 #include "rogue/io/dynobench_check.hpp"
+#include "rogue/io/dynobench_check_models.hpp"
 #include "rogue/io/dynobench_firstorder_models.hpp"
 #include "rogue/io/dynobench_model.hpp"
+#include "rogue/io/dynobench_model_file.hpp"
 #include "rogue/io/dynobench_planar_models.hpp"
 #include "rogue/io/dynobench_quad3d_models.hpp"
 #include "rogue/io/dynobench_trajectory.hpp"
@@ -45,87 +41,9 @@
 
 namespace rogue {
 
-/// Dynobench's robot types whose model files ship in examples/scenarios/dynobench/models/ and
-/// which the checker reads, for messages.
-inline constexpr std::array<std::string_view, 10> kDynobenchRobotTypes{
-    "unicycle1_v0", "unicycle1_v1",  "unicycle1_v2", "unicycle2_v0", "car1_v0",
-    "quad2d_v0",    "quad2dpole_v0", "acrobot_v0",   "quad3d_v0",    "quad3d_omplapp"};
-
 /// The `dynamics` values of the model files the checker reads (Dynobench's robot_factory keys).
 inline constexpr std::array<std::string_view, 7> kDynobenchDynamics{
     "unicycle1", "unicycle2", "car_with_trailers", "quad2d", "quad2dpole", "acrobot", "quad3d"};
-
-namespace detail {
-
-template <std::size_t N>
-std::string joined(const std::array<std::string_view, N>& names) {
-  std::string s;
-  for (std::string_view n : names) s += (s.empty() ? "" : ", ") + std::string(n);
-  return s;
-}
-
-/// A robot type usable as a file name: letters, digits, '_', '-' and '.', not starting with '.'
-/// (so that models/<type>.yaml stays in models/).
-inline bool plain_model_name(std::string_view type) {
-  if (type.empty() || type.front() == '.') return false;
-  return std::all_of(type.begin(), type.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-           c == '-' || c == '.';
-  });
-}
-
-}  // namespace detail
-
-/// robots[0].type of a Dynobench problem file, planar or 3-D (only that key is read). Throws
-/// ScenarioError naming the file and the key.
-inline std::string read_dynobench_robot_type(const std::string& problem_file) {
-  using R = detail::ScenarioReader;
-  const R r(problem_file);
-  const YAML::Node root =
-      detail::parse_yaml(detail::read_text_file(problem_file, "problem file"), problem_file);
-  if (!root.IsMap())
-    r.fail(root, "", "a YAML map with keys environment and robots", R::describe(root));
-  const YAML::Node robots = R::child(root, "robots");
-  if (!robots.IsSequence() || robots.size() != 1)
-    r.fail(robots, "robots", "a list of exactly 1 robot {type, start, goal}", R::describe(robots));
-  r.expect_map(robots[0], "robots[0]", "a map {type, start, goal}");
-  return r.string(R::child(robots[0], "type"), "robots[0].type");
-}
-
-/// The model file of robot `type` for `problem_file`: models/<type>.yaml beside the problem, in
-/// ../models/, in ../../models/, then <dir>/<type>.yaml for each of `model_dirs`, the first that
-/// exists. Throws ScenarioError (the problem file, key robots[0].type) for a type that is no
-/// plain file name or when no file exists, saying where it looked and which types the shipped
-/// models have.
-inline std::string find_dynobench_model_file(const std::string& problem_file,
-                                             const std::string& type,
-                                             const std::vector<std::string>& model_dirs = {}) {
-  namespace fs = std::filesystem;
-  if (!detail::plain_model_name(type))
-    throw ScenarioError(problem_file, "robots[0].type",
-                        "expected a Dynobench robot type (a model name: letters, digits, '_', "
-                        "'-', '.'), got '" +
-                            type + "'");
-  const fs::path dir = fs::path(problem_file).parent_path();
-  const fs::path name = type + ".yaml";
-  std::vector<fs::path> candidates = {dir / "models" / name, dir / ".." / "models" / name,
-                                      dir / ".." / ".." / "models" / name};
-  for (const std::string& d : model_dirs) candidates.push_back(fs::path(d) / name);
-  std::error_code ec;
-  for (const fs::path& p : candidates)
-    if (fs::is_regular_file(p, ec)) return p.lexically_normal().string();
-  std::string looked;
-  for (const fs::path& p : candidates)
-    looked += (looked.empty() ? "" : ", ") + p.lexically_normal().string();
-  const bool known = std::find(kDynobenchRobotTypes.begin(), kDynobenchRobotTypes.end(), type) !=
-                     kDynobenchRobotTypes.end();
-  throw ScenarioError(
-      problem_file, "robots[0].type",
-      (known ? "no model file for robot type '" + type + "'"
-             : "unknown robot type '" + type + "' (Dynobench's robots rogue checks: " +
-                   detail::joined(kDynobenchRobotTypes) + ")") +
-          ": expected a model file at one of " + looked);
-}
 
 /// Calls f(model) with the checker's model for a Dynobench model file, chosen by its `dynamics`
 /// key as Dynobench's robot_factory does (see the file comment), and returns what f returns
@@ -171,6 +89,7 @@ struct DynobenchProblemCheck {
   std::string robot_type;  ///< the type the model was looked for by (empty with a model file given)
   std::string model_file;  ///< the model file read
   std::string model;       ///< the model's name, e.g. "quad2d_v0"
+  std::string problem;     ///< the problem's name (its `name`, or the file name without extension)
   DynobenchReport report;
 };
 
@@ -192,10 +111,12 @@ inline DynobenchProblemCheck check_dynobench_problem(const std::string& problem_
   with_dynobench_model(out.model_file, [&](const auto& model) {
     out.model = std::string(model.name());
     if constexpr (DynobenchPlanarModel<std::remove_cvref_t<decltype(model)>>) {
-      out.report =
-          check_dynobench_trajectory(model, load_scenario(problem_file), o.query, t, o.tolerances);
+      const Scenario scenario = load_scenario(problem_file);
+      out.problem = scenario.name;
+      out.report = check_dynobench_trajectory(model, scenario, o.query, t, o.tolerances);
     } else {
       const DynobenchWorld3d problem = load_dynobench_world_3d(problem_file);
+      out.problem = problem.name;
       if (o.query != 0)
         throw ScenarioError(
             problem_file, "robots[0]",
