@@ -42,7 +42,9 @@ while IFS= read -r sol; do
 done < <(find "$refs" -name '*idbastar_v0_solution_v0.yaml' | sort)
 [ "$n" -eq 43 ] || fail "checked $n reference solutions, expected 43"
 
-# One solution of each model damaged (1 added to each entry of an action of the middle):
+# One solution of each model damaged (5 added to each entry of an action of the middle: 1 would
+# not always do for the acrobot, where 1 N m more for one 0.01 s step moves the next state by
+# 0.006 to 0.029 in Dynobench's distance along swing_up_obs, against its tolerance 0.01):
 # refused with exit code 1, the dynamics rule named.
 for sol in "$refs/unicycle1_v0/kink_0/idbastar_v0_solution_v0.yaml" \
            "$refs/car1_v0/kink_0/idbastar_v0_solution_v0.yaml" \
@@ -57,7 +59,7 @@ for sol in "$refs/unicycle1_v0/kink_0/idbastar_v0_solution_v0.yaml" \
 import sys, yaml
 d = yaml.safe_load(open(sys.argv[1]))
 k = len(d["actions"]) // 2
-d["actions"][k] = [a + 1.0 for a in d["actions"][k]]
+d["actions"][k] = [a + 5.0 for a in d["actions"][k]]
 yaml.safe_dump({"states": d["states"], "actions": d["actions"]}, open(sys.argv[2], "w"))
 PY
   rc_of rc check --scenario "$(problem_of "$sol")" --plan "$bad"
