@@ -30,16 +30,19 @@
 /// index where it occurs and the first index over the tolerance.
 ///
 /// Dynobench's x_lb / x_ub and u_lb / u_ub per model (each model's constructor; an entry not
-/// listed is unbounded):
-///
-///   model           state bounds                                    control bounds
-///   unicycle1_v*    position                                        [min_vel, max_vel], [min_w,
-///   max_w] unicycle2_v0    position, |v| <= max_vel, |w| <= max_w          |a| <= max_acc, |alpha|
-///   <= .. car1_v0         position (the hitch angle is not bounded here)  v in [min, max], |phi|
-///   <= .. quad2d_v0       position, |vx|, |vz| <= max_vel, |w| <= max_w   [0, max_f] each
-///   quad2dpole_v0   position, |yaw| <= yaw_max, velocities, rates   [0, max_f] each
-///   acrobot_v0      |q1'|, |q2'| <= max_angular_vel (no position)   |torque| <= max_torque
-///   quad3d_*        position, |v_i| <= max_vel, |w_i| <= max_w      [0, max_f] or [u_lb, u_ub]
+/// named is unbounded; "position" is the world's rectangle, see below):
+/// - unicycle1_v*: position; v in [min_vel, max_vel], omega in [min_angular_vel,
+///   max_angular_vel];
+/// - unicycle2_v0: position, |v| <= max_vel, |omega| <= max_angular_vel; |a| <= max_acc_abs,
+///   |alpha| <= max_angular_acc;
+/// - car1_v0: position (the hitch angle is not bounded here); v in [min_vel, max_vel],
+///   |phi| <= max_steering_abs;
+/// - quad2d_v0: position, |vx|, |vz| <= max_vel, |w| <= max_angular_vel; each u in [0, max_f];
+/// - quad2dpole_v0: position, |yaw| <= yaw_max, |vx|, |vz| <= max_vel, |w|, |q'| <=
+///   max_angular_vel; each u in [0, max_f];
+/// - acrobot_v0: |q1'|, |q2'| <= max_angular_vel, no position; |torque| <= max_torque;
+/// - quad3d_v0, quad3d_omplapp: position, each |v_i| <= max_vel, |w_i| <= max_angular_vel; each
+///   motor force in [0, max_f], or [u_lb, u_ub].
 ///
 /// Position bounds: every model but the acrobot sets x_lb / x_ub of its position entries to the
 /// environment's min / max when it is built with them (Model_robot::set_position_lb / _ub, the
