@@ -8,6 +8,8 @@
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
 #include <cstdio>
+#include <exception>
+#include <stdexcept>
 #include <string>
 
 #include "rogue/cli/commands/check.hpp"
@@ -28,9 +30,15 @@ int check_command(const CheckOptions& o) {
   c.query = o.query;
   if (c.model_file.empty()) {
     const std::string robot = o.system.empty() ? read_dynobench_robot_type(file) : o.system;
-    c.model_file = dynobench_model_file(
-        file, dynobench_robot_type<L>(robot, "; and Dynobench's own robot types: " +
-                                                 detail::joined(kDynobenchRobotTypes)));
+    try {
+      c.model_file = dynobench_model_file(
+          file, dynobench_robot_type<L>(robot, "; and Dynobench's own robot types: " +
+                                                   detail::joined(kDynobenchRobotTypes)));
+    } catch (const std::exception& e) {
+      if (o.system.empty()) throw;
+      // The type is the option's, not robots[0].type: say so.
+      throw std::invalid_argument("--system " + o.system + ": " + e.what());
+    }
   }
   const DynobenchTrajectory t = load_dynobench_trajectory(o.plan);
   const DynobenchProblemCheck r = check_dynobench_problem(file, t, c);
