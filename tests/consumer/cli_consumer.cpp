@@ -1,5 +1,6 @@
 // A user's own program over rogue::cli: a robot of their own (hover_robot.hpp: a holonomic point
-// that turns, with its own PD controller) gets the `rogue` program's commands (plan, bench, roadmap, train, check,
+// that turns, with its own PD controller) gets the `rogue` program's commands (plan, bench,
+// roadmap, train, check,
 // ...) through rogue::cli::main, with no rogue example code. Run with a command line, it is that
 // program; run without one, it plans a query of its own planar world (a scenario YAML it writes)
 // through the entry point with each expansion and checks the JSON record: solved and valid.
@@ -16,15 +17,16 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <rogue/cli/app.hpp>
 #include <rogue/cli/instantiate.hpp>
-#include <rogue/cli/main.hpp>
 
 #include "hover_robot.hpp"
 
-// The robot's planners, roadmap and learning commands are compiled in units of their own
-// (cli_consumer_{planning,roadmap,learning}.cpp): the whole program in this one unit would need
-// about 2 GB of compiler memory.
+// The robot's planners, roadmap and learning commands and `check` are compiled in units of their
+// own (cli_consumer_{planning,roadmap,learning,check}.cpp): the whole program in this one unit
+// (rogue/cli/main.hpp) would need about 2 GB of compiler memory.
 ROGUE_CLI_ROBOT_BODIES(extern, HoverRobot, rogue::cli::LocalRoadmapBuild)
+ROGUE_CLI_CHECK_BODY(extern, HoverRobots)
 
 namespace {
 

@@ -77,3 +77,6 @@ struct HoverRobot : rogue::cli::PlanarRobot<Hover> {
   static Hover make(const rogue::Scenario&) { return {}; }
   static HoverPd pose_controller(const Hover&) { return {}; }
 };
+
+// The program's robot list (cli_consumer*.cpp).
+using HoverRobots = rogue::cli::RobotList<HoverRobot>;

@@ -1,11 +1,11 @@
 #pragma once
 /// \file
-/// The program's pieces: every subcommand's add_NAME (cli/commands/), setup_app and
-/// parse_and_run, without the body of `check` (cli/commands/check_body.hpp), which brings every
-/// Dynobench model and reader. cli/main.hpp is this plus check's body and the whole program in
-/// one call; a program compiled in several units includes this one everywhere (a precompiled
-/// header of it stays free of what only `check` needs) and check_body.hpp in the unit that adds
-/// `check` (our examples/apps/ does).
+/// The program's pieces: every subcommand's add_NAME (cli/commands/), setup_app,
+/// parse_and_run, add_commands, run and main, without the body of `check`
+/// (cli/commands/check_body.hpp), which brings every Dynobench model and reader. cli/main.hpp is
+/// this plus check's body and the whole program in one call; a program compiled in several units
+/// includes this one everywhere (a precompiled header of it stays free of what only `check` needs)
+/// and check_body.hpp in the unit that adds `check` (our examples/apps/ does).
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
@@ -56,6 +56,39 @@ inline int parse_and_run(CLI::App& app, const Commands& commands, int argc, char
     std::cerr << "rogue: error: " << e.what() << '\n';
     return 2;
   }
+}
+
+/// Every subcommand, in the order `--help` lists them, for the robots of list L; roadmaps built
+/// by `Build` (cli/commands/roadmap.hpp).
+template <class L, class Build = LocalRoadmapBuild>
+void add_commands(CLI::App& app, Commands& commands) {
+  add_plan<L>(app, commands);
+  add_check<L>(app, commands);
+  add_bound<L>(app, commands);
+  add_demo<L>(app, commands);
+  add_roadmap<L, Build>(app, commands);
+  add_train<L>(app, commands);
+  add_baseline<L>(app, commands);
+  add_controller<L>(app, commands);
+  add_bench<L>(app, commands);
+  add_naive<L>(app, commands);
+  add_world<L>(app, commands);
+}
+
+/// The whole program for the robots of list L (RobotList<...>), roadmaps built by `Build`.
+template <class L, class Build = LocalRoadmapBuild>
+int run(int argc, char** argv) {
+  CLI::App app;
+  setup_app(app);
+  Commands commands;
+  add_commands<L, Build>(app, commands);
+  return parse_and_run(app, commands, argc, argv);
+}
+
+/// The whole program for robots Rs... (descriptions, cli/robot.hpp).
+template <class... Rs>
+int main(int argc, char** argv) {
+  return run<RobotList<Rs...>>(argc, argv);
 }
 
 }  // namespace rogue::cli

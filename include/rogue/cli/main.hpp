@@ -22,39 +22,5 @@
 #include "rogue/cli/app.hpp"
 #include "rogue/cli/commands/check_body.hpp"
 
-namespace rogue::cli {
-
-/// Every subcommand, in the order `--help` lists them, for the robots of list L; roadmaps built
-/// by `Build` (cli/commands/roadmap.hpp).
-template <class L, class Build = LocalRoadmapBuild>
-void add_commands(CLI::App& app, Commands& commands) {
-  add_plan<L>(app, commands);
-  add_check<L>(app, commands);
-  add_bound<L>(app, commands);
-  add_demo<L>(app, commands);
-  add_roadmap<L, Build>(app, commands);
-  add_train<L>(app, commands);
-  add_baseline<L>(app, commands);
-  add_controller<L>(app, commands);
-  add_bench<L>(app, commands);
-  add_naive<L>(app, commands);
-  add_world<L>(app, commands);
-}
-
-/// The whole program for the robots of list L (RobotList<...>), roadmaps built by `Build`.
-template <class L, class Build = LocalRoadmapBuild>
-int run(int argc, char** argv) {
-  CLI::App app;
-  setup_app(app);
-  Commands commands;
-  add_commands<L, Build>(app, commands);
-  return parse_and_run(app, commands, argc, argv);
-}
-
-/// The whole program for robots Rs... (descriptions, cli/robot.hpp).
-template <class... Rs>
-int main(int argc, char** argv) {
-  return run<RobotList<Rs...>>(argc, argv);
-}
-
-}  // namespace rogue::cli
+// rogue::cli::main, run and add_commands are in cli/app.hpp; here they get check's body too, so
+// that one unit is a whole program.
