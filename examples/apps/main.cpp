@@ -10,8 +10,8 @@
 //
 // rogue::cli::run<Robots, RoadmapBuild>(argc, argv) is the whole program in one call; here its
 // commands are added one by one from the units that compile them (commands.hpp), in its order.
-#include "rogue/cli/app.hpp"
 #include "commands.hpp"
+#include "rogue/cli/app.hpp"
 
 int main(int argc, char** argv) {
   namespace ex = rogue::examples;
