@@ -183,7 +183,8 @@ TEST_CASE("dynobench unicycle1: the shipped model files parse to the presets") {
       {"unicycle1_v1", Unicycle1Params::v1()},
       {"unicycle1_v2", Unicycle1Params::v2()}};
   for (const auto& [name, preset] : models) {
-    CAPTURE(name);
+    const std::string model_name = name;  // CAPTURE's lambda cannot capture a structured binding
+    CAPTURE(model_name);
     const Unicycle1Params p = load_unicycle1_model(model_path(name));
     CHECK(p.name == name);
     CHECK(p.name == preset.name);
@@ -574,9 +575,9 @@ TEST_CASE("first-order pose reaching: controls within bounds from random states"
     check(CarWithTrailer{}, period);
   }
   // v1 and v2 never stop; the car drives forwards; v0 reverses toward a goal right behind it.
-  const FirstOrderPoseReaching<Unicycle1> v0(Unicycle1(Unicycle1Params::v0()));
+  const FirstOrderPoseReaching<Unicycle1> v0{Unicycle1(Unicycle1Params::v0())};
   CHECK(v0.control({0, 0, 0}, {-2, 0, 0})[0] < 0);
-  const FirstOrderPoseReaching<Unicycle1> v2(Unicycle1(Unicycle1Params::v2()));
+  const FirstOrderPoseReaching<Unicycle1> v2{Unicycle1(Unicycle1Params::v2())};
   CHECK(v2.control({0, 0, 0}, {-2, 0, 0})[0] >= 0.25);
   CHECK(v2.turn_radii().first == doctest::Approx(0.25 / (0.8 * 0.5)));
   CHECK(v2.turn_radii().second == doctest::Approx(0.25 / (0.8 * 0.25)));

@@ -456,7 +456,8 @@ TEST_CASE("dynobench reference solutions replay through our quad3d models") {
 TEST_CASE("the replay check is sharp: a 0.03 % error in g is caught, a wrong model too") {
   const std::string name = "window";
   for (const auto& [dir, model_name] : robot_dirs) {
-    CAPTURE(std::string(dir));
+    const std::string dir_name(dir);  // CAPTURE's lambda cannot capture a structured binding
+    CAPTURE(dir_name);
     const Reference ref = reference_of(dir, name);
     Quad3dParams p = model(model_name).params;
     p.gravity = 9.80665;
