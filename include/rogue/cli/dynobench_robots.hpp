@@ -96,13 +96,8 @@ struct DynobenchRobot {
   }
   /// Query i with Dynobench's goal: the goal state within goal.radius (0.03 unless given).
   static auto problem(const Scenario& sc, std::size_t i, const S& s, GoalTest goal) {
-    if (i >= sc.queries.size())
-      throw ScenarioError(sc.file, "queries",
-                          "a query index below " + std::to_string(sc.queries.size()) + ", got " +
-                              std::to_string(i));
     const std::string key = query_key(sc, i);
-    const auto start = dynobench_problem_state(s, sc.file, key + ".start", sc.queries[i].start);
-    const auto end = dynobench_problem_state(s, sc.file, key + ".goal", sc.queries[i].goal);
+    const auto [start, end] = dynobench_query_states(s, sc, i);
     const auto [lower, upper] = Self::sample_box(sc, s);
     return dynobench_model_problem(s, Self::world(sc), start, end,
                                    goal.radius > 0 ? goal.radius : goal_tolerance, lower, upper,
@@ -140,77 +135,70 @@ struct DynobenchRobot {
   }
 };
 
+/// What Dynobench's first-order vehicles share: decisions of 0.5 s (their controls are speeds),
+/// the forward, Dubins-like pose law, milestones over (x, y, 8 headings) 0.5 m apart.
+template <class S, class Self>
+struct FirstOrderDynobenchRobot : DynobenchRobot<S, Self> {
+  using Config = typename S::Config;
+  using Metric = typename DynobenchRobot<S, Self>::Metric;
+  static constexpr RobotDefaults defaults{.control_period = 0.5,
+                                          .t_max = 6.0,
+                                          .spacing = 0.5,
+                                          .min_goal_distance = 0.5,
+                                          .max_goal_distance = 2.0,
+                                          .eps = 0.2,
+                                          .headings = 8};
+  static FirstOrderPoseReaching<S> pose_controller(const S& s) {
+    return FirstOrderPoseReaching<S>(s);
+  }
+  static Metric roadmap_metric(const S&, const RoadmapOptions& o) {
+    return se2_metric(1.0, o.heading_weight);
+  }
+  static MilestoneGrid<Config> milestone_grid(const Scenario& sc, const S&,
+                                              const RoadmapOptions& o) {
+    return se2_grid(sc.world.min(), sc.world.max(), o.spacing, o.headings);
+  }
+  static std::array<Config, 2> sample_box(const Scenario& sc, const S&) {
+    return DynobenchRobot<S, Self>::pose_box(sc);
+  }
+};
+
 /// Dynobench's first-order unicycles (unicycle1_v0, unicycle1_v1 with a least forward speed,
-/// unicycle1_v2 with asymmetric turning): the forward, Dubins-like pose law.
-struct Unicycle1Robot : DynobenchRobot<Unicycle1, Unicycle1Robot> {
+/// unicycle1_v2 with asymmetric turning).
+struct Unicycle1Robot : FirstOrderDynobenchRobot<Unicycle1, Unicycle1Robot> {
   static constexpr std::string_view name = "unicycle1";
   static constexpr std::array<std::string_view, 3> aliases{"unicycle1_v0", "unicycle1_v1",
                                                            "unicycle1_v2"};
   static constexpr std::string_view dynobench_model = "unicycle1_v0";
-  static constexpr RobotDefaults defaults{.control_period = 0.5,
-                                          .t_max = 6.0,
-                                          .spacing = 0.5,
-                                          .min_goal_distance = 0.5,
-                                          .max_goal_distance = 2.0,
-                                          .eps = 0.2,
-                                          .headings = 8};
-  static FirstOrderPoseReaching<Unicycle1> pose_controller(const Unicycle1& s) {
-    return FirstOrderPoseReaching<Unicycle1>(s);
-  }
-  static Metric roadmap_metric(const Unicycle1&, const RoadmapOptions& o) {
-    return se2_metric(1.0, o.heading_weight);
-  }
-  static MilestoneGrid<Config> milestone_grid(const Scenario& sc, const Unicycle1&,
-                                              const RoadmapOptions& o) {
-    return se2_grid(sc.world.min(), sc.world.max(), o.spacing, o.headings);
-  }
-  static std::array<Config, 2> sample_box(const Scenario& sc, const Unicycle1&) {
-    return pose_box(sc);
-  }
 };
 
 /// Dynobench's car with one trailer (car1_v0), configurations (x, y, heading) with the trailer
 /// in line.
-struct Car1Robot : DynobenchRobot<CarWithTrailer, Car1Robot> {
+struct Car1Robot : FirstOrderDynobenchRobot<CarWithTrailer, Car1Robot> {
   static constexpr std::string_view name = "car1";
   static constexpr std::array<std::string_view, 1> aliases{"car1_v0"};
   static constexpr std::string_view dynobench_model = "car1_v0";
-  static constexpr RobotDefaults defaults{.control_period = 0.5,
-                                          .t_max = 6.0,
-                                          .spacing = 0.5,
-                                          .min_goal_distance = 0.5,
-                                          .max_goal_distance = 2.0,
-                                          .eps = 0.2,
-                                          .headings = 8};
-  static FirstOrderPoseReaching<CarWithTrailer> pose_controller(const CarWithTrailer& s) {
-    return FirstOrderPoseReaching<CarWithTrailer>(s);
-  }
-  static Metric roadmap_metric(const CarWithTrailer&, const RoadmapOptions& o) {
-    return se2_metric(1.0, o.heading_weight);
-  }
-  static MilestoneGrid<Config> milestone_grid(const Scenario& sc, const CarWithTrailer&,
-                                              const RoadmapOptions& o) {
-    return se2_grid(sc.world.min(), sc.world.max(), o.spacing, o.headings);
-  }
-  static std::array<Config, 2> sample_box(const Scenario& sc, const CarWithTrailer&) {
-    return pose_box(sc);
-  }
 };
 
+/// The rotors' defaults (quad2d, quad2dpole, quad3d): decisions of one step (their laws are
+/// feedback laws for every step) strung into legs of up to 1 s, milestones 0.5 m apart, roadmap
+/// pairs tried within 1 m.
+inline constexpr RobotDefaults kRotorDefaults{.control_period = 0.01,
+                                              .t_max = 3.0,
+                                              .spacing = 0.5,
+                                              .z_spacing = 0.5,
+                                              .reach_radius = 1.0,
+                                              .min_goal_distance = 0.5,
+                                              .max_goal_distance = 2.0,
+                                              .eps = 0.2,
+                                              .leg = 1.0};
+
 /// Dynobench's planar rotor (quad2d_v0): its milestones hover level over the (x, z) grid.
-/// Decisions are one step long: its cascade is a feedback law for every step.
 struct Quad2dRobot : DynobenchRobot<Quad2d, Quad2dRobot> {
   static constexpr std::string_view name = "quad2d";
   static constexpr std::array<std::string_view, 1> aliases{"quad2d_v0"};
   static constexpr std::string_view dynobench_model = "quad2d_v0";
-  static constexpr RobotDefaults defaults{.control_period = 0.01,
-                                          .t_max = 3.0,
-                                          .spacing = 0.5,
-                                          .reach_radius = 1.0,
-                                          .min_goal_distance = 0.5,
-                                          .max_goal_distance = 2.0,
-                                          .eps = 0.2,
-                                          .leg = 1.0};
+  static constexpr RobotDefaults defaults = kRotorDefaults;
   static Quad2dReaching pose_controller(const Quad2d& s) { return Quad2dReaching(s); }
   static MilestoneGrid<Config> milestone_grid(const Scenario& sc, const Quad2d&,
                                               const RoadmapOptions& o) {
@@ -227,14 +215,7 @@ struct Quad2dPoleRobot : DynobenchRobot<Quad2dPole, Quad2dPoleRobot> {
   static constexpr std::string_view name = "quad2dpole";
   static constexpr std::array<std::string_view, 1> aliases{"quad2dpole_v0"};
   static constexpr std::string_view dynobench_model = "quad2dpole_v0";
-  static constexpr RobotDefaults defaults{.control_period = 0.01,
-                                          .t_max = 3.0,
-                                          .spacing = 0.5,
-                                          .reach_radius = 1.0,
-                                          .min_goal_distance = 0.5,
-                                          .max_goal_distance = 2.0,
-                                          .eps = 0.2,
-                                          .leg = 1.0};
+  static constexpr RobotDefaults defaults = kRotorDefaults;
   static Quad2dPoleLqr pose_controller(const Quad2dPole& s) { return Quad2dPoleLqr(s); }
   /// Hovering level over the (x, z) grid with the pole hanging (0) or upright (pi).
   static MilestoneGrid<Config> milestone_grid(const Scenario& sc, const Quad2dPole&,
@@ -287,15 +268,7 @@ struct Quad3dRobot : DynobenchRobot<Quad3d, Quad3dRobot> {
   static constexpr std::array<std::string_view, 2> aliases{"quad3d_v0", "quad3d_omplapp"};
   static constexpr std::string_view dynobench_model = "quad3d_v0";
   static constexpr bool ground = false;
-  static constexpr RobotDefaults defaults{.control_period = 0.01,
-                                          .t_max = 3.0,
-                                          .spacing = 0.5,
-                                          .z_spacing = 0.5,
-                                          .reach_radius = 1.0,
-                                          .min_goal_distance = 0.5,
-                                          .max_goal_distance = 2.0,
-                                          .eps = 0.2,
-                                          .leg = 1.0};
+  static constexpr RobotDefaults defaults = kRotorDefaults;
   static Quad3dReaching pose_controller(const Quad3d& s) { return Quad3dReaching(s); }
   static std::shared_ptr<const World> world(const Scenario& sc) {
     if (!sc.world_3d)

@@ -46,26 +46,22 @@
 /// - quad3d_v0, quad3d_omplapp: position, each |v_i| <= max_vel, |w_i| <= max_angular_vel; each
 ///   motor force in [0, max_f], or [u_lb, u_ub].
 ///
-/// Position bounds: every model but the acrobot sets x_lb / x_ub of its position entries to the
-/// environment's min / max when it is built with them (Model_robot::set_position_lb / _ub, the
-/// reference point or centre only, not the whole shape). Dynobench's planners build it so and
-/// the existing unicycle2 rule did too, so we do; its stand-alone checker (check_trajectory.cpp)
-/// builds the model without them and so checks no position bound at all. The acrobot ignores
-/// them (its pivot is fixed). The car's hitch-angle limit (diff_max_abs) is enforced by its
-/// check_state, never by the trajectory checker, and two of Dynobench's own car1 solutions exceed
-/// it: not checked here either.
+/// Position bounds: every model but the acrobot (fixed pivot) bounds its position entries (the
+/// reference point, not the shape) by the environment's min / max when built with them
+/// (Model_robot::set_position_lb / _ub), as Dynobench's planners build it, so we do; its
+/// stand-alone checker (check_trajectory.cpp) builds it without them. The car's hitch-angle limit
+/// (diff_max_abs) is only its check_state's, and two of Dynobench's own car1 solutions exceed it:
+/// not checked here either.
 ///
 /// A model of the check is a type with (concept DynobenchCheckModel) `State` and `Control`
 /// (fixed-size vectors), `step(x, u, dt)`, `time_step()`, `dynobench_distance()` with
 /// `distance(a, b)`, `collision_shapes(x)` (a range of shapes), `name()`, and a
 /// `dynobench_bounds(model)` found by argument-dependent lookup; it is checked in a world
 /// (concept DynobenchCheckWorld) whose collision tests for its shapes are found likewise.
-/// unicycle2_v0's model, DynobenchUnicycle2 (the Unicycle with the model file's distance), and
-/// the planar world (PlacedShape against boxes) are here; io/dynobench_check_models.hpp makes
-/// our other Dynobench systems models as they are (their bounds) and adds the 3-D world (a
-/// Sphere against boxes); io/dynobench_check_problem.hpp checks a problem file with the model its
-/// robot names. The split keeps what plans with unicycle2 (every unit of the program) from
-/// compiling the other models.
+/// Here: unicycle2_v0's model DynobenchUnicycle2 (the Unicycle with the model file's distance)
+/// and the planar world (PlacedShape against boxes); io/dynobench_check_models.hpp: our other
+/// Dynobench systems and the 3-D world (a Sphere against boxes), kept apart so that what plans
+/// with unicycle2 does not compile them; io/dynobench_check_problem.hpp: a problem file.
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
@@ -318,11 +314,10 @@ inline DynobenchReport check_dynobench_rules(const DynobenchCheckOps& ops,
 
 }  // namespace detail
 
-/// Applies Dynobench's rules (file comment) to `t` for the problem (start, goal) in `world`
-/// (a PlanarWorld for planar models, a BoxWorld3d for the quadrotors) with `model`. Never throws
-/// for a bad trajectory: a malformed one breaks `layout` and the other rules are then not
-/// evaluated (reported ok with value 0). Throws std::invalid_argument when the model's position
-/// has another dimension than the world.
+/// Applies Dynobench's rules (file comment) to `t` for the problem (start, goal) in `world` (a
+/// PlanarWorld for planar models, a BoxWorld3d for the quadrotors) with `model`. Never throws for
+/// a bad trajectory: a malformed one breaks `layout`, the other rules then reported ok with value
+/// 0. Throws std::invalid_argument when the model's position has another dimension than the world.
 template <DynobenchCheckModel M, class World>
 requires DynobenchCheckWorld<World, M> DynobenchReport
 check_dynobench_trajectory(const M& model, const World& world, const typename M::State& start,
@@ -405,26 +400,35 @@ typename M::State dynobench_problem_state(const M& model, const std::string& fil
   return x;
 }
 
-/// check_dynobench_trajectory for query `i` of a planar scenario (a Dynobench problem read by
-/// load_scenario): its world and the query's start and goal (dynobench_problem_state). Throws
+/// Query `i` of a scenario as the model's start and goal states (dynobench_problem_state);
 /// ScenarioError for a bad query index or a start or goal of the wrong length.
-template <DynobenchPlanarModel M>
-DynobenchReport check_dynobench_trajectory(const M& model, const Scenario& scenario, std::size_t i,
-                                           const DynobenchTrajectory& t,
-                                           const DynobenchTolerances& tol = {}) {
+template <DynobenchCheckModel M>
+std::pair<typename M::State, typename M::State> dynobench_query_states(const M& model,
+                                                                       const Scenario& scenario,
+                                                                       std::size_t i) {
   if (i >= scenario.queries.size())
     throw ScenarioError(scenario.file, scenario.queries_from_robot ? "robots[0]" : "queries",
                         "expected a query index below " + std::to_string(scenario.queries.size()) +
                             ", got " + std::to_string(i));
   const std::string key = query_key(scenario, i);
   const Query& q = scenario.queries[i];
-  return check_dynobench_trajectory(
-      model, scenario.world, dynobench_problem_state(model, scenario.file, key + ".start", q.start),
-      dynobench_problem_state(model, scenario.file, key + ".goal", q.goal), t, tol);
+  return {dynobench_problem_state(model, scenario.file, key + ".start", q.start),
+          dynobench_problem_state(model, scenario.file, key + ".goal", q.goal)};
+}
+
+/// check_dynobench_trajectory for query `i` of a planar scenario (a Dynobench problem read by
+/// load_scenario): its world and the query's start and goal (dynobench_query_states).
+template <DynobenchPlanarModel M>
+DynobenchReport check_dynobench_trajectory(const M& model, const Scenario& scenario, std::size_t i,
+                                           const DynobenchTrajectory& t,
+                                           const DynobenchTolerances& tol = {}) {
+  const auto [start, goal] = dynobench_query_states(model, scenario, i);
+  return check_dynobench_trajectory(model, scenario.world, start, goal, t, tol);
 }
 
 /// unicycle2_v0 (the model file read by load_dynobench_model): the rules for the problem
-/// (start, goal) in `world`.
+/// (start, goal) in `world`, or for query `i` of a scenario (full states, as Dynobench files give
+/// them; 3 numbers are taken at rest).
 inline DynobenchReport check_dynobench_trajectory(const DynobenchModel& model,
                                                   const PlanarWorld& world,
                                                   const Unicycle::State& start,
@@ -433,9 +437,6 @@ inline DynobenchReport check_dynobench_trajectory(const DynobenchModel& model,
                                                   const DynobenchTolerances& tol = {}) {
   return check_dynobench_trajectory(DynobenchUnicycle2(model), world, start, goal, t, tol);
 }
-
-/// unicycle2_v0 for query `i` of a scenario: its world, the query's start and goal (full states,
-/// as Dynobench files give them; 3 numbers are taken at rest).
 inline DynobenchReport check_dynobench_trajectory(const DynobenchModel& model,
                                                   const Scenario& scenario, std::size_t i,
                                                   const DynobenchTrajectory& t,

@@ -150,16 +150,8 @@ requires(!DynobenchPlanarModel<M>) DynobenchReport
   if (!scenario.world_3d)
     throw ScenarioError(scenario.file, "environment.min",
                         std::string(model.name()) + " is checked in a 3-D world: 3 numbers, got 2");
-  if (i >= scenario.queries.size())
-    throw ScenarioError(scenario.file, scenario.queries_from_robot ? "robots[0]" : "queries",
-                        "expected a query index below " + std::to_string(scenario.queries.size()) +
-                            ", got " + std::to_string(i));
-  const std::string key = query_key(scenario, i);
-  const Query& q = scenario.queries[i];
-  return check_dynobench_trajectory(
-      model, *scenario.world_3d,
-      dynobench_problem_state(model, scenario.file, key + ".start", q.start),
-      dynobench_problem_state(model, scenario.file, key + ".goal", q.goal), t, tol);
+  const auto [start, goal] = dynobench_query_states(model, scenario, i);
+  return check_dynobench_trajectory(model, *scenario.world_3d, start, goal, t, tol);
 }
 
 /// check_dynobench_trajectory for a 3-D Dynobench problem (io/dynobench_world_3d.hpp): its world

@@ -46,7 +46,11 @@ class DynobenchValidity {
   /// Throws std::invalid_argument when the model's position has another dimension than the
   /// world.
   DynobenchValidity(std::shared_ptr<const World> world, const M& model)
-      : world_(std::move(world)), model_(model), bounds_(dynobench_bounds(model)) {
+      : world_(std::move(world)),
+        model_(model),
+        bounds_(dynobench_bounds(model)),
+        // As many pieces as the checker allows a stretch (io/dynobench_check.hpp).
+        max_pieces_(std::ceil((world_->max() - world_->min()).norm() / kStep) + 1) {
     if (bounds_.position_size > 0) {
       if (bounds_.position_size != world_->min().size())
         throw std::invalid_argument(
@@ -70,11 +74,8 @@ class DynobenchValidity {
 
   /// The checker's test between two consecutive states (both valid states).
   bool is_valid_motion(const State& a, const State& b) const {
-    const double step = DynobenchTolerances{}.collision_step;
-    const double diagonal = (world_->max() - world_->min()).norm();
     return !detail::dynobench_overlap_between(*world_, model_.collision_shapes(a),
-                                              model_.collision_shapes(b), step,
-                                              std::ceil(diagonal / step) + 1);
+                                              model_.collision_shapes(b), kStep, max_pieces_);
   }
   static constexpr bool checks_motion = true;
 
@@ -83,9 +84,13 @@ class DynobenchValidity {
   const DynobenchBounds& bounds() const { return bounds_; }
 
  private:
+  /// The checker's collision step between states.
+  static constexpr double kStep = DynobenchTolerances{}.collision_step;
+
   std::shared_ptr<const World> world_;
   M model_;
   DynobenchBounds bounds_;
+  double max_pieces_;
 };
 
 /// The problem a Dynobench model plans under: the checker's validity, the model's configuration

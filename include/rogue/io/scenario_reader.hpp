@@ -152,6 +152,35 @@ class ScenarioReader {
             vector_at_least3(child(n, "goal"), join(key, "goal"))};
   }
 
+  /// `environment.obstacles`, boxes {type: box, center, size} of B (Box or Box3) whose centre and
+  /// size `read(node, key)` reads, sizes positive (`size_expected` says how many numbers);
+  /// absent or null: none.
+  template <class B, class Read>
+  std::vector<B> obstacle_boxes(const YAML::Node& obstacles, Read&& read,
+                                const char* size_expected) const {
+    std::vector<B> boxes;
+    if (!obstacles.IsDefined() || obstacles.IsNull()) return boxes;
+    const std::string okey = "environment.obstacles";
+    if (!obstacles.IsSequence()) fail(obstacles, okey, "a list of obstacles", describe(obstacles));
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const YAML::Node o = obstacles[i];
+      const std::string k = index(okey, i);
+      expect_map(o, k, "a map {type: box, center, size}");
+      const YAML::Node type_node = child(o, "type");
+      const std::string type = string(type_node, k + ".type");
+      if (type != "box")
+        fail(type_node, k + ".type", "'box' (the only obstacle type)", "'" + type + "'");
+      B b;
+      b.center = read(child(o, "center"), k + ".center");
+      const YAML::Node size_node = child(o, "size");
+      b.size = read(size_node, k + ".size");
+      if (!(b.size.array() > 0.0).all())
+        fail(size_node, k + ".size", size_expected, format_values(b.size));
+      boxes.push_back(b);
+    }
+    return boxes;
+  }
+
   PlanarWorld environment(const YAML::Node& env) const {
     const std::string key = "environment";
     expect_map(env, key, "a map {min, max, obstacles}");
@@ -168,33 +197,12 @@ class ScenarioReader {
       fail(max_node, key + ".max",
            "each coordinate greater than environment.min " + format_values(lo), format_values(hi));
 
-    std::vector<Box> boxes;
-    const YAML::Node obstacles = child(env, "obstacles");
-    if (prepared_) {
-      boxes = *prepared_;
-    } else if (obstacles.IsDefined() && !obstacles.IsNull()) {
-      const std::string okey = key + ".obstacles";
-      if (!obstacles.IsSequence())
-        fail(obstacles, okey, "a list of obstacles", describe(obstacles));
-      for (std::size_t i = 0; i < obstacles.size(); ++i) {
-        const YAML::Node o = obstacles[i];
-        const std::string k = index(okey, i);
-        expect_map(o, k, "a map {type: box, center, size}");
-        const YAML::Node type_node = child(o, "type");
-        const std::string type = string(type_node, k + ".type");
-        if (type != "box")
-          fail(type_node, k + ".type", "'box' (the only obstacle type)", "'" + type + "'");
-        Box b;
-        b.center = point(child(o, "center"), k + ".center");
-        const YAML::Node size_node = child(o, "size");
-        b.size = point(size_node, k + ".size");
-        if (!(b.size.x() > 0.0) || !(b.size.y() > 0.0))
-          fail(size_node, k + ".size", "2 positive numbers (full width and height)",
-               format_values(b.size));
-        boxes.push_back(b);
-      }
-    }
-    return PlanarWorld(lo, hi, std::move(boxes));
+    auto point_at = [&](const YAML::Node& n, const std::string& k) { return point(n, k); };
+    return PlanarWorld(lo, hi,
+                       prepared_ ? *prepared_
+                                 : obstacle_boxes<Box>(child(env, "obstacles"), point_at,
+                                                       "2 positive numbers (full width and "
+                                                       "height)"));
   }
 
   /// True when `environment.min` holds 3 numbers: a 3-D world (environment_3d).
@@ -219,31 +227,9 @@ class ScenarioReader {
     if (!(lo.array() < hi.array()).all())
       fail(max_node, key + ".max",
            "each coordinate greater than environment.min " + format_values(lo), format_values(hi));
-    std::vector<Box3> boxes;
-    const YAML::Node obstacles = child(env, "obstacles");
-    if (obstacles.IsDefined() && !obstacles.IsNull()) {
-      const std::string okey = key + ".obstacles";
-      if (!obstacles.IsSequence())
-        fail(obstacles, okey, "a list of obstacles", describe(obstacles));
-      for (std::size_t i = 0; i < obstacles.size(); ++i) {
-        const YAML::Node o = obstacles[i];
-        const std::string k = index(okey, i);
-        expect_map(o, k, "a map {type: box, center, size}");
-        const YAML::Node type_node = child(o, "type");
-        const std::string type = string(type_node, k + ".type");
-        if (type != "box")
-          fail(type_node, k + ".type", "'box' (the only obstacle type)", "'" + type + "'");
-        Box3 b;
-        b.center = vec3(child(o, "center"), k + ".center");
-        const YAML::Node size_node = child(o, "size");
-        b.size = vec3(size_node, k + ".size");
-        if (!(b.size.array() > 0.0).all())
-          fail(size_node, k + ".size", "3 positive numbers (full sizes along x, y, z)",
-               format_values(b.size));
-        boxes.push_back(b);
-      }
-    }
-    return BoxWorld3d(lo, hi, std::move(boxes));
+    return BoxWorld3d(lo, hi,
+                      obstacle_boxes<Box3>(child(env, "obstacles"), vec3,
+                                           "3 positive numbers (full sizes along x, y, z)"));
   }
 
   /// A 3-D world's top view: its (x, y) rectangle and its boxes' (x, y) footprints.
