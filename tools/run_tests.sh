@@ -8,8 +8,18 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
-# Where CI's time goes: each stage's end, from the start, on stderr.
-stage() { echo "run_tests: $1 done after $((SECONDS / 60)) min $((SECONDS % 60)) s" >&2; }
+# Where CI's time goes: each stage's end, from the start, on stderr, with the CPU time of every
+# command so far (user + system, from bash's `times`: unlike the wall clock it does not grow when
+# something else shares the machine).
+cpu_times=$(mktemp)
+trap 'rm -f "$cpu_times"' EXIT
+stage() {
+  times >"$cpu_times"  # the builtin in this shell: its second line is the children's
+  local cpu
+  cpu=$(awk 'NR == 2 { t = 0; for (i = 1; i <= 2; i++) { split($i, a, "m"); t += a[1] * 60 + a[2] }
+                       printf "%.0f", t }' "$cpu_times")
+  echo "run_tests: $1 done after $((SECONDS / 60)) min $((SECONDS % 60)) s, CPU $((cpu / 60)) min $((cpu % 60)) s" >&2
+}
 # Formatting first: it takes a second and a mismatch is cheaper to see before a long build.
 git ls-files '*.hpp' '*.cpp' | xargs clang-format --dry-run -Werror
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DROGUE_LIBRARY_TESTS=OFF
