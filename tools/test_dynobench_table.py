@@ -159,8 +159,30 @@ def test_other_published(tmp):
         assert q["ours at 20 s / iDb-A* final"] == "0.80x", q  # 1.6 / 2
 
 
+def test_systems_plot(tmp):
+    """tools/plot_dynobench_systems.py: the median curve, and a picture from the fake runs."""
+    sys.path.insert(0, HERE)
+    import plot_dynobench_systems as plot
+    a = {"anytime": [{"seconds": 1.0, "cost": 5.0}, {"seconds": 4.0, "cost": 3.0}]}
+    b = {"anytime": [{"seconds": 2.0, "cost": 4.0}]}
+    # Until a second run of three has a plan the median is infinite: no point.
+    assert plot.median_curve([a, b, {}], [0.5, 1.0, 2.0, 4.0]) == [(2.0, 5.0), (4.0, 4.0)]
+    assert plot.median_curve([a, b], [1.0, 4.0]) == [(4.0, 3.5)]
+    out = os.path.join(tmp, "out")
+    png = os.path.join(tmp, "systems.png")
+    p = subprocess.run([sys.executable, os.path.join(HERE, "plot_dynobench_systems.py"), png, out],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    with open(png, "rb") as f:
+        assert f.read(8) == b"\x89PNG\r\n\x1a\n"
+    p = subprocess.run([sys.executable, os.path.join(HERE, "plot_dynobench_systems.py"), png, out,
+                        "no_such_arm"], capture_output=True, text=True)
+    assert p.returncode != 0 and "no runs" in p.stderr, p.stderr
+
+
 def main():
-    tests = [test_published_csv, test_table, test_times_table, test_other_published]
+    tests = [test_published_csv, test_table, test_times_table, test_other_published,
+             test_systems_plot]
     with tempfile.TemporaryDirectory(prefix="test_dynobench_table.") as tmp:
         for t in tests:
             t(tmp)
