@@ -8,11 +8,21 @@ find_package(doctest REQUIRED)
 # (test_learning.cpp: under the sanitizers its trainings run a tenth of the decisions and do not
 # check the learning): CI (tools/run_tests.sh) builds and runs every other one once, under
 # AddressSanitizer and UndefinedBehaviorSanitizer, and the optimised build for the program, the
-# consumers, the benchmarks and the header checks (building them twice cost about 6 minutes).
-option(ROGUE_LIBRARY_TESTS "Build all of the library's tests (OFF: test_learning.cpp only)" ON)
+# consumers, the benchmarks and the optional adapters' header checks (building them twice cost
+# about 6 minutes).
+#
+# The tests of whole seeded plans on every Dynobench system (test_dynobench_planning.cpp: 48 s
+# optimised, 330 s under the sanitizers) are left out of a sanitizer build (ROGUE_SANITIZE): the
+# code they run is the planners', which the other tests run there.
+option(ROGUE_LIBRARY_TESTS
+       "Build all of the library's tests (OFF: test_learning.cpp and test_dynobench_planning.cpp only)" ON)
+set(ROGUE_OPTIMISED_ONLY_TESTS "/test_dynobench_planning\\.cpp$")
 file(GLOB ROGUE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 if(NOT ROGUE_LIBRARY_TESTS)
-  list(FILTER ROGUE_TEST_SOURCES INCLUDE REGEX "/test_learning\\.cpp$")
+  list(FILTER ROGUE_TEST_SOURCES INCLUDE REGEX "/test_learning\\.cpp$|${ROGUE_OPTIMISED_ONLY_TESTS}")
+endif()
+if(ROGUE_SANITIZE)
+  list(FILTER ROGUE_TEST_SOURCES EXCLUDE REGEX "${ROGUE_OPTIMISED_ONLY_TESTS}")
 endif()
 add_executable(rogue_tests main.cpp ${ROGUE_TEST_SOURCES})
 target_link_libraries(rogue_tests PRIVATE rogue::io rogue_project_options doctest::doctest)
@@ -39,43 +49,36 @@ foreach(src IN LISTS ROGUE_CLI_TEST_SOURCES)
   add_test(NAME cli_${unit} COMMAND rogue_cli_tests --source-file=*${unit}.cpp --no-version)
 endforeach()
 
-# Every public header compiles on its own: one generated translation unit per header. Compile-only,
-# so the sanitizer build skips it (sanitizers add nothing to a compile check; ~2 min of CI).
+# Every public header compiles on its own: tools/check_headers.sh (clang++ 14, syntax only, run by
+# tools/run_tests.sh) checks the headers that need no optional package; the build checks the
+# optional adapters' headers (rogue/mujoco, rogue/ompl, rogue/mpi, when their package is found),
+# one generated translation unit each, and the umbrella header rogue/rogue.hpp (every other header
+# in one g++ unit). Compile-only, so the sanitizer build skips it.
 if(NOT ROGUE_SANITIZE)
-file(GLOB_RECURSE ROGUE_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
-     ${PROJECT_SOURCE_DIR}/include/rogue/*.hpp)
-if(NOT ROGUE_HAS_MUJOCO)
-  list(FILTER ROGUE_PUBLIC_HEADERS EXCLUDE REGEX "^rogue/mujoco/")
-endif()
-if(NOT ROGUE_HAS_OMPL)
-  list(FILTER ROGUE_PUBLIC_HEADERS EXCLUDE REGEX "^rogue/ompl/")
-endif()
-if(NOT ROGUE_HAS_MPI)
-  list(FILTER ROGUE_PUBLIC_HEADERS EXCLUDE REGEX "^rogue/mpi/")
-endif()
+set(ROGUE_CHECKED_HEADERS rogue/rogue.hpp)
+foreach(adapter mujoco ompl mpi)
+  string(TOUPPER ${adapter} ADAPTER)
+  if(ROGUE_HAS_${ADAPTER})
+    file(GLOB_RECURSE adapter_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+         ${PROJECT_SOURCE_DIR}/include/rogue/${adapter}/*.hpp)
+    list(APPEND ROGUE_CHECKED_HEADERS ${adapter_headers})
+  endif()
+endforeach()
 set(ROGUE_HEADER_TUS)
-foreach(header IN LISTS ROGUE_PUBLIC_HEADERS)
+foreach(header IN LISTS ROGUE_CHECKED_HEADERS)
   string(MAKE_C_IDENTIFIER ${header} id)
   set(tu ${CMAKE_CURRENT_BINARY_DIR}/self_contained/${id}.cpp)
   file(CONFIGURE OUTPUT ${tu} CONTENT "#include <${header}>\n#include <${header}>  // include guard works\n")
   list(APPEND ROGUE_HEADER_TUS ${tu})
 endforeach()
-# The headers below io/ compile with rogue::rogue alone (Eigen and Boost): a header there that
-# needed yaml-cpp or nlohmann-json would fail here; io/ and cli/ with rogue::io.
+# rogue/mpi/cli.hpp is the MPI build hook of cli/: it compiles with rogue::cli.
 set(ROGUE_IO_HEADER_TUS ${ROGUE_HEADER_TUS})
-# (rogue/mpi/cli.hpp is the MPI build hook of cli/: it compiles with both.)
-list(FILTER ROGUE_IO_HEADER_TUS INCLUDE REGEX "/rogue_(io|cli|mpi_cli)_[^/]*$")
-list(FILTER ROGUE_HEADER_TUS EXCLUDE REGEX "/rogue_(io|cli|mpi_cli)_[^/]*$")
-if(NOT ROGUE_HAS_CLI)
-  list(FILTER ROGUE_IO_HEADER_TUS EXCLUDE REGEX "/rogue_(cli|mpi_cli)_[^/]*$")
-endif()
-add_library(rogue_io_header_check OBJECT ${ROGUE_IO_HEADER_TUS})
-target_link_libraries(rogue_io_header_check PRIVATE rogue::io rogue_project_options)
-if(ROGUE_HAS_CLI)
-  target_link_libraries(rogue_io_header_check PRIVATE rogue::cli)
-endif()
-if(ROGUE_HAS_MPI)
-  target_link_libraries(rogue_io_header_check PRIVATE rogue::mpi)
+list(FILTER ROGUE_IO_HEADER_TUS INCLUDE REGEX "/rogue_mpi_cli_[^/]*$")
+list(FILTER ROGUE_HEADER_TUS EXCLUDE REGEX "/rogue_mpi_cli_[^/]*$")
+if(ROGUE_IO_HEADER_TUS AND ROGUE_HAS_CLI)
+  add_library(rogue_io_header_check OBJECT ${ROGUE_IO_HEADER_TUS})
+  target_link_libraries(rogue_io_header_check PRIVATE rogue::io rogue::cli rogue::mpi
+                        rogue_project_options)
 endif()
 add_library(rogue_header_check OBJECT ${ROGUE_HEADER_TUS})
 target_link_libraries(rogue_header_check PRIVATE rogue::rogue rogue_project_options)

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Builds and runs the whole test suite: an optimised build (the program and its tests, the
-# consumer tests, the benchmarks, every header compiled on its own) and a build of the library's
-# tests with AddressSanitizer + UndefinedBehaviorSanitizer (they are built once, there: building
-# them in both cost about 6 minutes); runs the program's threaded work under ThreadSanitizer; then
-# compiles the public headers and the tests with clang++ 14 and fuzzes the file loaders
-# (tests/fuzz/run_fuzz.sh).
+# consumer tests, the benchmarks) and a build of the library's tests with AddressSanitizer +
+# UndefinedBehaviorSanitizer (they are built once, there: building them in both cost about 6
+# minutes); runs the program's threaded work under ThreadSanitizer; then compiles the public
+# headers (together and each on its own) and the tests with clang++ 14 and fuzzes the file
+# loaders (tests/fuzz/run_fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -29,9 +29,12 @@ ctest --test-dir build -j"$jobs" --output-on-failure
 stage "release tests"
 # The OMPL adapter's tests run in the Release build only (under the sanitizers they passed when
 # written, and they would add ~2.5 min to CI).
+# -O1 with line tables only (-g1: enough for the sanitizers' reports; full -g took 40% longer).
+# (clang++ 14 would compile it in half of g++'s time, but five seeded tests then take other
+# random paths and fail: docs/reliability.md, "What CI pays for this".)
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DROGUE_SANITIZE=ON \
-  -DROGUE_BUILD_EXAMPLES=OFF -DROGUE_BUILD_BENCHMARKS=OFF -DROGUE_WITH_OMPL=OFF -DROGUE_WITH_MPI=OFF \
-  -DCMAKE_CXX_FLAGS="-O1"
+  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+  -DROGUE_BUILD_EXAMPLES=OFF -DROGUE_BUILD_BENCHMARKS=OFF -DROGUE_WITH_OMPL=OFF -DROGUE_WITH_MPI=OFF
 cmake --build build-sanitize -j"$jobs"
 stage "sanitizer build"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
@@ -51,10 +54,11 @@ cmake --build build-tsan -j"$jobs" --target rogue_cli
 tools/check_threads_tsan.sh build-tsan/bin/rogue build-tsan/runs
 stage "thread sanitizer"
 # clang++ 14 compiles the library (portability: g++ 12 accepts what clang rejects, e.g. sized
-# deallocation without -fsized-deallocation): every public header in one translation unit, and
-# every library test file, which instantiates the templates (syntax and semantics only, no code;
-# the optional MuJoCo and OMPL adapters need their own headers and are left out:
-# ~1.5 min on 2 cores; the Release tests run with g++ only). Its directory shares nothing with g++.
+# deallocation without -fsized-deallocation), syntax and semantics only: every public header in
+# one translation unit, every library test file (which instantiates the templates; the MuJoCo
+# one needs MuJoCo's headers and is left out), and each header on its own
+# (tools/check_headers.sh; the build checks the optional adapters' headers, which need their
+# packages, and the umbrella with g++). Its directory shares nothing with g++.
 mkdir -p build-clang
 (cd include && find rogue -name '*.hpp' ! -path 'rogue/mujoco/*' ! -path 'rogue/ompl/*' ! -path 'rogue/mpi/*' | sort | sed 's|.*|#include <&>|') \
   > build-clang/all_headers.cpp
@@ -63,6 +67,7 @@ clang_check=(clang++-14 -std=c++20 -fsyntax-only -Wall -Wextra -Iinclude -Itests
              -DROGUE_SCENARIO_DIR='"examples/scenarios"')
 { echo build-clang/all_headers.cpp; ls tests/test_*.cpp | grep -v test_mujoco; } |
   xargs -P"$jobs" -I{} "${clang_check[@]}" {}
+tools/check_headers.sh build-clang/headers "$jobs"
 stage "clang++ check"
 # The loaders under libFuzzer (clang++ 14, ASan + UBSan), a bounded time each; a crash fails.
 tests/fuzz/run_fuzz.sh "${ROGUE_FUZZ_SECONDS:-10}" build-fuzz
