@@ -87,10 +87,18 @@ struct System {
   double time_step() const { return 0.1; }
   Config to_config(const State& x) const { return x.head<2>(); }
   State from_config(const Config& q) const { return State(q[0], q[1], 0.0, 0.0); }
-  Control sample_control(Rng& rng) const { return Control(rng.uniform(-1, 1), rng.uniform(-1, 1)); }
+  Control sample_control(Rng& rng) const {
+    // Drawn one statement at a time, the second first: in one call's arguments the order of the
+    // draws is unspecified (g++ drew them last to first, which every seeded result was made with).
+    const double u1 = rng.uniform(-1, 1);
+    const double u0 = rng.uniform(-1, 1);
+    return Control(u0, u1);
+  }
   bool control_in_bounds(const Control& u) const { return u.cwiseAbs().maxCoeff() <= 1.0; }
   State sample_state(const Config& q, Rng& rng) const {
-    return State(q[0], q[1], rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const double v1 = rng.uniform(-1, 1);  // as sample_control: the last first
+    const double v0 = rng.uniform(-1, 1);
+    return State(q[0], q[1], v0, v1);
   }
   AxisDistance<State, 4> state_metric() const { return {}; }
   Distance<Config> config_metric() const { return {}; }

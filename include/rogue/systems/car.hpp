@@ -98,8 +98,11 @@ class Car {
   }
 
   Control sample_control(Rng& rng) const {
-    return Control(rng.uniform(-p_.max_steering_rate, p_.max_steering_rate),
-                   rng.uniform(-p_.max_accel, p_.max_accel));
+    // Drawn one statement at a time, the second first: in one call's arguments the order of the
+    // draws is unspecified (g++ drew them last to first, which every seeded result was made with).
+    const double accel = rng.uniform(-p_.max_accel, p_.max_accel);
+    const double steering_rate = rng.uniform(-p_.max_steering_rate, p_.max_steering_rate);
+    return Control(steering_rate, accel);
   }
   bool control_in_bounds(const Control& u) const {
     constexpr double tol = 1e-9;

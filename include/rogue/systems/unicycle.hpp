@@ -162,9 +162,14 @@ class Unicycle {
 
   /// Uniform over the admissible control set (a box, or the wheel-acceleration diamond).
   Control sample_control(Rng& rng) const {
-    if (p_.limits == UnicycleParams::LimitModel::body)
-      return Control(rng.uniform(-p_.max_accel, p_.max_accel),
-                     rng.uniform(-p_.max_turn_accel, p_.max_turn_accel));
+    if (p_.limits == UnicycleParams::LimitModel::body) {
+      // Drawn one statement at a time, the second first: in one call's arguments the order of the
+      // draws is unspecified (g++ drew them last to first, which every seeded result was made
+      // with).
+      const double turn = rng.uniform(-p_.max_turn_accel, p_.max_turn_accel);
+      const double accel = rng.uniform(-p_.max_accel, p_.max_accel);
+      return Control(accel, turn);
+    }
     // Uniform wheel accelerations map linearly, hence uniformly, onto the diamond.
     const double al = rng.uniform(-p_.max_wheel_accel, p_.max_wheel_accel);
     const double ar = rng.uniform(-p_.max_wheel_accel, p_.max_wheel_accel);

@@ -201,8 +201,11 @@ class CarWithTrailer {
   }
 
   Control sample_control(Rng& rng) const {
-    return Control(rng.uniform(p_.min_vel, p_.max_vel),
-                   rng.uniform(-p_.max_steering, p_.max_steering));
+    // Drawn one statement at a time, the second first: in one call's arguments the order of the
+    // draws is unspecified (g++ drew them last to first, which every seeded result was made with).
+    const double steering = rng.uniform(-p_.max_steering, p_.max_steering);
+    const double v = rng.uniform(p_.min_vel, p_.max_vel);
+    return Control(v, steering);
   }
   bool control_in_bounds(const Control& u) const {
     constexpr double tol = 1e-9;  // rounding only

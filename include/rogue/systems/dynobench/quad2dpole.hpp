@@ -216,7 +216,11 @@ class Quad2dPole {
   }
 
   Control sample_control(Rng& rng) const {
-    return Control(rng.uniform(0.0, p_.max_thrust), rng.uniform(0.0, p_.max_thrust));
+    // Drawn one statement at a time, the second first: in one call's arguments the order of the
+    // draws is unspecified (g++ drew them last to first, which every seeded result was made with).
+    const double f2 = rng.uniform(0.0, p_.max_thrust);
+    const double f1 = rng.uniform(0.0, p_.max_thrust);
+    return Control(f1, f2);
   }
   bool control_in_bounds(const Control& u) const {
     constexpr double tol = 1e-9;

@@ -163,8 +163,11 @@ class Unicycle1 {
   bool state_in_bounds(const State& x) const { return x.allFinite(); }
 
   Control sample_control(Rng& rng) const {
-    return Control(rng.uniform(p_.min_vel, p_.max_vel),
-                   rng.uniform(p_.min_angular_vel, p_.max_angular_vel));
+    // Drawn one statement at a time, the second first: in one call's arguments the order of the
+    // draws is unspecified (g++ drew them last to first, which every seeded result was made with).
+    const double w = rng.uniform(p_.min_angular_vel, p_.max_angular_vel);
+    const double v = rng.uniform(p_.min_vel, p_.max_vel);
+    return Control(v, w);
   }
   bool control_in_bounds(const Control& u) const {
     constexpr double tol = 1e-9;  // rounding only
