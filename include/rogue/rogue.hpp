@@ -46,6 +46,7 @@
 #include "rogue/controllers/pose_reaching.hpp"
 #include "rogue/controllers/quad2d_reaching.hpp"
 #include "rogue/controllers/quad2dpole_lqr.hpp"
+#include "rogue/controllers/quad2dpole_swing_up.hpp"
 #include "rogue/controllers/quad3d_reaching.hpp"
 #include "rogue/controllers/rotor_cascade.hpp"
 #include "rogue/draw/planar.hpp"

@@ -10,8 +10,9 @@
 /// - unicycle1 (unicycle1_v0, _v1, _v2) and car1 (car1_v0, the car with a trailer):
 ///   first-order vehicles, FirstOrderPoseReaching, milestones over (x, y, heading);
 /// - quad2d (quad2d_v0): the planar rotor, Quad2dReaching, milestones where it hovers level;
-/// - quad2dpole (quad2dpole_v0): the planar rotor with a pole, Quad2dPoleLqr (it holds, it does
-///   not swing the pole over), milestones hovering with the pole down or up;
+/// - quad2dpole (quad2dpole_v0): the planar rotor with a pole, Quad2dPoleSwingUp (the LQR for
+///   goals with the pole down; pumping, coast, brake and balance for goals with it up),
+///   milestones hovering with the pole down or up;
 /// - acrobot (acrobot_v0): AcrobotSwingUp to its two rest configurations, which are its
 ///   milestones;
 /// - quad3d (quad3d_v0, quad3d_omplapp): the Crazyflie-like quadrotor in a 3-D world of boxes,
@@ -33,7 +34,7 @@
 #include "rogue/controllers/acrobot_swing_up.hpp"
 #include "rogue/controllers/first_order_pose.hpp"
 #include "rogue/controllers/quad2d_reaching.hpp"
-#include "rogue/controllers/quad2dpole_lqr.hpp"
+#include "rogue/controllers/quad2dpole_swing_up.hpp"
 #include "rogue/controllers/quad3d_reaching.hpp"
 #include "rogue/io/dynobench_check_problem.hpp"
 #include "rogue/io/dynobench_planning.hpp"
@@ -209,14 +210,14 @@ struct Quad2dRobot : DynobenchRobot<Quad2d, Quad2dRobot> {
   }
 };
 
-/// Dynobench's planar rotor with a pole (quad2dpole_v0): the LQR holds the pole where it is
-/// (down or up) and cannot swing it over.
+/// Dynobench's planar rotor with a pole (quad2dpole_v0): Quad2dPoleSwingUp swings the pole up
+/// for goals with it upright and is the LQR for goals with it hanging.
 struct Quad2dPoleRobot : DynobenchRobot<Quad2dPole, Quad2dPoleRobot> {
   static constexpr std::string_view name = "quad2dpole";
   static constexpr std::array<std::string_view, 1> aliases{"quad2dpole_v0"};
   static constexpr std::string_view dynobench_model = "quad2dpole_v0";
   static constexpr RobotDefaults defaults = kRotorDefaults;
-  static Quad2dPoleLqr pose_controller(const Quad2dPole& s) { return Quad2dPoleLqr(s); }
+  static Quad2dPoleSwingUp pose_controller(const Quad2dPole& s) { return Quad2dPoleSwingUp(s); }
   /// Hovering level over the (x, z) grid with the pole hanging (0) or upright (pi).
   static MilestoneGrid<Config> milestone_grid(const Scenario& sc, const Quad2dPole&,
                                               const RoadmapOptions& o) {

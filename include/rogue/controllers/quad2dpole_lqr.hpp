@@ -22,7 +22,8 @@
 /// Dynobench problems that start with the pole down and ask for it up (up, up_obs, window,
 /// window_easy, window_hard) are out of its reach, and so is down (which starts with the pole up
 /// at rest and lets it fall: the fall exceeds the pole-rate bound). A learned policy is trained
-/// for this robot.
+/// for this robot. Quad2dPoleSwingUp (controllers/quad2dpole_swing_up.hpp) swings it over and
+/// hands the end to this LQR.
 ///
 /// Measured (tests/test_dynobench_controllers.cpp, 50 seeded starts at rest, starts and goals in
 /// [0, 3]^2 m, 15 s, a run counts only while it stays within the state bounds):
@@ -121,8 +122,8 @@ class Quad2dPoleLqr {
                                   ": Quad2dPoleLqr needs max_f above the hover control " +
                                   std::to_string(hover));
     hover_ = Control(hover, hover);
-    down_ = gain_at(0.0);
-    up_ = gain_at(std::numbers::pi);
+    down_ = lqr_at(0.0);
+    up_ = lqr_at(std::numbers::pi);
   }
 
   /// True when goal q asks for the pole up (its pole angle nearer pi than 0).
@@ -137,14 +138,21 @@ class Quad2dPoleLqr {
     return t;
   }
 
-  Control control(const State& x, const Config& q) const {
+  /// The error the gain sees: x minus the target of q, both angles' differences wrapped, the
+  /// position error clamped to max_position_error.
+  State error(const State& x, const Config& q) const {
     const State t = target(q);
     State e = x - t;
     e[2] = angle_difference(x[2], t[2]);
     e[3] = angle_difference(x[3], t[3]);
     const double d = std::hypot(e[0], e[1]);
     if (d > p_.max_position_error) e.head<2>() *= p_.max_position_error / d;
-    const Control u = hover_ - (pole_up(q) ? up_ : down_) * e;
+    return e;
+  }
+
+  Control control(const State& x, const Config& q) const {
+    const State e = error(x, q);
+    const Control u = hover_ - (pole_up(q) ? up_.gain : down_.gain) * e;
     // Saturation with the torque first: the difference of the motors within what one motor can
     // give, then their sum within what that difference leaves. Clamping each motor on its own
     // would cut the thrust whenever the torque saturates, and the pole with it.
@@ -156,8 +164,10 @@ class Quad2dPoleLqr {
   }
 
   /// The gains (u = u_hover - K e) about the pole down and up.
-  const Gain& gain_down() const { return down_; }
-  const Gain& gain_up() const { return up_; }
+  const Gain& gain_down() const { return down_.gain; }
+  const Gain& gain_up() const { return up_.gain; }
+  /// The Riccati solution P about up (the cost-to-go e'Pe of error(x, q)).
+  const Eigen::Matrix<double, 8, 8>& cost_to_go_up() const { return up_.cost_to_go; }
   static constexpr std::string_view name() { return "quad2dpole_lqr"; }
   /// Name and every parameter, for fingerprints.
   std::string describe() const { return std::string(name()) + " " + p_.describe(); }
@@ -165,7 +175,7 @@ class Quad2dPoleLqr {
   const Quad2dPole& system() const { return system_; }
 
  private:
-  Gain gain_at(double pole_angle) const {
+  LqrSolution<8, 2> lqr_at(double pole_angle) const {
     State x = State::Zero();
     x[3] = wrap_angle(pole_angle);
     const auto j = step_jacobians(system_, x, hover_, system_.time_step());
@@ -174,13 +184,13 @@ class Quad2dPoleLqr {
         p_.velocity_weight, p_.velocity_weight, p_.rate_weight, p_.rate_weight;
     const Eigen::Matrix<double, 8, 8> Q = diagonal.asDiagonal();
     const Eigen::Matrix2d R = p_.control_weight * Eigen::Matrix2d::Identity();
-    return discrete_lqr<8, 2>(j.A, j.B, Q, R).gain;
+    return discrete_lqr<8, 2>(j.A, j.B, Q, R);
   }
 
   Quad2dPole system_;
   Quad2dPoleLqrParams p_;
   Control hover_ = Control::Ones();
-  Gain down_ = Gain::Zero(), up_ = Gain::Zero();
+  LqrSolution<8, 2> down_{}, up_{};
 };
 
 static_assert(Controller<Quad2dPoleLqr, Quad2dPole>);
