@@ -33,12 +33,14 @@
 ///   bottom below `speed_limit`, and a climb of `vz_reserve` built once the energy is near.
 /// Every motor force is then clamped to [0, max_f], the torque's share first.
 ///
-/// Measured (tests/test_quad2dpole_control.cpp; and by hand with a closed-loop harness, 20 s,
-/// runs that leave a state bound count as failures): hanging at rest to upright 0.6 m away:
-/// reached (Dynobench's 0.03) in 17.9 s (the swing-up itself about 5 s, the rest the slow
-/// return from the pump's drift of 3.5 m); 16/20 seeded starts with angles and rates perturbed
-/// by up to 0.05 rad and 0.1 rad/s; upright starts perturbed as much, goal 0.6 m away: 20/20,
-/// mean 3.4 s.
+/// Measured (closed loop with the system's step, 20 s, a run that leaves a state bound fails;
+/// the first start exact, the others' angles and rates perturbed by up to 0.05 rad and
+/// 0.1 rad/s; tests/test_quad2dpole_control.cpp asserts a part of it): hanging at rest to
+/// upright 0.6 m away, 20/20 reached within Dynobench's 0.03, mean 12.1 s: the balance phase
+/// begins after 4.4 s on average, the rest is the return from the pump's drift (2.4 m on
+/// average); upright starts, the goal 0.6 m away: 20/20, mean 3.4 s. pump_speed 4.5 instead of
+/// 4.7: 16/20 from hanging; the balance's pole_rate 3.5 or position_rate 1.2 instead of 3 and
+/// 0.8: 16/20 and 15/20 from upright (its cascade oscillates).
 /// What it does NOT do well: the pump drifts sideways (metres) and takes several swings, where
 /// Dynobench's reference solutions swing up in one swing within 3 s; the top's basin is small
 /// (the motors' torque, at most 0.52 k, catches a lean of about 0.2 rad at rest).
@@ -65,7 +67,7 @@ namespace rogue {
 /// Gains of Quad2dPoleSwingUp (sums and differences of the two motors in their units, m g / 2;
 /// rates of the PD loops as natural frequencies, rad/s).
 struct Quad2dPoleSwingUpParams {
-  double pump_speed = 4.5;      ///< rad/s: the pump's energy target, as a speed at the bottom
+  double pump_speed = 4.7;      ///< rad/s: the pump's energy target, as a speed at the bottom
   double energy_scale = 2.0;    ///< the energy error (rad^2/s^2) at which the pump saturates
   double speed_limit = 4.8;     ///< rad/s: the pole crosses the bottom below this
   double pump_thrust = 1.0;     ///< the pump's thrust swing about hover (motor sum)
@@ -96,7 +98,7 @@ struct Quad2dPoleSwingUpParams {
   double lqr_basin = 300.0;     ///< the up LQR finishes below this cost-to-go
   Quad2dPoleLqrParams lqr{};    ///< the LQR's weights (both gains)
 
-  /// Every parameter, "pump_speed=4.5 ...", for fingerprints.
+  /// Every parameter, "pump_speed=4.7 ...", for fingerprints.
   std::string describe() const {
     std::string s;
     auto add = [&s](const char* key, double v) {
