@@ -9,10 +9,12 @@
 
 #include "plan_check.hpp"
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "rogue/cli/roadmap_setup.hpp"
 #include "rogue/io/dynobench_check.hpp"
@@ -26,11 +28,22 @@ inline std::string dynobench_problem_file(const std::string& name) {
   return std::string(ROGUE_SCENARIO_DIR) + "/dynobench/" + name + ".yaml";
 }
 
-/// Plans Dynobench problem `name` with robot R as the file comment says; returns the seed that
-/// solved (REQUIREs one).
+/// One seed's outcome (dynobench_plan).
+struct DynobenchPlanOutcome {
+  bool solved = false;
+  bool accepted = false;  ///< re-propagated plan valid and accepted by Dynobench's checker
+  std::uint64_t iterations = 0;
+  double cost = 0.0;     ///< s, the plan's duration
+  double seconds = 0.0;  ///< s of wall-clock time to the first plan (the roadmap not included)
+  std::size_t milestones = 0, edges = 0;
+};
+
+/// Plans Dynobench problem `name` with robot R (see the file comment) for seeds 1 .. `seeds`, each
+/// for at most `iterations` until its first plan; every plan found is checked independently
+/// (CHECKs) and by Dynobench's checker.
 template <class R>
-std::uint64_t dynobench_plans_and_checks(const std::string& name, std::uint64_t seeds,
-                                         std::uint64_t iterations) {
+std::vector<DynobenchPlanOutcome> dynobench_plan(const std::string& name, std::uint64_t seeds,
+                                                 std::uint64_t iterations, bool stop_at_solved) {
   using namespace rogue;
   CAPTURE(name);
   const Scenario sc = load_scenario(dynobench_problem_file(name));
@@ -45,23 +58,46 @@ std::uint64_t dynobench_plans_and_checks(const std::string& name, std::uint64_t 
                              R::milestone_grid(sc, s, o), params);
   REQUIRE(built.num_milestones() > 0);
   const auto roadmap = std::make_shared<const decltype(built)>(std::move(built));
-  auto solve = [&](std::uint64_t seed) {
+  std::vector<DynobenchPlanOutcome> out;
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+    CAPTURE(seed);
+    const auto start = std::chrono::steady_clock::now();
     RogueTree<std::decay_t<decltype(problem)>, std::decay_t<decltype(controller)>> planner(
         problem, controller, roadmap,
         {.connection = params, .goal_leg = 10.0, .leg = R::defaults.leg}, seed);
-    return planner.solve({.iterations = iterations, .stop_at_first_solution = true});
-  };
-  std::uint64_t seed = 1;
-  auto sol = solve(seed);
-  while (seed < seeds && !sol.solved) sol = solve(++seed);
-  MESSAGE(name << ": " << std::string(sol.solved ? "solved" : "NOT solved") << " with seed " << seed
-               << " after " << sol.stats.iterations << " iterations, cost " << sol.cost << " s, "
-               << roadmap->num_milestones() << " milestones, " << roadmap->num_edges() << " edges");
-  REQUIRE(sol.solved);
-  CHECK(sol.valid);
-  check_plan_independently(problem, sol);
-  CHECK(sol.goal_distance < 0.03);
-  const auto report = check_dynobench_trajectory(s, sc, 0, to_dynobench_trajectory(sol));
-  CHECK_MESSAGE(report.feasible(), report.str());
-  return seed;
+    const auto sol = planner.solve({.iterations = iterations, .stop_at_first_solution = true});
+    DynobenchPlanOutcome r;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.solved = sol.solved;
+    r.iterations = sol.stats.iterations;
+    r.cost = sol.cost;
+    r.milestones = roadmap->num_milestones();
+    r.edges = roadmap->num_edges();
+    if (sol.solved) {
+      CHECK(sol.valid);
+      check_plan_independently(problem, sol);
+      CHECK(sol.goal_distance < 0.03);
+      const auto report = check_dynobench_trajectory(s, sc, 0, to_dynobench_trajectory(sol));
+      CHECK_MESSAGE(report.feasible(), report.str());
+      r.accepted = sol.valid && report.feasible();
+    }
+    out.push_back(r);
+    if (stop_at_solved && sol.solved) break;
+  }
+  return out;
+}
+
+/// Plans Dynobench problem `name` with robot R, seeds 1, 2, ... up to `seeds` until one solves
+/// (REQUIREd), its plan checked; returns the seed that solved.
+template <class R>
+std::uint64_t dynobench_plans_and_checks(const std::string& name, std::uint64_t seeds,
+                                         std::uint64_t iterations) {
+  const auto runs = dynobench_plan<R>(name, seeds, iterations, true);
+  const auto& last = runs.back();
+  MESSAGE(name << ": " << std::string(last.solved ? "solved" : "NOT solved") << " with seed "
+               << runs.size() << " after " << last.iterations << " iterations, cost " << last.cost
+               << " s, " << last.milestones << " milestones, " << last.edges << " edges");
+  REQUIRE(last.solved);
+  CHECK(last.accepted);
+  return runs.size();
 }

@@ -147,3 +147,23 @@ TEST_CASE("Quad2dPoleSwingUp swings the pole up from hanging, within the bounds"
 TEST_CASE("RoGuE with Quad2dPoleSwingUp plans Dynobench's `up`, accepted by its checker") {
   dynobench_plans_and_checks<cli::Quad2dPoleRobot>("quad2dpole_v0/up", 3, 20000);
 }
+
+TEST_CASE("RoGuE with Quad2dPoleSwingUp plans Dynobench's window_easy, accepted by its checker") {
+  dynobench_plans_and_checks<cli::Quad2dPoleRobot>("quad2dpole_v0/window_easy", 1, 30000);
+}
+
+// The measurement of docs/dynobench.md ("quad2dpole: upright goals"): every quad2dpole problem,
+// seeds 1-3, each up to 200000 iterations to its first plan (wall-clock time printed, never
+// asserted). Skipped by default: run with -tc='quad2dpole: every problem*' --no-skip.
+TEST_CASE("quad2dpole: every problem, 3 seeds" * doctest::skip()) {
+  for (const char* p : {"down", "move_with_down", "move_with_up", "up", "up_obs", "window",
+                        "window_easy", "window_hard"}) {
+    const auto runs =
+        dynobench_plan<cli::Quad2dPoleRobot>(std::string("quad2dpole_v0/") + p, 3, 200000, false);
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      MESSAGE(p << " seed " << i + 1 << ": solved " << runs[i].solved << ", accepted "
+                << runs[i].accepted << ", " << runs[i].iterations << " iterations, first plan "
+                << runs[i].seconds << " s, cost " << runs[i].cost << " s (" << runs[i].milestones
+                << " milestones, " << runs[i].edges << " edges)");
+  }
+}
