@@ -161,9 +161,10 @@ TEST_CASE("quad2dpole: every problem, 3 seeds" * doctest::skip()) {
     const auto runs =
         dynobench_plan<cli::Quad2dPoleRobot>(std::string("quad2dpole_v0/") + p, 3, 200000, false);
     for (std::size_t i = 0; i < runs.size(); ++i)
-      MESSAGE(p << " seed " << i + 1 << ": solved " << runs[i].solved << ", accepted "
-                << runs[i].accepted << ", " << runs[i].iterations << " iterations, first plan "
-                << runs[i].seconds << " s, cost " << runs[i].cost << " s (" << runs[i].milestones
-                << " milestones, " << runs[i].edges << " edges)");
+      MESSAGE(std::string(p) << " seed " << i + 1 << ": solved " << runs[i].solved << ", accepted "
+                             << runs[i].accepted << ", " << runs[i].iterations
+                             << " iterations, first plan " << runs[i].seconds << " s, cost "
+                             << runs[i].cost << " s (" << runs[i].milestones << " milestones, "
+                             << runs[i].edges << " edges)");
   }
 }
