@@ -10,6 +10,8 @@
 #include <cmath>
 #include <numbers>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -94,6 +96,23 @@ TEST_CASE("Quad2dPoleSwingUp: a goal with the pole down is the LQR's, control fo
     CHECK(swing.phase(x, up) != Phase::down_lqr);
     CHECK(s.control_in_bounds(swing.control(x, up)));
   }
+}
+
+TEST_CASE("Quad2dPoleSwingUp: parameters are refused by name, described in full") {
+  Quad2dPoleSwingUpParams p;
+  p.brake_angle = 0.0;
+  CHECK_THROWS_WITH_AS(Quad2dPoleSwingUp(Quad2dPole{}, p),
+                       doctest::Contains("Quad2dPoleSwingUpParams.brake_angle"),
+                       std::invalid_argument);
+  p = {};
+  p.lqr.control_weight = -1.0;
+  CHECK_THROWS_WITH_AS(Quad2dPoleSwingUp(Quad2dPole{}, p),
+                       doctest::Contains("Quad2dPoleLqrParams.control_weight"),
+                       std::invalid_argument);
+  const std::string d = Quad2dPoleSwingUp(Quad2dPole{}).describe();
+  CHECK(d.find("quad2dpole_swing_up pump_speed=4.7") == 0);
+  CHECK(d.find("lqr_basin=300") != std::string::npos);
+  CHECK(d.find("max_position_error=0.5") != std::string::npos);
 }
 
 TEST_CASE("Quad2dPoleSwingUp reaches seeded random goals near the upright, within the bounds") {
