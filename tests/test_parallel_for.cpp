@@ -52,14 +52,24 @@ TEST_CASE("parallel_for gives each worker its own local and returns them summed 
 }
 
 TEST_CASE("parallel_for rethrows the first exception once every worker has stopped") {
+  // Items after the failing one wait for the stop (or, were it never requested, for a minute
+  // to pass) before they count: however the two workers are scheduled, a loop that stops the
+  // others on the first exception ends with a few items run, one that does not runs them all.
+  // (Without the wait, one worker could run all 99 999 others while the one holding item 10
+  // was descheduled: CI saw exactly that.)
   std::atomic<int> ran{0};
-  CHECK_THROWS_WITH_AS(parallel_for(100000, {.threads = 2},
-                                    [&](std::size_t i) {
-                                      ++ran;
-                                      if (i == 10) throw std::runtime_error("item 10 failed");
-                                    }),
-                       "item 10 failed", std::runtime_error);
-  CHECK(ran.load() < 100000);  // the other worker stopped early
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+  CHECK_THROWS_WITH_AS(
+      parallel_for(
+          100000, {.threads = 2}, [] { return 0; },
+          [&](int&, std::size_t i, const ParallelStop& stop) {
+            if (i == 10) throw std::runtime_error("item 10 failed");
+            while (i > 10 && !stop.requested() && std::chrono::steady_clock::now() < give_up)
+              std::this_thread::yield();
+            ++ran;
+          }),
+      "item 10 failed", std::runtime_error);
+  CHECK(ran.load() < 100);  // the other worker stopped at its next item
   // A failing local factory is reported the same way.
   CHECK_THROWS_AS(parallel_for(
                       10, {}, []() -> int { throw std::logic_error("no local"); },
