@@ -76,6 +76,7 @@
 #include <concepts>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -110,8 +111,19 @@ struct FirstOrderPoseParams {
   /// per radian): scoring a candidate control, a hold that enters this ball ends there, as the
   /// rollout does. Set it to the rollout's; a larger one would count near misses as arrivals.
   double goal_radius = 0.5;
-  /// Vehicles that can stop: also consider driving to the goal backwards.
+  /// Vehicles that can stop: also consider driving to the goal backwards. The car with trailer
+  /// (whose speed range holds negative speeds): back the trailer to its goal pose, steering the
+  /// hitch angle, when that is sooner than the forward path.
   bool allow_reverse = true;
+  /// Car only, backing up: the hitch angle's error decays by e per 1 / hitch_gain metres backed
+  /// (1/m).
+  double hitch_gain = 15.0;
+  /// Car only, backing up: the trailer heads for its goal line at this angle per metre off it
+  /// (rad/m), at most reverse_intercept (rad), and turns toward that heading at
+  /// reverse_heading_gain curvature per radian (1/m): a damped approach (about 0.2 m).
+  double reverse_lateral_gain = 4.0;
+  double reverse_intercept = 0.6;
+  double reverse_heading_gain = 8.0;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const {
@@ -121,6 +133,11 @@ struct FirstOrderPoseParams {
             "FirstOrderPoseParams.turn_margin");
     checked(hitch_margin, {.min = 0, .max = 1, .min_exclusive = true, .max_exclusive = true},
             "FirstOrderPoseParams.hitch_margin");
+    checked(hitch_gain, kPositive, "FirstOrderPoseParams.hitch_gain");
+    checked(reverse_lateral_gain, kPositive, "FirstOrderPoseParams.reverse_lateral_gain");
+    checked(reverse_intercept, {.min = 0, .max = std::numbers::pi / 2, .min_exclusive = true},
+            "FirstOrderPoseParams.reverse_intercept");
+    checked(reverse_heading_gain, kPositive, "FirstOrderPoseParams.reverse_heading_gain");
   }
 };
 
@@ -149,6 +166,16 @@ class FirstOrderPoseReaching {
   /// The control toward the goal pose q (the car's pose for the car) from x; within the bounds.
   Control control(const State& x, const Config& q) const {
     const detail::PiecewisePath path = plan(system_.to_config(x), q);
+    if constexpr (std::same_as<S, CarWithTrailer>) {
+      if (reverses_) {
+        // Forward, the trailer straightens behind the car by e per hitch length driven: three
+        // of them (e^-3, 5% of its angle) after the car's path ends.
+        const double settle = 3.0 * system_.params().hitch_length / system_.params().max_vel;
+        const std::optional<Reversing> back = reverse(x, q);
+        if (back && back->time < path.duration + settle && holds_in_bounds(x, back->control))
+          return back->control;
+      }
+    }
     Control best = path_control(path);
     if (candidates_.empty()) return best;
     double best_cost = hold_cost(x, best, q);
@@ -182,9 +209,13 @@ class FirstOrderPoseReaching {
     };
     add("control_period", p_.control_period);
     add("goal_radius", p_.goal_radius);
-    if constexpr (std::same_as<S, CarWithTrailer>)
+    if constexpr (std::same_as<S, CarWithTrailer>) {
       add("hitch_margin", p_.hitch_margin);
-    else
+      add("hitch_gain", p_.hitch_gain);
+      add("reverse_lateral_gain", p_.reverse_lateral_gain);
+      add("reverse_intercept", p_.reverse_intercept);
+      add("reverse_heading_gain", p_.reverse_heading_gain);
+    } else
       add("turn_margin", p_.turn_margin);
     s += p_.allow_reverse ? " reverse=1" : " reverse=0";
     return s;
@@ -219,6 +250,65 @@ class FirstOrderPoseReaching {
       // Curvature omega / v as a steering angle: tan(phi) = l omega / v.
       return system_.clamp_control(Control(mean.v, std::atan(cp.wheelbase * mean.omega / mean.v)));
     }
+  }
+
+  /// Backing up (car only): the control and the time it expects to take.
+  struct Reversing {
+    Control control;
+    double time;
+  };
+
+  /// The car with trailer backing up to q (the car's goal pose, the trailer in line behind it),
+  /// when the trailer's goal lies behind it, within the cone |lateral| <= ahead + 5 cm, the
+  /// trailer facing away from it within 70 degrees; nullopt otherwise. The trailer, seen from
+  /// behind, is a forward vehicle (heading theta1 + pi, curvature -tan(hitch) / d: its centre
+  /// moves at v cos(hitch) along theta1 and turns at v sin(hitch) / d) that follows the line
+  /// through its goal pose: it heads for the line at an intercept angle of
+  /// reverse_lateral_gain per metre off it (at most reverse_intercept), turns toward that heading
+  /// at reverse_heading_gain per radian, within the curvature of hitch_margin of the hitch
+  /// limit; the car holds the hitch angle that gives this curvature (reverse_hitch). The time:
+  /// ahead plus lateral, at |min_vel|.
+  std::optional<Reversing> reverse(const State& x, const Config& q) const {
+    const auto& cp = system_.params();
+    const double d = cp.hitch_length;
+    const Eigen::Vector2d trailer(x[0] - d * std::cos(x[3]), x[1] - d * std::sin(x[3]));
+    const Eigen::Vector2d goal(q[0] - d * std::cos(q[2]), q[1] - d * std::sin(q[2]));
+    const double travel = q[2] + std::numbers::pi;  // the trailer's direction backing up
+    const Eigen::Vector2d along(std::cos(travel), std::sin(travel)), left(-along[1], along[0]);
+    const double ahead = (goal - trailer).dot(along);
+    const double lateral = (trailer - goal).dot(left);
+    const double heading = angle_difference(x[3] + std::numbers::pi, travel);
+    if (!(ahead > 0) || std::abs(lateral) > ahead + 0.05 || std::abs(heading) > 1.2)
+      return std::nullopt;
+    const double intercept =
+        -std::clamp(p_.reverse_lateral_gain * lateral, -p_.reverse_intercept, p_.reverse_intercept);
+    const double limit = p_.hitch_margin * cp.max_hitch_angle;
+    const double kappa_max = std::tan(limit) / d;
+    const double kappa = std::clamp(p_.reverse_heading_gain * angle_difference(intercept, heading),
+                                    -kappa_max, kappa_max);
+    const double hitch_reference = -std::atan(d * kappa);
+    return Reversing{reverse_hitch(x, hitch_reference), (ahead + std::abs(lateral)) / -cp.min_vel};
+  }
+
+  /// Backing up at min_vel, the car's curvature that brings the hitch angle to `reference`:
+  /// kappa0 = sin(hitch) / d + hitch_gain (hitch - reference). Backing up, hitch' = v (kappa0 -
+  /// sin(hitch) / d) with v < 0, so the error decays by e per 1 / hitch_gain metres backed;
+  /// unsteered (kappa0 = 0) the hitch angle of a reversing trailer grows: it jackknifes.
+  Control reverse_hitch(const State& x, double reference) const {
+    const auto& cp = system_.params();
+    const double hitch = CarWithTrailer::hitch_angle(x);
+    const double kappa0 = std::sin(hitch) / cp.hitch_length + p_.hitch_gain * (hitch - reference);
+    return system_.clamp_control(Control(cp.min_vel, std::atan(cp.wheelbase * kappa0)));
+  }
+
+  /// Every state of a period's hold of u from x within the system's bounds.
+  bool holds_in_bounds(const State& x, const Control& u) const {
+    State y = x;
+    for (int k = 1; k <= hold_steps_; ++k) {
+      y = system_.step(y, u, system_.time_step());
+      if (!system_.state_in_bounds(y)) return false;
+    }
+    return true;
   }
 
   /// Time to the goal when u is held for a period from x: the step at which the pose enters
@@ -280,6 +370,7 @@ class FirstOrderPoseReaching {
       for (double v : {cp.max_vel, 0.5 * cp.max_vel})
         for (double kappa : grid(-1.0 / tightest, 1.0 / tightest, 7))
           candidates_.push_back(system_.clamp_control(Control(v, std::atan(cp.wheelbase * kappa))));
+      reverses_ = p_.allow_reverse && cp.min_vel < 0;
     }
   }
 
@@ -288,6 +379,7 @@ class FirstOrderPoseReaching {
   int hold_steps_ = 1;
   WeightedMetric<3> goal_metric_ = system_.config_metric();
   detail::TurnModel model_;
+  bool reverses_ = false;  ///< the car backs up (allow_reverse and a negative min_vel)
   bool can_turn_on_spot_ = false;
   std::vector<Control> candidates_;
 };
