@@ -30,15 +30,16 @@ inline std::string dynobench_problem_file(const std::string& name) {
 
 /// Robot R's problem for Dynobench problem `name` (its own robot and model file), planned with
 /// RoGuE-DIRT for at most `iterations`, with seed 1, else 2, ... up to `seeds` until one solves;
-/// checks the plan as the program's users see it.
+/// checks the plan as the program's users see it. The roadmap is the program's (`o`: the robot's
+/// defaults) built on one thread.
 template <class R>
-void plans_and_checks(const std::string& name, std::uint64_t seeds, std::uint64_t iterations) {
+void plans_and_checks(const std::string& name, std::uint64_t seeds, std::uint64_t iterations,
+                      const cli::RoadmapOptions& o = cli::roadmap_options(R::defaults)) {
   CAPTURE(name);
   const Scenario sc = load_scenario(dynobench_problem_file(name));
   const typename R::System s = R::make(sc);
   const auto problem = R::problem(sc, 0, s, {.radius = 0.0});  // 0: Dynobench's 0.03
   const auto controller = R::pose_controller(s);
-  cli::RoadmapOptions o = cli::roadmap_options(R::defaults);
   const auto params = cli::build_params(o);
   auto built = build_roadmap(s, problem.validity, controller, R::roadmap_metric(s, o),
                              R::milestone_grid(sc, s, o), [&] {

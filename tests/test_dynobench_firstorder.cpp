@@ -574,7 +574,9 @@ TEST_CASE("first-order pose reaching: controls within bounds from random states"
     check(Unicycle1(Unicycle1Params::v2()), period);
     check(CarWithTrailer{}, period);
   }
-  // v1 and v2 never stop; the car drives forwards; v0 reverses toward a goal right behind it.
+  // v1 and v2 never stop; v0 reverses toward a goal right behind it; the car drives forward to
+  // a goal 2 m behind (backing up would take 20 s, the loop forward 15 s: test_car1_reversing.cpp
+  // has the goals it backs up to).
   const FirstOrderPoseReaching<Unicycle1> v0{Unicycle1(Unicycle1Params::v0())};
   CHECK(v0.control({0, 0, 0}, {-2, 0, 0})[0] < 0);
   const FirstOrderPoseReaching<Unicycle1> v2{Unicycle1(Unicycle1Params::v2())};

@@ -150,3 +150,19 @@ TEST_CASE("RoGuE plans quad2d's recoveries and fall_through, accepted by Dynoben
   plans_and_checks<cli::Quad2dRobot>("quad2d_v0/quad2d_recovery_wo_obs", 1, 2000);
   plans_and_checks<cli::Quad2dRobot>("quad2d_v0/fall_through", 2, 20000);
 }
+
+TEST_CASE("Quad2dRecoveryParams: describe names every knob; a bad one is refused by name") {
+  const Quad2d s;
+  const std::string d = Quad2dReaching(s).describe();
+  CHECK(d.find("lateral_reserve=0.2 flip_tie=0.01 full_thrust_error=0.6 fast_flip=1 "
+               "sooner_way=1") != std::string::npos);
+  CHECK(Quad2dReaching(s, {}, Quad2dRecoveryParams::off()).describe() != d);
+  CHECK_THROWS_WITH_AS(Quad2dReaching(s, {}, {.lateral_reserve = 1.0}),
+                       doctest::Contains("Quad2dRecoveryParams.lateral_reserve"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(Quad2dReaching(s, {}, {.flip_tie = -1.0}),
+                       doctest::Contains("Quad2dRecoveryParams.flip_tie"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(Quad2dReaching(s, {}, {.full_thrust_error = std::nan("")}),
+                       doctest::Contains("Quad2dRecoveryParams.full_thrust_error"),
+                       std::invalid_argument);
+}

@@ -8,7 +8,8 @@
 /// the controller RLG and RoGuE hand local goals to, and a roadmap over its configurations.
 ///
 /// - unicycle1 (unicycle1_v0, _v1, _v2) and car1 (car1_v0, the car with a trailer):
-///   first-order vehicles, FirstOrderPoseReaching, milestones over (x, y, heading);
+///   first-order vehicles, FirstOrderPoseReaching (the car backs its trailer up to a goal close
+///   behind), milestones over (x, y, heading);
 /// - quad2d (quad2d_v0): the planar rotor, Quad2dReaching, milestones where it hovers level;
 /// - quad2dpole (quad2dpole_v0): the planar rotor with a pole, Quad2dPoleLqr (it holds, it does
 ///   not swing the pole over), milestones hovering with the pole down or up;
@@ -173,11 +174,18 @@ struct Unicycle1Robot : FirstOrderDynobenchRobot<Unicycle1, Unicycle1Robot> {
 };
 
 /// Dynobench's car with one trailer (car1_v0), configurations (x, y, heading) with the trailer
-/// in line.
+/// in line. Its law backs up from further aside than the law's default (FirstOrderPoseParams::
+/// reverse_cone): Dynobench's goal is the full state, the trailer in line, and a parking slot is
+/// entered backing up (parallelpark_0: 3 of 3 seeds in 8000 iterations with this cone, 2 of 3 in
+/// 100000 with the default).
 struct Car1Robot : FirstOrderDynobenchRobot<CarWithTrailer, Car1Robot> {
   static constexpr std::string_view name = "car1";
   static constexpr std::array<std::string_view, 1> aliases{"car1_v0"};
   static constexpr std::string_view dynobench_model = "car1_v0";
+  static FirstOrderPoseReaching<CarWithTrailer> pose_controller(const CarWithTrailer& s) {
+    return FirstOrderPoseReaching<CarWithTrailer>(
+        s, {.reverse_cone = 1.0, .reverse_cone_offset = 0.05, .reverse_heading = 1.2});
+  }
 };
 
 /// The rotors' defaults (quad2d, quad2dpole, quad3d): decisions of one step (their laws are

@@ -35,14 +35,25 @@
 ///   LSL, RSR, LSR, RSL, LRL, RLR) whose left and right turns may have different radii: arcs at
 ///   the minimum speed and turn_margin of that side's largest rate (radius 0.25 / 0.4 = 0.625 m,
 ///   and 1.25 m to the right for unicycle1_v2), straights at max_vel.
-/// - The car with trailer: forward only (reversing a trailer is unstable, and the car reverses at
-///   0.1 m/s), all at max_vel, no turn tighter than the radius R at which the trailer's steady
+/// - The car with trailer, forward: all at max_vel, no turn tighter than the radius R at which
+///   the trailer's steady
 ///   hitch angle asin(d / R) is `hitch_margin` of its limit (0.8 x pi/4: R = 0.85 m for d = 0.5 m;
 ///   the car alone could turn at 0.14 m); the scored controls reach half-way from there to the
 ///   limit (R = 0.77 m). With the curvature within 1/R the hitch angle never exceeds the larger of
 ///   its start value and asin(d / R), since (theta0 - theta1)' = v (kappa - sin(theta0 - theta1) /
 ///   d); so a trailer that starts within its limit stays within it. The trailer is not steered: it
 ///   follows the car, and straightens behind it on every straight.
+/// - The car with trailer, backing up (allow_reverse, min_vel < 0): when the trailer's goal pose
+///   (in line behind q) lies behind the trailer within a cone (reverse_cone) and backing up
+///   there at |min_vel| (ahead plus aside) is sooner than the forward path plus three hitch
+///   lengths of straightening. Backing up, a trailer is unstable (the hitch angle grows: it
+///   jackknifes), so it is steered: seen from behind it is a forward vehicle of curvature
+///   -tan(hitch) / d, which follows the line through its goal pose (a damped approach, within the
+///   curvature of hitch_margin of the limit), and the car's curvature sin(hitch) / d +
+///   hitch_gain (hitch - reference) holds the hitch angle that gives it (its error decays by e
+///   per 1 / hitch_gain metres backed). Arriving at the goal on the line with the hitch
+///   straight is arriving at the full state, the trailer in line: what a forward approach gets
+///   only after a long straight. This is what parks the car in Dynobench's parallelpark_0.
 ///
 /// Measured (tests/test_dynobench_firstorder.cpp, "first-order pose reaching: 50 random starts
 /// and goals", run with -s to print): 50 seeded random start and goal poses in a 6 x 6 m empty
@@ -62,7 +73,10 @@
 ///   car1_v0        0.1 s    100% (11.8 s)  100% (13.6 s)  100% (19.3 s)
 ///
 /// With the trailer starting bent (uniform within its limit), eps 0.1: 100% at both periods.
-/// No rollout ever left the hitch limit. A call costs one path plan, plus (step 3) one hold of a
+/// No rollout ever left the hitch limit. With the trailer's goal in line (Dynobench's full-state
+/// goal, 0.03 in its distance), tests/test_car1_reversing.cpp: from 1 m ahead of the goal and up
+/// to 0.45 m aside (a parallel park) 46% of 200 seeded starts, forward only 2%; from 0.05-0.4 m
+/// ahead with small errors 26% against 1%. A call costs one path plan, plus (step 3) one hold of a
 /// period and one plan per scored control (22 for a unicycle, 15 for the car): the 1300 rollouts
 /// of the table take about a second (-O1).
 
@@ -124,6 +138,17 @@ struct FirstOrderPoseParams {
   double reverse_lateral_gain = 4.0;
   double reverse_intercept = 0.6;
   double reverse_heading_gain = 8.0;
+  /// Car only: backing up is tried when the trailer's goal lies behind it within |lateral| <=
+  /// reverse_cone ahead + reverse_cone_offset (m), the trailer facing away from it within
+  /// reverse_heading (rad). Outside the cone the line is not met before the goal. Measured
+  /// (tests/test_car1_reversing.cpp, test_dynobench_firstorder.cpp): this cone keeps the car's
+  /// pose reaching as it was without reversing (eps 0.03: 84% and 100% at 1 s and 0.1 s holds);
+  /// the wider one Car1Robot uses (1, 0.05 m, 1.2 rad) backs up from further aside, which
+  /// Dynobench's full-state goal in a parking slot needs, but then often drives back and forth
+  /// near a pose goal (56% and 66%).
+  double reverse_cone = 0.5;
+  double reverse_cone_offset = 0.02;
+  double reverse_heading = 0.6;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const {
@@ -138,6 +163,10 @@ struct FirstOrderPoseParams {
     checked(reverse_intercept, {.min = 0, .max = std::numbers::pi / 2, .min_exclusive = true},
             "FirstOrderPoseParams.reverse_intercept");
     checked(reverse_heading_gain, kPositive, "FirstOrderPoseParams.reverse_heading_gain");
+    checked(reverse_cone, kNonNegative, "FirstOrderPoseParams.reverse_cone");
+    checked(reverse_cone_offset, kNonNegative, "FirstOrderPoseParams.reverse_cone_offset");
+    checked(reverse_heading, {.min = 0, .max = std::numbers::pi},
+            "FirstOrderPoseParams.reverse_heading");
   }
 };
 
@@ -215,6 +244,9 @@ class FirstOrderPoseReaching {
       add("reverse_lateral_gain", p_.reverse_lateral_gain);
       add("reverse_intercept", p_.reverse_intercept);
       add("reverse_heading_gain", p_.reverse_heading_gain);
+      add("reverse_cone", p_.reverse_cone);
+      add("reverse_cone_offset", p_.reverse_cone_offset);
+      add("reverse_heading", p_.reverse_heading);
     } else
       add("turn_margin", p_.turn_margin);
     s += p_.allow_reverse ? " reverse=1" : " reverse=0";
@@ -259,11 +291,12 @@ class FirstOrderPoseReaching {
   };
 
   /// The car with trailer backing up to q (the car's goal pose, the trailer in line behind it),
-  /// when the trailer's goal lies behind it, within the cone |lateral| <= ahead + 5 cm, the
-  /// trailer facing away from it within 70 degrees; nullopt otherwise. The trailer, seen from
-  /// behind, is a forward vehicle (heading theta1 + pi, curvature -tan(hitch) / d: its centre
-  /// moves at v cos(hitch) along theta1 and turns at v sin(hitch) / d) that follows the line
-  /// through its goal pose: it heads for the line at an intercept angle of
+  /// when the trailer's goal lies behind it, within the cone |lateral| <= reverse_cone ahead +
+  /// reverse_cone_offset, the trailer facing away from it within reverse_heading; nullopt
+  /// otherwise. The
+  /// trailer, seen from behind, is a forward vehicle (heading theta1 + pi, curvature -tan(hitch) /
+  /// d: its centre moves at v cos(hitch) along theta1 and turns at v sin(hitch) / d) that follows
+  /// the line through its goal pose: it heads for the line at an intercept angle of
   /// reverse_lateral_gain per metre off it (at most reverse_intercept), turns toward that heading
   /// at reverse_heading_gain per radian, within the curvature of hitch_margin of the hitch
   /// limit; the car holds the hitch angle that gives this curvature (reverse_hitch). The time:
@@ -278,7 +311,8 @@ class FirstOrderPoseReaching {
     const double ahead = (goal - trailer).dot(along);
     const double lateral = (trailer - goal).dot(left);
     const double heading = angle_difference(x[3] + std::numbers::pi, travel);
-    if (!(ahead > 0) || std::abs(lateral) > ahead + 0.05 || std::abs(heading) > 1.2)
+    if (!(ahead > 0) || std::abs(lateral) > p_.reverse_cone * ahead + p_.reverse_cone_offset ||
+        std::abs(heading) > p_.reverse_heading)
       return std::nullopt;
     const double intercept =
         -std::clamp(p_.reverse_lateral_gain * lateral, -p_.reverse_intercept, p_.reverse_intercept);
