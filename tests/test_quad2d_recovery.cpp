@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <string>
 
 #include "dynobench_plan_check.hpp"
@@ -20,8 +19,6 @@ using namespace rogue;
 using namespace rogue::test;
 
 namespace {
-
-constexpr double pi = std::numbers::pi;
 
 /// How the starts of a rate test are drawn: at rest level or at any tilt, or moving.
 struct StartSet {
