@@ -5,7 +5,7 @@
 // independently and judged by check_dynobench_trajectory.
 #include <doctest/doctest.h>
 
-#include "plan_check.hpp"
+#include "dynobench_plan_check.hpp"
 
 #include <Eigen/Core>
 #include <cmath>
@@ -25,57 +25,10 @@
 #include "rogue/rogue_tree.hpp"
 
 using namespace rogue;
-
-namespace {
-
-std::string problem_file(const std::string& name) {
-  return std::string(ROGUE_SCENARIO_DIR) + "/dynobench/" + name + ".yaml";
-}
-
-/// Robot R's problem for Dynobench problem `name` (its own robot and model file), planned with
-/// RoGuE-DIRT for at most `iterations`, with seed 1, else 2, ... up to `seeds` until one solves;
-/// checks the plan as the program's users see it.
-template <class R>
-void plans_and_checks(const std::string& name, std::uint64_t seeds, std::uint64_t iterations) {
-  CAPTURE(name);
-  const Scenario sc = load_scenario(problem_file(name));
-  const typename R::System s = R::make(sc);
-  const auto problem = R::problem(sc, 0, s, {.radius = 0.0});  // 0: Dynobench's 0.03
-  const auto controller = R::pose_controller(s);
-  cli::RoadmapOptions o = cli::roadmap_options(R::defaults);
-  const auto params = cli::build_params(o);
-  auto built = build_roadmap(s, problem.validity, controller, R::roadmap_metric(s, o),
-                             R::milestone_grid(sc, s, o), [&] {
-                               auto p = params;
-                               p.threads = 1;
-                               p.progress = nullptr;
-                               return p;
-                             }());
-  REQUIRE(built.num_milestones() > 0);
-  const auto roadmap = std::make_shared<const decltype(built)>(std::move(built));
-  auto solve = [&](std::uint64_t seed) {
-    RogueTree<std::decay_t<decltype(problem)>, std::decay_t<decltype(controller)>> planner(
-        problem, controller, roadmap,
-        {.connection = params, .goal_leg = 10.0, .leg = R::defaults.leg}, seed);
-    return planner.solve({.iterations = iterations, .stop_at_first_solution = true});
-  };
-  auto sol = solve(1);
-  for (std::uint64_t seed = 2; seed <= seeds && !sol.solved; ++seed) sol = solve(seed);
-  MESSAGE(name << ": " << std::string(sol.solved ? "solved" : "NOT solved") << " after "
-               << sol.stats.iterations << " iterations, cost " << sol.cost << " s, "
-               << roadmap->num_milestones() << " milestones, " << roadmap->num_edges() << " edges");
-  REQUIRE(sol.solved);
-  CHECK(sol.valid);
-  check_plan_independently(problem, sol);
-  CHECK(sol.goal_distance < 0.03);
-  const auto report = check_dynobench_trajectory(s, sc, 0, to_dynobench_trajectory(sol));
-  CHECK_MESSAGE(report.feasible(), report.str());
-}
-
-}  // namespace
+using namespace rogue::test;
 
 TEST_CASE("DynobenchValidity: the checker's bounds and shapes, no slack") {
-  const Scenario sc = load_scenario(problem_file("quad2d_v0/quad_obs_column"));
+  const Scenario sc = load_scenario(dynobench_problem_file("quad2d_v0/quad_obs_column"));
   const Quad2d s = cli::Quad2dRobot::make(sc);
   const auto v = cli::Quad2dRobot::validity(sc, s);
   Quad2d::State x = Quad2d::State::Zero();
@@ -113,7 +66,7 @@ TEST_CASE("DynobenchValidity: the checker's bounds and shapes, no slack") {
 }
 
 TEST_CASE("load_scenario reads a 3-D world: its boxes as Dynobench's 3-D reader does, a top view") {
-  const std::string file = problem_file("quadrotor_v0/window");
+  const std::string file = dynobench_problem_file("quadrotor_v0/window");
   const Scenario sc = load_scenario(file);
   const DynobenchWorld3d oracle = load_dynobench_world_3d(file);
   REQUIRE(sc.world_3d);
@@ -142,7 +95,7 @@ TEST_CASE("load_scenario reads a 3-D world: its boxes as Dynobench's 3-D reader 
                        doctest::Contains("mixed.yaml: environment.max: expected a list of 3"),
                        ScenarioError);
   // A planar robot refuses a 3-D world, and the quadrotor a planar one, by key.
-  const Scenario planar = load_scenario(problem_file("quad2d_v0/empty_0"));
+  const Scenario planar = load_scenario(dynobench_problem_file("quad2d_v0/empty_0"));
   CHECK_THROWS_WITH_AS(cli::Quad3dRobot::world(planar), doctest::Contains("environment.min"),
                        ScenarioError);
   CHECK_THROWS_WITH_AS(cli::Quad2dRobot::world(sc), doctest::Contains("environment.min"),
@@ -152,14 +105,14 @@ TEST_CASE("load_scenario reads a 3-D world: its boxes as Dynobench's 3-D reader 
 TEST_CASE("the milestones of the rest configurations are those configurations") {
   // The acrobot's: hanging and upright; the pole's: down and up at each position (an open grid
   // axis holds its cells' centres, which would put the pole or the arm at pi / 2).
-  const Scenario ac = load_scenario(problem_file("acrobot_v0/swing_up_empty"));
+  const Scenario ac = load_scenario(dynobench_problem_file("acrobot_v0/swing_up_empty"));
   const Acrobot acrobot = cli::AcrobotRobot::make(ac);
   const auto a = grid_configurations(cli::AcrobotRobot::milestone_grid(
       ac, acrobot, cli::roadmap_options(cli::AcrobotRobot::defaults)));
   REQUIRE(a.size() == 2);
   CHECK(a[0] == Eigen::Vector2d(0, 0));
   CHECK(a[1] == Eigen::Vector2d(std::numbers::pi, 0));
-  const Scenario pc = load_scenario(problem_file("quad2dpole_v0/move_with_down"));
+  const Scenario pc = load_scenario(dynobench_problem_file("quad2dpole_v0/move_with_down"));
   const Quad2dPole pole = cli::Quad2dPoleRobot::make(pc);
   const auto p = grid_configurations(cli::Quad2dPoleRobot::milestone_grid(
       pc, pole, cli::roadmap_options(cli::Quad2dPoleRobot::defaults)));
@@ -182,7 +135,7 @@ TEST_CASE("a Dynobench type that is a robot's alias names its own model file") {
   CHECK(cli::dynobench_robot_type<L>("unicycle1") == "unicycle1_v0");
   CHECK(cli::dynobench_robot_type<L>("acrobot_v0") == "acrobot_v0");  // not in L: as it is
   // The robot made for a quadrotor_v1 problem is the omplapp model (thrust and torques).
-  const Scenario sc = load_scenario(problem_file("quadrotor_v1/empty_0_easy"));
+  const Scenario sc = load_scenario(dynobench_problem_file("quadrotor_v1/empty_0_easy"));
   CHECK(cli::Quad3dRobot::make(sc).name() == "quad3d_omplapp");
 }
 
@@ -199,7 +152,7 @@ TEST_CASE("a Dynobench problem's start or goal that the checker refuses is refus
 }
 
 TEST_CASE("the goal region is Dynobench's: the goal state within 0.03 in the model's distance") {
-  const Scenario sc = load_scenario(problem_file("quad2d_v0/empty_0"));
+  const Scenario sc = load_scenario(dynobench_problem_file("quad2d_v0/empty_0"));
   const Quad2d s = cli::Quad2dRobot::make(sc);
   const auto p = cli::Quad2dRobot::problem(sc, 0, s, {.radius = 0.0});
   Quad2d::State g = Quad2d::State::Zero();

@@ -4,7 +4,7 @@
 // with it, the plan accepted by Dynobench's checker.
 #include <doctest/doctest.h>
 
-#include "dynobench_plan_outcomes.hpp"
+#include "dynobench_plan_check.hpp"
 
 #include <Eigen/Core>
 #include <cmath>
@@ -22,6 +22,7 @@
 #include "rogue/systems/dynobench/quad2dpole.hpp"
 
 using namespace rogue;
+using namespace rogue::test;
 
 namespace {
 
@@ -164,11 +165,11 @@ TEST_CASE("Quad2dPoleSwingUp swings the pole up from hanging, within the bounds"
 }
 
 TEST_CASE("RoGuE with Quad2dPoleSwingUp plans Dynobench's `up`, accepted by its checker") {
-  dynobench_plans_and_checks<cli::Quad2dPoleRobot>("quad2dpole_v0/up", 3, 20000);
+  plans_and_checks<cli::Quad2dPoleRobot>("quad2dpole_v0/up", 3, 20000);
 }
 
 TEST_CASE("RoGuE with Quad2dPoleSwingUp plans Dynobench's window_easy, accepted by its checker") {
-  dynobench_plans_and_checks<cli::Quad2dPoleRobot>("quad2dpole_v0/window_easy", 1, 30000);
+  plans_and_checks<cli::Quad2dPoleRobot>("quad2dpole_v0/window_easy", 1, 30000);
 }
 
 // The measurement of docs/dynobench.md ("quad2dpole: upright goals"): every quad2dpole problem,
