@@ -121,7 +121,7 @@ add_test(NAME compile_fail_wrong_size_controller
   COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
           -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/wrong_size_controller.cpp
           "-DINCLUDES=${PROJECT_SOURCE_DIR}/include;$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>"
-          "-DEXPECT=satisfaction of [^A-Za-z]*Controller<|not satisfy [^A-Za-z]*Controller[^A-Za-z]"
+          "-DEXPECT=satisfaction of [^A-Za-z]*Controller<|not satisfy [^A-Za-z]*Controller[^A-Za-z]|.Controller<[^>]*>. evaluated to false"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/expect_compile_error.cmake)
 
 # README's C++ snippets are lines of test files that CI compiles.

@@ -197,8 +197,12 @@ TEST_CASE("quad2d_reaching: reach rates from rest, level and at any tilt") {
     Rng rng(1);
     Rates rates;
     for (int i = 0; i < 50; ++i) {
-      const Quad2d::Config start(rng.uniform(0, 5), rng.uniform(0, 5), any_tilt ? rng.angle() : 0);
-      const Quad2d::Config goal(rng.uniform(0, 5), rng.uniform(0, 5), 0);
+      // Each coordinate drawn last to first (g++'s order for the call's arguments, which C++
+      // leaves unspecified): the rates measured stay those of every compiler.
+      const double start_yaw = any_tilt ? rng.angle() : 0, start_z = rng.uniform(0, 5);
+      const Quad2d::Config start(rng.uniform(0, 5), start_z, start_yaw);
+      const double goal_z = rng.uniform(0, 5);
+      const Quad2d::Config goal(rng.uniform(0, 5), goal_z, 0);
       rates.add(roll(s, c, s.from_config(start), goal, c.target(goal), 10.0));
     }
     const std::string line =
@@ -220,10 +224,14 @@ TEST_CASE("quad3d_reaching: reach rates from rest, level and at any attitude, bo
       Rng rng(2);
       Rates rates;
       for (int i = 0; i < 50; ++i) {
-        const Quad3d::Config start(rng.uniform(0, 5), rng.uniform(0, 5), rng.uniform(0, 5),
-                                   rng.angle());
-        const Quad3d::Config goal(rng.uniform(0, 5), rng.uniform(0, 5), rng.uniform(0, 5),
-                                  rng.angle());
+        // Drawn last coordinate first, as g++ evaluates the constructor's arguments (the order
+        // is unspecified): the same starts and goals under every compiler.
+        auto config = [&rng] {
+          const double yaw = rng.angle(), z = rng.uniform(0, 5), y = rng.uniform(0, 5);
+          return Quad3d::Config(rng.uniform(0, 5), y, z, yaw);
+        };
+        const Quad3d::Config start = config();
+        const Quad3d::Config goal = config();
         Quad3d::State x = s.from_config(start);
         if (any_attitude) x.segment<4>(3) = random_attitude(rng);
         rates.add(roll(s, c, x, goal, c.target(goal), 10.0));
@@ -338,10 +346,13 @@ TEST_CASE("quad2dpole_lqr: reach rates about the pole hanging down and standing 
     Rng rng(3);
     Rates rates;
     for (int i = 0; i < 50; ++i) {
-      const Quad2dPole::Config start(
-          rng.uniform(0, 3), rng.uniform(0, 3), rng.uniform(-row.yaw_spread, row.yaw_spread),
-          row.start_pole + rng.uniform(-row.pole_spread, row.pole_spread));
-      const Quad2dPole::Config goal(rng.uniform(0, 3), rng.uniform(0, 3), 0, row.goal_pole);
+      // Drawn last coordinate first, as g++ evaluates the constructor's arguments (the order is
+      // unspecified): the same starts and goals under every compiler.
+      const double pole = row.start_pole + rng.uniform(-row.pole_spread, row.pole_spread);
+      const double yaw = rng.uniform(-row.yaw_spread, row.yaw_spread), z = rng.uniform(0, 3);
+      const Quad2dPole::Config start(rng.uniform(0, 3), z, yaw, pole);
+      const double goal_z = rng.uniform(0, 3);
+      const Quad2dPole::Config goal(rng.uniform(0, 3), goal_z, 0, row.goal_pole);
       rates.add(roll(s, c, s.from_config(start), goal, c.target(goal), 15.0));
     }
     CHECK(rates.control_violations == 0);

@@ -24,6 +24,14 @@ using namespace rogue;
 
 namespace {
 
+/// A point uniform in [lo, hi]^3, drawn z first: the order in which g++ evaluated the
+/// `Eigen::Vector3d(rng.uniform(..), ...)` these tests' seeded figures were measured with (C++
+/// leaves it unspecified), now the same under every compiler.
+Eigen::Vector3d uniform3(Rng& rng, double lo, double hi) {
+  const double z = rng.uniform(lo, hi), y = rng.uniform(lo, hi);
+  return Eigen::Vector3d(rng.uniform(lo, hi), y, z);
+}
+
 const std::string dyno_dir = std::string(ROGUE_SCENARIO_DIR) + "/dynobench";
 const std::string fixture_dir = std::string(ROGUE_TEST_DATA_DIR) + "/dynobench";
 const std::array<const char*, 6> problems = {"empty_0_easy", "empty_1_easy",      "quad_one_obs",
@@ -697,19 +705,17 @@ TEST_CASE("sphere against boxes: the exact test agrees with sampled points of th
     CAPTURE(trial);
     std::vector<Box3> boxes;
     const int n = 1 + static_cast<int>(rng.uniform(0, 4));
-    for (int i = 0; i < n; ++i)
-      boxes.push_back(
-          {Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)),
-           Eigen::Vector3d(rng.uniform(0.05, 1), rng.uniform(0.05, 1), rng.uniform(0.05, 1))});
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector3d centre = uniform3(rng, -1, 1);
+      boxes.push_back({centre, uniform3(rng, 0.05, 1)});
+    }
     const BoxWorld3d world(Eigen::Vector3d::Constant(-2), Eigen::Vector3d::Constant(2), boxes);
-    Sphere s{
-        Eigen::Vector3d(rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5)),
-        rng.uniform(0.1, 0.5)};
+    Sphere s{uniform3(rng, -1.5, 1.5), rng.uniform(0.1, 0.5)};
     // Half the cases are near-misses and near-hits: the centre placed a hair's width from the
     // first box's surface plus the radius, in a random direction.
     if (trial % 2 == 0) {
       const Box3& b = boxes.front();
-      Eigen::Vector3d dir(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+      Eigen::Vector3d dir = uniform3(rng, -1, 1);
       dir.normalize();
       const Eigen::Vector3d on_surface = (b.center + 10 * dir).cwiseMax(b.lo()).cwiseMin(b.hi());
       s.center = on_surface + dir * (s.radius + rng.uniform(-0.05, 0.05));
@@ -795,11 +801,10 @@ TEST_CASE("3-D world: a motion between two free states is checked along the way"
   const BoxWorld3dValidity<Quad3d> cv(cluttered, s);
   int accepted = 0, refused = 0, blocked = 0;
   for (int trial = 0; trial < 1000; ++trial) {
-    const State from =
-        s.from_config(Eigen::Vector4d(rng.uniform(0, 4), rng.uniform(0, 4), rng.uniform(0, 4), 0));
+    const Eigen::Vector3d p = uniform3(rng, 0, 4);
+    const State from = s.from_config(Eigen::Vector4d(p.x(), p.y(), p.z(), 0));
     State to = from;
-    to.head<3>() +=
-        Eigen::Vector3d(rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6));
+    to.head<3>() += uniform3(rng, -0.6, 0.6);
     if (!cv.is_valid(from) || !cv.is_valid(to)) continue;
     bool all_free = true;
     for (int i = 0; i <= 1000; ++i) {

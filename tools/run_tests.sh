@@ -22,18 +22,23 @@ stage() {
 }
 # Formatting first: it takes a second and a mismatch is cheaper to see before a long build.
 git ls-files '*.hpp' '*.cpp' | xargs clang-format --dry-run -Werror
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DROGUE_LIBRARY_TESTS=OFF
+# -O2, not Release's -O3: the tests need an optimised build, not the last percent of speed, and
+# the program's units (most of CI's CPU) compile in about 16% less time.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" \
+  -DROGUE_LIBRARY_TESTS=OFF
 cmake --build build -j"$jobs"
 stage "release build"
 ctest --test-dir build -j"$jobs" --output-on-failure
 stage "release tests"
 # The OMPL adapter's tests run in the Release build only (under the sanitizers they passed when
 # written, and they would add ~2.5 min to CI).
-# -O1 with line tables only (-g1: enough for the sanitizers' reports; full -g took 40% longer).
-# (clang++ 14 would compile it in half of g++'s time, but five seeded tests then take other
-# random paths and fail: docs/reliability.md, "What CI pays for this".)
+# clang++ 14 (it compiles the library's tests in 40% of g++'s time, and so they are built by
+# both compilers: g++ in the build above) at -O1 with line tables only (-g1: enough for the
+# sanitizers' reports; full -g took 40% longer). Seeded tests give the same results under both:
+# no test or library draw depends on the unspecified order of a call's arguments
+# (docs/reliability.md, "What CI pays for this").
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DROGUE_SANITIZE=ON \
-  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+  -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
   -DROGUE_BUILD_EXAMPLES=OFF -DROGUE_BUILD_BENCHMARKS=OFF -DROGUE_WITH_OMPL=OFF -DROGUE_WITH_MPI=OFF
 cmake --build build-sanitize -j"$jobs"
 stage "sanitizer build"
@@ -54,9 +59,9 @@ cmake --build build-tsan -j"$jobs" --target rogue_cli
 tools/check_threads_tsan.sh build-tsan/bin/rogue build-tsan/runs
 stage "thread sanitizer"
 # clang++ 14 compiles the library (portability: g++ 12 accepts what clang rejects, e.g. sized
-# deallocation without -fsized-deallocation), syntax and semantics only: every public header in
-# one translation unit, every library test file (which instantiates the templates; the MuJoCo
-# one needs MuJoCo's headers and is left out), and each header on its own
+# deallocation without -fsized-deallocation): the sanitizer build above compiled the library's
+# tests (which instantiate the templates); here, syntax and semantics only, every public header
+# in one translation unit, the tests the sanitizer build leaves out, and each header on its own
 # (tools/check_headers.sh; the build checks the optional adapters' headers, which need their
 # packages, and the umbrella with g++). Its directory shares nothing with g++.
 mkdir -p build-clang
@@ -65,7 +70,7 @@ mkdir -p build-clang
 clang_check=(clang++-14 -std=c++20 -fsyntax-only -Wall -Wextra -Iinclude -Itests
              -isystem /usr/include/eigen3 -DROGUE_TEST_DATA_DIR='"tests/data"'
              -DROGUE_SCENARIO_DIR='"examples/scenarios"')
-{ echo build-clang/all_headers.cpp; ls tests/test_*.cpp | grep -v test_mujoco; } |
+{ echo build-clang/all_headers.cpp; echo tests/test_dynobench_planning.cpp; } |
   xargs -P"$jobs" -I{} "${clang_check[@]}" {}
 tools/check_headers.sh build-clang/headers "$jobs"
 stage "clang++ check"
