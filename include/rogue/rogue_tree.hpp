@@ -23,6 +23,8 @@
 /// - `propagator<state_check>` (default) or `propagator<swept_check>`: used for the tree, the
 ///   query's connection and the re-validation of plans;
 /// - `roadmap_metric<M>`: the roadmap's configuration metric type (default WeightedMetric<N>);
+/// - `roadmap_type<R>`: the roadmap's type (default Roadmap<Config, M>), e.g. MappedRoadmap to
+///   plan on a roadmap file where it lies (roadmap/mapped_roadmap.hpp);
 /// - `improve<I>`: plan improvement between growth phases (default no_improvement, or
 ///   ControllerShortcut<C>: improvement/shortcut.hpp), given to the constructor.
 ///
@@ -58,27 +60,43 @@ template <class Algorithm>
 struct tree : option_tag<Algorithm> {};
 template <class Metric>
 struct roadmap_metric : option_tag<Metric> {};
+/// The roadmap's type, a PlanningRoadmap over the problem's configurations: Roadmap<Config,
+/// Metric> by default, or a MappedRoadmap (a file's arrays where they lie).
+template <class Map>
+struct roadmap_type : option_tag<Map> {};
 
 namespace detail {
 
 template <class O>
 inline constexpr bool is_rogue_tree_option =
     is_option<tree, O>::value || is_option<roadmap_metric, O>::value ||
+    is_option<roadmap_type, O>::value ||
     is_option<nearest, O>::value || is_option<propagator, O>::value || is_option<improve, O>::value;
 
-template <int N, class... Options>
+template <class Config, class... Options>
 struct RogueTreeOptions {
+  static constexpr int N = Config::RowsAtCompileTime;
   static_assert((... && !is_option<expansion, Options>::value),
                 "rogue: RogueTree always expands with RoGuE; use Dirt or Rrt for other expansions");
   static_assert((... && is_rogue_tree_option<Options>),
                 "rogue: unknown RogueTree option; expected rogue::tree<A>, rogue::nearest<S>, "
-                "rogue::propagator<P>, rogue::roadmap_metric<M> or rogue::improve<I>");
+                "rogue::propagator<P>, rogue::roadmap_metric<M>, rogue::roadmap_type<R> or "
+                "rogue::improve<I>");
   using Algorithm = typename select_option<tree, dirt, Options...>::type;
   static_assert(std::is_same_v<Algorithm, dirt> || std::is_same_v<Algorithm, rrt>,
                 "rogue: tree<A> takes rogue::dirt or rogue::rrt");
   using Nearest = typename select_option<nearest, kd_tree, Options...>::type;
   using Propagation = typename select_option<propagator, state_check, Options...>::type;
-  using Metric = typename select_option<roadmap_metric, WeightedMetric<N>, Options...>::type;
+  using Map = typename select_option<
+      roadmap_type,
+      Roadmap<Config, typename select_option<roadmap_metric, WeightedMetric<N>, Options...>::type>,
+      Options...>::type;
+  static_assert(PlanningRoadmap<Map> && std::is_same_v<typename Map::ConfigType, Config>,
+                "rogue: roadmap_type<R> takes a PlanningRoadmap over the problem's Config");
+  using Metric = typename Map::MetricType;
+  static_assert(std::is_same_v<Metric, typename select_option<roadmap_metric, Metric,
+                                                              Options...>::type>,
+                "rogue: roadmap_metric<M> and roadmap_type<R> name different metrics");
   using Improver = typename select_option<improve, no_improvement, Options...>::type;
 };
 
@@ -110,14 +128,14 @@ struct RogueTreeParams {
 template <class ProblemT, class ControllerT, class... Options>
 class RogueTree {
   using Config = typename ProblemT::Config;
-  using Opts = detail::RogueTreeOptions<Config::RowsAtCompileTime, Options...>;
+  using Opts = detail::RogueTreeOptions<Config, Options...>;
 
  public:
   using S = typename ProblemT::SystemType;
   using Metric = typename Opts::Metric;
-  using RoadmapType = Roadmap<Config, Metric>;
-  using Query = RoadmapQuery<Config, Metric>;
-  using Guide = WavefrontGuide<S, Metric>;
+  using RoadmapType = typename Opts::Map;
+  using Query = RoadmapQuery<Config, Metric, RoadmapType>;
+  using Guide = WavefrontGuide<S, Metric, RoadmapType>;
   using ExpansionType = RogueExpansion<ControllerT, Guide>;
   using Propagation = typename Opts::Propagation;
   using ImproverType = typename Opts::Improver;

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <array>
-#include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -26,20 +25,21 @@ namespace rogue {
 /// shown) and, when `query` is given, the milestones coloured by its wavefront (blue near the goal,
 /// red far, grey where the goal is unreachable) and the successor path from the start. `headings`:
 /// axis 2 is a heading, shown as an offset of each milestone's dot.
-template <class Config, class Metric>
-void draw_roadmap(SvgCanvas& canvas, const Roadmap<Config, Metric>& roadmap,
-                  const RoadmapQuery<Config, Metric>* query, bool headings = true,
+template <PlanningRoadmap Map, class Config = typename Map::ConfigType,
+          class Metric = typename Map::MetricType>
+void draw_roadmap(SvgCanvas& canvas, const Map& roadmap,
+                  const RoadmapQuery<Config, Metric, Map>* query, bool headings = true,
                   std::size_t max_edges = 3000) {
   std::vector<std::array<double, 4>> segs;
   std::unordered_set<std::uint64_t> pairs;
-  const auto& g = roadmap.graph();
-  for (auto [e, end] = boost::edges(g); e != end; ++e) {
-    const std::uint64_t u = boost::source(*e, g), v = boost::target(*e, g);
-    if (!pairs.insert(std::min(u, v) << 32 | std::max(u, v)).second) continue;
-    const auto& a = roadmap.milestone(u);
-    const auto& b = roadmap.milestone(v);
-    segs.push_back({a[0], a[1], b[0], b[1]});
-  }
+  for (std::uint64_t u = 0; u < roadmap.num_milestones(); ++u)
+    for (std::size_t j = 0, d = roadmap.out_degree(u); j < d; ++j) {
+      const std::uint64_t v = roadmap.out_edge(u, j).target;
+      if (!pairs.insert(std::min(u, v) << 32 | std::max(u, v)).second) continue;
+      const auto& a = roadmap.milestone(u);
+      const auto& b = roadmap.milestone(v);
+      segs.push_back({a[0], a[1], b[0], b[1]});
+    }
   const std::size_t all = segs.size();
   if (max_edges > 0 && all > max_edges) {
     std::vector<std::array<double, 4>> kept;

@@ -153,7 +153,7 @@ class KdTree : private detail::KdTreeBase<Point, Metric> {
 
  private:
   using Base::box_hi_, Base::box_lo_, Base::leaves_, Base::live_, Base::metric_, Base::nodes_,
-      Base::pad_, Base::reach_, Base::removed_, Base::root_;
+      Base::axes_, Base::reach_, Base::removed_, Base::root_;
   using Base::D;
   using Base::goes_high, Base::normalized;
   using typename Base::Leaf;
@@ -176,7 +176,7 @@ class KdTree : private detail::KdTreeBase<Point, Metric> {
     for (std::size_t j = 0; j < D; ++j) {
       const int a = static_cast<int>(j);
       q.gap[j] =
-          metric_.squared_axis_gap(a, q.point[a], box_lo_[j] - pad_[j], box_hi_[j] + pad_[j]);
+          metric_.squared_axis_gap(a, q.point[a], box_lo_[j] - axes_.pad[j], box_hi_[j] + axes_.pad[j]);
       bound += q.gap[j];
     }
     if (bound <= c.subtree_limit(nodes_[root_])) search(root_, q, c, bound);
@@ -197,7 +197,7 @@ class KdTree : private detail::KdTreeBase<Point, Metric> {
       const int a = n.axis;
       const auto ai = static_cast<std::size_t>(a);
       const double v = q.point[a];
-      const double lo = q.lo[ai], hi = q.hi[ai], gap = q.gap[ai], pad = pad_[ai];
+      const double lo = q.lo[ai], hi = q.hi[ai], gap = q.gap[ai], pad = axes_.pad[ai];
       // Inside a child's interval the gap is zero on any axis, wrapped or not; only the other
       // child needs the metric.
       const double gap_low = v >= lo && v <= n.low_max

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "rogue/concepts/distance.hpp"
+#include "rogue/nn/axis_wrap.hpp"
 
 namespace rogue {
 namespace detail {
@@ -35,20 +36,7 @@ class KdTreeBase {
   // more half-empty leaves.
   static constexpr std::size_t bucket_size = 24;
 
-  explicit KdTreeBase(Metric metric) : metric_(std::move(metric)) {
-    for (int a = 0; a < dimension; ++a) {
-      const auto i = static_cast<std::size_t>(a);
-      lower_[i] = metric_.axis_lower(a);
-      upper_[i] = metric_.axis_upper(a);
-      wrapped_[i] = std::isfinite(lower_[i]) && std::isfinite(upper_[i]);
-      // Wrapped-axis gaps pass through a wrap-around whose rounding (a few ulps of the period) is
-      // not monotone; widening the interval by far more than that keeps the bound a lower bound.
-      pad_[i] = wrapped_[i] ? (upper_[i] - lower_[i]) * 1e-10 : 0.0;
-      // Squared weight of the axis, probed through the metric: it ranks axes for splitting
-      // (a zero-weight axis is never split on) and affects nothing else.
-      scale_[i] = metric_.squared_axis_gap(a, 0.0, 1.0, 1.0);
-    }
-  }
+  explicit KdTreeBase(Metric metric) : metric_(std::move(metric)), axes_(metric_) {}
 
   std::size_t insert(const Point& p) {
     if (points_.size() >= none) throw std::length_error("KdTree: more than 2^32 - 1 points");
@@ -212,19 +200,7 @@ class KdTreeBase {
     return a;
   }
 
-  Point normalized(const Point& p) const {
-    Point c = p;
-    for (std::size_t i = 0; i < D; ++i) {
-      if (!wrapped_[i]) continue;
-      double v = c[static_cast<int>(i)];
-      if (v >= lower_[i] && v <= upper_[i]) continue;  // the common case, left bit-exact
-      const double period = upper_[i] - lower_[i];
-      v = std::fmod(v - lower_[i], period);
-      if (v < 0.0) v += period;
-      c[static_cast<int>(i)] = std::min(lower_[i] + v, upper_[i]);
-    }
-    return c;
-  }
+  Point normalized(const Point& p) const { return axes_.normalized(p); }
 
   // The index of a free slot of pool (nodes_ or leaves_): the last one freed, else a new one.
   template <class Pool>
@@ -279,7 +255,7 @@ class KdTreeBase {
     int axis = 0;
     double widest = -1.0;
     for (std::size_t j = 0; j < D; ++j) {
-      const double spread = (mx[j] - mn[j]) * (mx[j] - mn[j]) * scale_[j];
+      const double spread = (mx[j] - mn[j]) * (mx[j] - mn[j]) * axes_.scale[j];
       if (spread > widest) {
         widest = spread;
         axis = static_cast<int>(j);
@@ -356,8 +332,7 @@ class KdTreeBase {
   }
 
   Metric metric_;
-  std::array<double, D> lower_{}, upper_{}, pad_{}, scale_{};
-  std::array<bool, D> wrapped_{};
+  AxisWrap<Metric> axes_;  // wrapped axes' ranges, padding and the axes' squared weights
   // Bounding box of every point inserted since the last clear (removals do not shrink it).
   std::array<double, D> box_lo_ = filled(std::numeric_limits<double>::infinity());
   std::array<double, D> box_hi_ = filled(-std::numeric_limits<double>::infinity());

@@ -27,8 +27,10 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
+#include "rogue/concepts/planning_roadmap.hpp"
 #include "rogue/roadmap/builder.hpp"
 #include "rogue/roadmap/roadmap.hpp"
 #include "rogue/roadmap/wavefront.hpp"
@@ -40,10 +42,9 @@ namespace rogue {
 /// without collision; the roadmap is not modified. Only milestones within the reach radius of qG
 /// are tried. Returns the new vertex and the cost.
 template <class Propagation = state_check, System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
-          class Metric>
-QueryConnection connect_goal(const Roadmap<ConfigOf<S>, Metric>& roadmap,
-                             QueryGraph<ConfigOf<S>>& overlay, const S& system, const V& validity,
-                             C& controller, const ConfigOf<S>& goal,
+          PlanningRoadmap Map>
+QueryConnection connect_goal(const Map& roadmap, QueryGraph<ConfigOf<S>>& overlay, const S& system,
+                             const V& validity, C& controller, const ConfigOf<S>& goal,
                              const RoadmapBuildParams& params = {}) {
   if (overlay.base_milestones() != roadmap.num_milestones())
     throw std::invalid_argument("connect_goal: the overlay was made for another roadmap");
@@ -69,10 +70,9 @@ QueryConnection connect_goal(const Roadmap<ConfigOf<S>, Metric>& roadmap,
 /// reaches without collision; the roadmap is not modified. x0 need not be at rest: the reach
 /// radius bounds any motion. Returns the new vertex and the cost.
 template <class Propagation = state_check, System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
-          class Metric>
-QueryConnection connect_start(const Roadmap<ConfigOf<S>, Metric>& roadmap,
-                              QueryGraph<ConfigOf<S>>& overlay, const S& system, const V& validity,
-                              C& controller, const StateOf<S>& x0,
+          PlanningRoadmap Map>
+QueryConnection connect_start(const Map& roadmap, QueryGraph<ConfigOf<S>>& overlay, const S& system,
+                              const V& validity, C& controller, const StateOf<S>& x0,
                               const RoadmapBuildParams& params = {}) {
   if (overlay.base_milestones() != roadmap.num_milestones())
     throw std::invalid_argument("connect_start: the overlay was made for another roadmap");
@@ -104,8 +104,8 @@ QueryConnection connect_start(const Roadmap<ConfigOf<S>, Metric>& roadmap,
 /// overlay; the wavefront is then computed from the goal's stand-in, so the roadmap leads to within
 /// the grid resolution of qG rather than into its eps-ball). Throws std::invalid_argument when the
 /// roadmap is empty.
-template <class Config, class Metric>
-std::size_t stand_in_milestone(const Roadmap<Config, Metric>& roadmap, const Config& q) {
+template <PlanningRoadmap Map>
+std::size_t stand_in_milestone(const Map& roadmap, const typename Map::ConfigType& q) {
   const auto n = roadmap.nearest_milestone(q);
   if (!n) throw std::invalid_argument("stand_in_milestone: the roadmap is empty");
   return n->id;
@@ -125,10 +125,12 @@ enum class WavefrontMode {
   eager,  ///< all of it during preparation (compute_wavefront), as before the lazy one
 };
 
-/// A query prepared over a shared roadmap.
-template <class Config, class Metric>
+/// A query prepared over a shared roadmap: a Roadmap, or any PlanningRoadmap `Map` (a
+/// MappedRoadmap) of the same configurations and metric.
+template <class Config, class Metric, PlanningRoadmap Map = Roadmap<Config, Metric>>
 struct RoadmapQuery {
-  std::shared_ptr<const Roadmap<Config, Metric>> roadmap;
+  using RoadmapType = Map;
+  std::shared_ptr<const Map> roadmap;
   QueryGraph<Config> overlay;
   /// Over roadmap + overlay, toward goal.vertex; settled as it is asked about (wavefront.hpp),
   /// or all of it already (WavefrontMode::eager, or a Wavefront assigned to it).
@@ -152,15 +154,17 @@ struct RoadmapQuery {
 /// control period, reach), which should be the roadmap build's. Throws std::invalid_argument for a
 /// null or empty roadmap.
 template <class Propagation = state_check, System S, ValidityChecker<StateOf<S>> V, Controller<S> C,
-          class Metric>
-std::shared_ptr<const RoadmapQuery<ConfigOf<S>, Metric>> prepare_query(
-    std::shared_ptr<const Roadmap<ConfigOf<S>, Metric>> roadmap, const S& system, const V& validity,
-    C controller, const StateOf<S>& start, const ConfigOf<S>& goal, RoadmapBuildParams params = {},
+          PlanningRoadmap Map>
+std::shared_ptr<const RoadmapQuery<ConfigOf<S>, typename Map::MetricType, Map>> prepare_query(
+    std::shared_ptr<const Map> roadmap, const S& system, const V& validity, C controller,
+    const StateOf<S>& start, const ConfigOf<S>& goal, RoadmapBuildParams params = {},
     QueryConnect how = QueryConnect::rollouts, WavefrontMode wavefront = WavefrontMode::lazy) {
+  static_assert(std::is_same_v<typename Map::ConfigType, ConfigOf<S>>,
+                "rogue: prepare_query over a roadmap of another system's configurations");
   if (!roadmap || roadmap->empty())
     throw std::invalid_argument("prepare_query: the roadmap has no milestones");
   const auto t0 = std::chrono::steady_clock::now();
-  auto q = std::make_shared<RoadmapQuery<ConfigOf<S>, Metric>>();
+  auto q = std::make_shared<RoadmapQuery<ConfigOf<S>, typename Map::MetricType, Map>>();
   q->roadmap = std::move(roadmap);
   q->overlay = QueryGraph<ConfigOf<S>>(*q->roadmap);
   params.progress = nullptr;
@@ -188,11 +192,11 @@ std::shared_ptr<const RoadmapQuery<ConfigOf<S>, Metric>> prepare_query(
 /// milestone's successor as the local goal (the goal milestone answers with itself) and with its
 /// cost-to-go, settling the query's lazy wavefront as far as that milestone. Copies share the
 /// query, read-only (the wavefront's search is guarded), so several planner threads may use one.
-template <class S, class Metric>
+template <class S, class Metric, PlanningRoadmap Map = Roadmap<typename S::Config, Metric>>
 class WavefrontGuide {
  public:
   using Config = typename S::Config;
-  using Query = RoadmapQuery<Config, Metric>;
+  using Query = RoadmapQuery<Config, Metric, Map>;
 
   /// Throws std::invalid_argument for a null query or one whose wavefront is not over its roadmap
   /// and overlay.

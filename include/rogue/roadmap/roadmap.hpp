@@ -42,6 +42,7 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -55,6 +56,7 @@
 #include "rogue/base/finite.hpp"
 #include "rogue/concepts/distance.hpp"
 #include "rogue/concepts/nearest_neighbors.hpp"
+#include "rogue/concepts/planning_roadmap.hpp"
 #include "rogue/nn/kd_tree.hpp"
 #include "rogue/roadmap/rows.hpp"
 #include "rogue/spaces/weighted_metric.hpp"
@@ -247,6 +249,13 @@ class Roadmap {
     const Edge e = *(boost::out_edges(v, graph_).first + static_cast<std::ptrdiff_t>(j));
     return {boost::target(e, graph_), graph_[e].duration};
   }
+  /// Milestone v's in-edges, by source, then in the sources' out-edge order (PlanningRoadmap);
+  /// in_edge is O(j) (Boost's in-edge iterator only steps forward: walk graph() for all of them).
+  std::size_t in_degree(Vertex v) const { return boost::in_degree(v, graph_); }
+  InEdge in_edge(Vertex v, std::size_t j) const {
+    const Edge e = *std::next(boost::in_edges(v, graph_).first, static_cast<std::ptrdiff_t>(j));
+    return {boost::source(e, graph_), graph_[e].duration};
+  }
 
   /// The milestone closest to q under the metric (ties: smallest vertex) with its distance;
   /// nullopt when the roadmap is empty. O(log n) expected.
@@ -329,10 +338,9 @@ class QueryGraph {
 
   /// An empty overlay over a roadmap of `base_milestones` milestones.
   explicit QueryGraph(std::size_t base_milestones = 0) : base_(base_milestones) {}
-  /// An empty overlay over `roadmap`.
-  template <class Metric>
-  explicit QueryGraph(const Roadmap<Config, Metric>& roadmap)
-      : QueryGraph(roadmap.num_milestones()) {}
+  /// An empty overlay over `roadmap` (a Roadmap, a MappedRoadmap).
+  template <PlanningRoadmap Map>
+  explicit QueryGraph(const Map& roadmap) : QueryGraph(roadmap.num_milestones()) {}
 
   /// Adds a milestone; returns its id (base_milestones() + number added before it). Throws
   /// std::invalid_argument when q is not finite.
@@ -383,18 +391,17 @@ class QueryGraph {
 };
 
 /// The configuration of v in roadmap + overlay.
-template <class Config, class Metric>
-const Config& milestone(const Roadmap<Config, Metric>& roadmap, const QueryGraph<Config>& overlay,
-                        std::size_t v) {
+template <PlanningRoadmap Map, class Config = typename Map::ConfigType>
+const Config& milestone(const Map& roadmap, const QueryGraph<Config>& overlay, std::size_t v) {
   return v < roadmap.num_milestones() ? roadmap.milestone(v) : overlay.milestone(v);
 }
 
 /// The milestone of roadmap + overlay closest to q under the roadmap's metric (ties: smallest
 /// id, so a roadmap milestone wins a tie); nullopt when both are empty. The overlay is scanned:
 /// it holds a query's few milestones.
-template <class Config, class Metric>
-std::optional<Neighbor> nearest_milestone(const Roadmap<Config, Metric>& roadmap,
-                                          const QueryGraph<Config>& overlay, const Config& q) {
+template <PlanningRoadmap Map, class Config = typename Map::ConfigType>
+std::optional<Neighbor> nearest_milestone(const Map& roadmap, const QueryGraph<Config>& overlay,
+                                          const Config& q) {
   std::optional<Neighbor> best = roadmap.nearest_milestone(q);
   for (std::size_t v = overlay.base_milestones(); v < overlay.num_vertices(); ++v) {
     const double d = roadmap.metric().distance(overlay.milestone(v), q);

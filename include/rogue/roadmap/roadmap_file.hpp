@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// What every roadmap file format shares (versions 1-3, roadmap_io.hpp; version 4, mapped,
-/// mapped_roadmap.hpp): the error a refused file raises, the format's constants, the atomic write
+/// What every roadmap file format shares (versions 1-3, roadmap_io.hpp; version 5, mapped,
+/// mapped_format.hpp and mapped_roadmap.hpp): the error a refused file raises, the format's constants, the atomic write
 /// and the fingerprint check.
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -31,10 +32,23 @@ struct RoadmapFormat {
   static constexpr std::string_view magic{"ROGUERMP", 8};
   static constexpr std::uint32_t version = 3;
   static constexpr std::uint32_t oldest_version = 1;  ///< also stored the build time
-  /// The aligned layout that is used where it lies (roadmap/mapped_roadmap.hpp).
-  static constexpr std::uint32_t mapped_version = 4;
+  /// The aligned layout that is used where it lies (roadmap/mapped_format.hpp).
+  static constexpr std::uint32_t mapped_version = 5;
+  /// The first mapped layout, without in-edges and index: refused, by name.
+  static constexpr std::uint32_t retired_mapped_version = 4;
   static constexpr std::size_t header_size = 24;  ///< magic, version, dimension, file size
 };
+
+/// The format version of the roadmap file at `path` (its bytes 8-11), or 0 when it cannot be
+/// read or does not begin like a roadmap file; the readers then say why.
+inline std::uint32_t roadmap_file_version(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[12] = {};
+  if (!in || !in.read(head, sizeof head) ||
+      std::string_view(head, RoadmapFormat::magic.size()) != RoadmapFormat::magic)
+    return 0;
+  return detail::load_le<std::uint32_t>(head + 8);
+}
 
 namespace detail {
 

@@ -30,8 +30,9 @@
 /// them: nothing that depends on the run (the build's wall-clock time) is stored. Older files
 /// still load: version 2 (edges as triples) and version 1 (also the build time, f64 seconds after
 /// the statistics); a loaded roadmap's stats().seconds is 0. load_roadmap and decode_roadmap also
-/// read version 4, the mapped layout of mapped_roadmap.hpp (save_mapped_roadmap), with its checks,
-/// and so do the rows readers (load_roadmap_rows).
+/// read version 5, the mapped layout of mapped_format.hpp (save_mapped_roadmap), with its checks,
+/// and so do the rows readers (load_roadmap_rows); the first mapped layout, version 4, is refused
+/// by name.
 ///
 /// save_roadmap writes to a temporary file beside the target and renames it over the target, so a
 /// reader sees the old file or the new one, never half of one (rename is atomic on POSIX within a
@@ -204,7 +205,8 @@ struct RowsDecoder {
                  " (the header)");
     detail::ByteReader header(data, RoadmapFormat::magic.size());
     const std::uint32_t version = header.u32();
-    if (version == RoadmapFormat::mapped_version) {
+    if (version == RoadmapFormat::mapped_version ||
+        version == RoadmapFormat::retired_mapped_version) {  // refused there, by name
       RoadmapRows<Config> rows = from_mapped(data, path, expected, metric);
       meanwhile(static_cast<const RoadmapRows<Config>&>(rows));
       return rows;
@@ -212,7 +214,8 @@ struct RowsDecoder {
     if (version < RoadmapFormat::oldest_version || version > RoadmapFormat::version)
       throw fail("unsupported format version " + std::to_string(version) +
                  " (this build reads versions " + std::to_string(RoadmapFormat::oldest_version) +
-                 " to " + std::to_string(RoadmapFormat::mapped_version) + ")");
+                 " to " + std::to_string(RoadmapFormat::version) + " and " +
+                 std::to_string(RoadmapFormat::mapped_version) + ")");
     const std::uint32_t file_dim = header.u32();
     if (file_dim != static_cast<std::uint32_t>(dim))
       throw fail("configuration dimension mismatch: the file has " + std::to_string(file_dim) +
@@ -352,19 +355,24 @@ struct RowsDecoder {
     return rows;
   }
   static void hold(RoadmapRows<Config>& rows, FileBytes bytes) { rows.file_ = std::move(bytes); }
-  /// A version-4 image, checked as map_roadmap checks it, as rows over its arrays (the
-  /// milestones and row starts copied, the edges read in place).
+  /// A version-5 image, checked as map_roadmap checks it (but for the nearest-milestone index,
+  /// which rows never use: its bytes are checksummed), as rows over its arrays (the milestones
+  /// and row starts copied, the edges read in place).
   static RoadmapRows<Config> from_mapped(std::string_view data, const std::filesystem::path& path,
                                          const Fingerprint& expected,
                                          const std::optional<std::string>& metric) {
-    const auto m = MappedRoadmap<Config>::over(data, path, expected, metric);
+    constexpr int dim = Config::RowsAtCompileTime;
+    const MappedArrays m =
+        check_mapped_image<dim, WeightedMetric<dim>>(data, path, expected, metric, nullptr);
     RoadmapRows<Config> rows;
-    for (std::size_t v = 0; v < m.num_milestones(); ++v) rows.milestones_.push_back(m.milestone(v));
-    rows.row_start_.assign(m.row_starts(), m.row_starts() + m.num_milestones() + 1);
-    rows.targets_ = reinterpret_cast<const char*>(m.targets());
-    rows.durations_ = reinterpret_cast<const char*>(m.durations());
-    rows.stats_ = m.stats();
-    rows.fingerprint_ = m.fingerprint();
+    rows.milestones_.reserve(m.n);
+    for (std::size_t v = 0; v < m.n; ++v)
+      rows.milestones_.push_back(Eigen::Map<const Config>(m.milestones + dim * v));
+    rows.row_start_.assign(m.rows, m.rows + m.n + 1);
+    rows.targets_ = reinterpret_cast<const char*>(m.targets);
+    rows.durations_ = reinterpret_cast<const char*>(m.durations);
+    rows.stats_ = m.stats;
+    rows.fingerprint_ = m.fingerprint;
     return rows;
   }
 };
@@ -427,11 +435,8 @@ Roadmap<Config, Metric> decode_roadmap(std::string_view data, const std::filesys
 template <class Config, class Metric = WeightedMetric<Config::RowsAtCompileTime>>
 Roadmap<Config, Metric> load_roadmap(const std::filesystem::path& path, const Fingerprint& expected,
                                      Metric metric = Metric()) {
-  if (std::ifstream in(path, std::ios::binary); in) {  // version 4: mapped, not read
-    char head[12] = {};
-    if (in.read(head, sizeof head) && detail::load_le<std::uint32_t>(head + 8) == 4)
-      return roadmap_from_rows(map_roadmap<Config>(path, expected, metric), metric);
-  }
+  if (roadmap_file_version(path) == RoadmapFormat::mapped_version)  // mapped, not read
+    return roadmap_from_rows(map_roadmap<Config>(path, expected, metric), metric);
   detail::FileBytes data;
   try {
     data = detail::read_file_bytes(path, "roadmap");

@@ -21,8 +21,10 @@
 ///
 /// Why our own binary-heap Dijkstra rather than boost::dijkstra_shortest_paths on
 /// boost::make_reverse_graph: the query's start and goal live in a QueryGraph overlay, not in the
-/// Boost graph, and one search must see both; and a search that pauses and resumes is not
-/// Boost's. A lazy-deletion binary heap over roadmap in-edges plus overlay in-edges does that with
+/// Boost graph, and one search must see both; a search that pauses and resumes is not Boost's; and
+/// a mapped roadmap (MappedRoadmap) is no Boost graph: its in-edges are compressed sparse rows in
+/// its file. Both kinds of roadmap list a milestone's in-edges in the same order (by source, then
+/// out-edge order), so the search, ties included, is the same on either. A lazy-deletion binary heap over roadmap in-edges plus overlay in-edges does that with
 /// one code path for the plain and the overlaid case. O((V + E) log V) when run to the end. Equal
 /// keys are settled in vertex order, so the result does not depend on the heap's layout.
 
@@ -48,6 +50,7 @@
 
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 
+#include "rogue/concepts/planning_roadmap.hpp"
 #include "rogue/roadmap/roadmap.hpp"
 
 namespace rogue {
@@ -128,25 +131,24 @@ class ZeroedArray {
 /// The wavefront toward one goal over a roadmap (and an overlay), settled as it is asked about.
 /// Every answer equals compute_wavefront's, bit for bit, whatever the order of the questions
 /// (see the file comment). The questions are const and may come from several threads: the search
-/// behind them is guarded by a mutex. It refers to the roadmap's graph, which must outlive it (a
-/// RoadmapQuery keeps its roadmap); the overlay's edges are copied. Indexed by roadmap then overlay
-/// ids, like Wavefront.
+/// behind them is guarded by a mutex. It refers to the roadmap's in-edges (a Roadmap's graph, a
+/// MappedRoadmap's arrays), which must outlive it (a RoadmapQuery keeps its roadmap); the
+/// overlay's edges are copied. Indexed by roadmap then overlay ids, like Wavefront.
 template <class Config>
 class LazyWavefront {
  public:
   /// A wavefront of no milestones.
   LazyWavefront() = default;
   /// Toward roadmap milestone `goal`. Throws std::out_of_range for a goal that is not one.
-  template <class Metric>
-  LazyWavefront(const Roadmap<Config, Metric>& roadmap, std::size_t goal)
-      : LazyWavefront(roadmap.graph(), nullptr, goal) {}
+  template <PlanningRoadmap Map>
+  LazyWavefront(const Map& roadmap, std::size_t goal)
+      : LazyWavefront(in_edges_of(roadmap), roadmap.num_milestones(), nullptr, goal) {}
   /// Toward `goal` of roadmap + overlay (typically the vertex connect_goal returned). Throws
   /// std::invalid_argument for an overlay made for another roadmap, std::out_of_range for a goal
   /// that is not a milestone of either.
-  template <class Metric>
-  LazyWavefront(const Roadmap<Config, Metric>& roadmap, const QueryGraph<Config>& overlay,
-                std::size_t goal)
-      : LazyWavefront(roadmap.graph(), &overlay, goal) {}
+  template <PlanningRoadmap Map>
+  LazyWavefront(const Map& roadmap, const QueryGraph<Config>& overlay, std::size_t goal)
+      : LazyWavefront(in_edges_of(roadmap), roadmap.num_milestones(), &overlay, goal) {}
   /// A wavefront computed already (compute_wavefront): every milestone settled.
   LazyWavefront(Wavefront full) {  // NOLINT: implicit, a full wavefront is a finished lazy one
     s_.full = std::move(full);
@@ -267,8 +269,30 @@ class LazyWavefront {
     double duration;
   };
   using Item = std::pair<double, std::size_t>;
-  struct Search {
+  /// A roadmap's in-edges: a Roadmap's Boost graph, or in-edge rows (a MappedRoadmap's arrays).
+  struct InEdges {
     const RoadmapGraph<Config>* graph = nullptr;
+    const std::uint64_t* rows = nullptr;
+    const std::uint32_t* sources = nullptr;
+    const double* durations = nullptr;
+  };
+  template <class Map>
+  static InEdges in_edges_of(const Map& roadmap) {
+    static_assert(std::is_same_v<typename Map::ConfigType, Config>,
+                  "rogue: a wavefront over a roadmap of another configuration type");
+    if constexpr (requires { roadmap.graph(); }) {
+      return {&roadmap.graph()};
+    } else {
+      static_assert(requires {
+        roadmap.in_row_starts();
+        roadmap.in_sources();
+        roadmap.in_durations();
+      }, "rogue: LazyWavefront reads a Roadmap's graph or a MappedRoadmap's in-edge rows");
+      return {nullptr, roadmap.in_row_starts(), roadmap.in_sources(), roadmap.in_durations()};
+    }
+  }
+  struct Search {
+    InEdges in;
     std::size_t base = 0;
     std::size_t goal = 0;
     std::vector<In> overlay_in;  ///< grouped by target, in insertion order within a target
@@ -280,9 +304,7 @@ class LazyWavefront {
     Wavefront full;  ///< once finished
   };
 
-  LazyWavefront(const RoadmapGraph<Config>& graph, const QueryGraph<Config>* overlay,
-                std::size_t goal) {
-    const std::size_t base = boost::num_vertices(graph);
+  LazyWavefront(InEdges in, std::size_t base, const QueryGraph<Config>* overlay, std::size_t goal) {
     const std::size_t n = overlay ? overlay->num_vertices() : base;
     if (overlay && overlay->base_milestones() != base)
       throw std::invalid_argument("wavefront: the overlay was made for a roadmap of " +
@@ -291,7 +313,7 @@ class LazyWavefront {
     if (goal >= n)
       throw std::out_of_range("wavefront: goal " + std::to_string(goal) + " but there are " +
                               std::to_string(n) + " milestones");
-    s_.graph = &graph;
+    s_.in = in;
     s_.base = base;
     s_.goal = goal;
     if (overlay) {
@@ -320,9 +342,13 @@ class LazyWavefront {
       s_.state[u] = settled;
       ++s_.settled_count;
       if (u < s_.base) {
-        const auto& g = *s_.graph;
-        for (auto [e, end] = boost::in_edges(u, g); e != end; ++e)
-          relax(boost::source(*e, g), u, g[*e].duration, c);
+        if (const auto* g = s_.in.graph) {
+          for (auto [e, end] = boost::in_edges(u, *g); e != end; ++e)
+            relax(boost::source(*e, *g), u, (*g)[*e].duration, c);
+        } else {
+          for (std::uint64_t k = s_.in.rows[u], end = s_.in.rows[u + 1]; k < end; ++k)
+            relax(s_.in.sources[k], u, s_.in.durations[k], c);
+        }
       }
       if (!s_.overlay_in.empty()) {
         auto it = std::lower_bound(s_.overlay_in.begin(), s_.overlay_in.end(), u,
@@ -374,17 +400,17 @@ class LazyWavefront {
 
 /// The wavefront toward roadmap milestone `goal`, every milestone settled. Throws
 /// std::out_of_range for a goal that is not a milestone.
-template <class Config, class Metric>
-Wavefront compute_wavefront(const Roadmap<Config, Metric>& roadmap, std::size_t goal) {
-  return LazyWavefront<Config>(roadmap, goal).settle_all();
+template <PlanningRoadmap Map>
+Wavefront compute_wavefront(const Map& roadmap, std::size_t goal) {
+  return LazyWavefront<typename Map::ConfigType>(roadmap, goal).settle_all();
 }
 
 /// The wavefront over roadmap + overlay toward `goal` (a roadmap or overlay milestone, typically
 /// the vertex connect_goal returned), every milestone settled; indexed by roadmap then overlay ids.
-template <class Config, class Metric>
-Wavefront compute_wavefront(const Roadmap<Config, Metric>& roadmap,
-                            const QueryGraph<Config>& overlay, std::size_t goal) {
-  return LazyWavefront<Config>(roadmap, overlay, goal).settle_all();
+template <PlanningRoadmap Map>
+Wavefront compute_wavefront(const Map& roadmap, const QueryGraph<typename Map::ConfigType>& overlay,
+                            std::size_t goal) {
+  return LazyWavefront<typename Map::ConfigType>(roadmap, overlay, goal).settle_all();
 }
 
 /// The milestones from v to the goal along successors (v first, the goal last); empty when the
