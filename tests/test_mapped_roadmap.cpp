@@ -154,8 +154,7 @@ TEST_CASE("A mapped roadmap equals the loaded one on every milestone, edge and c
     CHECK(reinterpret_cast<std::uintptr_t>(mapped.targets()) % 64 == 0);
     CHECK(reinterpret_cast<std::uintptr_t>(mapped.durations()) % 64 == 0);
     CHECK(reinterpret_cast<std::uintptr_t>(mapped.in_sources()) % 64 == 0);
-    CHECK(reinterpret_cast<std::uintptr_t>(&mapped.milestone(1)) % 64 ==
-          3 * sizeof(double) % 64);
+    CHECK(reinterpret_cast<std::uintptr_t>(&mapped.milestone(1)) % 64 == 3 * sizeof(double) % 64);
     CHECK(same_graph(roadmap_from_rows(mapped, r->metric()), loaded));
     // Saving what was mapped gives the same bytes, and so does saving again.
     save_mapped_roadmap(dir / "again.roadmap", mapped);
@@ -298,8 +297,9 @@ TEST_CASE("A mapped roadmap's values are checked even under recomputed checksums
   // The nearest-milestone index: its levels, ids, points and boxes.
   CHECK(with(104, std::uint64_t{7}).find("index has 7 levels, expected 1") != std::string::npos);
   const auto id0 = detail::load_le<std::uint32_t>(b + at(112));
-  CHECK(with(at(112) + 4, id0).find("entry 1 names milestone " + std::to_string(id0) +
-                                    " a second time") != std::string::npos);
+  CHECK(with(at(112) + 4, id0)
+            .find("entry 1 names milestone " + std::to_string(id0) + " a second time") !=
+        std::string::npos);
   CHECK(with(at(112), std::uint32_t{99}).find("does not exist") != std::string::npos);
   CHECK(with(at(120), std::bit_cast<std::uint64_t>(1e5)).find("entry 0 is not milestone") !=
         std::string::npos);

@@ -70,8 +70,8 @@ namespace detail {
 template <class O>
 inline constexpr bool is_rogue_tree_option =
     is_option<tree, O>::value || is_option<roadmap_metric, O>::value ||
-    is_option<roadmap_type, O>::value ||
-    is_option<nearest, O>::value || is_option<propagator, O>::value || is_option<improve, O>::value;
+    is_option<roadmap_type, O>::value || is_option<nearest, O>::value ||
+    is_option<propagator, O>::value || is_option<improve, O>::value;
 
 template <class Config, class... Options>
 struct RogueTreeOptions {
@@ -94,9 +94,9 @@ struct RogueTreeOptions {
   static_assert(PlanningRoadmap<Map> && std::is_same_v<typename Map::ConfigType, Config>,
                 "rogue: roadmap_type<R> takes a PlanningRoadmap over the problem's Config");
   using Metric = typename Map::MetricType;
-  static_assert(std::is_same_v<Metric, typename select_option<roadmap_metric, Metric,
-                                                              Options...>::type>,
-                "rogue: roadmap_metric<M> and roadmap_type<R> name different metrics");
+  static_assert(
+      std::is_same_v<Metric, typename select_option<roadmap_metric, Metric, Options...>::type>,
+      "rogue: roadmap_metric<M> and roadmap_type<R> name different metrics");
   using Improver = typename select_option<improve, no_improvement, Options...>::type;
 };
 

@@ -2,7 +2,7 @@
 // The fuzzers of our binary files (roadmaps, weights) reseal every input: they write the input's
 // size into the header's size field and a correct checksum at its end, so that mutations reach
 // the structure behind the checksum instead of being refused by it. (The checksum and size checks
-// themselves are a few lines that the unit tests cover.) A version-4 roadmap (mapped) gets its
+// themselves are a few lines that the unit tests cover.) A version-5 roadmap (mapped) gets its
 // two checksums.
 #include <cstddef>
 #include <cstdint>
@@ -10,7 +10,7 @@
 #include <string_view>
 
 #include "rogue/base/binary_file.hpp"
-#include "rogue/roadmap/mapped_roadmap.hpp"  // the version-4 layout
+#include "rogue/roadmap/mapped_format.hpp"  // the version-5 layout
 
 namespace rogue::fuzz {
 
@@ -22,15 +22,16 @@ inline std::string resealed(const std::uint8_t* data, std::size_t size) {
   };
   put(16, image.size());
   const auto version = detail::load_le<std::uint32_t>(image.data() + 8);
+  using L = detail::MappedLayout;
   const auto header_end =
-      image.size() >= 88 ? detail::load_le<std::uint64_t>(image.data() + 40) : 0;
-  if (image.compare(0, 8, "ROGUERMP") == 0 && version == 4 && header_end >= 80 &&
+      image.size() >= L::fields + 8 ? detail::load_le<std::uint64_t>(image.data() + 40) : 0;
+  if (image.compare(0, 8, "ROGUERMP") == 0 && version == 5 && header_end >= L::fields &&
       header_end <= image.size() - 8) {
     // The mapped layout (roadmap/mapped_roadmap.hpp): the arrays' word hash, then the header's.
     detail::WordHash arrays;
     for (std::size_t at = header_end; at + 8 <= image.size() - 8; at += 8)
       arrays.add(detail::load_le<std::uint64_t>(image.data() + at));
-    put(72, arrays.value());
+    put(L::checksum_at, arrays.value());
     put(image.size() - 8, detail::checksum_of(std::string_view(image).substr(0, header_end)));
     return image;
   }

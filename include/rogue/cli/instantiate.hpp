@@ -53,7 +53,7 @@
       const std::string&, const rogue::Scenario&, const std::string&, const std::string&,       \
       const rogue::cli::RoadmapOptions&);                                                       \
   PREFIX template int rogue::cli::roadmap_build_as<R, Build>(                                   \
-      const rogue::Scenario&, const rogue::cli::RunConfig&, const std::string&);                \
+      const rogue::Scenario&, const rogue::cli::RunConfig&, const std::string&, int);           \
   PREFIX template int rogue::cli::roadmap_update_as<R>(                                         \
       const rogue::Scenario&, const rogue::Scenario&, const rogue::cli::RoadmapCommandOptions&, \
       const rogue::cli::RoadmapOptions&);                                                       \

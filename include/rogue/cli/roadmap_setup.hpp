@@ -4,6 +4,12 @@
 /// checked against what it is asked for, and prepare the per-query guide. What a robot's
 /// roadmap is made of (its configurations, metric and milestone grid) comes from its
 /// description (cli/robot.hpp).
+///
+/// The program plans on mapped roadmaps (MappedRoadmap, format version 5): a file of that format
+/// is mapped where it lies, checked, and planned on without building anything; a version 1-3
+/// file is read, checked and made mappable in memory (a cache file is then rewritten in format
+/// 5, so that the next run maps it); a roadmap built in this process is saved in format 5 and
+/// planned on from its image in memory.
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
@@ -16,6 +22,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -26,6 +33,7 @@
 #include "rogue/io/obstacle_lines.hpp"
 #include "rogue/io/scenario_reader.hpp"
 #include "rogue/roadmap/builder.hpp"
+#include "rogue/roadmap/mapped_roadmap.hpp"
 #include "rogue/roadmap/passage_milestones.hpp"
 #include "rogue/roadmap/query.hpp"
 #include "rogue/roadmap/roadmap.hpp"
@@ -39,9 +47,35 @@ namespace rogue::cli {
 template <class R>
 using RoadmapOf = Roadmap<typename R::Config, typename R::Metric>;
 
+/// Robot R's roadmap as the program plans on it: a version-5 image, mapped from its file or held
+/// in memory (see the file comment).
+template <class R>
+using MappedRoadmapOf = MappedRoadmap<typename R::Config, typename R::Metric>;
+
 /// One query over robot R's roadmap (prepare_query, RogueTree).
 template <class R>
-using QueryOf = RoadmapQuery<typename R::Config, typename R::Metric>;
+using QueryOf = RoadmapQuery<typename R::Config, typename R::Metric, MappedRoadmapOf<R>>;
+
+/// The roadmap file formats the program writes: 5 (mapped, the default) or 3 (read whole: for
+/// older builds and other readers).
+inline void check_roadmap_format(int format) {
+  if (format != static_cast<int>(RoadmapFormat::mapped_version) &&
+      format != static_cast<int>(RoadmapFormat::version))
+    throw std::invalid_argument("--format: expected 5 (mapped) or 3, got " +
+                                std::to_string(format));
+}
+
+/// Saves `rows` (a built Roadmap, an update's result) to `path` in `format` (check_roadmap_format),
+/// its nearest-milestone index under `metric`.
+template <class Rows, class Metric>
+void save_roadmap_as(const std::filesystem::path& path, const Rows& rows, const Metric& metric,
+                     int format) {
+  check_roadmap_format(format);
+  if (format == static_cast<int>(RoadmapFormat::version))
+    save_roadmap(path, rows);
+  else
+    save_mapped_roadmap(path, rows, metric);
+}
 
 /// The scenario file's `roadmap:` map over `d`, e.g. `roadmap: {spacing: 2}` for a large scene.
 /// Each value goes through the rule of its command-line flag (NumberRule, base/finite.hpp); a
@@ -263,25 +297,38 @@ std::string cached_roadmap_path(const std::string& dir, const Scenario& sc,
   return cached_roadmap_path(dir, sc.name, system, expected_fingerprint<R>(sc, s, controller, o));
 }
 
-/// Loads `path` when it exists (refusing a file built for something else), otherwise builds the
-/// roadmap and saves it there (atomically). An empty path only builds.
+/// Loads `path` when it exists (refusing a file built for something else): a version-5 file is
+/// mapped, an older one read and made mappable in memory, and rewritten in format 5 when
+/// `upgrade` (a cache file). Otherwise builds the roadmap and saves it there in format 5
+/// (atomically). An empty path only builds.
 template <class R, class C>
-std::shared_ptr<const RoadmapOf<R>> load_or_build_roadmap(const std::string& path,
-                                                          const Scenario& sc,
-                                                          const typename R::System& s,
-                                                          const C& controller,
-                                                          const RoadmapOptions& o) {
+std::shared_ptr<const MappedRoadmapOf<R>> load_or_build_roadmap(
+    const std::string& path, const Scenario& sc, const typename R::System& s, const C& controller,
+    const RoadmapOptions& o, bool upgrade = false) {
+  using Config = typename R::Config;
+  const auto metric = R::roadmap_metric(s, o);
   if (!path.empty() && std::filesystem::exists(path)) {
-    return std::make_shared<const RoadmapOf<R>>(load_roadmap<typename R::Config>(
-        path, expected_fingerprint<R>(sc, s, controller, o), R::roadmap_metric(s, o)));
+    const Fingerprint expected = expected_fingerprint<R>(sc, s, controller, o);
+    if (roadmap_file_version(path) == RoadmapFormat::mapped_version)
+      return std::make_shared<const MappedRoadmapOf<R>>(
+          map_roadmap<Config>(path, expected, metric));
+    std::string image = detail::encode_mapped_rows<R::Config::RowsAtCompileTime>(
+        load_roadmap_rows<Config>(path, expected, metric), metric);
+    if (upgrade) detail::write_roadmap_image(path, image);
+    return std::make_shared<const MappedRoadmapOf<R>>(
+        MappedRoadmapOf<R>::from_image(std::move(image), path, expected, metric));
   }
-  auto roadmap = build_robot_roadmap<R>(sc, s, controller, o);
+  const auto roadmap = build_robot_roadmap<R>(sc, s, controller, o);
+  std::string image = detail::encode_mapped_rows<R::Config::RowsAtCompileTime>(roadmap, metric);
   if (!path.empty()) {
     if (const auto dir = std::filesystem::path(path).parent_path(); !dir.empty())
       std::filesystem::create_directories(dir);
-    save_roadmap(path, roadmap);
+    detail::write_roadmap_image(path, image);
   }
-  return std::make_shared<const RoadmapOf<R>>(std::move(roadmap));
+  auto mapped = MappedRoadmapOf<R>::from_image(std::move(image), path.empty() ? "(built)" : path,
+                                               roadmap.fingerprint(), metric);
+  mapped.stats().seconds = roadmap.stats().seconds;  // what the build took, for its reports
+  return std::make_shared<const MappedRoadmapOf<R>>(std::move(mapped));
 }
 
 /// prepare_query with the connection a roadmap of options `o` was built with.

@@ -35,7 +35,8 @@ template <class R, class C>
 UpdateSummary update_planar_roadmap(const Scenario& before, const Scenario& after,
                                     const std::string& from, const typename R::System& s,
                                     const C& controller, const RoadmapOptions& built_with,
-                                    const RoadmapOptions& o, const std::string& out) {
+                                    const RoadmapOptions& o, const std::string& out,
+                                    int format = 5) {
   using S = typename R::System;
   if constexpr (!std::is_same_v<decltype(R::validity(after, s)), PlanarValidity<S>>) {
     throw std::invalid_argument("roadmap update: " + std::string(s.name()) +
@@ -62,7 +63,7 @@ UpdateSummary update_planar_roadmap(const Scenario& before, const Scenario& afte
                  changed.size(), update.sources_redone(), update.num_milestones());
     if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty())
       std::filesystem::create_directories(dir);
-    save_roadmap(out, update);
+    save_roadmap_as(out, update, R::roadmap_metric(s, o), format);
     return {update.stats(), update.sources_redone(), update.sources_kept()};
   }
 }

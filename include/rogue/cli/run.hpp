@@ -202,7 +202,7 @@ struct RogueExpansionEntry {
   template <class R, class P, class F>
   static void with_planner(const RunConfig& cfg, const P& problem, const AnyRoadmap& any, F&& f) {
     if (!any) throw std::invalid_argument("the rogue expansion needs a roadmap");
-    const auto roadmap = any.get<RoadmapOf<R>>();
+    const auto roadmap = any.get<MappedRoadmapOf<R>>();
     with_controller<R>(cfg.controller, problem.system, [&](const auto& c) {
       using C = std::decay_t<decltype(c)>;
       using I = ImproverOf<R>;
@@ -213,8 +213,8 @@ struct RogueExpansionEntry {
       if (cfg.blossom > 0) params.dirt.blossom = params.rrt.blossom = cfg.blossom;
       Planners::with_entry(cfg.planner, "planner", [&](auto entry) {
         using Tree = typename decltype(entry)::rogue_tree;
-        RogueTree<P, C, Tree, improve<I>> planner(problem, c, roadmap, params, cfg.seed,
-                                                  make_improver<R>(cfg.improve, problem.system));
+        RogueTree<P, C, Tree, improve<I>, roadmap_type<MappedRoadmapOf<R>>> planner(
+            problem, c, roadmap, params, cfg.seed, make_improver<R>(cfg.improve, problem.system));
         f(planner, &planner.query());
       });
     });
@@ -304,7 +304,7 @@ RunRecord run_query_with(const Scenario& sc, const RunConfig& cfg, const AnyRoad
                                   guide->wavefront_seconds};
       if (!cfg.svg.empty()) {
         auto canvas = R::canvas(sc, system);
-        if (guide) draw_roadmap(canvas, *roadmap.get<RoadmapOf<R>>(), guide, R::ground);
+        if (guide) draw_roadmap(canvas, *roadmap.get<MappedRoadmapOf<R>>(), guide, R::ground);
         draw_tree(canvas, system, planner.nodes(),
                   "stroke:#4a90d9;stroke-width:0.7;stroke-opacity:0.6");
         draw_query(canvas, problem.start[0], problem.start[1], problem.goal[0], problem.goal[1],

@@ -235,7 +235,7 @@ AnyRoadmap suite_roadmap_as(const std::string& dir, const Scenario& sc, const st
     const std::string path = cached_roadmap_path<R>(dir, sc, system, s, c, ro);
     std::fprintf(stderr, "bench: roadmap %s\n", path.c_str());
     const bool existed = std::filesystem::exists(path);
-    auto rm = load_or_build_roadmap<R>(path, sc, s, c, ro);
+    auto rm = load_or_build_roadmap<R>(path, sc, s, c, ro, /*upgrade=*/true);
     if (!existed) report_written(path);
     // The offline cost of the guide, as the paper's table reports it (engine calls).
     const RoadmapStats& st = rm->stats();

@@ -65,8 +65,7 @@ inline constexpr std::size_t flat_kd_bucket = 24;  ///< as KdTree's buckets (mea
 /// The fewest levels of halving that leave at most flat_kd_bucket points in a leaf.
 inline std::uint32_t flat_kd_levels(std::size_t n) {
   std::uint32_t levels = 0;
-  while (levels < 40 && ((n + (std::size_t{1} << levels) - 1) >> levels) > flat_kd_bucket)
-    ++levels;
+  while (levels < 40 && ((n + (std::size_t{1} << levels) - 1) >> levels) > flat_kd_bucket) ++levels;
   return levels;
 }
 inline std::size_t flat_kd_nodes(std::uint32_t levels) {
@@ -157,8 +156,7 @@ class FlatKdTree {
         boxes_(boxes) {}
   /// Over arrays that outlive it.
   FlatKdTree(Metric metric, std::size_t n, const FlatKdArrays& a)
-      : FlatKdTree(std::move(metric), n, a.levels, a.ids.data(), a.points.data(),
-                   a.boxes.data()) {}
+      : FlatKdTree(std::move(metric), n, a.levels, a.ids.data(), a.points.data(), a.boxes.data()) {}
 
   std::size_t size() const { return n_; }
   const Metric& metric() const { return metric_; }
@@ -191,8 +189,8 @@ class FlatKdTree {
       for (std::size_t j = 0; j < D; ++j)
         if (std::bit_cast<std::uint64_t>(points_[D * k + j]) !=
             std::bit_cast<std::uint64_t>(double(p[static_cast<int>(j)])))
-          return "the nearest-milestone index's entry " + std::to_string(k) +
-                 " is not milestone " + std::to_string(id) + " (axis " + std::to_string(j) + ")";
+          return "the nearest-milestone index's entry " + std::to_string(k) + " is not milestone " +
+                 std::to_string(id) + " (axis " + std::to_string(j) + ")";
     }
     std::string found;
     auto check = [&](auto& self, std::size_t u, std::uint32_t level, std::size_t first,

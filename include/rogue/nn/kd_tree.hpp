@@ -175,8 +175,8 @@ class KdTree : private detail::KdTreeBase<Point, Metric> {
     double bound = 0.0;
     for (std::size_t j = 0; j < D; ++j) {
       const int a = static_cast<int>(j);
-      q.gap[j] =
-          metric_.squared_axis_gap(a, q.point[a], box_lo_[j] - axes_.pad[j], box_hi_[j] + axes_.pad[j]);
+      q.gap[j] = metric_.squared_axis_gap(a, q.point[a], box_lo_[j] - axes_.pad[j],
+                                          box_hi_[j] + axes_.pad[j]);
       bound += q.gap[j];
     }
     if (bound <= c.subtree_limit(nodes_[root_])) search(root_, q, c, bound);

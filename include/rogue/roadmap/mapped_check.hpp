@@ -56,8 +56,7 @@ struct MappedArrays {
 template <int Dim, class Metric>
 MappedArrays check_mapped_image(std::string_view data, const std::filesystem::path& path,
                                 const Fingerprint& expected,
-                                const std::optional<std::string>& described,
-                                const Metric* metric) {
+                                const std::optional<std::string>& described, const Metric* metric) {
   static_assert(std::endian::native == std::endian::little,
                 "rogue: mapped roadmaps are read in place, which needs a little-endian machine");
   using L = MappedLayout;
@@ -77,8 +76,9 @@ MappedArrays check_mapped_image(std::string_view data, const std::filesystem::pa
   auto u64 = [b](std::size_t at) { return load_le<std::uint64_t>(b + at); };
   const auto version = load_le<std::uint32_t>(b + 8);
   if (version == RoadmapFormat::retired_mapped_version)
-    throw fail("format version 4: the first mapped layout (without in-edges and index, written "
-               "only by development builds); rebuild the roadmap");
+    throw fail(
+        "format version 4: the first mapped layout (without in-edges and index, written "
+        "only by development builds); rebuild the roadmap");
   if (version != RoadmapFormat::mapped_version)
     throw fail("format version " + std::to_string(version) + ", expected " +
                std::to_string(RoadmapFormat::mapped_version) +
@@ -126,7 +126,8 @@ MappedArrays check_mapped_image(std::string_view data, const std::filesystem::pa
                  " at offset " + std::to_string(at[a]) + ") do not fit before offset " +
                  std::to_string(next));
   }
-  if (const std::uint64_t end = at[L::count - 1] + sizes[L::count - 1].first * sizes[L::count - 1].second;
+  if (const std::uint64_t end =
+          at[L::count - 1] + sizes[L::count - 1].first * sizes[L::count - 1].second;
       end != limit)
     throw fail("corrupt: " + std::to_string(limit - end) + " bytes after the " +
                std::string(L::name[L::count - 1]) + ", expected none");
@@ -150,9 +151,8 @@ MappedArrays check_mapped_image(std::string_view data, const std::filesystem::pa
   try {
     ByteReader fields(data.substr(0, static_cast<std::size_t>(at[0])), L::fields);
     r.fingerprint = fields.fingerprint();
-    for (std::uint64_t* s :
-         {&r.stats.milestones, &r.stats.rejected_milestones, &r.stats.edges, &r.stats.rollouts,
-          &r.stats.dynamics_steps, &r.stats.controller_calls})
+    for (std::uint64_t* s : {&r.stats.milestones, &r.stats.rejected_milestones, &r.stats.edges,
+                             &r.stats.rollouts, &r.stats.dynamics_steps, &r.stats.controller_calls})
       *s = fields.u64();
   } catch (const std::runtime_error& e) {
     throw fail(e.what());
@@ -193,9 +193,8 @@ MappedArrays check_mapped_image(std::string_view data, const std::filesystem::pa
           (v == r.n && s[v] != m))
         note([&] {
           return "corrupt: " + std::string(which) + " " + std::to_string(v) + " is " +
-                 std::to_string(s[v]) + ", expected from " +
-                 std::to_string(v == 0 ? 0 : s[v - 1]) + " to " + std::to_string(m) +
-                 (v == r.n ? " and exactly the edge count" : "");
+                 std::to_string(s[v]) + ", expected from " + std::to_string(v == 0 ? 0 : s[v - 1]) +
+                 " to " + std::to_string(m) + (v == r.n ? " and exactly the edge count" : "");
         });
     }
   };
@@ -256,8 +255,9 @@ MappedArrays check_mapped_image(std::string_view data, const std::filesystem::pa
       in_targets += v * (r.in_rows[v + 1] - r.in_rows[v]);
     }
     if (out_sources != in_sources || out_targets != in_targets || out_bits != in_bits)
-      problem = "corrupt: the in-edges are not the out-edges reversed (their sources, targets or "
-                "durations differ)";
+      problem =
+          "corrupt: the in-edges are not the out-edges reversed (their sources, targets or "
+          "durations differ)";
   }
   if (const std::uint64_t stored = u64(L::checksum_at), computed = hash.value(); stored != computed)
     throw fail("corrupt: arrays checksum mismatch (stored " + format_hex(stored) + ", computed " +

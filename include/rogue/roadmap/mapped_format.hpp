@@ -101,12 +101,11 @@ struct MappedLayout {
     index_boxes,
     count
   };
-  static constexpr std::array<std::size_t, count> offset_at{40, 48, 56, 64, 80,
+  static constexpr std::array<std::size_t, count> offset_at{40, 48, 56,  64,  80,
                                                             88, 96, 112, 120, 128};
   static constexpr std::array<const char*, count> name{
-      "milestones",        "row starts",          "edge targets",        "edge durations",
-      "in-row starts",     "in-edge sources",     "in-edge durations",   "index ids",
-      "index points",      "index boxes"};
+      "milestones",      "row starts",        "edge targets", "edge durations", "in-row starts",
+      "in-edge sources", "in-edge durations", "index ids",    "index points",   "index boxes"};
   static constexpr std::size_t fields = 136;  ///< the fixed fields before the fingerprint
   static constexpr std::size_t alignment = 64;
   static std::size_t aligned(std::size_t at) {

@@ -41,8 +41,8 @@
 #include "rogue/base/mapped_file.hpp"
 #include "rogue/concepts/planning_roadmap.hpp"
 #include "rogue/nn/flat_kd_tree.hpp"
-#include "rogue/roadmap/mapped_format.hpp"
 #include "rogue/roadmap/mapped_check.hpp"
+#include "rogue/roadmap/mapped_format.hpp"
 #include "rogue/roadmap/roadmap.hpp"
 #include "rogue/roadmap/roadmap_file.hpp"
 
@@ -57,7 +57,9 @@ void save_mapped_roadmap(const std::filesystem::path& path, const R& rows, const
 }
 /// The same for a roadmap that knows its metric (Roadmap, MappedRoadmap).
 template <RoadmapInRows R>
-requires requires(const R& r) { r.metric(); }
+requires requires(const R& r) {
+  r.metric();
+}
 void save_mapped_roadmap(const std::filesystem::path& path, const R& roadmap) {
   save_mapped_roadmap(path, roadmap, roadmap.metric());
 }
@@ -114,6 +116,8 @@ class MappedRoadmap {
   /// The milestone closest to q under the metric (ties: smallest vertex) with its distance, as
   /// Roadmap::nearest_milestone answers it; nullopt when empty. O(log n) expected.
   std::optional<Neighbor> nearest_milestone(const Config& q) const { return index_.nearest(q); }
+  /// Statistics of the build (as stored; yours to update, e.g. the build time, not stored).
+  RoadmapStats& stats() { return a_.stats; }
   const RoadmapStats& stats() const { return a_.stats; }
   const Fingerprint& fingerprint() const { return a_.fingerprint; }
   /// The image's size in bytes (the file's).

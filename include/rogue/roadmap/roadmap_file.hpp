@@ -1,8 +1,8 @@
 #pragma once
 /// \file
 /// What every roadmap file format shares (versions 1-3, roadmap_io.hpp; version 5, mapped,
-/// mapped_format.hpp and mapped_roadmap.hpp): the error a refused file raises, the format's constants, the atomic write
-/// and the fingerprint check.
+/// mapped_format.hpp and mapped_roadmap.hpp): the error a refused file raises, the format's
+/// constants, the atomic write and the fingerprint check.
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 

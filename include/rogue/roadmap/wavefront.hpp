@@ -24,9 +24,10 @@
 /// Boost graph, and one search must see both; a search that pauses and resumes is not Boost's; and
 /// a mapped roadmap (MappedRoadmap) is no Boost graph: its in-edges are compressed sparse rows in
 /// its file. Both kinds of roadmap list a milestone's in-edges in the same order (by source, then
-/// out-edge order), so the search, ties included, is the same on either. A lazy-deletion binary heap over roadmap in-edges plus overlay in-edges does that with
-/// one code path for the plain and the overlaid case. O((V + E) log V) when run to the end. Equal
-/// keys are settled in vertex order, so the result does not depend on the heap's layout.
+/// out-edge order), so the search, ties included, is the same on either. A lazy-deletion binary
+/// heap over roadmap in-edges plus overlay in-edges does that with one code path for the plain and
+/// the overlaid case. O((V + E) log V) when run to the end. Equal keys are settled in vertex order,
+/// so the result does not depend on the heap's layout.
 
 #include "rogue/base/cxx20.hpp"  // first: a build below C++20 stops with one clear message
 
@@ -283,11 +284,13 @@ class LazyWavefront {
     if constexpr (requires { roadmap.graph(); }) {
       return {&roadmap.graph()};
     } else {
-      static_assert(requires {
-        roadmap.in_row_starts();
-        roadmap.in_sources();
-        roadmap.in_durations();
-      }, "rogue: LazyWavefront reads a Roadmap's graph or a MappedRoadmap's in-edge rows");
+      static_assert(
+          requires {
+            roadmap.in_row_starts();
+            roadmap.in_sources();
+            roadmap.in_durations();
+          },
+          "rogue: LazyWavefront reads a Roadmap's graph or a MappedRoadmap's in-edge rows");
       return {nullptr, roadmap.in_row_starts(), roadmap.in_sources(), roadmap.in_durations()};
     }
   }

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -203,12 +204,18 @@ AnyRoadmap roadmap_for_as(const Scenario& sc, const RunConfig& cfg, const std::s
                    cfg.system.c_str(), cfg.controller.c_str(),
                    path.empty() ? "" : (", saving to " + path).c_str());
     const bool existed = !path.empty() && std::filesystem::exists(path);
+    const std::uint32_t version = existed ? roadmap_file_version(path) : 0;
     const auto t0 = std::chrono::steady_clock::now();
-    auto roadmap = load_or_build_roadmap<R>(path, sc, s, c, cfg.roadmap);
+    // A cache file of an older format is rewritten in format 5; a file the user named is not.
+    auto roadmap = load_or_build_roadmap<R>(path, sc, s, c, cfg.roadmap, !cache_dir.empty());
     if (!path.empty() && !existed) report_written(path);
     if (existed)  // loading is online time for a one-shot query: say what it cost
-      std::fprintf(stderr, "loaded %s (%zu milestones, %zu edges, %.1f MB) in %.3g s\n",
-                   path.c_str(), roadmap->num_milestones(), roadmap->num_edges(),
+      std::fprintf(stderr, "loaded %s (format %s; %zu milestones, %zu edges, %.1f MB) in %.3g s\n",
+                   path.c_str(),
+                   version == RoadmapFormat::mapped_version
+                       ? "5, mapped"
+                       : (std::to_string(version) + ", read and made mappable in memory").c_str(),
+                   roadmap->num_milestones(), roadmap->num_edges(),
                    static_cast<double>(std::filesystem::file_size(path)) / 1e6,
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     return AnyRoadmap(std::move(roadmap));

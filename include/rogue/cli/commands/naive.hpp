@@ -25,7 +25,8 @@ void naive_as(const Scenario& sc, const std::string& system, const SuiteOptions&
   with_controller<R>(o.controller, s, [&](const auto& c) {
     RoadmapOptions ro = for_scenario(o.roadmap, sc, R::defaults);
     const auto roadmap = load_or_build_roadmap<R>(
-        cached_roadmap_path<R>(o.roadmap_dir, sc, system, s, c, ro), sc, s, c, ro);
+        cached_roadmap_path<R>(o.roadmap_dir, sc, system, s, c, ro), sc, s, c, ro,
+        /*upgrade=*/true);
     ro.progress = false;
     for (std::size_t q = 0; q < sc.queries.size(); ++q) {
       const auto problem = R::problem(sc, q, s, {.radius = sc.eps});

@@ -1,9 +1,12 @@
 #pragma once
 /// \file
 /// `rogue roadmap build` and `rogue roadmap update`: a scenario's roadmap built and saved, or
-/// brought up to date with a changed scenario (cli/roadmap_update.hpp).
+/// brought up to date with a changed scenario (cli/roadmap_update.hpp), in format version 5
+/// (mapped where it lies by the planner) or, with `--format 3`, the format read whole; and
+/// `rogue roadmap info FILE`: what a roadmap file says of itself (its format version first).
 ///
 ///   rogue roadmap build --scenario narrow --system treaded --controller learned --out FILE
+///   rogue roadmap info FILE
 ///
 /// How a roadmap is built is a hook, `Build::build<R>(sc, s, c, o)` returning the roadmap or
 /// nullopt (then this process writes nothing): LocalRoadmapBuild builds it in this process;
@@ -24,6 +27,7 @@
 
 #include "rogue/cli/commands/common.hpp"
 #include "rogue/cli/roadmap_update.hpp"
+#include "rogue/roadmap/roadmap_info.hpp"
 
 namespace rogue::cli {
 
@@ -52,11 +56,30 @@ struct RoadmapCommandOptions {
   RunConfig cfg;
   std::string scenario = "narrow", out;
   std::string before_scenario, from;  ///< update: the scenario the roadmap was built for, its file
+  int format = static_cast<int>(RoadmapFormat::mapped_version);  ///< of the file written
+  std::string info;                                              ///< info: the file
 };
+
+/// `roadmap info`: the file's format version, dimension, size, counts, build statistics and
+/// fingerprint, on stdout.
+inline int roadmap_info_command(const std::string& file) {
+  const RoadmapFileInfo i = read_roadmap_info(file);
+  std::printf("%s: rogue roadmap, format version %s\n", file.c_str(),
+              i.version_description().c_str());
+  std::printf("%u-D milestones: %llu, edges: %llu, %llu bytes\n", i.dimension,
+              static_cast<unsigned long long>(i.milestones),
+              static_cast<unsigned long long>(i.edges), static_cast<unsigned long long>(i.size));
+  std::printf("built with %llu rollouts, %llu dynamics steps (%llu milestones in collision)\n",
+              static_cast<unsigned long long>(i.stats.rollouts),
+              static_cast<unsigned long long>(i.stats.dynamics_steps),
+              static_cast<unsigned long long>(i.stats.rejected_milestones));
+  for (const auto& [k, v] : i.fingerprint.entries()) std::printf("  %s=%s\n", k.c_str(), v.c_str());
+  return 0;
+}
 
 /// `roadmap build` with robot R, its roadmap built by `Build`.
 template <class R, class Build>
-int roadmap_build_as(const Scenario& sc, const RunConfig& cfg, const std::string& out) {
+int roadmap_build_as(const Scenario& sc, const RunConfig& cfg, const std::string& out, int format) {
   const typename R::System s = make_system<R>(cfg.system, sc);
   with_controller<R>(cfg.controller, s, [&](const auto& c) {
     const auto built = Build::template build<R>(sc, s, c, cfg.roadmap);
@@ -64,7 +87,7 @@ int roadmap_build_as(const Scenario& sc, const RunConfig& cfg, const std::string
     const auto& roadmap = *built;
     if (const auto dir = std::filesystem::path(out).parent_path(); !dir.empty())
       std::filesystem::create_directories(dir);
-    save_roadmap(out, roadmap);
+    save_roadmap_as(out, roadmap, roadmap.metric(), format);
     report_written(out);
     const auto& st = roadmap.stats();
     std::printf(
@@ -84,7 +107,7 @@ int roadmap_build_command(RoadmapCommandOptions o) {
   const auto sc = load(o.scenario);
   o.cfg.roadmap = for_scenario<L>(o.cfg.roadmap, sc, o.cfg.system);
   return L::with_robot(o.cfg.system, [&](auto robot) {
-    return roadmap_build_as<decltype(robot), Build>(sc, o.cfg, o.out);
+    return roadmap_build_as<decltype(robot), Build>(sc, o.cfg, o.out, o.format);
   });
 }
 
@@ -95,8 +118,8 @@ int roadmap_update_as(const Scenario& before, const Scenario& after, const Roadm
   const typename R::System s = make_system<R>(o.cfg.system, after);
   with_controller<R>(o.cfg.controller, s, [&](const auto& c) {
     const auto t0 = std::chrono::steady_clock::now();
-    const auto update =
-        update_planar_roadmap<R>(before, after, o.from, s, c, built_with, o.cfg.roadmap, o.out);
+    const auto update = update_planar_roadmap<R>(before, after, o.from, s, c, built_with,
+                                                 o.cfg.roadmap, o.out, o.format);
     report_written(o.out);
     const auto& st = update.stats;
     std::printf("%s: %llu milestones, %llu edges, %zu milestones redone (%llu rollouts), %.2f s\n",
@@ -127,7 +150,8 @@ template <class L, class Build = LocalRoadmapBuild>
 CLI::App* add_roadmap(CLI::App& app, Commands& commands) {
   auto o = std::make_shared<RoadmapCommandOptions>();
   RunConfig& cfg = o->cfg;
-  auto* roadmap_cmd = app.add_subcommand("roadmap", "build roadmaps with gaps");
+  auto* roadmap_cmd =
+      app.add_subcommand("roadmap", "build roadmaps with gaps, update them, say what a file holds");
   roadmap_cmd->require_subcommand(1);
   auto* build = roadmap_cmd->add_subcommand("build", "build a roadmap and save it");
   build->add_option("--scenario", o->scenario, "scenario file or built-in name");
@@ -138,6 +162,9 @@ CLI::App* add_roadmap(CLI::App& app, Commands& commands) {
       ->required()
       ->check(output_path_option());
   add_roadmap_options(*build, cfg.roadmap);
+  const std::string format_help =
+      "file format: 5 (mapped where it lies by the planner) or 3 (read whole, for older builds)";
+  build->add_option("--format", o->format, format_help)->check(CLI::IsMember({3, 5}));
   auto* update = roadmap_cmd->add_subcommand(
       "update",
       "update a scenario's roadmap to a changed scenario (obstacles added, moved, removed)");
@@ -152,6 +179,11 @@ CLI::App* add_roadmap(CLI::App& app, Commands& commands) {
       ->required()
       ->check(output_path_option());
   add_roadmap_options(*update, cfg.roadmap);
+  update->add_option("--format", o->format, format_help)->check(CLI::IsMember({3, 5}));
+  auto* info = roadmap_cmd->add_subcommand(
+      "info", "what a roadmap file says of itself: its format version, sizes, fingerprint");
+  info->add_option("file", o->info, "the roadmap file")->required()->check(CLI::ExistingFile);
+  commands.add(info, [o] { return roadmap_info_command(o->info); });
   commands.add(build, [o, build] {
     file_robot<L>(build, o->scenario, o->cfg.system);
     return roadmap_build_command<L, Build>(*o);
