@@ -1,8 +1,8 @@
 // Loading a roadmap file against its size (issue 37): the synthetic grid roadmaps of
 // bench_roadmap (20 out-edges a milestone) of 10^4 to 10^6 milestones, saved once (so read from
 // the page cache, as a roadmap used again is):
-//   - ReadFile: the version-5 file's bytes into memory (read_file_bytes), the page cache's
-//     bandwidth, the baseline of the others;
+//   - ReadFile: the version-5 file's bytes copied from the page cache into a buffer touched
+//     before (pread): the page cache's bandwidth, the baseline of the others;
 //   - MapRoadmap: map_roadmap of the version-5 file (mmap, the header's checks, one streaming pass
 //     over the arrays, the index checked against the milestones): what `rogue plan` does now;
 //   - LoadRoadmap: load_roadmap of the version-3 file (read, every check, the CSR graph with its
@@ -25,6 +25,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "rogue/nn/flat_kd_tree.hpp"
 #include "rogue/nn/kd_tree.hpp"
@@ -68,10 +69,21 @@ void report(benchmark::State& state, const fs::path& p) {
 
 void BM_ReadFile(benchmark::State& state) {
   const fs::path& p = saved(static_cast<std::size_t>(state.range(0)), true);
+  // Into one buffer, touched before: the page cache's copy bandwidth, without the page faults of
+  // fresh memory (which read_file_bytes pays, and a mapping does not).
+  std::vector<char> buffer(fs::file_size(p), 1);
+  const int fd = open(p.c_str(), O_RDONLY | O_CLOEXEC);
   for (auto _ : state) {
-    const auto bytes = rogue::detail::read_file_bytes(p, "roadmap");
-    benchmark::DoNotOptimize(bytes.bytes.get());
+    std::size_t done = 0;
+    while (done < buffer.size()) {
+      const ssize_t got =
+          pread(fd, buffer.data() + done, buffer.size() - done, static_cast<off_t>(done));
+      if (got <= 0) break;
+      done += static_cast<std::size_t>(got);
+    }
+    benchmark::DoNotOptimize(buffer.data());
   }
+  close(fd);
   report(state, p);
 }
 
