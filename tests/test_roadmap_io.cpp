@@ -181,7 +181,8 @@ TEST_CASE("Roadmap file: refused with a message that names the problem") {
     std::string s = image;
     s[8] = 7;
     write_bytes(p, s);
-    CHECK(contains(refusal(p), "unsupported format version 7 (this build reads versions 1 to 4)"));
+    CHECK(contains(refusal(p),
+                   "unsupported format version 7 (this build reads versions 1 to 3 and 5)"));
   }
   SUBCASE("dimension mismatch") {
     try {
