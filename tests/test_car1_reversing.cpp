@@ -99,9 +99,12 @@ DriveRates rates(const Car1& s, const Law& c, const StartSet& set) {
   DriveRates r;
   for (int i = 0; i < 200; ++i) {
     const Car1::Config q(3, 3, rng.angle());
-    const Car1::State x =
-        placed(q, rng.uniform(set.ahead_lo, set.ahead_hi), rng.uniform(-set.lateral, set.lateral),
-               rng.uniform(-set.turn, set.turn), rng.uniform(-set.hitch, set.hitch));
+    // Drawn last argument first, as g++ evaluates a call's arguments (the order is
+    // unspecified): the same starts, and rates, under every compiler.
+    const double hitch = rng.uniform(-set.hitch, set.hitch),
+                 turn = rng.uniform(-set.turn, set.turn);
+    const double lateral = rng.uniform(-set.lateral, set.lateral);
+    const Car1::State x = placed(q, rng.uniform(set.ahead_lo, set.ahead_hi), lateral, turn, hitch);
     const Drive dr = drive(s, c, x, q, 60.0);
     ++r.runs;
     r.reached += dr.time >= 0;

@@ -38,7 +38,10 @@ Rates rates(const Quad2d& s, const Quad2dReaching& c, const StartSet& set) {
     x[3] = rng.uniform(-set.speed, set.speed);
     x[4] = rng.uniform(-set.speed, set.speed);
     x[5] = rng.uniform(-set.rate, set.rate);
-    const Quad2d::Config goal(rng.uniform(0, 5), rng.uniform(0, 5), 0);
+    // z drawn first, as g++ evaluates the constructor's arguments (the order is unspecified):
+    // the same goals, and rates, under every compiler.
+    const double goal_z = rng.uniform(0, 5);
+    const Quad2d::Config goal(rng.uniform(0, 5), goal_z, 0);
     r.add(roll(s, c, x, goal, c.target(goal), 10.0));
   }
   return r;

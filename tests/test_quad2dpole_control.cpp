@@ -85,12 +85,13 @@ TEST_CASE("Quad2dPoleSwingUp: a goal with the pole down is the LQR's, control fo
   const Quad2dPoleLqr lqr(s);
   Rng rng(3);
   for (int i = 0; i < 200; ++i) {
-    const State x = s.sample_state(
-        Quad2dPole::Config(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-1, 1),
-                           rng.uniform(-std::numbers::pi, std::numbers::pi)),
-        rng);
-    const Quad2dPole::Config down(rng.uniform(-2, 2), rng.uniform(-2, 2), 0.0,
-                                  rng.uniform(-1.5, 1.5));
+    // Each configuration drawn last coordinate first, as g++ evaluates a constructor's
+    // arguments (the order is unspecified): the same states under every compiler.
+    const double pole = rng.uniform(-std::numbers::pi, std::numbers::pi);
+    const double yaw = rng.uniform(-1, 1), z = rng.uniform(-2, 2);
+    const State x = s.sample_state(Quad2dPole::Config(rng.uniform(-2, 2), z, yaw, pole), rng);
+    const double down_pole = rng.uniform(-1.5, 1.5), down_z = rng.uniform(-2, 2);
+    const Quad2dPole::Config down(rng.uniform(-2, 2), down_z, 0.0, down_pole);
     CHECK(swing.control(x, down) == lqr.control(x, down));
     CHECK(swing.phase(x, down) == Phase::down_lqr);
     const Quad2dPole::Config up(down[0], down[1], 0.0, 3.14);
@@ -126,7 +127,8 @@ TEST_CASE("Quad2dPoleSwingUp reaches seeded random goals near the upright, withi
   double seconds = 0.0;
   for (int i = 0; i < 20; ++i) {
     const State start = perturbed(upright_at(0, 0), 0.05, rng);
-    const State goal = upright_at(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5));
+    const double goal_z = rng.uniform(-0.5, 0.5);  // drawn first, as g++ orders the arguments
+    const State goal = upright_at(rng.uniform(-0.5, 0.5), goal_z);
     const Run run = closed_loop(s, c, start, goal, 1000);
     reached += run.reached && run.in_bounds;
     seconds += run.reached ? run.seconds : 0.0;

@@ -22,10 +22,9 @@ stage() {
 }
 # Formatting first: it takes a second and a mismatch is cheaper to see before a long build.
 git ls-files '*.hpp' '*.cpp' | xargs clang-format --dry-run -Werror
-# -O2, not Release's -O3: the tests need an optimised build, not the last percent of speed, and
-# the program's units (most of CI's CPU) compile in about 16% less time.
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" \
-  -DROGUE_LIBRARY_TESTS=OFF
+# Release's own -O3: at -O2 (16% less compile time) one stored CLI record, the learned
+# controller's, came out otherwise (docs/reliability.md, "What CI pays for this").
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DROGUE_LIBRARY_TESTS=OFF
 cmake --build build -j"$jobs"
 stage "release build"
 ctest --test-dir build -j"$jobs" --output-on-failure
