@@ -33,13 +33,7 @@ def parts(path):
         return mapped_parts(data)
     if version != 3:
         fail(f"{path}: format version {version}, this tool reads 3 and 5")
-    pos = 24
-    entries, = struct.unpack_from("<Q", data, pos)
-    pos += 8
-    for _ in range(entries):
-        for _ in range(2):  # key, value
-            length, = struct.unpack_from("<Q", data, pos)
-            pos += 8 + length
+    pos = fingerprint_end(data, 24)
     fingerprint = data[24:pos]
     stats = dict(zip(STATS, struct.unpack_from("<6Q", data, pos)))
     pos += 48
